@@ -1,0 +1,94 @@
+# mechanim - build, test and demo targets. See README.md.
+#   make            build ./mechanim and build/libmechanim.a
+#   make test       unit, physics-oracle, render, golden, video and CLI tests
+#   make demo       render every scene of scenes/ into out/
+#   make deps       install the Debian packages (as root)
+#   make bench      benchmarks
+#   make WERROR=1   treat warnings as errors (CI)
+
+CC      ?= cc
+CFLAGS  ?= -O2 -g
+WARN    := -std=c11 -Wall -Wextra -Wpedantic
+ifeq ($(WERROR),1)
+WARN    += -Werror
+endif
+
+# The Debian packages the build and the tests need (make deps installs them).
+DEB_PKGS := build-essential pkg-config libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 \
+            libgl1-mesa-dri libpng-dev libfreetype-dev fonts-dejavu-core libavcodec-dev \
+            libavformat-dev libavutil-dev libswscale-dev ffmpeg
+
+PKGS := egl libpng freetype2 libavcodec libavformat libavutil libswscale
+# OSMesa is optional: Mesa 25.1 removed it, and the EGL backend serves without it.
+HAVE_OSMESA := $(shell pkg-config --exists osmesa 2>/dev/null && echo 1)
+ifeq ($(HAVE_OSMESA),1)
+PKGS    += osmesa
+DEFS    += -DHAVE_OSMESA=1
+endif
+
+ROOT     := $(abspath .)
+DEFS     += -D_POSIX_C_SOURCE=200809L -DMECHANIM_SHADER_DIR='"$(ROOT)/shaders"' \
+            -DMECHANIM_ROOT='"$(ROOT)"'
+CPPFLAGS += -Isrc $(DEFS) $(shell pkg-config --cflags $(PKGS) 2>/dev/null) -MMD -MP
+LDLIBS   += $(shell pkg-config --libs $(PKGS) 2>/dev/null) -lpthread -lm
+
+BUILD    := build
+LIB_SRC  := $(sort $(wildcard src/core/*.c src/sim/*.c src/visual/*.c src/text/*.c \
+                               src/render/*.c src/output/*.c src/scene/*.c \
+                               src/pipeline/*.c))
+CLI_SRC  := $(sort $(wildcard src/cli/*.c))
+TEST_SRC := $(sort $(wildcard tests/unit/test_*.c))
+BENCH_SRC:= $(sort $(wildcard tests/bench/bench_*.c))
+LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
+CLI_OBJ  := $(CLI_SRC:%.c=$(BUILD)/%.o)
+TESTS    := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+BENCHES  := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
+LIB      := $(BUILD)/libmechanim.a
+
+.PHONY: all test demo deps bench clean check-deps
+all: check-deps mechanim
+
+check-deps:
+	@pkg-config --exists $(PKGS) || { \
+	  echo "mechanim: missing development packages; run 'make deps' as root, or install:"; \
+	  echo "  apt-get install $(DEB_PKGS)"; exit 2; }
+
+mechanim: $(CLI_OBJ) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIB) $(LDLIBS)
+
+$(LIB): $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -c $< -o $@
+
+$(BUILD)/tests/%: tests/unit/%.c $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -Itests/unit $< -o $@ $(LIB) $(LDLIBS)
+
+$(BUILD)/bench/%: tests/bench/%.c $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -Itests/unit $< -o $@ $(LIB) $(LDLIBS)
+
+test: all $(TESTS)
+	@sh tests/run.sh $(TESTS)
+
+demo: all
+	@sh tests/demo.sh
+
+bench: all $(BENCHES)
+	@for b in $(BENCHES); do $$b || exit 1; done
+
+deps:
+	@if [ "$$(id -u)" != 0 ]; then \
+	  echo "make deps: run as root, or install: apt-get install $(DEB_PKGS)"; exit 2; fi
+	@missing=$$(for p in $(DEB_PKGS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; fi
+
+clean:
+	rm -rf $(BUILD) mechanim
+
+-include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d)

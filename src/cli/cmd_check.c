@@ -1,0 +1,197 @@
+/* cmd_check.c - `mechanim check` (golden-image tests of scenes) and `mechanim hash`. */
+#include "cli/cli.h"
+#include "output/golden.h"
+#include "output/pngio.h"
+#include "pipeline/pipeline.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+static const char help[] =
+    "usage: mechanim check [SCENE...] [--golden DIR] [--update] [--size WxH]\n"
+    "                      [--set SECTION.KEY=VALUE]... [--backend auto|osmesa|egl]\n"
+    "\n"
+    "Renders each scene's still at the test size (default 480x270) and compares its decoded\n"
+    "pixels with DIR/<scene>.txt (default tests/golden): an exact digest for this renderer\n"
+    "passes at once; otherwise a downscaled signature tolerates rasteriser differences and\n"
+    "fails real changes. A failure writes DIR/<scene>.actual.png and DIR/<scene>.diff.png.\n"
+    "Without SCENE every scenes/*.scene is checked. --update records the current pictures.\n"
+    "Exit status: 0 all pass, 1 a difference, 2 an error.\n";
+
+static const char hash_help[] =
+    "usage: mechanim hash FILE.png...\n"
+    "\n"
+    "Prints the digest of each file's decoded RGBA pixels (the digest golden baselines store).\n";
+
+typedef struct CheckArgs {
+    const char *scenes[256];
+    int n_scenes;
+    const char *golden, *backend;
+    int update, width, height;
+    SceneArgs sa;
+} CheckArgs;
+
+static int cmp_str(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* Every .scene file of scenes/, sorted. The names are leaked deliberately: they live until exit. */
+static int all_scenes(CheckArgs *c)
+{
+    DIR *d = opendir("scenes");
+    if (!d)
+        return cli_error("check: cannot open scenes/: %s", strerror(errno)), -1;
+    struct dirent *e;
+    while ((e = readdir(d)) && c->n_scenes < 256) {
+        size_t n = strlen(e->d_name);
+        if (n > 6 && !strcmp(e->d_name + n - 6, ".scene")) {
+            char *p = malloc(n + 8);
+            if (!p)
+                break;
+            snprintf(p, n + 8, "scenes/%s", e->d_name);
+            c->scenes[c->n_scenes++] = p;
+        }
+    }
+    closedir(d);
+    qsort(c->scenes, (size_t)c->n_scenes, sizeof c->scenes[0], cmp_str);
+    return 0;
+}
+
+/* Write the actual picture and the diff image next to the baseline; print where. */
+static void write_evidence(const char *base, const GoldenBaseline *b, const Image *img)
+{
+    char path[1200], err[1024];
+    snprintf(path, sizeof path, "%s.actual.png", base);
+    if (pngio_write_file(path, img, NULL, err, sizeof err) == 0)
+        printf("     actual: %s\n", path);
+    Image diff;
+    if (b->sig.data && golden_diff_image(b, img, NULL, &diff) == 0) {
+        snprintf(path, sizeof path, "%s.diff.png", base);
+        if (pngio_write_file(path, &diff, NULL, err, sizeof err) == 0)
+            printf("     diff:   %s\n", path);
+        image_free(&diff);
+    }
+}
+
+/* Check (or update) one scene. Returns 0 pass, 1 difference, -1 error. */
+static int check_one(Pipeline *p, const CheckArgs *c, const char *path)
+{
+    char err[1024], base[1024], txt[1100];
+    Scene *s = NULL;
+    if (scene_load(&s, path, c->sa.sets, c->sa.n_sets, err, sizeof err) < 0)
+        return cli_error("%s", err), -1;
+    snprintf(base, sizeof base, "%s/%s", c->golden, s->name);
+    snprintf(txt, sizeof txt, "%s.txt", base);
+    Image img;
+    int rc = pipeline_still(p, s, c->width, c->height, NAN, &img, err, sizeof err);
+    if (rc < 0) {
+        scene_free(&s);
+        return cli_error("%s", err), -1;
+    }
+    GoldenBaseline b = {0};
+    int have = golden_load(txt, &b, err, sizeof err) == 0;
+    int result = 0;
+    if (c->update) {
+        if (golden_update(&b, s->name, pipeline_fingerprint(p), &img) < 0 ||
+            golden_save(txt, &b, err, sizeof err) < 0)
+            result = -1, cli_error("%s", err);
+        else
+            printf("updated %s (%s)\n", txt, have ? "baseline revised" : "new baseline");
+    } else if (!have) {
+        printf("FAIL %s: no baseline: %s (record one with --update)\n", s->name, err);
+        write_evidence(base, &b, &img);
+        result = 1;
+    } else {
+        GoldenVerdict v;
+        golden_compare(&b, pipeline_fingerprint(p), &img, NULL, &v);
+        printf("%s %s: %s\n", v.pass ? "ok  " : "FAIL", s->name, v.why);
+        if (!v.pass)
+            write_evidence(base, &b, &img), result = 1;
+    }
+    golden_baseline_free(&b);
+    image_free(&img);
+    scene_free(&s);
+    return result;
+}
+
+static int parse(CheckArgs *c, int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++) {
+        const char *o = argv[i], *v;
+        int rc = cli_scene_option(&c->sa, argc, argv, &i);
+        if (rc < 0)
+            return -1;
+        if (rc > 0)
+            continue;
+        if (!strcmp(o, "--update")) {
+            c->update = 1;
+        } else if (!strcmp(o, "--golden") || !strcmp(o, "--backend") || !strcmp(o, "--size")) {
+            if (!(v = cli_value(argc, argv, &i)))
+                return -1;
+            if (o[2] == 'g')
+                c->golden = v;
+            else if (o[2] == 'b')
+                c->backend = v;
+            else if (cli_size(o, v, &c->width, &c->height) < 0)
+                return -1;
+        } else if (o[0] == '-') {
+            return cli_error("check: unknown option '%s' (see --help)", o), -1;
+        } else if (c->n_scenes < 256) {
+            c->scenes[c->n_scenes++] = o;
+        }
+    }
+    return 0;
+}
+
+int cmd_check(int argc, char **argv)
+{
+    CheckArgs c = {.golden = "tests/golden", .width = 480, .height = 270};
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+            return fputs(help, stdout), EXIT_OK;
+    if (parse(&c, argc, argv) < 0 || (c.n_scenes == 0 && all_scenes(&c) < 0))
+        return EXIT_ERROR;
+    char err[1024];
+    Pipeline *p = NULL;
+    if (pipeline_open(&p, c.backend, err, sizeof err) < 0)
+        return cli_error("%s", err), EXIT_ERROR;
+    if (c.update)
+        mkdir(c.golden, 0777);
+    int failed = 0, errors = 0;
+    for (int i = 0; i < c.n_scenes; i++) {
+        int rc = check_one(p, &c, c.scenes[i]);
+        failed += rc == 1, errors += rc < 0;
+    }
+    pipeline_close(&p);
+    if (!c.update)
+        printf("%d of %d scenes match their baselines\n", c.n_scenes - failed - errors,
+               c.n_scenes);
+    return errors ? EXIT_ERROR : failed ? EXIT_DIFFERENT : EXIT_OK;
+}
+
+int cmd_hash(int argc, char **argv)
+{
+    if (argc < 2)
+        return cli_error("hash: no files given (see --help)"), EXIT_ERROR;
+    int rc = EXIT_OK;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+            return fputs(hash_help, stdout), EXIT_OK;
+        char err[1024], digest[33];
+        Image img;
+        if (pngio_read_file(argv[i], &img, NULL, NULL, err, sizeof err) < 0) {
+            cli_error("%s", err);
+            rc = EXIT_ERROR;
+            continue;
+        }
+        printf("%s  %dx%d  %s\n", golden_digest(&img, digest), img.width, img.height, argv[i]);
+        image_free(&img);
+    }
+    return rc;
+}

@@ -1,0 +1,43 @@
+/* main.c - the mechanim program: git-style subcommands (render, sim, check, hash, list). */
+#include "cli/cli.h"
+#include "core/version.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static const char usage[] =
+    "usage: mechanim <command> [options]\n"
+    "\n"
+    "Headless renderer for classical-mechanics lecture figures and animations.\n"
+    "\n"
+    "commands:\n"
+    "  render SCENE   render a scene to PNG, a frame sequence, MP4, WebM or GIF\n"
+    "  sim SCENE      write the simulated trajectory as CSV\n"
+    "  check [SCENE]  compare renders with the golden baselines (tests/golden)\n"
+    "  hash FILE.png  print the pixel digest of PNG files\n"
+    "  list [SYSTEM]  list the systems, their parameters, and the shipped scenes\n"
+    "\n"
+    "Run 'mechanim <command> --help' for a command's options; 'mechanim --version'.\n"
+    "Exit status: 0 success, 1 check found a difference, 2 bad input or another error.\n";
+
+int main(int argc, char **argv)
+{
+    static const struct {
+        const char *name;
+        int (*run)(int, char **);
+    } cmds[] = {{"render", cmd_render}, {"sim", cmd_sim}, {"check", cmd_check},
+                {"hash", cmd_hash},     {"list", cmd_list}};
+    if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        fputs(usage, argc < 2 ? stderr : stdout);
+        return argc < 2 ? EXIT_ERROR : EXIT_OK;
+    }
+    if (!strcmp(argv[1], "--version")) {
+        printf("mechanim %s\n", MECHANIM_VERSION);
+        return EXIT_OK;
+    }
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
+        if (!strcmp(argv[1], cmds[i].name))
+            return cmds[i].run(argc - 1, argv + 1);
+    cli_error("unknown command '%s' (see 'mechanim --help')", argv[1]);
+    return EXIT_ERROR;
+}

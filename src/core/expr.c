@@ -1,0 +1,425 @@
+/* expr.c - recursive-descent parser, name binding and tree evaluation for expr.h.
+ * The parser keeps its cursor in a local struct (no globals), so it is re-entrant. */
+#include "core/expr.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define EXPR_PI 3.14159265358979323846
+
+typedef enum ExprOp {
+    OP_NUM, OP_NAME, OP_NEG, OP_ADD, OP_SUB, OP_MUL, OP_DIV, OP_POW, OP_CALL
+} ExprOp;
+
+typedef enum ExprFunc {
+    F_SIN, F_COS, F_TAN, F_ASIN, F_ACOS, F_ATAN, F_ATAN2, F_SINH, F_COSH, F_TANH, F_EXP, F_LOG,
+    F_LOG10, F_SQRT, F_ABS, F_MIN, F_MAX, F_POW, F_HYPOT, F_FLOOR, F_CEIL, F_SIGN
+} ExprFunc;
+
+static const struct {
+    const char *name;
+    int nargs;
+} func_info[] = {
+    [F_SIN] = {"sin", 1},     [F_COS] = {"cos", 1},     [F_TAN] = {"tan", 1},
+    [F_ASIN] = {"asin", 1},   [F_ACOS] = {"acos", 1},   [F_ATAN] = {"atan", 1},
+    [F_ATAN2] = {"atan2", 2}, [F_SINH] = {"sinh", 1},   [F_COSH] = {"cosh", 1},
+    [F_TANH] = {"tanh", 1},   [F_EXP] = {"exp", 1},     [F_LOG] = {"log", 1},
+    [F_LOG10] = {"log10", 1}, [F_SQRT] = {"sqrt", 1},   [F_ABS] = {"abs", 1},
+    [F_MIN] = {"min", 2},     [F_MAX] = {"max", 2},     [F_POW] = {"pow", 2},
+    [F_HYPOT] = {"hypot", 2}, [F_FLOOR] = {"floor", 1}, [F_CEIL] = {"ceil", 1},
+    [F_SIGN] = {"sign", 1},
+};
+#define N_FUNCS ((int)(sizeof func_info / sizeof func_info[0]))
+
+struct Expr {
+    ExprOp op;
+    double value; /* OP_NUM */
+    char *name;   /* OP_NAME */
+    int slot;     /* OP_NAME after binding, else -1 */
+    int func;     /* OP_CALL: an ExprFunc */
+    int nkids;
+    Expr *kid[2];
+};
+
+/* Parser state: the text, the cursor, and the first error. */
+typedef struct Parser {
+    const char *src;
+    const char *p;
+    char *err;
+    size_t errsz;
+    int failed;
+} Parser;
+
+static Expr *parse_expr(Parser *ps);
+
+static void fail(Parser *ps, const char *msg)
+{
+    if (ps->failed)
+        return;
+    ps->failed = 1;
+    snprintf(ps->err, ps->errsz, "column %d: %s", (int)(ps->p - ps->src) + 1, msg);
+}
+
+static void skip_space(Parser *ps)
+{
+    while (isspace((unsigned char)*ps->p))
+        ps->p++;
+}
+
+static Expr *node(ExprOp op)
+{
+    Expr *e = calloc(1, sizeof *e);
+    if (e) {
+        e->op = op;
+        e->slot = -1;
+    }
+    return e;
+}
+
+static Expr *binary(ExprOp op, Expr *a, Expr *b)
+{
+    Expr *e = (a && b) ? node(op) : NULL;
+    if (!e) {
+        expr_free(&a);
+        expr_free(&b);
+        return NULL;
+    }
+    e->nkids = 2;
+    e->kid[0] = a;
+    e->kid[1] = b;
+    return e;
+}
+
+static Expr *number(Parser *ps)
+{
+    char *end;
+    double v = strtod(ps->p, &end);
+    if (end == ps->p) {
+        fail(ps, "expected a number");
+        return NULL;
+    }
+    ps->p = end;
+    Expr *e = node(OP_NUM);
+    if (e)
+        e->value = v;
+    return e;
+}
+
+static int find_func(const char *name)
+{
+    for (int i = 0; i < N_FUNCS; i++)
+        if (!strcmp(func_info[i].name, name))
+            return i;
+    return -1;
+}
+
+/* Parse "(" args ")" after a function name. */
+static Expr *call(Parser *ps, const char *name)
+{
+    int f = find_func(name);
+    if (f < 0) {
+        char msg[96];
+        snprintf(msg, sizeof msg, "unknown function '%s'", name);
+        fail(ps, msg);
+        return NULL;
+    }
+    Expr *e = node(OP_CALL);
+    if (!e)
+        return NULL;
+    e->func = f;
+    ps->p++; /* '(' */
+    for (;;) {
+        skip_space(ps);
+        if (*ps->p == ')' && e->nkids == 0)
+            break;
+        Expr *arg = parse_expr(ps);
+        if (!arg || e->nkids == 2) {
+            expr_free(&arg);
+            if (e->nkids == 2)
+                fail(ps, "too many arguments");
+            expr_free(&e);
+            return NULL;
+        }
+        e->kid[e->nkids++] = arg;
+        skip_space(ps);
+        if (*ps->p != ',')
+            break;
+        ps->p++;
+    }
+    if (*ps->p != ')') {
+        fail(ps, "expected ')' after the arguments");
+        expr_free(&e);
+        return NULL;
+    }
+    ps->p++;
+    if (e->nkids != func_info[f].nargs) {
+        char msg[96];
+        snprintf(msg, sizeof msg, "%s() takes %d argument%s", name, func_info[f].nargs,
+                 func_info[f].nargs == 1 ? "" : "s");
+        fail(ps, msg);
+        expr_free(&e);
+    }
+    return e;
+}
+
+/* A name: a constant, a function call, or a free name. */
+static Expr *name_or_call(Parser *ps)
+{
+    const char *start = ps->p;
+    while (isalnum((unsigned char)*ps->p) || *ps->p == '_')
+        ps->p++;
+    size_t len = (size_t)(ps->p - start);
+    char name[64];
+    if (len >= sizeof name) {
+        fail(ps, "name too long");
+        return NULL;
+    }
+    memcpy(name, start, len);
+    name[len] = 0;
+    skip_space(ps);
+    if (*ps->p == '(')
+        return call(ps, name);
+    Expr *e = node(OP_NUM);
+    if (!e)
+        return NULL;
+    if (!strcmp(name, "pi")) {
+        e->value = EXPR_PI;
+    } else if (!strcmp(name, "deg")) {
+        e->value = EXPR_PI / 180.0;
+    } else {
+        e->op = OP_NAME;
+        e->name = strdup(name);
+        if (!e->name)
+            expr_free(&e);
+    }
+    return e;
+}
+
+static Expr *atom(Parser *ps)
+{
+    skip_space(ps);
+    char c = *ps->p;
+    if (isdigit((unsigned char)c) || (c == '.' && isdigit((unsigned char)ps->p[1])))
+        return number(ps);
+    if (isalpha((unsigned char)c) || c == '_')
+        return name_or_call(ps);
+    if (c == '(') {
+        ps->p++;
+        Expr *e = parse_expr(ps);
+        skip_space(ps);
+        if (e && *ps->p != ')') {
+            fail(ps, "expected ')'");
+            expr_free(&e);
+        }
+        ps->p++;
+        return e;
+    }
+    fail(ps, c ? "unexpected character" : "unexpected end of expression");
+    return NULL;
+}
+
+static Expr *unary(Parser *ps);
+
+static Expr *power(Parser *ps)
+{
+    Expr *base = atom(ps);
+    skip_space(ps);
+    if (!base || *ps->p != '^')
+        return base;
+    ps->p++;
+    return binary(OP_POW, base, unary(ps));
+}
+
+static Expr *unary(Parser *ps)
+{
+    skip_space(ps);
+    if (*ps->p == '+') {
+        ps->p++;
+        return unary(ps);
+    }
+    if (*ps->p != '-')
+        return power(ps);
+    ps->p++;
+    Expr *a = unary(ps);
+    Expr *e = a ? node(OP_NEG) : NULL;
+    if (!e) {
+        expr_free(&a);
+        return NULL;
+    }
+    e->nkids = 1;
+    e->kid[0] = a;
+    return e;
+}
+
+static Expr *term(Parser *ps)
+{
+    Expr *e = unary(ps);
+    for (;;) {
+        skip_space(ps);
+        char c = *ps->p;
+        if (!e || (c != '*' && c != '/'))
+            return e;
+        ps->p++;
+        e = binary(c == '*' ? OP_MUL : OP_DIV, e, unary(ps));
+    }
+}
+
+static Expr *parse_expr(Parser *ps)
+{
+    Expr *e = term(ps);
+    for (;;) {
+        skip_space(ps);
+        char c = *ps->p;
+        if (!e || (c != '+' && c != '-'))
+            return e;
+        ps->p++;
+        e = binary(c == '+' ? OP_ADD : OP_SUB, e, term(ps));
+    }
+}
+
+int expr_parse(const char *src, Expr **out, char *err, size_t errsz)
+{
+    Parser ps = {.src = src, .p = src, .err = err, .errsz = errsz};
+    *out = NULL;
+    Expr *e = parse_expr(&ps);
+    skip_space(&ps);
+    if (e && *ps.p) {
+        fail(&ps, *ps.p == ')' ? "unbalanced ')'" : "unexpected text after the expression");
+        expr_free(&e);
+    }
+    if (!e) {
+        if (!ps.failed)
+            snprintf(err, errsz, "out of memory");
+        return ps.failed ? -EINVAL : -ENOMEM;
+    }
+    *out = e;
+    return 0;
+}
+
+void expr_free(Expr **e)
+{
+    if (!e || !*e)
+        return;
+    for (int i = 0; i < (*e)->nkids; i++)
+        expr_free(&(*e)->kid[i]);
+    free((*e)->name);
+    free(*e);
+    *e = NULL;
+}
+
+int expr_bind(Expr *e, ExprResolveFn resolve, void *ctx, char *err, size_t errsz)
+{
+    if (e->op == OP_NAME) {
+        e->slot = resolve(ctx, e->name);
+        if (e->slot < 0) {
+            snprintf(err, errsz, "unknown name '%s'", e->name);
+            return -ENOENT;
+        }
+    }
+    for (int i = 0; i < e->nkids; i++) {
+        int rc = expr_bind(e->kid[i], resolve, ctx, err, errsz);
+        if (rc < 0)
+            return rc;
+    }
+    return 0;
+}
+
+static double call_eval(int f, double a, double b)
+{
+    switch ((ExprFunc)f) {
+    case F_SIN: return sin(a);
+    case F_COS: return cos(a);
+    case F_TAN: return tan(a);
+    case F_ASIN: return asin(a);
+    case F_ACOS: return acos(a);
+    case F_ATAN: return atan(a);
+    case F_ATAN2: return atan2(a, b);
+    case F_SINH: return sinh(a);
+    case F_COSH: return cosh(a);
+    case F_TANH: return tanh(a);
+    case F_EXP: return exp(a);
+    case F_LOG: return log(a);
+    case F_LOG10: return log10(a);
+    case F_SQRT: return sqrt(a);
+    case F_ABS: return fabs(a);
+    case F_MIN: return fmin(a, b);
+    case F_MAX: return fmax(a, b);
+    case F_POW: return pow(a, b);
+    case F_HYPOT: return hypot(a, b);
+    case F_FLOOR: return floor(a);
+    case F_CEIL: return ceil(a);
+    case F_SIGN: return (a > 0) - (a < 0);
+    }
+    return NAN;
+}
+
+double expr_eval(const Expr *e, const double *slots)
+{
+    double a = e->nkids > 0 ? expr_eval(e->kid[0], slots) : 0;
+    double b = e->nkids > 1 ? expr_eval(e->kid[1], slots) : 0;
+    switch (e->op) {
+    case OP_NUM: return e->value;
+    case OP_NAME: return e->slot >= 0 && slots ? slots[e->slot] : NAN;
+    case OP_NEG: return -a;
+    case OP_ADD: return a + b;
+    case OP_SUB: return a - b;
+    case OP_MUL: return a * b;
+    case OP_DIV: return a / b;
+    case OP_POW: return pow(a, b);
+    case OP_CALL: return call_eval(e->func, a, b);
+    }
+    return NAN;
+}
+
+/* Walk the tree calling fn once per distinct name; `seen` holds names already reported. */
+static void names_walk(const Expr *e, void (*fn)(void *, const char *), void *ctx,
+                       const char **seen, int *nseen, int cap)
+{
+    if (e->op == OP_NAME) {
+        for (int i = 0; i < *nseen; i++)
+            if (!strcmp(seen[i], e->name))
+                return;
+        if (*nseen < cap)
+            seen[(*nseen)++] = e->name;
+        fn(ctx, e->name);
+    }
+    for (int i = 0; i < e->nkids; i++)
+        names_walk(e->kid[i], fn, ctx, seen, nseen, cap);
+}
+
+void expr_names(const Expr *e, void (*fn)(void *ctx, const char *name), void *ctx)
+{
+    const char *seen[256];
+    int nseen = 0;
+    names_walk(e, fn, ctx, seen, &nseen, 256);
+}
+
+int expr_is_constant(const Expr *e)
+{
+    if (e->op == OP_NAME)
+        return 0;
+    for (int i = 0; i < e->nkids; i++)
+        if (!expr_is_constant(e->kid[i]))
+            return 0;
+    return 1;
+}
+
+int expr_eval_constant(const char *src, double *value, char *err, size_t errsz)
+{
+    Expr *e;
+    int rc = expr_parse(src, &e, err, errsz);
+    if (rc < 0)
+        return rc;
+    if (!expr_is_constant(e)) {
+        snprintf(err, errsz, "a constant is needed here, not names");
+        expr_free(&e);
+        return -EINVAL;
+    }
+    *value = expr_eval(e, NULL);
+    expr_free(&e);
+    return 0;
+}

@@ -1,0 +1,304 @@
+/* pipeline.c - scene -> runs -> figure -> draw list -> renderer -> sink. */
+#include "pipeline/pipeline.h"
+
+#include "core/version.h"
+#include "output/async.h"
+#include "output/sink.h"
+#include "pipeline/runs.h"
+#include "render/renderer.h"
+#include "text/font.h"
+#include "visual/figure.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+struct Pipeline {
+    Font *font;
+    Renderer *renderer;
+    DrawList dl; /* reused frame to frame */
+};
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int pipeline_open(Pipeline **out, const char *backend, char *err, size_t errsz)
+{
+    Pipeline *p = calloc(1, sizeof *p);
+    *out = NULL;
+    if (!p) {
+        snprintf(err, errsz, "out of memory");
+        return -ENOMEM;
+    }
+    int rc = font_open(&p->font, NULL, err, errsz);
+    if (rc == 0) {
+        RendererConfig cfg = {.backend = backend, .font = p->font};
+        rc = renderer_create(&p->renderer, &cfg, err, errsz);
+    }
+    if (rc < 0) {
+        pipeline_close(&p);
+        return rc;
+    }
+    drawlist_init(&p->dl, 1, 1, (Color){1, 1, 1, 1});
+    *out = p;
+    return 0;
+}
+
+void pipeline_close(Pipeline **pp)
+{
+    if (!pp || !*pp)
+        return;
+    Pipeline *p = *pp;
+    renderer_destroy(&p->renderer);
+    font_close(&p->font);
+    drawlist_free(&p->dl);
+    free(p);
+    *pp = NULL;
+}
+
+const char *pipeline_fingerprint(const Pipeline *p)
+{
+    return renderer_fingerprint(p->renderer);
+}
+
+/* Build and render the frame at time t into img (already allocated). */
+static int draw_frame(Pipeline *p, const Figure *fig, double t, int still, Image *img,
+                      char *err, size_t errsz)
+{
+    if (figure_frame(fig, t, still, &p->dl) < 0) {
+        snprintf(err, errsz, "out of memory building the draw list");
+        return -ENOMEM;
+    }
+    int rc = renderer_draw(p->renderer, &p->dl, img);
+    if (rc < 0)
+        snprintf(err, errsz, "rendering failed: %s", renderer_last_error(p->renderer));
+    return rc;
+}
+
+int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t, Image *out,
+                   char *err, size_t errsz)
+{
+    if (isnan(t))
+        t = s->t1;
+    SceneRuns runs;
+    Figure *fig = NULL;
+    memset(out, 0, sizeof *out);
+    int rc = runs_simulate(s, &t, 1, &runs, err, errsz);
+    if (!rc) rc = figure_prepare(&fig, s, runs.r, p->font, width, height, err, errsz);
+    if (!rc && image_alloc(out, width, height) < 0) {
+        snprintf(err, errsz, "out of memory");
+        rc = -ENOMEM;
+    }
+    if (!rc) rc = draw_frame(p, fig, t, 1, out, err, errsz);
+    if (rc < 0)
+        image_free(out);
+    figure_free(&fig);
+    runs_free(&runs);
+    return rc;
+}
+
+void pipeline_default_output(const Scene *s, char *buf, size_t n)
+{
+    if (!strcmp(s->output, "frames"))
+        snprintf(buf, n, "out/%s/", s->name);
+    else
+        snprintf(buf, n, "out/%s.%s", s->name, s->output);
+}
+
+/* The frames to render: times t0 + k speed / fps for k in [first, last). */
+typedef struct FramePlan {
+    int still;
+    int first, last;
+    double *times;
+    int n;
+} FramePlan;
+
+static int plan_frames(const Scene *s, const RenderJob *job, int still, FramePlan *fp,
+                       char *err, size_t errsz)
+{
+    memset(fp, 0, sizeof *fp);
+    fp->still = still;
+    if (still) {
+        double t = job->has_at ? job->at : s->t1;
+        if (!(t >= s->t0 && t <= s->t1)) {
+            snprintf(err, errsz, "--at %g is outside the scene's time span [%g, %g]", t, s->t0,
+                     s->t1);
+            return -EINVAL;
+        }
+        fp->times = malloc(sizeof(double));
+        if (!fp->times)
+            return -ENOMEM;
+        fp->times[0] = t, fp->n = 1;
+        return 0;
+    }
+    if (job->has_at) {
+        snprintf(err, errsz, "--at selects a still: give a .png output");
+        return -EINVAL;
+    }
+    int total = (int)fmax(1.0, floor(s->duration * s->fps + 0.5));
+    int a = job->frame_first, b = job->frame_last ? job->frame_last : total;
+    if (a < 0 || b > total || a >= b) {
+        snprintf(err, errsz, "--frames %d:%d is outside the animation's frames 0:%d", a, b, total);
+        return -EINVAL;
+    }
+    fp->first = a, fp->last = b, fp->n = b - a;
+    fp->times = malloc((size_t)fp->n * sizeof(double));
+    if (!fp->times)
+        return -ENOMEM;
+    for (int k = a; k < b; k++)
+        fp->times[k - a] = s->t0 + (double)k * s->speed / s->fps;
+    return 0;
+}
+
+static void progress(int done, int total, double t_start)
+{
+    if (now() - t_start < 1.0 && done < total)
+        return;
+    int w = 30, fill = (int)((long)w * done / total);
+    fprintf(stderr, "\r[%.*s%*s] %3d%%  frame %d/%d", fill, "==============================",
+            w - fill, "", 100 * done / total, done, total);
+    if (done == total)
+        fputc('\n', stderr);
+}
+
+/* Output frames through a sink: PNG directly, everything else through the worker thread. */
+typedef struct Output {
+    const SinkClass *cls;
+    void *direct;
+    AsyncSink *async;
+} Output;
+
+static int output_open(Output *o, const char *path, const SinkOptions *so, char *err,
+                       size_t errsz)
+{
+    memset(o, 0, sizeof *o);
+    o->cls = sink_for_path(path);
+    if (!o->cls) {
+        snprintf(err, errsz, "cannot tell the output kind of '%s' (use .png, .mp4, .webm, .gif, "
+                             "a directory/ or a name_%%05d.png pattern)", path);
+        return -EINVAL;
+    }
+    if (o->cls == &sink_png)
+        return o->cls->open(&o->direct, path, so, err, errsz);
+    return async_sink_open(&o->async, o->cls, path, so, NULL, err, errsz);
+}
+
+static int output_write(Output *o, const Image *img, char *err, size_t errsz)
+{
+    return o->async ? async_sink_write(o->async, img, err, errsz)
+                    : o->cls->write(o->direct, img, err, errsz);
+}
+
+static int output_finish(Output *o, char *err, size_t errsz)
+{
+    if (o->async)
+        return async_sink_finish(&o->async, err, errsz);
+    void *st = o->direct;
+    o->direct = NULL;
+    return st ? o->cls->finish(st, err, errsz) : 0;
+}
+
+static void output_abort(Output *o)
+{
+    if (o->async)
+        async_sink_abort(&o->async);
+    if (o->direct)
+        o->cls->abort(o->direct);
+    o->direct = NULL;
+}
+
+/* The frame size: the job's or the scene's, scaled, even for the yuv420p video sinks. */
+static void frame_size(const Scene *s, const RenderJob *job, const SinkClass *cls, int *w,
+                       int *h)
+{
+    double k = job->scale > 0 ? job->scale : 1;
+    *w = (int)lround((job->width ? job->width : s->width) * k);
+    *h = (int)lround((job->height ? job->height : s->height) * k);
+    if (cls == &sink_mp4 || cls == &sink_webm)
+        *w += *w & 1, *h += *h & 1;
+}
+
+/* Render every planned frame into the output. */
+static int render_frames(Pipeline *p, const Figure *fig, const FramePlan *fp, Output *o,
+                         Image *img, const RenderJob *job, RenderStats *st, char *err,
+                         size_t errsz)
+{
+    double t_start = now();
+    for (int k = 0; k < fp->n; k++) {
+        double t0 = now();
+        if (figure_frame(fig, fp->times[k], fp->still, &p->dl) < 0) {
+            snprintf(err, errsz, "out of memory building the draw list");
+            return -ENOMEM;
+        }
+        double t1 = now();
+        int rc = renderer_draw(p->renderer, &p->dl, img);
+        if (rc < 0) {
+            snprintf(err, errsz, "rendering failed: %s", renderer_last_error(p->renderer));
+            return rc;
+        }
+        double t2 = now();
+        if ((rc = output_write(o, img, err, errsz)) < 0)
+            return rc;
+        st->draw += t1 - t0, st->render += t2 - t1, st->encode_wait += now() - t2;
+        st->frames++;
+        if (job->progress)
+            progress(k + 1, fp->n, t_start);
+    }
+    return 0;
+}
+
+int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderStats *stats,
+                    char *err, size_t errsz)
+{
+    RenderStats local, *st = stats ? stats : &local;
+    memset(st, 0, sizeof *st);
+    double t_begin = now();
+    if (job->output)
+        snprintf(st->path, sizeof st->path, "%s", job->output);
+    else
+        pipeline_default_output(s, st->path, sizeof st->path);
+    const SinkClass *cls = sink_for_path(st->path);
+    FramePlan fp = {0};
+    SceneRuns runs = {0};
+    Figure *fig = NULL;
+    Image img = {0};
+    Output o = {0};
+    char params[1400];
+    snprintf(params, sizeof params, "%s%s%s", s->params_text, job->extra_meta ? " " : "",
+             job->extra_meta ? job->extra_meta : "");
+    PngText text[4] = {{"Software", "mechanim " MECHANIM_VERSION},
+                       {"Title", s->title[0] ? s->title : s->name},
+                       {"mechanim:scene", s->name},
+                       {"mechanim:params", params}};
+    frame_size(s, job, cls, &st->width, &st->height);
+    SinkOptions so = {.width = st->width, .height = st->height, .fps = s->fps, .crf = job->crf,
+                      .preset = job->preset, .text = text, .n_text = 4};
+    int rc = output_open(&o, st->path, &so, err, errsz);
+    if (!rc) rc = plan_frames(s, job, o.cls == &sink_png, &fp, err, errsz);
+    double t_sim = now();
+    if (!rc) rc = runs_simulate(s, fp.times, fp.n, &runs, err, errsz);
+    double t_prep = now();
+    if (!rc) rc = figure_prepare(&fig, s, runs.r, p->font, st->width, st->height, err, errsz);
+    if (!rc && image_alloc(&img, st->width, st->height) < 0)
+        rc = -ENOMEM, snprintf(err, errsz, "out of memory");
+    double t_frames = now();
+    if (!rc) rc = render_frames(p, fig, &fp, &o, &img, job, st, err, errsz);
+    double t_fin = now();
+    if (!rc) rc = output_finish(&o, err, errsz);
+    if (rc < 0)
+        output_abort(&o);
+    st->simulate = t_prep - t_sim, st->prepare = t_frames - t_prep;
+    st->finish = now() - t_fin, st->total = now() - t_begin;
+    image_free(&img);
+    figure_free(&fig);
+    runs_free(&runs);
+    free(fp.times);
+    return rc;
+}

@@ -1,0 +1,58 @@
+/* pipeline.h - the whole path from a loaded scene to pixels and files: simulate the runs,
+ * prepare the figure, build each frame's draw list, render it, hand it to a sink (through a
+ * worker thread for video, so rendering and encoding overlap). One Pipeline holds the font and
+ * the GL renderer so several scenes can be rendered with one context. */
+#ifndef MECHANIM_PIPELINE_H
+#define MECHANIM_PIPELINE_H
+
+#include <stddef.h>
+
+#include "core/image.h"
+#include "scene/scene.h"
+
+typedef struct Pipeline Pipeline; /* opaque */
+
+/* Open the font and a renderer on `backend` ("auto", "osmesa", "egl"; NULL = auto). */
+int pipeline_open(Pipeline **out, const char *backend, char *err, size_t errsz);
+void pipeline_close(Pipeline **p);
+
+/* What decides the pixels (renderer and font), for golden baselines. Borrowed. */
+const char *pipeline_fingerprint(const Pipeline *p);
+
+/* Render the still of scene s at time t (NAN = the end of the runs) at width x height px into
+ * `out` (allocated here; caller frees with image_free). */
+int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t, Image *out,
+                   char *err, size_t errsz);
+
+/* What to render and where. Zero means default for every field. */
+typedef struct RenderJob {
+    const char *output;     /* file, directory/ or pattern; NULL = out/<scene>.<scene's kind> */
+    int width, height;      /* px; 0 = the scene's size */
+    double scale;           /* multiplies the size (and so every length); 0 = 1 */
+    int has_at;             /* still at time `at` instead of the end */
+    double at;
+    int frame_first;        /* animation frames [frame_first, frame_last); 0, 0 = all */
+    int frame_last;
+    int crf;                /* video quality, 0 = the sink's default */
+    const char *preset;     /* x264 preset, NULL = the sink's default */
+    int progress;           /* 1: draw a progress bar on stderr */
+    const char *extra_meta; /* appended to the parameter text of the metadata (--set values) */
+} RenderJob;
+
+/* Timings of a render in seconds (from the monotonic clock; they never affect the output). */
+typedef struct RenderStats {
+    int frames;
+    double simulate, prepare, draw, render, encode_wait, finish, total;
+    int width, height;
+    char path[1024];        /* where the output went */
+} RenderStats;
+
+/* Render scene s as the job says. Returns 0, or a negative code with a one-line message;
+ * nothing is left at the output path on failure. stats may be NULL. */
+int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderStats *stats,
+                    char *err, size_t errsz);
+
+/* The default output path of s ("out/<name>.mp4", "out/<name>/" for frames). */
+void pipeline_default_output(const Scene *s, char *buf, size_t n);
+
+#endif

@@ -1,0 +1,477 @@
+/* sim.c - the run driver: steps an integrator from t0, takes samples at the requested times from
+ * the step's dense output, detects sign changes of the event functions between step ends and
+ * finds their roots along the dense output with the Illinois method (bracketing regula falsi). */
+#include "sim/sim.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim/integrator.h"
+
+/* One event crossing found in the current step. */
+typedef struct Crossing {
+    int which;
+    double t;
+} Crossing;
+
+/* Everything one sim_run call works with; the arrays live in one allocation, buf. */
+typedef struct Run {
+    const SystemClass *sys;
+    const IntegratorClass *ic;
+    IntegratorProblem pb;
+    int n, ne;                /* state length, number of events */
+    double t0, t_last;        /* first time, last sample time */
+    double t, t_new;          /* the current step [t, t_new] */
+    double hs;                /* the size passed to the method for it */
+    double h;                 /* fixed step, or the controller's proposal for the next step */
+    double *y, *f, *y1, *f1;  /* state and derivative at t and t_new */
+    double *g0, *g1, *gd;     /* event functions at t, t_new and a trial point */
+    double *yd, *work;        /* dense-output scratch, the method's scratch */
+    double *buf;
+    Crossing *cross;          /* ne slots */
+    IntegratorControl ctl;
+    long k;                   /* fixed-step methods: index of the current step */
+    long max_steps, attempts;
+    double max_step;
+    int next;                 /* index of the next sample to take */
+    int events_cap;
+    const double *times;
+    int n_times;
+    SimResult *out;
+    char *err;
+    size_t errsz;
+} Run;
+
+const char *sim_strerror(int code)
+{
+    switch (code) {
+    case SIM_OK: return "success";
+    case SIM_EINVAL: return "invalid argument";
+    case SIM_ENOMEM: return "out of memory";
+    case SIM_EMETHOD: return "unknown or unsuitable integration method";
+    case SIM_EPARAM: return "parameter out of range";
+    case SIM_ENONFINITE: return "state became NaN or infinite";
+    case SIM_EMAXSTEPS: return "too many steps";
+    case SIM_ESTEP: return "step size underflow";
+    default: return "unknown error";
+    }
+}
+
+void sim_result_free(SimResult *r)
+{
+    if (!r)
+        return;
+    for (int i = 0; i < r->n_events; i++)
+        free(r->events[i].y);
+    free(r->events);
+    free(r->t);
+    free(r->y);
+    memset(r, 0, sizeof *r);
+}
+
+/* ------------------------------------------------------------------------------ set-up ---- */
+
+/* Arguments that need no allocation: pointers, sample times, parameters, the method. */
+static int check_args(const SystemClass *sys, const double *p, double t0, const double *y0,
+                      const double *times, int n_times, const IntegratorClass *ic, char *err,
+                      size_t errsz)
+{
+    if (!sys || !sys->rhs || (sys->n_param > 0 && !p) || !y0 || n_times < 0 ||
+        (n_times > 0 && !times) || !isfinite(t0)) {
+        snprintf(err, errsz, "sim_run: missing system, parameters, state or times");
+        return SIM_EINVAL;
+    }
+    for (int i = 0; i < n_times; i++) {
+        if (!isfinite(times[i]) || times[i] < (i ? times[i - 1] : t0)) {
+            snprintf(err, errsz, "%s: sample time %d (%.10g) is not finite, sorted and >= t0 = "
+                     "%.10g", sys->name, i, times[i], t0);
+            return SIM_EINVAL;
+        }
+    }
+    if (system_check_params(sys, p, err, errsz) < 0)
+        return SIM_EPARAM;
+    if (ic->needs_accel && (!sys->accel || sys->n_state % 2)) {
+        snprintf(err, errsz, "%s: method %s needs a separable system (accel slot); use rk4 or "
+                 "dp45", sys->name, ic->name);
+        return SIM_EMETHOD;
+    }
+    return SIM_OK;
+}
+
+/* Index of the first non-finite value of v[0..n), or -1. */
+static int first_nonfinite(int n, const double *v)
+{
+    for (int i = 0; i < n; i++) {
+        if (!isfinite(v[i]))
+            return i;
+    }
+    return -1;
+}
+
+/* Allocate the run's arrays and the result's sample arrays; copy y0 in. */
+static int run_alloc(Run *R, const double *y0)
+{
+    int n = R->n, ne = R->ne;
+    int wpv = R->ic->work_per_var > 2 ? R->ic->work_per_var : 2;
+    size_t nd = (size_t)n * (5 + (size_t)wpv) + 3 * (size_t)ne;
+    R->buf = calloc(nd ? nd : 1, sizeof *R->buf);
+    R->cross = calloc(ne ? (size_t)ne : 1, sizeof *R->cross);
+    R->out->t = malloc((R->n_times ? (size_t)R->n_times : 1) * sizeof *R->out->t);
+    R->out->y = malloc((R->n_times ? (size_t)R->n_times : 1) * (size_t)n * sizeof *R->out->y);
+    if (!R->buf || !R->cross || !R->out->t || !R->out->y) {
+        snprintf(R->err, R->errsz, "%s: out of memory", R->sys->name);
+        return SIM_ENOMEM;
+    }
+    double *q = R->buf;
+    R->y = q, q += n;
+    R->f = q, q += n;
+    R->y1 = q, q += n;
+    R->f1 = q, q += n;
+    R->yd = q, q += n;
+    R->g0 = q, q += ne;
+    R->g1 = q, q += ne;
+    R->gd = q, q += ne;
+    R->work = q; /* max(work_per_var, 2) * n: the initial-step estimate borrows 2 n */
+    memcpy(R->y, y0, (size_t)n * sizeof *R->y);
+    return SIM_OK;
+}
+
+/* Derivative and events at t0, and the first step size. */
+static int run_start(Run *R, const SimOptions *opt)
+{
+    const SystemClass *s = R->sys;
+    int bad = first_nonfinite(R->n, R->y);
+    if (bad >= 0) {
+        snprintf(R->err, R->errsz, "%s: initial state %s is %g", s->name, s->state[bad].name,
+                 R->y[bad]);
+        return SIM_EINVAL;
+    }
+    s->rhs(R->pb.p, R->t0, R->y, R->f);
+    R->out->n_evals++;
+    bad = first_nonfinite(R->n, R->f);
+    if (bad >= 0) {
+        snprintf(R->err, R->errsz, "%s: derivative of %s is %g at t = %.10g", s->name,
+                 s->state[bad].name, R->f[bad], R->t0);
+        return SIM_ENONFINITE;
+    }
+    if (R->ne)
+        s->events(R->pb.p, R->t0, R->y, R->g0);
+    /* Step size: the caller's, else an estimate from the tolerances. */
+    if (opt->dt < 0.0 || !isfinite(opt->dt) || opt->max_step < 0.0) {
+        snprintf(R->err, R->errsz, "%s: dt and max_step must be >= 0", s->name);
+        return SIM_EINVAL;
+    }
+    R->h = opt->dt;
+    if (R->h == 0.0) {
+        R->h = integrator_initial_step(&R->pb, R->ic->order, R->t0, R->y, R->f, R->max_step,
+                                       R->work);
+        R->out->n_evals++;
+    }
+    if (R->max_step > 0.0)
+        R->h = fmin(R->h, R->max_step);
+    return SIM_OK;
+}
+
+/* ------------------------------------------------------------------------------ stepping ---- */
+
+/* After a step attempt: y1 and f1 must be finite. */
+static int check_finite(Run *R)
+{
+    const SystemClass *s = R->sys;
+    int bad = first_nonfinite(R->n, R->y1);
+    const char *what = "state";
+    double v = bad >= 0 ? R->y1[bad] : 0.0;
+    if (bad < 0) {
+        bad = first_nonfinite(R->n, R->f1);
+        what = "derivative of";
+        v = bad >= 0 ? R->f1[bad] : 0.0;
+    }
+    if (bad < 0)
+        return SIM_OK;
+    snprintf(R->err, R->errsz, "%s: %s %s became %s at t = %.10g", s->name, what,
+             s->state[bad].name, isnan(v) ? "NaN" : "inf", R->t_new);
+    return SIM_ENONFINITE;
+}
+
+/* Count one attempt against max_steps. */
+static int count_attempt(Run *R)
+{
+    if (++R->attempts <= R->max_steps)
+        return SIM_OK;
+    snprintf(R->err, R->errsz, "%s: more than max_steps = %ld steps before t = %.10g",
+             R->sys->name, R->max_steps, R->t);
+    return SIM_EMAXSTEPS;
+}
+
+/* Fixed-step methods: the step from t0 + k h to t0 + (k + 1) h. */
+static int step_fixed(Run *R)
+{
+    int rc = count_attempt(R);
+    if (rc)
+        return rc;
+    R->hs = R->h;
+    R->t_new = R->t0 + (double)(R->k + 1) * R->h;
+    R->ic->step(&R->pb, R->t, R->hs, R->y, R->f, R->y1, R->f1, R->work);
+    R->out->n_evals += R->ic->evals_per_step;
+    R->out->n_steps++;
+    R->k++;
+    return check_finite(R);
+}
+
+/* Adaptive methods: attempts until one is accepted; the last one is cut to end at t_last. */
+static int step_adaptive(Run *R)
+{
+    for (;;) {
+        int accept = 0, rc = count_attempt(R);
+        if (rc)
+            return rc;
+        if (!(R->h > 0.0 && R->h >= 16.0 * DBL_EPSILON * fabs(R->t))) {
+            snprintf(R->err, R->errsz, "%s: step size underflow (h = %.3g) at t = %.10g",
+                     R->sys->name, R->h, R->t);
+            return SIM_ESTEP;
+        }
+        R->hs = R->h;
+        R->t_new = R->t + R->h;
+        if (R->t_new >= R->t_last) {
+            R->t_new = R->t_last;
+            R->hs = R->t_last - R->t;
+        }
+        double e = R->ic->step(&R->pb, R->t, R->hs, R->y, R->f, R->y1, R->f1, R->work);
+        R->out->n_evals += R->ic->evals_per_step;
+        if ((rc = check_finite(R)))
+            return rc;
+        /* The error estimate of dp45 is of order 4, one below the solution's. */
+        double hn = integrator_control(&R->ctl, R->ic->order - 1, R->hs, e, &accept);
+        R->h = R->max_step > 0.0 ? fmin(hn, R->max_step) : hn;
+        if (accept) {
+            R->out->n_steps++;
+            return SIM_OK;
+        }
+        R->out->n_rejected++;
+    }
+}
+
+/* The state at time tt in [t, t_new] from the last step's dense output, into y. */
+static void dense_at(const Run *R, double tt, double *y)
+{
+    double theta = (tt - R->t) / (R->t_new - R->t);
+    if (tt >= R->t_new)
+        theta = 1.0;
+    else if (tt <= R->t)
+        theta = 0.0;
+    R->ic->dense(&R->pb, R->hs, theta, R->y, R->f, R->y1, R->f1, R->work, y);
+}
+
+/* ------------------------------------------------------------------------------ events ---- */
+
+/* Whether g going from a to b is a crossing in direction dir (+1 rising, -1 falling, 0 both).
+ * The new side may be exactly zero; the old one may not, so a root at a step end (or at t0)
+ * is reported once. */
+static int is_crossing(int dir, double a, double b)
+{
+    int rising = a < 0.0 && b >= 0.0, falling = a > 0.0 && b <= 0.0;
+    return dir > 0 ? rising : dir < 0 ? falling : rising || falling;
+}
+
+/* Event function i at time tt along the dense output. */
+static double g_at(const Run *R, int i, double tt)
+{
+    dense_at(R, tt, R->yd);
+    R->sys->events(R->pb.p, tt, R->yd, R->gd);
+    return R->gd[i];
+}
+
+/* Root of event i in [t, t_new] (ga = g(t), gb = g(t_new) of opposite signs, or gb = 0) by the
+ * Illinois method with a bisection guard; returns a time at which g has already crossed. */
+static double locate(const Run *R, int i, double ga, double gb)
+{
+    double a = R->t, b = R->t_new;
+    double tol = 2.0 * DBL_EPSILON * (fabs(a) + fabs(b));
+    int side = 0;
+    if (gb == 0.0)
+        return b;
+    for (int it = 0; it < 200 && b - a > tol; it++) {
+        /* Secant point of the bracket, or the midpoint when rounding puts it outside. */
+        double c = b - gb * (b - a) / (gb - ga);
+        if (!(c > a && c < b))
+            c = 0.5 * (a + b);
+        double gc = g_at(R, i, c);
+        if (gc == 0.0)
+            return c;
+        /* Keep the bracket; halve a stale end's value when the same end is kept twice. */
+        if ((gc > 0.0) == (gb > 0.0)) {
+            b = c, gb = gc;
+            if (side == 1)
+                ga *= 0.5;
+            side = 1;
+        } else {
+            a = c, ga = gc;
+            if (side == -1)
+                gb *= 0.5;
+            side = -1;
+        }
+    }
+    return b;
+}
+
+/* Append event `which` at time tt (state from the dense output) to the result. */
+static int record_event(Run *R, int which, double tt)
+{
+    SimResult *o = R->out;
+    if (o->n_events == R->events_cap) {
+        int cap = R->events_cap ? 2 * R->events_cap : 16;
+        SimEvent *ev = realloc(o->events, (size_t)cap * sizeof *ev);
+        if (!ev)
+            goto nomem;
+        o->events = ev;
+        R->events_cap = cap;
+    }
+    double *y = malloc((size_t)R->n * sizeof *y);
+    if (!y)
+        goto nomem;
+    dense_at(R, tt, y);
+    o->events[o->n_events++] = (SimEvent){.which = which, .t = tt, .y = y};
+    return SIM_OK;
+nomem:
+    snprintf(R->err, R->errsz, "%s: out of memory", R->sys->name);
+    return SIM_ENOMEM;
+}
+
+/* Crossings of the current step, located and sorted by time (ties by event index). Crossings
+ * within rounding of t0 (g(t0) = 0 up to rounding) and after the last sample are dropped. */
+static int find_crossings(Run *R)
+{
+    const SystemClass *s = R->sys;
+    double t_min = R->t0 + 16.0 * DBL_EPSILON * fmax(fabs(R->t0), R->t_new - R->t0);
+    int nc = 0;
+    for (int i = 0; i < R->ne; i++) {
+        if (!is_crossing(s->event_defs[i].direction, R->g0[i], R->g1[i]))
+            continue;
+        double tt = locate(R, i, R->g0[i], R->g1[i]);
+        if ((R->t == R->t0 && tt <= t_min) || tt > R->t_last)
+            continue;
+        /* Insertion keeps the list sorted; equal times stay in event order. */
+        int j = nc++;
+        while (j > 0 && R->cross[j - 1].t > tt) {
+            R->cross[j] = R->cross[j - 1];
+            j--;
+        }
+        R->cross[j] = (Crossing){.which = i, .t = tt};
+    }
+    return nc;
+}
+
+/* Events of the current step. Sets *t_stop to the time of the first terminal one, else
+ * leaves it. */
+static int run_events(Run *R, double *t_stop)
+{
+    if (!R->ne)
+        return SIM_OK;
+    R->sys->events(R->pb.p, R->t_new, R->y1, R->g1);
+    int nc = find_crossings(R);
+    for (int c = 0; c < nc; c++) {
+        int rc = record_event(R, R->cross[c].which, R->cross[c].t);
+        if (rc)
+            return rc;
+        if (R->sys->event_defs[R->cross[c].which].terminal) {
+            *t_stop = R->cross[c].t;
+            break;
+        }
+    }
+    return SIM_OK;
+}
+
+/* ------------------------------------------------------------------------------ driver ---- */
+
+/* Samples with times <= t_end inside the current step. */
+static void take_samples(Run *R, double t_end)
+{
+    SimResult *o = R->out;
+    while (R->next < R->n_times && R->times[R->next] <= t_end) {
+        double tt = R->times[R->next];
+        dense_at(R, tt, o->y + (size_t)o->n * R->n);
+        o->t[o->n++] = tt;
+        R->next++;
+    }
+}
+
+/* Samples at t0 itself are y0. */
+static void take_initial_samples(Run *R)
+{
+    SimResult *o = R->out;
+    while (R->next < R->n_times && R->times[R->next] <= R->t0) {
+        memcpy(o->y + (size_t)o->n * R->n, R->y, (size_t)R->n * sizeof *R->y);
+        o->t[o->n++] = R->times[R->next];
+        R->next++;
+    }
+}
+
+/* Step until every sample is taken or a terminal event stops the run. */
+static int run_loop(Run *R)
+{
+    while (R->next < R->n_times) {
+        int rc = R->ic->adaptive ? step_adaptive(R) : step_fixed(R);
+        double t_stop = INFINITY;
+        if (!rc)
+            rc = run_events(R, &t_stop);
+        if (rc)
+            return rc;
+        take_samples(R, fmin(t_stop, R->t_new));
+        if (t_stop < INFINITY) {
+            R->out->stopped = 1;
+            return SIM_OK;
+        }
+        /* The end of this step starts the next. */
+        double *sw;
+        sw = R->y, R->y = R->y1, R->y1 = sw;
+        sw = R->f, R->f = R->f1, R->f1 = sw;
+        sw = R->g0, R->g0 = R->g1, R->g1 = sw;
+        R->t = R->t_new;
+    }
+    return SIM_OK;
+}
+
+int sim_run(const SystemClass *sys, const double *p, double t0, const double *y0,
+            const double *times, int n_times, const SimOptions *opt, SimResult *out, char *err,
+            size_t errsz)
+{
+    static const SimOptions defaults = {0};
+    if (!out)
+        return SIM_EINVAL;
+    memset(out, 0, sizeof *out);
+    if (!opt)
+        opt = &defaults;
+    const IntegratorClass *ic = integrator_find(opt->method);
+    if (!ic) {
+        snprintf(err, errsz, "%s: unknown integration method \"%s\"", sys ? sys->name : "sim",
+                 opt->method);
+        return SIM_EMETHOD;
+    }
+    int rc = check_args(sys, p, t0, y0, times, n_times, ic, err, errsz);
+    if (rc)
+        return rc;
+
+    Run R = {
+        .sys = sys, .ic = ic, .n = sys->n_state, .ne = sys->events ? sys->n_event : 0,
+        .pb = {.sys = sys, .p = p, .rtol = opt->rtol > 0.0 ? opt->rtol : 1e-10,
+               .atol = opt->atol > 0.0 ? opt->atol : 1e-12},
+        .t0 = t0, .t = t0, .t_last = n_times ? times[n_times - 1] : t0,
+        .max_steps = opt->max_steps > 0 ? opt->max_steps : 10000000L,
+        .max_step = opt->max_step, .times = times, .n_times = n_times, .out = out,
+        .err = err, .errsz = errsz,
+    };
+    out->n_state = R.n;
+    rc = run_alloc(&R, y0);
+    if (!rc)
+        rc = run_start(&R, opt);
+    if (!rc) {
+        take_initial_samples(&R);
+        rc = run_loop(&R);
+    }
+    free(R.buf);
+    free(R.cross);
+    return rc;
+}

@@ -1,0 +1,81 @@
+/* system.c - the table of all systems and the helpers that read a SystemClass.
+ * Adding a system: write src/sim/sys_<name>.c exporting `const SystemClass sys_<name>`, declare it
+ * in system.h and list it here. */
+#include "sim/system.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+const SystemClass *const system_table[] = {
+    &sys_incline_projectile, /* S-31 */
+    &sys_foucault,           /* S-29 */
+    &sys_pendulum,           /* S-40 */
+    &sys_kepler,             /* S-78 */
+    NULL,
+};
+
+const SystemClass *system_find(const char *name)
+{
+    if (!name)
+        return NULL;
+    for (int i = 0; system_table[i]; i++) {
+        if (strcmp(system_table[i]->name, name) == 0)
+            return system_table[i];
+    }
+    return NULL;
+}
+
+int system_count(void)
+{
+    int n = 0;
+    while (system_table[n])
+        n++;
+    return n;
+}
+
+int system_param_index(const SystemClass *sys, const char *name)
+{
+    for (int i = 0; name && i < sys->n_param; i++) {
+        if (strcmp(sys->params[i].name, name) == 0)
+            return i;
+    }
+    return -1;
+}
+
+int system_state_index(const SystemClass *sys, const char *name)
+{
+    for (int i = 0; name && i < sys->n_state; i++) {
+        if (strcmp(sys->state[i].name, name) == 0)
+            return i;
+    }
+    return -1;
+}
+
+void system_defaults(const SystemClass *sys, double *p)
+{
+    for (int i = 0; i < sys->n_param; i++)
+        p[i] = sys->params[i].def;
+}
+
+int system_check_params(const SystemClass *sys, const double *p, char *err, size_t errsz)
+{
+    /* Each value against its own range (NaN fails both comparisons). */
+    for (int i = 0; i < sys->n_param; i++) {
+        const SysParam *sp = &sys->params[i];
+        if (!(p[i] >= sp->min && p[i] <= sp->max)) {
+            snprintf(err, errsz, "%s: parameter %s = %.10g is outside [%.10g, %.10g] %s",
+                     sys->name, sp->name, p[i], sp->min, sp->max, sp->unit);
+            return -1;
+        }
+    }
+    /* Then the constraints between parameters, prefixed with the system's name. */
+    if (sys->validate) {
+        char msg[256] = "";
+        if (sys->validate(p, msg, sizeof msg) < 0) {
+            snprintf(err, errsz, "%s: %s", sys->name, msg);
+            return -1;
+        }
+    }
+    return 0;
+}

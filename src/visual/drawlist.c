@@ -1,0 +1,229 @@
+/* drawlist.c - building, dumping and digesting the plain-data draw list. */
+#include "visual/drawlist.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Grow an array so that it holds at least `need` elements of `size` bytes. */
+static int grow(void **arr, int *cap, int need, size_t size)
+{
+    if (need <= *cap)
+        return 0;
+    int ncap = *cap ? *cap : 64;
+    while (ncap < need)
+        ncap *= 2;
+    void *p = realloc(*arr, (size_t)ncap * size);
+    if (!p)
+        return -1;
+    *arr = p;
+    *cap = ncap;
+    return 0;
+}
+
+void drawlist_init(DrawList *dl, int width, int height, Color background)
+{
+    memset(dl, 0, sizeof *dl);
+    dl->width = width;
+    dl->height = height;
+    dl->background = background;
+}
+
+void drawlist_free(DrawList *dl)
+{
+    free(dl->items);
+    free(dl->pts);
+    free(dl->alphas);
+    free(dl->text);
+    free(dl->clips);
+    memset(dl, 0, sizeof *dl);
+}
+
+void drawlist_clear(DrawList *dl)
+{
+    dl->n_items = dl->n_pts = dl->n_alphas = dl->n_text = dl->n_clips = 0;
+    dl->oom = 0;
+}
+
+int drawlist_add_clip(DrawList *dl, Rect r)
+{
+    if (dl->oom || grow((void **)&dl->clips, &dl->cap_clips, dl->n_clips + 1, sizeof(Rect))) {
+        dl->oom = 1;
+        return -1;
+    }
+    dl->clips[dl->n_clips] = r;
+    return dl->n_clips++;
+}
+
+/* Reserve a new zeroed item; NULL when out of memory. */
+static DrawItem *new_item(DrawList *dl, DrawKind kind, int clip)
+{
+    if (dl->oom || grow((void **)&dl->items, &dl->cap_items, dl->n_items + 1, sizeof(DrawItem))) {
+        dl->oom = 1;
+        return NULL;
+    }
+    DrawItem *it = &dl->items[dl->n_items++];
+    memset(it, 0, sizeof *it);
+    it->kind = kind;
+    it->clip = clip;
+    it->alpha_first = -1;
+    return it;
+}
+
+/* Copy n points into the point pool; returns the first index or -1. */
+static int push_points(DrawList *dl, const Vec2 *p, int n)
+{
+    if (dl->oom || grow((void **)&dl->pts, &dl->cap_pts, dl->n_pts + n, sizeof(Vec2))) {
+        dl->oom = 1;
+        return -1;
+    }
+    memcpy(dl->pts + dl->n_pts, p, (size_t)n * sizeof(Vec2));
+    dl->n_pts += n;
+    return dl->n_pts - n;
+}
+
+int drawlist_polyline(DrawList *dl, const Vec2 *p, const float *alphas, int n, Stroke s)
+{
+    if (n < 2)
+        return -1;
+    int first = push_points(dl, p, n);
+    int afirst = -1;
+    if (first >= 0 && alphas) {
+        if (grow((void **)&dl->alphas, &dl->cap_alphas, dl->n_alphas + n, sizeof(float))) {
+            dl->oom = 1;
+            return -1;
+        }
+        memcpy(dl->alphas + dl->n_alphas, alphas, (size_t)n * sizeof(float));
+        afirst = dl->n_alphas;
+        dl->n_alphas += n;
+    }
+    DrawItem *it = first >= 0 ? new_item(dl, DRAW_POLYLINE, s.clip) : NULL;
+    if (!it)
+        return -1;
+    it->color = s.color;
+    it->width = s.width;
+    it->dash_on = s.dash_on;
+    it->dash_off = s.dash_off;
+    it->first = first;
+    it->count = n;
+    it->alpha_first = afirst;
+    return dl->n_items - 1;
+}
+
+int drawlist_polygon(DrawList *dl, const Vec2 *p, int n, Color fill, int clip)
+{
+    if (n < 3)
+        return -1;
+    int first = push_points(dl, p, n);
+    DrawItem *it = first >= 0 ? new_item(dl, DRAW_POLYGON, clip) : NULL;
+    if (!it)
+        return -1;
+    it->color = fill;
+    it->first = first;
+    it->count = n;
+    return dl->n_items - 1;
+}
+
+int drawlist_disc(DrawList *dl, Vec2 c, float radius, Color fill, Color outline,
+                  float outline_width, int clip)
+{
+    DrawItem *it = new_item(dl, DRAW_DISC, clip);
+    if (!it)
+        return -1;
+    it->center = c;
+    it->radius = radius;
+    it->color = fill;
+    it->color2 = outline;
+    it->width = outline_width;
+    return dl->n_items - 1;
+}
+
+int drawlist_arrow(DrawList *dl, Vec2 a, Vec2 b, float head_px, Stroke s)
+{
+    Vec2 ab[2] = {a, b};
+    int first = push_points(dl, ab, 2);
+    DrawItem *it = first >= 0 ? new_item(dl, DRAW_ARROW, s.clip) : NULL;
+    if (!it)
+        return -1;
+    it->color = s.color;
+    it->width = s.width;
+    it->dash_on = s.dash_on;
+    it->dash_off = s.dash_off;
+    it->first = first;
+    it->count = 2;
+    it->radius = head_px;
+    return dl->n_items - 1;
+}
+
+int drawlist_text(DrawList *dl, const char *markup, Vec2 at, float size_px, int anchor,
+                  int font, float angle_deg, Color color, int clip)
+{
+    int len = (int)strlen(markup) + 1;
+    if (dl->oom || grow((void **)&dl->text, &dl->cap_text, dl->n_text + len, 1)) {
+        dl->oom = 1;
+        return -1;
+    }
+    memcpy(dl->text + dl->n_text, markup, (size_t)len);
+    DrawItem *it = new_item(dl, DRAW_TEXT, clip);
+    if (!it)
+        return -1;
+    it->text_off = dl->n_text;
+    dl->n_text += len;
+    it->center = at;
+    it->size = size_px;
+    it->anchor = anchor;
+    it->font = font;
+    it->angle = angle_deg;
+    it->color = color;
+    return dl->n_items - 1;
+}
+
+static const char *kind_name(DrawKind k)
+{
+    static const char *names[] = {"polyline", "polygon", "disc", "arrow", "text"};
+    return (unsigned)k < sizeof names / sizeof names[0] ? names[k] : "?";
+}
+
+void drawlist_dump(const DrawList *dl, FILE *out)
+{
+    fprintf(out, "drawlist %dx%d items=%d\n", dl->width, dl->height, dl->n_items);
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        fprintf(out, "%4d %-8s clip=%d rgba=(%.3f %.3f %.3f %.3f) w=%.2f", i, kind_name(it->kind),
+                it->clip, it->color.r, it->color.g, it->color.b, it->color.a, it->width);
+        if (it->kind == DRAW_TEXT)
+            fprintf(out, " at=(%.1f %.1f) size=%.1f \"%s\"", it->center.x, it->center.y, it->size,
+                    dl->text + it->text_off);
+        else if (it->kind == DRAW_DISC)
+            fprintf(out, " c=(%.1f %.1f) r=%.2f", it->center.x, it->center.y, it->radius);
+        else
+            fprintf(out, " n=%d p0=(%.1f %.1f)", it->count, dl->pts[it->first].x,
+                    dl->pts[it->first].y);
+        fputc('\n', out);
+    }
+}
+
+/* FNV-1a over a byte range, continuing from h. */
+static uint64_t fnv(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *p = data;
+    for (size_t i = 0; i < n; i++) {
+        h ^= p[i];
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+uint64_t drawlist_digest(const DrawList *dl)
+{
+    uint64_t h = 1469598103934665603ull;
+    h = fnv(h, &dl->width, sizeof dl->width);
+    h = fnv(h, &dl->height, sizeof dl->height);
+    h = fnv(h, &dl->background, sizeof dl->background);
+    /* items are memset before being filled, so padding bytes are zero and hash stably */
+    h = fnv(h, dl->items, (size_t)dl->n_items * sizeof(DrawItem));
+    h = fnv(h, dl->pts, (size_t)dl->n_pts * sizeof(Vec2));
+    h = fnv(h, dl->alphas, (size_t)dl->n_alphas * sizeof(float));
+    h = fnv(h, dl->text, (size_t)dl->n_text);
+    h = fnv(h, dl->clips, (size_t)dl->n_clips * sizeof(Rect));
+    return h;
+}

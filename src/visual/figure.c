@@ -1,0 +1,394 @@
+/* figure.c - preparing a figure (panel series in data coordinates, limits, layout) and building
+ * the draw list of one frame. The panel painters live in plot.c, world.c, legend.c, decor.c. */
+#include "visual/figure_int.h"
+
+#include "core/expr.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The variables an axis expression of member m sees: t, the state, the derived quantities, the
+ * same at t0 with a "_0" suffix, then any scope name (evaluated once). */
+typedef struct VarEnv {
+    const SystemClass *sys;
+    Scope *scope;
+    const char *param;  /* overlay parameter name, or NULL */
+    double *slots;      /* [t, state, derived, state_0, derived_0, param, extras...] */
+    int n_fixed;        /* slots before the extras */
+    int n_extra;
+    char extra[32][64]; /* names of the extras */
+    int failed;
+    char why[192];
+} VarEnv;
+
+enum { SLOT_T = 0 };
+
+static int env_resolve(void *ctx, const char *name)
+{
+    VarEnv *v = ctx;
+    const SystemClass *sys = v->sys;
+    int ns = sys->n_state, nd = sys->n_derived;
+    char base[64];
+    snprintf(base, sizeof base, "%s", name);
+    size_t n = strlen(base);
+    int initial = n > 2 && !strcmp(base + n - 2, "_0");
+    if (initial)
+        base[n - 2] = 0;
+    if (!strcmp(name, "t"))
+        return SLOT_T;
+    if (v->param && !strcmp(name, v->param))
+        return 1 + 2 * (ns + nd);
+    for (int i = 0; i < ns; i++)
+        if (!strcmp(sys->state[i].name, base))
+            return 1 + i + (initial ? ns + nd : 0);
+    for (int j = 0; j < nd; j++)
+        if (!strcmp(sys->derived_vars[j].name, base))
+            return 1 + ns + j + (initial ? ns + nd : 0);
+    for (int k = 0; k < v->n_extra; k++)
+        if (!strcmp(v->extra[k], name))
+            return v->n_fixed + k;
+    if (v->n_extra == 32)
+        return -1;
+    double val;
+    if (scope_get(v->scope, name, &val, v->why, sizeof v->why) < 0)
+        return -1;
+    snprintf(v->extra[v->n_extra], sizeof v->extra[0], "%s", name);
+    v->slots[v->n_fixed + v->n_extra] = val;
+    return v->n_fixed + v->n_extra++;
+}
+
+static int env_init(VarEnv *v, const SystemClass *sys, Scope *scope, const char *param)
+{
+    memset(v, 0, sizeof *v);
+    v->sys = sys, v->scope = scope, v->param = param;
+    v->n_fixed = 2 + 2 * (sys->n_state + sys->n_derived);
+    v->slots = calloc((size_t)v->n_fixed + 32, sizeof(double));
+    return v->slots ? 0 : -ENOMEM;
+}
+
+/* Put time t and state y (with its derived values) into the slots; `initial` for the _0 set. */
+static void env_set_state(VarEnv *v, const double *p, double t, const double *y, int initial)
+{
+    const SystemClass *sys = v->sys;
+    int ns = sys->n_state, nd = sys->n_derived, off = 1 + (initial ? ns + nd : 0);
+    if (!initial)
+        v->slots[SLOT_T] = t;
+    memcpy(v->slots + off, y, (size_t)ns * sizeof(double));
+    if (sys->derived)
+        sys->derived(p, t, y, v->slots + off + ns);
+}
+
+/* Parse and bind an expression in env; message names the scene and panel. */
+static int compile(VarEnv *v, const char *src, const char *what, Expr **out, char *err,
+                   size_t errsz)
+{
+    char msg[192];
+    if (expr_parse(src, out, msg, sizeof msg) < 0 ||
+        expr_bind(*out, env_resolve, v, msg, sizeof msg) < 0) {
+        snprintf(err, errsz, "%s: '%s': %s%s%s", what, src, msg, v->why[0] ? ": " : "", v->why);
+        expr_free(out);
+        return -EINVAL;
+    }
+    return 0;
+}
+
+static void series_free(Series *s)
+{
+    free(s->t), free(s->x), free(s->y);
+    free(s->ev_x), free(s->ev_y), free(s->ev_t), free(s->ev_which);
+    memset(s, 0, sizeof *s);
+}
+
+static int series_alloc(Series *s, int n, int n_events)
+{
+    s->t = malloc((size_t)(n + 1) * sizeof(double));
+    s->x = malloc((size_t)(n + 1) * sizeof(double));
+    s->y = malloc((size_t)(n + 1) * sizeof(double));
+    s->ev_x = malloc((size_t)(n_events + 1) * sizeof(double));
+    s->ev_y = malloc((size_t)(n_events + 1) * sizeof(double));
+    s->ev_t = malloc((size_t)(n_events + 1) * sizeof(double));
+    s->ev_which = malloc((size_t)(n_events + 1) * sizeof(int));
+    return s->t && s->x && s->y && s->ev_x && s->ev_y && s->ev_t && s->ev_which ? 0 : -ENOMEM;
+}
+
+/* x folded into [range[0], range[1]) (angles shown modulo a turn). */
+static double wrap(double x, const double *range)
+{
+    double span = range[1] - range[0];
+    double w = fmod(x - range[0], span);
+    return (w < 0 ? w + span : w) + range[0];
+}
+
+/* Evaluate the panel's x, y expressions along run r of member m. */
+static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, char *err,
+                         size_t errsz)
+{
+    const Scene *s = f->s;
+    const SceneMember *mem = &s->members[m];
+    const SimResult *r = &f->runs[m];
+    VarEnv v;
+    Expr *ex = NULL, *ey = NULL;
+    char what[600];
+    snprintf(what, sizeof what, "%s: [panel.%s]", s->path, sp->name);
+    int rc = env_init(&v, s->sys, mem->scope, NULL);
+    if (!rc) rc = compile(&v, sp->x, what, &ex, err, errsz);
+    if (!rc) rc = compile(&v, sp->y, what, &ey, err, errsz);
+    int stop = r->stopped && r->n_events > 0;
+    if (!rc) rc = series_alloc(out, r->n + stop, r->n_events);
+    if (!rc) {
+        env_set_state(&v, mem->params, s->t0, mem->y0, 1);
+        for (int i = 0; i < r->n + stop; i++) {
+            int last = i == r->n;
+            const SimEvent *ev = &r->events[r->n_events - 1];
+            double t = last ? ev->t : r->t[i];
+            env_set_state(&v, mem->params, t, last ? ev->y : r->y + (size_t)i * r->n_state, 0);
+            out->t[i] = t;
+            out->x[i] = expr_eval(ex, v.slots);
+            out->y[i] = expr_eval(ey, v.slots);
+            if (sp->has_xwrap)
+                out->x[i] = wrap(out->x[i], sp->xwrap);
+            if (sp->has_ywrap)
+                out->y[i] = wrap(out->y[i], sp->ywrap);
+        }
+        out->n = r->n + stop;
+        out->stopped = stop;
+        for (int k = 0; k < r->n_events; k++) {
+            env_set_state(&v, mem->params, r->events[k].t, r->events[k].y, 0);
+            out->ev_x[k] = expr_eval(ex, v.slots);
+            if (sp->has_xwrap)
+                out->ev_x[k] = wrap(out->ev_x[k], sp->xwrap);
+            if (sp->has_ywrap)
+                out->ev_y[k] = wrap(out->ev_y[k], sp->ywrap);
+            out->ev_y[k] = expr_eval(ey, v.slots);
+            out->ev_t[k] = r->events[k].t;
+            out->ev_which[k] = r->events[k].which;
+        }
+        out->n_events = r->n_events;
+    }
+    expr_free(&ex), expr_free(&ey), free(v.slots);
+    return rc;
+}
+
+/* Evaluate an overlay's parametric curve (member 0's scope). */
+static int overlay_series(Figure *f, const SceneOverlay *o, Series *out, char *err,
+                          size_t errsz)
+{
+    const Scene *s = f->s;
+    VarEnv v;
+    Expr *ex = NULL, *ey = NULL;
+    char what[600];
+    snprintf(what, sizeof what, "%s: [overlay.%s]", s->path, o->name);
+    int rc = env_init(&v, s->sys, s->members[0].scope, o->param);
+    if (!rc) rc = compile(&v, o->x, what, &ex, err, errsz);
+    if (!rc) rc = compile(&v, o->y, what, &ey, err, errsz);
+    if (!rc) rc = series_alloc(out, o->samples, 0);
+    if (!rc) {
+        env_set_state(&v, s->members[0].params, s->t0, s->members[0].y0, 1);
+        env_set_state(&v, s->members[0].params, s->t0, s->members[0].y0, 0);
+        int ps = 1 + 2 * (s->sys->n_state + s->sys->n_derived);
+        for (int i = 0; i < o->samples; i++) {
+            v.slots[ps] = o->range[0] + (o->range[1] - o->range[0]) * i / (o->samples - 1);
+            out->t[i] = NAN;
+            out->x[i] = expr_eval(ex, v.slots);
+            out->y[i] = expr_eval(ey, v.slots);
+            const ScenePanel *sp = &s->panels[o->panel];
+            if (sp->has_xwrap)
+                out->x[i] = wrap(out->x[i], sp->xwrap);
+            if (sp->has_ywrap)
+                out->y[i] = wrap(out->y[i], sp->ywrap);
+        }
+        out->n = o->samples;
+    }
+    expr_free(&ex), expr_free(&ey), free(v.slots);
+    return rc;
+}
+
+static int prepare_panel(Figure *f, int i, char *err, size_t errsz)
+{
+    const Scene *s = f->s;
+    PanelState *p = &f->panels[i];
+    p->spec = &s->panels[i];
+    p->index = i;
+    p->series = calloc((size_t)s->n_members, sizeof(Series));
+    p->overlay = calloc((size_t)s->n_overlays + 1, sizeof(Series));
+    if (!p->series || !p->overlay)
+        return -ENOMEM;
+    for (int m = 0; m < s->n_members; m++) {
+        if (!(p->spec->families_mask & (1 << s->members[m].family)))
+            continue;
+        int rc = member_series(f, p->spec, m, &p->series[m], err, errsz);
+        if (rc < 0)
+            return rc;
+    }
+    for (int k = 0; k < s->n_overlays; k++) {
+        if (s->overlays[k].panel != i)
+            continue;
+        int rc = overlay_series(f, &s->overlays[k], &p->overlay[k], err, errsz);
+        if (rc < 0)
+            return rc;
+    }
+    const float *r = p->spec->rect;
+    p->box = (Rect){r[0] * f->width, r[1] * f->height, r[2] * f->width, r[3] * f->height};
+    if (p->spec->kind == PANEL_PLOT)
+        plot_layout(f, p);
+    else
+        world_layout(f, p);
+    return 0;
+}
+
+int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *font, int width,
+                   int height, char *err, size_t errsz)
+{
+    Figure *f = calloc(1, sizeof *f);
+    *out = NULL;
+    if (!f) {
+        snprintf(err, errsz, "out of memory");
+        return -ENOMEM;
+    }
+    f->s = s, f->runs = runs, f->font = font;
+    f->width = width, f->height = height;
+    f->u = fminf((float)width / (float)s->width, (float)height / (float)s->height);
+    f->fs = s->font_size * f->u;
+    f->n_panels = s->n_panels;
+    for (int i = 0; i < s->n_panels; i++) {
+        int rc = prepare_panel(f, i, err, errsz);
+        if (rc < 0) {
+            if (rc == -ENOMEM)
+                snprintf(err, errsz, "out of memory");
+            figure_free(&f);
+            return rc;
+        }
+    }
+    *out = f;
+    return 0;
+}
+
+void figure_free(Figure **fp)
+{
+    if (!fp || !*fp)
+        return;
+    Figure *f = *fp;
+    for (int i = 0; i < f->n_panels; i++) {
+        PanelState *p = &f->panels[i];
+        for (int m = 0; p->series && m < f->s->n_members; m++)
+            series_free(&p->series[m]);
+        for (int k = 0; p->overlay && k < f->s->n_overlays; k++)
+            series_free(&p->overlay[k]);
+        free(p->series);
+        free(p->overlay);
+    }
+    free(f);
+    *fp = NULL;
+}
+
+int figure_frame(const Figure *f, double t, int still, DrawList *dl)
+{
+    const Scene *s = f->s;
+    drawlist_clear(dl);
+    dl->width = f->width, dl->height = f->height;
+    dl->background = s->background;
+    for (int i = 0; i < f->n_panels; i++) {
+        const PanelState *p = &f->panels[i];
+        if (p->spec->kind == PANEL_PLOT)
+            plot_draw(f, p, t, still, dl);
+        else
+            world_draw(f, p, t, still, dl);
+        legend_draw(f, p, dl);
+    }
+    if (s->title[0])
+        drawlist_text(dl, s->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1.2f * f->fs,
+                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD, 0, (Color){0.1f, 0.1f, 0.1f, 1},
+                      -1);
+    return dl->oom ? -ENOMEM : 0;
+}
+
+/* --- shared helpers ------------------------------------------------------------------------ */
+
+float figure_text_width(const Figure *f, const char *markup, float size)
+{
+    TextLayout l;
+    if (!f->font || !markup[0] || font_layout(f->font, markup, size, 0, &l) < 0)
+        return 0;
+    float w = l.width;
+    font_layout_free(&l);
+    return w;
+}
+
+float figure_text_height(const Figure *f, const char *markup, float size)
+{
+    TextLayout l;
+    if (!f->font || !markup[0] || font_layout(f->font, markup, size, 0, &l) < 0)
+        return 0;
+    float h = l.ascent + l.descent;
+    font_layout_free(&l);
+    return h;
+}
+
+int series_index_at(const Series *s, double t)
+{
+    if (s->n == 0 || !(s->t[0] <= t))
+        return isnan(t) ? s->n - 1 : -1;
+    int lo = 0, hi = s->n - 1;
+    while (lo < hi) {
+        int mid = (lo + hi + 1) / 2;
+        if (s->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
+}
+
+/* Emit the points [a, b] of s as one polyline (with trail alphas when fade > 0). */
+static void emit_run(DrawList *dl, const PanelState *p, const Series *s, int a, int b, double t,
+                     double fade, Stroke st, Vec2 *pts, float *alpha)
+{
+    int n = 0;
+    for (int i = a; i <= b; i++) {
+        pts[n] = panel_map(p, s->x[i], s->y[i]);
+        if (fade > 0)
+            alpha[n] = (float)fmax(0.0, 1.0 - (t - s->t[i]) / fade);
+        n++;
+    }
+    drawlist_polyline(dl, pts, fade > 0 ? alpha : NULL, n, st);
+}
+
+void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, double fade,
+                 Stroke st)
+{
+    int last = isnan(t) ? s->n - 1 : series_index_at(s, t);
+    int first = 0;
+    if (last < 1)
+        return;
+    if (fade > 0)
+        while (first < last && s->t[first] < t - fade)
+            first++;
+    if (first > 0)
+        first--;
+    Vec2 *pts = malloc((size_t)(last - first + 1) * sizeof(Vec2));
+    float *alpha = malloc((size_t)(last - first + 1) * sizeof(float));
+    if (!pts || !alpha) {
+        free(pts), free(alpha);
+        dl->oom = 1;
+        return;
+    }
+    double wrap = p->spec->has_xwrap ? p->spec->xwrap[1] - p->spec->xwrap[0] : 0;
+    double ywrap = p->spec->has_ywrap ? p->spec->ywrap[1] - p->spec->ywrap[0] : 0;
+    int a = first;
+    for (int i = first + 1; i <= last; i++) {
+        int jump = !isfinite(s->x[i]) || !isfinite(s->y[i]) ||
+                   (wrap > 0 && fabs(s->x[i] - s->x[i - 1]) > 0.5 * wrap) ||
+                   (ywrap > 0 && fabs(s->y[i] - s->y[i - 1]) > 0.5 * ywrap);
+        if (jump) {
+            if (i - 1 > a)
+                emit_run(dl, p, s, a, i - 1, t, fade, st, pts, alpha);
+            a = isfinite(s->x[i]) && isfinite(s->y[i]) ? i : i + 1;
+        }
+    }
+    if (last > a)
+        emit_run(dl, p, s, a, last, t, fade, st, pts, alpha);
+    free(pts), free(alpha);
+}

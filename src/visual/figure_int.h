@@ -1,0 +1,83 @@
+/* figure_int.h - what the figure's panel painters share (internal to src/visual/). */
+#ifndef MECHANIM_FIGURE_INT_H
+#define MECHANIM_FIGURE_INT_H
+
+#include "visual/figure.h"
+#include "visual/ticks.h"
+
+/* One curve in data coordinates, sampled at times t (NULL for overlays). */
+typedef struct Series {
+    int n;
+    double *t, *x, *y;
+    int stopped;     /* the run ended at a terminal event: the last point is that event */
+    int n_events;    /* events of the run, as points in this panel's coordinates */
+    double *ev_x, *ev_y, *ev_t;
+    int *ev_which;
+} Series;
+
+/* A panel laid out: its boxes in px, its data window, ticks, and the series it draws. */
+typedef struct PanelState {
+    const ScenePanel *spec;
+    int index;
+    Rect box;        /* the panel's share of the figure */
+    Rect axes;       /* the data area */
+    double xlo, xhi, ylo, yhi;
+    TickSet xt, yt;
+    Series *series;  /* one per scene member (n = 0 when its family is not drawn here) */
+    Series *overlay; /* one per scene overlay (n = 0 when it belongs to another panel) */
+} PanelState;
+
+struct Figure {
+    const Scene *s;
+    const SimResult *runs;
+    Font *font;
+    int width, height;
+    float u;          /* design px -> output px */
+    float fs;         /* base font size in output px */
+    int n_panels;
+    PanelState panels[SCENE_MAX_PANELS];
+};
+
+/* Data -> pixel mapping of a panel (y up in data, down in px). */
+static inline Vec2 panel_map(const PanelState *p, double x, double y)
+{
+    Vec2 v;
+    v.x = (float)(p->axes.x0 + (x - p->xlo) / (p->xhi - p->xlo) * (p->axes.x1 - p->axes.x0));
+    v.y = (float)(p->axes.y1 - (y - p->ylo) / (p->yhi - p->ylo) * (p->axes.y1 - p->axes.y0));
+    return v;
+}
+
+/* Text extent helpers (font_layout based); return 0 for an empty or bad label. */
+float figure_text_width(const Figure *f, const char *markup, float size);
+float figure_text_height(const Figure *f, const char *markup, float size);
+
+/* Index of the last sample of s at or before time t (-1 when none). */
+int series_index_at(const Series *s, double t);
+
+/* Draw the visible part (samples up to time t, or all when t is NAN) of series s as a polyline
+ * in panel p, breaking it where x wraps (when the panel wraps x). fade > 0: a trail whose alpha
+ * ramps from 0 at t - fade to 1 at t. */
+void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, double fade,
+                 Stroke st);
+
+/* Painters. */
+void plot_layout(Figure *f, PanelState *p);
+void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
+void world_layout(Figure *f, PanelState *p);
+void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
+void legend_draw(const Figure *f, const PanelState *p, DrawList *dl);
+
+/* System-specific decorations of a world panel (the Sun, an inclined plane, a pivot): drawn
+ * under (layer 0) or over (layer 1) the trajectories. Unknown systems draw nothing. */
+void decor_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl);
+/* Extra world-space points a system's decorations need to stay in view (bounding box). */
+void decor_extent(const Figure *f, double *xmin, double *xmax, double *ymin, double *ymax);
+
+/* A colour with its alpha scaled. */
+static inline Color color_alpha(Color c, float a)
+{
+    c.a *= a;
+    return c;
+}
+
+#endif

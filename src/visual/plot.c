@@ -1,0 +1,203 @@
+/* plot.c - plot panels: data limits fixed over the whole run, non-overlapping ticks, axis
+ * labels and title, then the curves of every member clipped to the axes. */
+#include "visual/figure_int.h"
+
+#include <math.h>
+#include <string.h>
+
+static const Color INK = {0.15f, 0.15f, 0.15f, 1};
+static const Color GRID = {0.88f, 0.88f, 0.88f, 1};
+
+/* Extent of finite values of one coordinate over the panel's series and overlays. */
+static void data_range(const Figure *f, const PanelState *p, int ycoord, double *lo, double *hi)
+{
+    *lo = INFINITY, *hi = -INFINITY;
+    for (int m = 0; m < f->s->n_members + f->s->n_overlays; m++) {
+        const Series *s = m < f->s->n_members ? &p->series[m]
+                                               : &p->overlay[m - f->s->n_members];
+        const double *v = ycoord ? s->y : s->x;
+        for (int i = 0; i < s->n; i++)
+            if (isfinite(v[i]))
+                *lo = fmin(*lo, v[i]), *hi = fmax(*hi, v[i]);
+    }
+}
+
+typedef struct Measure {
+    const Figure *f;
+    float size;
+    int height;
+} Measure;
+
+static float measure(void *ctx, const char *label)
+{
+    const Measure *m = ctx;
+    return m->height ? figure_text_height(m->f, label, m->size)
+                     : figure_text_width(m->f, label, m->size);
+}
+
+static void choose(const Figure *f, double lo, double hi, float px, int vertical, int pi,
+                   TickSet *out)
+{
+    Measure m = {f, 0.85f * f->fs, vertical};
+    TickOptions o = {.axis_px = px, .min_gap_px = vertical ? 0.6f * f->fs : 0.9f * f->fs,
+                     .measure = measure, .measure_ctx = &m, .pi_units = pi};
+    if (ticks_choose(lo, hi, &o, out) < 0)
+        memset(out, 0, sizeof *out);
+}
+
+/* Axis limits: fixed by the scene, or the data range with a margin. */
+static void limits(const Figure *f, PanelState *p)
+{
+    const ScenePanel *sp = p->spec;
+    double lo, hi;
+    if (sp->has_xlim) {
+        p->xlo = sp->xlim[0], p->xhi = sp->xlim[1];
+    } else if (sp->has_xwrap) {
+        p->xlo = sp->xwrap[0], p->xhi = sp->xwrap[1];
+    } else {
+        data_range(f, p, 0, &lo, &hi);
+        ticks_auto_limits(lo, hi, 0.05, &p->xlo, &p->xhi);
+    }
+    if (sp->has_ylim) {
+        p->ylo = sp->ylim[0], p->yhi = sp->ylim[1];
+    } else if (sp->has_ywrap) {
+        p->ylo = sp->ywrap[0], p->yhi = sp->ywrap[1];
+    } else {
+        data_range(f, p, 1, &lo, &hi);
+        ticks_auto_limits(lo, hi, 0.05, &p->ylo, &p->yhi);
+    }
+}
+
+void plot_layout(Figure *f, PanelState *p)
+{
+    const ScenePanel *sp = p->spec;
+    float fs = f->fs, tfs = 0.85f * fs, pad = 0.6f * fs, tick = 0.35f * fs;
+    limits(f, p);
+    float top = p->box.y0 + pad + (sp->title[0] ? 1.6f * fs : 0);
+    if (f->s->title[0] && p->box.y0 < 1)
+        top += 2.0f * fs;
+    float bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) - 1.25f * tfs - tick;
+    float right = p->box.x1 - pad - 0.8f * fs;
+    choose(f, p->ylo, p->yhi, bottom - top, 1, sp->ypi, &p->yt);
+    if (p->yt.offset_label[0])
+        top += 1.3f * tfs;
+    float yw = 0;
+    for (int i = 0; i < p->yt.n; i++)
+        yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
+    float left = p->box.x0 + pad + (sp->ylabel[0] ? 1.5f * fs : 0) + yw + tick + 0.35f * fs;
+    choose(f, p->xlo, p->xhi, right - left, 0, sp->xpi, &p->xt);
+    /* whole-pixel edges so the 1 px frame is crisp */
+    p->axes = (Rect){floorf(left) + 0.5f, floorf(top) + 0.5f, floorf(right) + 0.5f,
+                     floorf(bottom) + 0.5f};
+}
+
+static void line(DrawList *dl, Vec2 a, Vec2 b, Color c, float w)
+{
+    Vec2 pts[2] = {a, b};
+    drawlist_polyline(dl, pts, NULL, 2, (Stroke){.color = c, .width = w, .clip = -1});
+}
+
+static void draw_grid(const Figure *f, const PanelState *p, DrawList *dl)
+{
+    float w = fmaxf(1.0f, f->u);
+    for (int i = 0; i < p->xt.n; i++) {
+        float x = panel_map(p, p->xt.value[i], p->ylo).x;
+        line(dl, (Vec2){x, p->axes.y0}, (Vec2){x, p->axes.y1}, GRID, w);
+    }
+    for (int i = 0; i < p->yt.n; i++) {
+        float y = panel_map(p, p->xlo, p->yt.value[i]).y;
+        line(dl, (Vec2){p->axes.x0, y}, (Vec2){p->axes.x1, y}, GRID, w);
+    }
+}
+
+/* The frame, ticks, tick labels, axis labels, offset labels and title. */
+static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
+{
+    const ScenePanel *sp = p->spec;
+    const Rect a = p->axes;
+    float fs = f->fs, tfs = 0.85f * fs, tick = 0.35f * fs, w = fmaxf(1.0f, f->u);
+    Vec2 box[5] = {{a.x0, a.y0}, {a.x1, a.y0}, {a.x1, a.y1}, {a.x0, a.y1}, {a.x0, a.y0}};
+    drawlist_polyline(dl, box, NULL, 5, (Stroke){.color = INK, .width = w, .clip = -1});
+    for (int i = 0; i < p->xt.n; i++) {
+        float x = panel_map(p, p->xt.value[i], p->ylo).x;
+        line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + tick}, INK, w);
+        drawlist_text(dl, p->xt.label[i], (Vec2){x, a.y1 + tick + 0.25f * tfs}, tfs,
+                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
+    }
+    for (int i = 0; i < p->xt.n_minor; i++) {
+        float x = panel_map(p, p->xt.minor[i], p->ylo).x;
+        line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + 0.55f * tick}, INK, w);
+    }
+    float yw = 0;
+    for (int i = 0; i < p->yt.n; i++) {
+        float y = panel_map(p, p->xlo, p->yt.value[i]).y;
+        line(dl, (Vec2){a.x0 - tick, y}, (Vec2){a.x0, y}, INK, w);
+        drawlist_text(dl, p->yt.label[i], (Vec2){a.x0 - tick - 0.3f * fs, y}, tfs,
+                      ANCHOR_RIGHT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK, -1);
+        yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
+    }
+    for (int i = 0; i < p->yt.n_minor; i++) {
+        float y = panel_map(p, p->xlo, p->yt.minor[i]).y;
+        line(dl, (Vec2){a.x0 - 0.55f * tick, y}, (Vec2){a.x0, y}, INK, w);
+    }
+    if (p->yt.offset_label[0])
+        drawlist_text(dl, p->yt.offset_label, (Vec2){a.x0, a.y0 - 0.3f * tfs}, tfs,
+                      ANCHOR_LEFT | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
+    if (p->xt.offset_label[0])
+        drawlist_text(dl, p->xt.offset_label, (Vec2){a.x1, a.y1 + tick + 1.5f * tfs}, tfs,
+                      ANCHOR_RIGHT | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
+    if (sp->xlabel[0])
+        drawlist_text(dl, sp->xlabel, (Vec2){0.5f * (a.x0 + a.x1), p->box.y1 - 0.6f * fs}, fs,
+                      ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
+    if (sp->ylabel[0])
+        drawlist_text(dl, sp->ylabel, (Vec2){a.x0 - tick - 0.65f * fs - yw, 0.5f * (a.y0 + a.y1)},
+                      fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 90, INK, -1);
+    if (sp->title[0])
+        drawlist_text(dl, sp->title, (Vec2){0.5f * (a.x0 + a.x1),
+                                            a.y0 - (p->yt.offset_label[0] ? 1.6f * tfs : 0.5f * fs)},
+                      1.05f * fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
+}
+
+/* Curves, event marks and moving markers of every member, clipped to the axes. */
+static void draw_members(const Figure *f, const PanelState *p, double t, int still, int clip,
+                         DrawList *dl)
+{
+    const Scene *s = f->s;
+    for (int m = 0; m < s->n_members; m++) {
+        const Series *se = &p->series[m];
+        const SceneStyle *st = &s->families[s->members[m].family].style;
+        if (se->n == 0)
+            continue;
+        Stroke k = {.color = color_alpha(s->members[m].color, st->alpha),
+                    .width = st->width * f->u, .dash_on = st->dash_on * f->u,
+                    .dash_off = st->dash_off * f->u, .clip = clip};
+        series_draw(dl, p, se, t, 0, k);
+        float r = fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
+        for (int e = 0; st->mark_events && e < se->n_events; e++)
+            if (se->ev_t[e] <= t && s->sys->event_defs[se->ev_which[e]].terminal)
+                drawlist_disc(dl, panel_map(p, se->ev_x[e], se->ev_y[e]), r, k.color,
+                              (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u), clip);
+        int i = series_index_at(se, t);
+        if (!still && st->marker && i >= 0)
+            drawlist_disc(dl, panel_map(p, se->x[i], se->y[i]), r, k.color, (Color){1, 1, 1, 1},
+                          fmaxf(1.0f, f->u), clip);
+    }
+}
+
+void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
+{
+    const Scene *s = f->s;
+    int clip = drawlist_add_clip(dl, p->axes);
+    if (p->spec->grid)
+        draw_grid(f, p, dl);
+    for (int k = 0; k < s->n_overlays; k++) {
+        const SceneStyle *st = &s->overlays[k].style;
+        if (p->overlay[k].n)
+            series_draw(dl, p, &p->overlay[k], NAN, 0,
+                        (Stroke){.color = color_alpha(st->color, st->alpha),
+                                 .width = st->width * f->u, .dash_on = st->dash_on * f->u,
+                                 .dash_off = st->dash_off * f->u, .clip = clip});
+    }
+    draw_members(f, p, t, still, clip, dl);
+    draw_axes(f, p, dl);
+}

@@ -1,0 +1,335 @@
+/* ticks.c - axis tick choice: candidate steps from small to large, labels formatted from exact
+ * integer multiples (no printf rounding of doubles, so no "−0" and no 0.30000000000000004),
+ * the first candidate whose labels do not overlap wins. */
+#include "visual/ticks.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define MINUS_UTF8 "\xe2\x88\x92" /* U+2212 MINUS SIGN */
+#define PI_UTF8 "\xcf\x80"        /* U+03C0 GREEK SMALL LETTER PI */
+#define TIMES_UTF8 "\xc3\x97"     /* U+00D7 MULTIPLICATION SIGN */
+#define MIN_MINOR_PX 4.0          /* closest minor ticks drawn, px */
+#define MAX_REL_NARROW 1e12       /* max(|lo|, |hi|) / span beyond which labels fail */
+#define TICKS_PI 3.14159265358979323846 /* M_PI is not in strict C11 */
+
+/* Options with the defaults filled in. */
+typedef struct Opts {
+    double axis_px, gap;
+    TickMeasureFn measure;
+    void *ctx;
+    int max_ticks;
+} Opts;
+
+/* x * 10^e; exact (correctly rounded) for |e| <= 22 and integer x below 2^53. */
+static double scale10(double x, int e)
+{
+    int a = e < 0 ? -e : e;
+    double p = 1.0;
+    if (a > 22)
+        p = pow(10.0, a); /* powers past 1e22 are not exact doubles anyway */
+    for (int i = 0; a <= 22 && i < a; i++)
+        p *= 10.0;
+    return e < 0 ? x / p : x * p;
+}
+
+/* floor(log10(x)) for x > 0, corrected against exact powers of ten. */
+static int floor_log10(double x)
+{
+    int e = (int)floor(log10(x));
+    if (scale10(1.0, e) > x)
+        e--;
+    else if (scale10(1.0, e + 1) <= x)
+        e++;
+    return e;
+}
+
+/* 10^e as an integer, 0 <= e <= 18. */
+static long long pow10ll(int e)
+{
+    long long p = 1;
+    while (e-- > 0)
+        p *= 10;
+    return p;
+}
+
+/* The default measure: 7 px per visible character (markup braces and ^ _ do not count). */
+static float default_measure(void *ctx, const char *s)
+{
+    (void)ctx;
+    int n = 0;
+    for (; *s; s++)
+        if (((unsigned char)*s & 0xC0) != 0x80 && !strchr("{}^_", *s))
+            n++;
+    return 7.0f * (float)n;
+}
+
+/* Format the integer n, read as having `implied` decimals, with `decimals` of them kept
+ * (the dropped digits are zero by construction). Negative values get U+2212. */
+static void format_fixed(long long n, int implied, int decimals, char *buf)
+{
+    if (decimals < 0 || decimals > 18)
+        decimals = decimals < 0 ? 0 : 18; /* cannot happen below MAX_REL_NARROW */
+    for (int i = decimals; i < implied; i++)
+        n /= 10;
+    const char *sign = n < 0 ? MINUS_UTF8 : "";
+    long long a = n < 0 ? -n : n;
+    if (decimals == 0) {
+        snprintf(buf, TICKS_LABEL_SIZE, "%s%lld", sign, a);
+        return;
+    }
+    long long p = pow10ll(decimals);
+    snprintf(buf, TICKS_LABEL_SIZE, "%s%lld.%0*lld", sign, a / p, decimals, a % p);
+}
+
+/* Do the labels of t, centred on their ticks, keep the gap on an axis [lo, hi]? */
+static int labels_fit(const TickSet *t, double lo, double hi, const Opts *o)
+{
+    double prev_pos = 0.0, prev_half = 0.0;
+    for (int j = 0; j < t->n; j++) {
+        double pos = (t->value[j] - lo) / (hi - lo) * o->axis_px;
+        double half = 0.5 * (double)o->measure(o->ctx, t->label[j]);
+        if (j > 0 && pos - prev_pos < prev_half + half + o->gap)
+            return 0;
+        prev_pos = pos;
+        prev_half = half;
+    }
+    return 1;
+}
+
+/* Index range of multiples of `step` inside [lo - tol, hi + tol]; returns their count. */
+static long long multiples(double lo, double hi, double step, double tol, long long *i0)
+{
+    double a = ceil((lo - tol) / step), b = floor((hi + tol) / step);
+    /* the divisions may round across an integer: nudge back inside the tolerance */
+    if (a * step < lo - tol)
+        a += 1;
+    if ((a - 1) * step >= lo - tol)
+        a -= 1;
+    if (b * step > hi + tol)
+        b -= 1;
+    if ((b + 1) * step <= hi + tol)
+        b += 1;
+    *i0 = (long long)a;
+    return b >= a ? (long long)(b - a) + 1 : 0;
+}
+
+/* ---- decimal steps: mant / 10 x 10^k, mant in {10, 20, 25, 50} ---------------------------- */
+
+/* Build the candidate step mant/10 x 10^k into t. Returns its tick count, or -1 when it is
+ * not allowed (too many ticks, or 2.5 x 10^k with fractional labels). */
+static int make_decimal(double lo, double hi, int mant, int k, const Opts *o, TickSet *t)
+{
+    double tol = 1e-9 * (hi - lo), step = scale10(mant, k - 1);
+    long long i0, n = multiples(lo, hi, step, tol, &i0);
+    if (n > o->max_ticks)
+        return -1;
+    double maxabs = fmax(fabs(lo), fabs(hi));
+    int e = (maxabs >= 1e4 || step < 1e-3) ? floor_log10(maxabs) : 0;
+    int kd = k - e; /* exponent of the step as displayed */
+    if (mant == 25 && kd < 1)
+        return -1;
+    memset(t, 0, sizeof *t);
+    t->n = (int)n;
+    t->step = step;
+    /* decimals of the displayed step: 0.5 -> 1, 0.02 -> 2, 2.5 -> 1 (never used), 50 -> 0 */
+    int decimals = (mant == 25) - kd > 0 ? (mant == 25) - kd : 0;
+    for (int j = 0; j < t->n; j++) {
+        long long m = (i0 + j) * mant; /* the tick is m x 10^(k-1) */
+        t->value[j] = scale10((double)m, k - 1);
+        if (kd - 1 >= 0)
+            format_fixed(m * pow10ll(kd - 1), 0, 0, t->label[j]);
+        else
+            format_fixed(m, 1 - kd, decimals, t->label[j]);
+    }
+    if (e != 0)
+        snprintf(t->offset_label, sizeof t->offset_label, TIMES_UTF8 "10^{%s%d}",
+                 e < 0 ? MINUS_UTF8 : "", e < 0 ? -e : e);
+    return t->n;
+}
+
+/* Minor ticks of a decimal step: 4 per major step of 2, else 5. */
+static void add_minor(double lo, double hi, int mant, int k, const Opts *o, TickSet *t)
+{
+    int ndiv = mant == 20 ? 4 : 5, sub = mant / ndiv; /* minor step = sub x 10^(k-1) */
+    double mstep = scale10(sub, k - 1);
+    if (mstep / (hi - lo) * o->axis_px < MIN_MINOR_PX)
+        return;
+    long long j0, n = multiples(lo, hi, mstep, 1e-9 * (hi - lo), &j0);
+    int count = 0;
+    for (long long j = j0; j < j0 + n; j++) {
+        if (j % ndiv == 0)
+            continue; /* a major tick */
+        if (count == TICKS_MAX_MINOR) {
+            t->n_minor = 0; /* too many to store: leave them all out */
+            return;
+        }
+        t->minor[count++] = scale10((double)(j * sub), k - 1);
+    }
+    t->n_minor = count;
+}
+
+/* The densest decimal step that fits. Always succeeds (possibly with one or no tick). */
+static void choose_decimal(double lo, double hi, const Opts *o, TickSet *out)
+{
+    static const int mants[4] = {10, 20, 25, 50};
+    TickSet cand;
+    int have_single = 0, single_mant = 0, single_k = 0;
+    int k0 = floor_log10((hi - lo) / o->max_ticks) - 1;
+    memset(out, 0, sizeof *out);
+    for (int k = k0; k <= k0 + 6 && scale10(1.0, k - 1) <= hi - lo; k++) {
+        for (int m = 0; m < 4; m++) {
+            int n = make_decimal(lo, hi, mants[m], k, o, &cand);
+            if (n < 1 || !labels_fit(&cand, lo, hi, o))
+                continue;
+            if (n >= 2) {
+                *out = cand;
+                add_minor(lo, hi, mants[m], k, o, out);
+                return;
+            }
+            if (!have_single) {
+                have_single = 1;
+                single_mant = mants[m];
+                single_k = k;
+            }
+        }
+    }
+    if (have_single)
+        make_decimal(lo, hi, single_mant, single_k, o, out);
+}
+
+/* ---- pi units: steps p/q x pi ------------------------------------------------------------- */
+
+static long long gcd_ll(long long a, long long b)
+{
+    a = a < 0 ? -a : a;
+    while (b) {
+        long long r = a % b;
+        a = b;
+        b = r;
+    }
+    return a;
+}
+
+/* The label of num/den x pi: "0", "π", "−π/2", "3π/2", "2π". */
+static void pi_label(long long num, long long den, char *buf)
+{
+    long long g = gcd_ll(num, den);
+    if (num == 0) {
+        snprintf(buf, TICKS_LABEL_SIZE, "0");
+        return;
+    }
+    num /= g;
+    den /= g;
+    char coef[21] = ""; /* sized so that the label always fits TICKS_LABEL_SIZE */
+    if (num != 1 && num != -1)
+        snprintf(coef, sizeof coef, "%lld", num < 0 ? -num : num);
+    char frac[22] = "";
+    if (den != 1)
+        snprintf(frac, sizeof frac, "/%lld", den);
+    snprintf(buf, TICKS_LABEL_SIZE, "%s%s" PI_UTF8 "%s", num < 0 ? MINUS_UTF8 : "", coef, frac);
+}
+
+/* Build the pi candidate p/q x pi into t; returns its tick count or -1 (too many). */
+static int make_pi(double lo, double hi, long long p, long long q, const Opts *o, TickSet *t)
+{
+    double step = (double)p * TICKS_PI / (double)q;
+    long long i0, n = multiples(lo, hi, step, 1e-9 * (hi - lo), &i0);
+    if (n > o->max_ticks)
+        return -1;
+    memset(t, 0, sizeof *t);
+    t->n = (int)n;
+    t->step = step;
+    for (int j = 0; j < t->n; j++) {
+        t->value[j] = (double)((i0 + j) * p) * TICKS_PI / (double)q;
+        pi_label((i0 + j) * p, q, t->label[j]);
+    }
+    return t->n;
+}
+
+/* The densest pi step with at least two ticks that fits; 0 when there is none. */
+static int choose_pi(double lo, double hi, const Opts *o, TickSet *out)
+{
+    static const int fracs[3] = {6, 4, 2};
+    TickSet cand;
+    for (int s = 0; s < 3 + 48; s++) {
+        long long p = s < 3 ? 1 : 1LL << (s - 3), q = s < 3 ? fracs[s] : 1;
+        if ((double)p * TICKS_PI / (double)q > hi - lo)
+            return 0; /* fewer than two ticks from here on */
+        int n = make_pi(lo, hi, p, q, o, &cand);
+        if (n >= 2 && labels_fit(&cand, lo, hi, o)) {
+            *out = cand;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* ---- public ------------------------------------------------------------------------------- */
+
+/* Fill in defaults and check the options. */
+static int resolve_opts(const TickOptions *opt, Opts *o)
+{
+    TickOptions z;
+    memset(&z, 0, sizeof z);
+    if (!opt)
+        opt = &z;
+    if (!(opt->axis_px >= 0.0f) || !(opt->min_gap_px >= 0.0f) || opt->max_ticks < 0 ||
+        !isfinite(opt->axis_px) || !isfinite(opt->min_gap_px))
+        return -EINVAL;
+    o->axis_px = opt->axis_px > 0.0f ? opt->axis_px : 400.0;
+    o->gap = opt->min_gap_px > 0.0f ? opt->min_gap_px : 8.0;
+    o->measure = opt->measure ? opt->measure : default_measure;
+    o->ctx = opt->measure ? opt->measure_ctx : NULL;
+    o->max_ticks = opt->max_ticks == 0 ? 10 : opt->max_ticks < 2 ? 2
+                 : opt->max_ticks > TICKS_MAX ? TICKS_MAX : opt->max_ticks;
+    return 0;
+}
+
+int ticks_choose(double lo, double hi, const TickOptions *opt, TickSet *out)
+{
+    if (!out)
+        return -EINVAL;
+    memset(out, 0, sizeof *out);
+    Opts o;
+    if (!isfinite(lo) || !isfinite(hi) || !(lo < hi) || !isfinite(hi - lo) ||
+        resolve_opts(opt, &o) < 0)
+        return -EINVAL;
+    if (fmax(fabs(lo), fabs(hi)) / (hi - lo) > MAX_REL_NARROW)
+        return -ERANGE;
+    if (opt && opt->pi_units && choose_pi(lo, hi, &o, out))
+        return 0;
+    choose_decimal(lo, hi, &o, out);
+    return 0;
+}
+
+void ticks_auto_limits(double dmin, double dmax, double margin_frac, double *lo, double *hi)
+{
+    if (!isfinite(dmin) || !isfinite(dmax) || !isfinite(margin_frac)) {
+        *lo = 0.0;
+        *hi = 1.0;
+        return;
+    }
+    if (dmin > dmax) {
+        double t = dmin;
+        dmin = dmax;
+        dmax = t;
+    }
+    if (dmin == dmax) {
+        double d = dmin == 0.0 ? 1.0 : 0.1 * fabs(dmin);
+        *lo = dmin - d;
+        *hi = dmax + d;
+        return;
+    }
+    double m = margin_frac == 0.0 ? 0.05 : margin_frac < 0.0 ? 0.0 : margin_frac;
+    /* m*dmax - m*dmin rather than m*(dmax - dmin): the span itself may overflow */
+    double pad = m * dmax - m * dmin;
+    *lo = dmin - pad;
+    *hi = dmax + pad;
+    if (!isfinite(*lo) || !isfinite(*hi)) {
+        *lo = dmin;
+        *hi = dmax;
+    }
+}

@@ -1,0 +1,104 @@
+/* world.c - world panels: the physical picture at equal aspect, with each member's whole path
+ * drawn faintly, its (optionally fading) trail up to time t, its body, and the system's own
+ * decorations (decor.c) under and over them. */
+#include "visual/figure_int.h"
+
+#include <math.h>
+
+static const Color INK = {0.15f, 0.15f, 0.15f, 1};
+
+static void grow(double x, double y, double *b)
+{
+    if (!isfinite(x) || !isfinite(y))
+        return;
+    b[0] = fmin(b[0], x), b[1] = fmax(b[1], x);
+    b[2] = fmin(b[2], y), b[3] = fmax(b[3], y);
+}
+
+void world_layout(Figure *f, PanelState *p)
+{
+    const ScenePanel *sp = p->spec;
+    double b[4] = {INFINITY, -INFINITY, INFINITY, -INFINITY};
+    for (int m = 0; m < f->s->n_members; m++)
+        for (int i = 0; i < p->series[m].n; i++)
+            grow(p->series[m].x[i], p->series[m].y[i], b);
+    for (int k = 0; k < f->s->n_overlays; k++)
+        for (int i = 0; i < p->overlay[k].n; i++)
+            grow(p->overlay[k].x[i], p->overlay[k].y[i], b);
+    decor_extent(f, &b[0], &b[1], &b[2], &b[3]);
+    if (!(b[1] >= b[0]))
+        b[0] = -1, b[1] = 1;
+    if (!(b[3] >= b[2]))
+        b[2] = -1, b[3] = 1;
+    double mx = 0.06 * fmax(b[1] - b[0], b[3] - b[2]) + 1e-12;
+    b[0] -= mx, b[1] += mx, b[2] -= mx, b[3] += mx;
+    if (sp->has_xlim)
+        b[0] = sp->xlim[0], b[1] = sp->xlim[1];
+    if (sp->has_ylim)
+        b[2] = sp->ylim[0], b[3] = sp->ylim[1];
+    float fs = f->fs, pad = 0.6f * fs;
+    Rect a = {p->box.x0 + pad, p->box.y0 + pad + (sp->title[0] ? 1.6f * fs : 0),
+              p->box.x1 - pad, p->box.y1 - pad};
+    if (f->s->title[0] && p->box.y0 < 1)
+        a.y0 += 2.0f * fs;
+    /* equal aspect: one data unit is k px in both directions; centre the window */
+    double k = fmin((a.x1 - a.x0) / (b[1] - b[0]), (a.y1 - a.y0) / (b[3] - b[2]));
+    double cx = 0.5 * (b[0] + b[1]), cy = 0.5 * (b[2] + b[3]);
+    double hw = 0.5 * (a.x1 - a.x0) / k, hh = 0.5 * (a.y1 - a.y0) / k;
+    p->xlo = cx - hw, p->xhi = cx + hw, p->ylo = cy - hh, p->yhi = cy + hh;
+    p->axes = a;
+}
+
+/* Each member: faint whole path, trail up to t, terminal-event marks, the body. */
+static void draw_members(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
+{
+    const Scene *s = f->s;
+    const ScenePanel *sp = p->spec;
+    for (int m = 0; m < s->n_members; m++) {
+        const Series *se = &p->series[m];
+        const SceneStyle *st = &s->families[s->members[m].family].style;
+        if (se->n == 0)
+            continue;
+        Color c = color_alpha(s->members[m].color, st->alpha);
+        Stroke k = {.color = c, .width = st->width * f->u, .dash_on = st->dash_on * f->u,
+                    .dash_off = st->dash_off * f->u, .clip = clip};
+        if (sp->show_path && sp->trail > 0) {
+            Stroke faint = k;
+            faint.color = color_alpha(c, 0.22f);
+            faint.width = fmaxf(1.0f, 0.6f * k.width);
+            series_draw(dl, p, se, NAN, 0, faint);
+        }
+        series_draw(dl, p, se, t, sp->trail, k);
+        float r = fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
+        for (int e = 0; st->mark_events && e < se->n_events; e++)
+            if (se->ev_t[e] <= t && s->sys->event_defs[se->ev_which[e]].terminal)
+                drawlist_disc(dl, panel_map(p, se->ev_x[e], se->ev_y[e]), r, c,
+                              (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u), clip);
+        int i = series_index_at(se, t);
+        if (i >= 0 && sp->body_radius > 0)
+            drawlist_disc(dl, panel_map(p, se->x[i], se->y[i]), sp->body_radius * f->u, c,
+                          color_alpha(INK, 0.9f), fmaxf(1.0f, 1.2f * f->u), clip);
+    }
+}
+
+void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
+{
+    (void)still;
+    const Scene *s = f->s;
+    int clip = drawlist_add_clip(dl, p->box);
+    decor_draw(f, p, t, 0, dl);
+    for (int k = 0; k < s->n_overlays; k++) {
+        const SceneStyle *st = &s->overlays[k].style;
+        if (p->overlay[k].n)
+            series_draw(dl, p, &p->overlay[k], NAN, 0,
+                        (Stroke){.color = color_alpha(st->color, st->alpha),
+                                 .width = st->width * f->u, .dash_on = st->dash_on * f->u,
+                                 .dash_off = st->dash_off * f->u, .clip = clip});
+    }
+    draw_members(f, p, t, clip, dl);
+    decor_draw(f, p, t, 1, dl);
+    if (p->spec->title[0])
+        drawlist_text(dl, p->spec->title, (Vec2){0.5f * (p->axes.x0 + p->axes.x1),
+                                                 p->axes.y0 - 0.5f * f->fs},
+                      1.05f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
+}

@@ -1,0 +1,48 @@
+#!/bin/sh
+# tests/run.sh - the test runner of `make test`: every unit-test binary (argument list), the
+# renderer tests per backend and Mesa driver, then the shell suites in tests/cli/. Each test
+# prints "PASS: name" or "FAIL: name"; a program that exits non-zero without a FAIL line counts
+# as one failure. The last line is "N passed, N failed".
+cd "$(dirname "$0")/.." || exit 2
+pass=0
+fail=0
+log=build/test-log.txt
+mkdir -p build
+: > "$log"
+
+# run LABEL COMMAND...: run one test program and count its PASS/FAIL lines.
+run() {
+    label=$1
+    shift
+    out=$("$@" 2>&1)
+    rc=$?
+    printf '== %s\n%s\n' "$label" "$out" >> "$log"
+    p=$(printf '%s\n' "$out" | grep -c '^PASS')
+    f=$(printf '%s\n' "$out" | grep -c '^FAIL')
+    printf '%s\n' "$out" | grep -A3 '^FAIL' | sed "s|^|  [$label] |"
+    if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then
+        echo "  [$label] FAIL: exited with status $rc"
+        f=1
+    fi
+    printf '%-40s %4d passed, %d failed\n' "$label" "$p" "$f"
+    pass=$((pass + p))
+    fail=$((fail + f))
+}
+
+for t in "$@"; do
+    case "$t" in
+    */test_render)
+        run "render (auto, llvmpipe)" "$t"
+        run "render (osmesa, softpipe)" env GALLIUM_DRIVER=softpipe "$t" osmesa
+        run "render (egl, llvmpipe)" "$t" egl
+        run "render (egl, softpipe)" env GALLIUM_DRIVER=softpipe "$t" egl
+        ;;
+    *) run "$(basename "$t")" "$t" ;;
+    esac
+done
+for s in tests/cli/test_*.sh; do
+    run "$(basename "$s" .sh)" sh "$s"
+done
+echo "(full output in $log)"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
