@@ -16,7 +16,7 @@ endif
 # The Debian packages the build and the tests need (make deps installs them).
 DEB_PKGS := build-essential pkg-config libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 \
             libgl1-mesa-dri libpng-dev libfreetype-dev fonts-dejavu-core libavcodec-dev \
-            libavformat-dev libavutil-dev libswscale-dev ffmpeg
+            libavformat-dev libavutil-dev libswscale-dev ffmpeg python3
 
 PKGS := egl libpng freetype2 libavcodec libavformat libavutil libswscale
 # OSMesa is optional: Mesa 25.1 removed it, and the EGL backend serves without it.
@@ -45,13 +45,23 @@ TESTS    := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 BENCHES  := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
 LIB      := $(BUILD)/libmechanim.a
 
-.PHONY: all test demo deps bench clean check-deps
+.PHONY: all test demo deps bench clean check-deps golden-update
 all: check-deps mechanim
 
+# Install the missing Debian packages when run as root; otherwise say what to install.
 check-deps:
-	@pkg-config --exists $(PKGS) || { \
-	  echo "mechanim: missing development packages; run 'make deps' as root, or install:"; \
-	  echo "  apt-get install $(DEB_PKGS)"; exit 2; }
+	@if command -v dpkg >/dev/null 2>&1; then \
+	  have=" $$(dpkg-query -W -f='$${db:Status-Status} $${Package}\n' $(DEB_PKGS) 2>/dev/null | \
+	           awk '$$1 == "installed" { printf "%s ", $$2 }')"; \
+	  missing=$$(for p in $(DEB_PKGS); do case "$$have" in *" $$p "*) ;; *) echo $$p;; esac; done); \
+	  if [ -n "$$missing" ] && [ "$$(id -u)" = 0 ]; then \
+	    echo "mechanim: installing Debian packages:" $$missing; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; \
+	  elif [ -n "$$missing" ]; then \
+	    echo "mechanim: missing Debian packages; install them (as root) with:"; \
+	    echo "  apt-get install" $$missing; exit 2; fi; \
+	elif ! pkg-config --exists $(PKGS); then \
+	  echo "mechanim: missing libraries: $(PKGS) (pkg-config), ffmpeg, DejaVu fonts"; exit 2; fi
 
 mechanim: $(CLI_OBJ) $(LIB)
 	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIB) $(LDLIBS)
@@ -84,11 +94,15 @@ bench: all $(BENCHES)
 deps:
 	@if [ "$$(id -u)" != 0 ]; then \
 	  echo "make deps: run as root, or install: apt-get install $(DEB_PKGS)"; exit 2; fi
-	@missing=$$(for p in $(DEB_PKGS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
-	if [ -n "$$missing" ]; then \
-	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; fi
+	@$(MAKE) -s check-deps
 
 clean:
 	rm -rf $(BUILD) mechanim
 
 -include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d)
+
+# Record the golden baselines for every renderer the tests use (a deliberate act: commit the
+# result on its own, saying what changed in the pictures and why).
+golden-update: all
+	@for cfg in auto:llvmpipe osmesa:softpipe egl:llvmpipe egl:softpipe; do \
+	  GALLIUM_DRIVER=$${cfg#*:} ./mechanim check --update --backend $${cfg%%:*} || exit 1; done

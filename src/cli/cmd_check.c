@@ -16,7 +16,7 @@ static const char help[] =
     "usage: mechanim check [SCENE...] [--golden DIR] [--update] [--size WxH]\n"
     "                      [--set SECTION.KEY=VALUE]... [--backend auto|osmesa|egl]\n"
     "\n"
-    "Renders each scene's still at the test size (default 480x270) and compares its decoded\n"
+    "Renders each scene's still at the test size (default 640x360) and compares its decoded\n"
     "pixels with DIR/<scene>.txt (default tests/golden): an exact digest for this renderer\n"
     "passes at once; otherwise a downscaled signature tolerates rasteriser differences and\n"
     "fails real changes. A failure writes DIR/<scene>.actual.png and DIR/<scene>.diff.png.\n"
@@ -151,7 +151,7 @@ static int parse(CheckArgs *c, int argc, char **argv)
 
 int cmd_check(int argc, char **argv)
 {
-    CheckArgs c = {.golden = "tests/golden", .width = 480, .height = 270};
+    CheckArgs c = {.golden = "tests/golden", .width = 640, .height = 360};
     for (int i = 1; i < argc; i++)
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
             return fputs(help, stdout), EXIT_OK;

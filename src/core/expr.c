@@ -97,6 +97,10 @@ static Expr *binary(ExprOp op, Expr *a, Expr *b)
 static Expr *number(Parser *ps)
 {
     char *end;
+    if (ps->p[0] == '0' && (ps->p[1] == 'x' || ps->p[1] == 'X')) {
+        fail(ps, "hexadecimal numbers are not accepted");
+        return NULL;
+    }
     double v = strtod(ps->p, &end);
     if (end == ps->p) {
         fail(ps, "expected a number");
@@ -215,7 +219,8 @@ static Expr *atom(Parser *ps)
             fail(ps, "expected ')'");
             expr_free(&e);
         }
-        ps->p++;
+        if (e)
+            ps->p++;
         return e;
     }
     fail(ps, c ? "unexpected character" : "unexpected end of expression");

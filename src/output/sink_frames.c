@@ -19,6 +19,7 @@ typedef struct FramesSink {
     PngText *text; /* owned copy */
     int n_text;
     int count; /* frames written so far */
+    int first; /* number of the first frame written (SinkOptions.first_frame) */
 } FramesSink;
 
 static void frames_free(FramesSink *s)
@@ -127,6 +128,7 @@ static int frames_open(void **state, const char *path, const SinkOptions *opt, c
     }
     s->n_text = opt->text ? opt->n_text : 0;
     s->width = opt->width;
+    s->first = opt->first_frame;
     s->height = opt->height;
     *state = s;
     return 0;
@@ -147,7 +149,7 @@ static int frames_write(void *state, const Image *frame, char *err, size_t errsz
                  frame->height, s->pattern, s->width, s->height);
         return -EINVAL;
     }
-    frame_name(s, s->count, name, sizeof name);
+    frame_name(s, s->first + s->count, name, sizeof name);
     PngWriteOptions po = {.text = s->text, .n_text = s->n_text};
     int rc = pngio_write_file(name, frame, &po, err, errsz);
     if (rc == 0)
@@ -172,7 +174,7 @@ static void frames_abort(void *state)
     FramesSink *s = state;
     char name[4200];
     for (int k = 0; k < s->count; k++) {
-        frame_name(s, k, name, sizeof name);
+        frame_name(s, s->first + k, name, sizeof name);
         unlink(name);
     }
     /* fails, harmlessly, when other files are in it */

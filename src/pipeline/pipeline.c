@@ -112,11 +112,11 @@ void pipeline_default_output(const Scene *s, char *buf, size_t n)
         snprintf(buf, n, "out/%s.%s", s->name, s->output);
 }
 
-/* The frames to render: times t0 + k speed / fps for k in [first, last). */
+/* The frames of the animation: frame k shows t0 + k speed / fps; [first, last) are rendered. */
 typedef struct FramePlan {
     int still;
     int first, last;
-    double *times;
+    double *times; /* n times: every frame's (one for a still) */
     int n;
 } FramePlan;
 
@@ -135,7 +135,7 @@ static int plan_frames(const Scene *s, const RenderJob *job, int still, FramePla
         fp->times = malloc(sizeof(double));
         if (!fp->times)
             return -ENOMEM;
-        fp->times[0] = t, fp->n = 1;
+        fp->times[0] = t, fp->n = 1, fp->last = 1;
         return 0;
     }
     if (job->has_at) {
@@ -148,12 +148,14 @@ static int plan_frames(const Scene *s, const RenderJob *job, int still, FramePla
         snprintf(err, errsz, "--frames %d:%d is outside the animation's frames 0:%d", a, b, total);
         return -EINVAL;
     }
-    fp->first = a, fp->last = b, fp->n = b - a;
-    fp->times = malloc((size_t)fp->n * sizeof(double));
+    /* every frame time goes into the sample grid, so a frame's pixels do not depend on which
+     * frames one run renders */
+    fp->first = a, fp->last = b, fp->n = total;
+    fp->times = malloc((size_t)total * sizeof(double));
     if (!fp->times)
         return -ENOMEM;
-    for (int k = a; k < b; k++)
-        fp->times[k - a] = s->t0 + (double)k * s->speed / s->fps;
+    for (int k = 0; k < total; k++)
+        fp->times[k] = s->t0 + (double)k * s->speed / s->fps;
     return 0;
 }
 
@@ -231,7 +233,7 @@ static int render_frames(Pipeline *p, const Figure *fig, const FramePlan *fp, Ou
                          size_t errsz)
 {
     double t_start = now();
-    for (int k = 0; k < fp->n; k++) {
+    for (int k = fp->first; k < fp->last; k++) {
         double t0 = now();
         if (figure_frame(fig, fp->times[k], fp->still, &p->dl) < 0) {
             snprintf(err, errsz, "out of memory building the draw list");
@@ -249,7 +251,7 @@ static int render_frames(Pipeline *p, const Figure *fig, const FramePlan *fp, Ou
         st->draw += t1 - t0, st->render += t2 - t1, st->encode_wait += now() - t2;
         st->frames++;
         if (job->progress)
-            progress(k + 1, fp->n, t_start);
+            progress(k + 1 - fp->first, fp->last - fp->first, t_start);
     }
     return 0;
 }
@@ -280,8 +282,9 @@ int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderSta
     frame_size(s, job, cls, &st->width, &st->height);
     SinkOptions so = {.width = st->width, .height = st->height, .fps = s->fps, .crf = job->crf,
                       .preset = job->preset, .text = text, .n_text = 4};
-    int rc = output_open(&o, st->path, &so, err, errsz);
-    if (!rc) rc = plan_frames(s, job, o.cls == &sink_png, &fp, err, errsz);
+    int rc = plan_frames(s, job, cls == &sink_png, &fp, err, errsz);
+    so.first_frame = fp.first;
+    if (!rc) rc = output_open(&o, st->path, &so, err, errsz);
     double t_sim = now();
     if (!rc) rc = runs_simulate(s, fp.times, fp.n, &runs, err, errsz);
     double t_prep = now();

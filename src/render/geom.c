@@ -52,17 +52,25 @@ GeomStream geom_stream_of(GeomProg p)
     }
 }
 
+static int boxes_overlap(Rect a, Rect b)
+{
+    return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
 /* Record n_quads new quads (just pushed at the end of the program's stream) as a command,
- * extending the previous command when it has the same program and clip (not for polylines,
- * whose uniforms are per item). Returns the command or NULL when out of memory. */
-static GeomCmd *cmd_push(GeomFrame *f, GeomProg prog, int clip, int n_quads)
+ * extending the previous command when it has the same program and clip and, for polylines,
+ * when `box` does not overlap the command's box. Returns the command or NULL (out of memory). */
+static GeomCmd *cmd_push(GeomFrame *f, GeomProg prog, int clip, int n_quads, Rect box)
 {
     int first = geom_quads(f, geom_stream_of(prog)) - n_quads;
     int stroke = geom_stream_of(prog) == GEOM_S_STROKE;
-    if (!stroke && f->n_cmds > 0) {
+    if (f->n_cmds > 0) {
         GeomCmd *last = &f->cmds[f->n_cmds - 1];
-        if (last->prog == prog && last->clip == clip && last->first_quad + last->n_quads == first) {
+        if (last->prog == prog && last->clip == clip && last->first_quad + last->n_quads == first &&
+            (!stroke || !boxes_overlap(last->box, box))) {
             last->n_quads += n_quads;
+            last->box = (Rect){fminf(last->box.x0, box.x0), fminf(last->box.y0, box.y0),
+                               fmaxf(last->box.x1, box.x1), fmaxf(last->box.y1, box.y1)};
             return last;
         }
     }
@@ -75,11 +83,7 @@ static GeomCmd *cmd_push(GeomFrame *f, GeomProg prog, int clip, int n_quads)
         f->cap_cmds = cap;
     }
     GeomCmd *c = &f->cmds[f->n_cmds++];
-    memset(c, 0, sizeof *c);
-    c->prog = prog;
-    c->clip = clip;
-    c->first_quad = first;
-    c->n_quads = n_quads;
+    *c = (GeomCmd){prog, clip, first, n_quads, box};
     return c;
 }
 
@@ -154,8 +158,10 @@ static int merge_run(const Vec2 *p, const float *al, const double *arc, int i, i
     return j;
 }
 
-/* Append a polyline's (simplified) segments as quads; returns how many, or -ENOMEM. */
-static int polyline_quads(GeomFrame *f, const Vec2 *p, const float *al, int n)
+/* Append a polyline's (simplified) segments as quads sharing `style` (colour, width, dash);
+ * grows *box by each segment. Returns how many quads, or -ENOMEM. */
+static int polyline_quads(GeomFrame *f, const Vec2 *p, const float *al, int n,
+                          const GeomStrokeVert *style, Rect *box)
 {
     GeomBuf *b = &f->streams[GEOM_S_STROKE];
     int q = 0;
@@ -168,10 +174,18 @@ static int polyline_quads(GeomFrame *f, const Vec2 *p, const float *al, int n)
         GeomStrokeVert *v = buf_push(b, 4 * sizeof *v);
         if (!v)
             return -ENOMEM;
-        GeomStrokeVert sv = {{p[i].x, p[i].y}, {p[j].x, p[j].y}, al ? unit_alpha(al[i]) : 1.0f,
-                             al ? unit_alpha(al[j]) : 1.0f, (float)f->arc[i], (float)f->arc[j]};
+        GeomStrokeVert sv = *style;
+        sv.p0[0] = p[i].x, sv.p0[1] = p[i].y, sv.p1[0] = p[j].x, sv.p1[1] = p[j].y;
+        sv.alpha0 = al ? unit_alpha(al[i]) : 1.0f;
+        sv.alpha1 = al ? unit_alpha(al[j]) : 1.0f;
+        sv.s0 = (float)f->arc[i];
+        sv.s1 = (float)f->arc[j];
         for (int c = 0; c < 4; c++)
             v[c] = sv;
+        box->x0 = fminf(box->x0, fminf(p[i].x, p[j].x));
+        box->y0 = fminf(box->y0, fminf(p[i].y, p[j].y));
+        box->x1 = fmaxf(box->x1, fmaxf(p[i].x, p[j].x));
+        box->y1 = fmaxf(box->y1, fmaxf(p[i].y, p[j].y));
         q++;
         i = j;
     }
@@ -189,19 +203,20 @@ static int build_polyline(GeomFrame *f, const DrawList *dl, const DrawItem *it, 
                           : NULL;
     if (polyline_arc(f, p, it->count) < 0)
         return -ENOMEM;
-    int q = polyline_quads(f, p, al, it->count);
+    int dashed = it->dash_on > 0.0f && it->dash_off > 0.0f;
+    GeomStrokeVert style = {{0, 0}, {0, 0}, 0, 0, 0, 0, {0},
+                            it->width >= 1.0f ? 0.5f * it->width : 0.5f,
+                            it->width >= 1.0f ? 1.0f : it->width,
+                            dashed ? it->dash_on : 0.0f, dashed ? it->dash_off : 0.0f};
+    color4(style.color, it->color);
+    Rect box = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    int q = polyline_quads(f, p, al, it->count, &style, &box);
     if (q <= 0)
         return q;
-    int dashed = it->dash_on > 0.0f && it->dash_off > 0.0f;
-    GeomCmd *c = cmd_push(f, dashed ? GEOM_STROKE_DASHED : GEOM_STROKE, clip, q);
-    if (!c)
-        return -ENOMEM;
-    c->color = it->color;
-    c->half_width = it->width >= 1.0f ? 0.5f * it->width : 0.5f;
-    c->alpha_scale = it->width >= 1.0f ? 1.0f : it->width;
-    c->dash_on = dashed ? it->dash_on : 0.0f;
-    c->dash_off = dashed ? it->dash_off : 0.0f;
-    return 0;
+    /* the stroke reaches half width + 0.5 px past the points; keep 1 px more between boxes */
+    float e = style.half_width + 1.5f;
+    box = (Rect){box.x0 - e, box.y0 - e, box.x1 + e, box.y1 + e};
+    return cmd_push(f, dashed ? GEOM_STROKE_DASHED : GEOM_STROKE, clip, q, box) ? 0 : -ENOMEM;
 }
 
 /* Append one shape quad with corners c[0..3] (c[0]-c[1]-c[3]-c[2] around) sharing tmpl. */
@@ -229,7 +244,7 @@ static int build_disc(GeomFrame *f, const DrawItem *it, int clip)
     float e = r + (ow > 0.0f ? 0.5f * fmaxf(ow, 1.0f) : 0.0f) + 1.0f;
     float x = it->center.x, y = it->center.y;
     Vec2 c[4] = {{x - e, y - e}, {x + e, y - e}, {x - e, y + e}, {x + e, y + e}};
-    if (push_shape_quad(f, c, &t) < 0 || !cmd_push(f, GEOM_DISC, clip, 1))
+    if (push_shape_quad(f, c, &t) < 0 || !cmd_push(f, GEOM_DISC, clip, 1, (Rect){0, 0, 0, 0}))
         return -ENOMEM;
     return 0;
 }
@@ -324,7 +339,7 @@ static int build_polygon(GeomFrame *f, const DrawList *dl, const DrawItem *it, i
         if (push_shape_quad(f, c, &t) < 0)
             return -ENOMEM;
     }
-    return cmd_push(f, GEOM_POLYGON, clip, n - 2) ? 0 : -ENOMEM;
+    return cmd_push(f, GEOM_POLYGON, clip, n - 2, (Rect){0, 0, 0, 0}) ? 0 : -ENOMEM;
 }
 
 /* An arrow: one quad around shaft and head; shaft and head coverage combine in the shader. */
@@ -347,7 +362,7 @@ static int build_arrow(GeomFrame *f, const DrawList *dl, const DrawItem *it, int
     Vec2 s0 = {a.x - u.x * back, a.y - u.y * back}, s1 = {b.x + u.x, b.y + u.y};
     Vec2 c[4] = {{s0.x - n.x * side, s0.y - n.y * side}, {s1.x - n.x * side, s1.y - n.y * side},
                  {s0.x + n.x * side, s0.y + n.y * side}, {s1.x + n.x * side, s1.y + n.y * side}};
-    if (push_shape_quad(f, c, &t) < 0 || !cmd_push(f, GEOM_ARROW, clip, 1))
+    if (push_shape_quad(f, c, &t) < 0 || !cmd_push(f, GEOM_ARROW, clip, 1, (Rect){0, 0, 0, 0}))
         return -ENOMEM;
     return 0;
 }
@@ -466,7 +481,7 @@ static int build_text(GeomFrame *f, const DrawList *dl, const DrawItem *it, int 
                  rc == -ENOSPC ? "glyph atlas full" : "cannot rasterise");
         return rc;
     }
-    if (n_quads > 0 && !cmd_push(f, GEOM_TEXT, clip, n_quads))
+    if (n_quads > 0 && !cmd_push(f, GEOM_TEXT, clip, n_quads, (Rect){0, 0, 0, 0}))
         return -ENOMEM;
     return 0;
 }

@@ -1,7 +1,8 @@
 /* geom.h - turns a DrawList into the renderer's per-frame vertex streams and draw commands.
  * No GL here: every item becomes quads (4 vertices, drawn with a shared index pattern) in one of
  * three streams, and a command list says which program draws which quads under which clip.
- * Consecutive items of one program and clip share a command, except polylines (one each). */
+ * Consecutive items of one program and clip share a command (polylines only while their boxes
+ * stay disjoint). */
 #ifndef MECHANIM_GEOM_H
 #define MECHANIM_GEOM_H
 
@@ -30,6 +31,10 @@ typedef struct GeomStrokeVert {
     float p0[2], p1[2];   /* segment end points, px */
     float alpha0, alpha1; /* per-point alpha multipliers at p0 and p1 */
     float s0, s1;         /* arc length of the original polyline at p0 and p1, px */
+    float color[4];       /* straight alpha */
+    float half_width;     /* drawn half width, px, >= 0.5 */
+    float alpha_scale;    /* the width for lines under 1 px, else 1 */
+    float dash_on, dash_off; /* px; 0 for solid lines */
 } GeomStrokeVert;
 
 /* Polylines are simplified before drawing: runs of points that stay within this distance of
@@ -53,16 +58,14 @@ typedef struct GeomTextVert {
     float pad;
 } GeomTextVert;
 
-/* One draw command: n_quads quads from first_quad of its program's stream. */
+/* One draw command: n_quads quads from first_quad of its program's stream. A polyline command
+ * holds consecutive polylines whose boxes (stroke included) are disjoint, so drawing them in one
+ * go cannot change which polyline covers a pixel. */
 typedef struct GeomCmd {
     GeomProg prog;
     int clip;         /* index into DrawList.clips, or -1 */
     int first_quad, n_quads;
-    /* polyline uniforms (GEOM_STROKE*) */
-    Color color;      /* straight alpha */
-    float half_width; /* drawn half width, px, >= 0.5 */
-    float alpha_scale;/* width for lines under 1 px, else 1 */
-    float dash_on, dash_off; /* px */
+    Rect box;         /* polyline commands: union of their polylines' boxes, px */
 } GeomCmd;
 
 /* A growable byte array. */

@@ -17,6 +17,7 @@
     X(CLEAR, Clear) X(COLORMASK, ColorMask) X(DEPTHMASK, DepthMask) X(DEPTHFUNC, DepthFunc)   \
     X(STENCILFUNC, StencilFunc) X(STENCILOP, StencilOp) X(STENCILMASK, StencilMask)           \
     X(BLENDFUNCSEPARATE, BlendFuncSeparate) X(BLENDEQUATION, BlendEquation)                   \
+    X(BLENDEQUATIONSEPARATE, BlendEquationSeparate)                                           \
     X(PIXELSTOREI, PixelStorei) X(READPIXELS, ReadPixels) X(READBUFFER, ReadBuffer)           \
     X(GENFRAMEBUFFERS, GenFramebuffers) X(DELETEFRAMEBUFFERS, DeleteFramebuffers)             \
     X(BINDFRAMEBUFFER, BindFramebuffer) X(FRAMEBUFFERRENDERBUFFER, FramebufferRenderbuffer)   \

@@ -28,9 +28,12 @@ enum { BAND_UNITS = 1024, MAX_BANDS = 16000, DEPTH_MAX = 16777215 };
 /* Initial and largest glyph atlas size, texels. */
 enum { ATLAS_W = 1024, ATLAS_H = 256, ATLAS_MAX_H = 4096 };
 
+/* The renderer's programs: geom's, plus the colour pass of the polyline alpha path. */
+enum { PROG_RESOLVE = GEOM_NPROGS, N_PROGS };
+
 /* Uniform locations of one program (-1 where a program lacks one: glUniform ignores it). */
 typedef struct ProgLocs {
-    GLint viewport, color, half_width, alpha_scale, dash, depth_base, edges, atlas, atlas_size;
+    GLint viewport, depth_base, alpha_path, edges, atlas, atlas_size;
 } ProgLocs;
 
 struct Renderer {
@@ -40,8 +43,8 @@ struct Renderer {
     Font *font;
     char *fingerprint;
     char err[512];
-    GLuint progs[GEOM_NPROGS];
-    ProgLocs locs[GEOM_NPROGS];
+    GLuint progs[N_PROGS];
+    ProgLocs locs[N_PROGS];
     GLuint vao[GEOM_NSTREAMS], vbo[GEOM_NSTREAMS];
     size_t vbo_cap[GEOM_NSTREAMS]; /* bytes allocated in each VBO */
     GLuint ibo;
@@ -53,17 +56,20 @@ struct Renderer {
     GLuint fbo, rb_color, rb_depth;
     int fb_w, fb_h;
     uint8_t *readback;             /* bottom-up rows from glReadPixels */
+    uint8_t *unpremul;             /* [alpha][premultiplied value] -> straight value, 64 KiB */
     size_t readback_cap;
     GeomFrame frame;
     Atlas atlas;
     int band, stencil_ref;         /* polyline pass counters since the last depth clear */
     int clip;                      /* current scissor: clip index, -1 none, -2 unknown */
+    int alpha_path;                /* this frame's polylines use the alpha path (opaque bg) */
 };
 
 /* The program variants: body file, name, #define block. */
-static const ShaderDesc k_programs[GEOM_NPROGS] = {
-    [GEOM_STROKE] = {"stroke.glsl", "solid", "#define DASHED 0\n"},
-    [GEOM_STROKE_DASHED] = {"stroke.glsl", "dashed", "#define DASHED 1\n"},
+static const ShaderDesc k_programs[N_PROGS] = {
+    [GEOM_STROKE] = {"stroke.glsl", "solid", "#define DASHED 0\n#define RESOLVE 0\n"},
+    [GEOM_STROKE_DASHED] = {"stroke.glsl", "dashed", "#define DASHED 1\n#define RESOLVE 0\n"},
+    [PROG_RESOLVE] = {"stroke.glsl", "resolve", "#define DASHED 0\n#define RESOLVE 1\n"},
     [GEOM_DISC] = {"shape.glsl", "disc", "#define SHAPE 1\n"},
     [GEOM_POLYGON] = {"shape.glsl", "polygon", "#define SHAPE 2\n"},
     [GEOM_ARROW] = {"shape.glsl", "arrow", "#define SHAPE 3\n"},
@@ -75,7 +81,7 @@ typedef struct AttribDesc {
     int loc, size, offset;
 } AttribDesc;
 static const AttribDesc k_attribs[GEOM_NSTREAMS][6] = {
-    [GEOM_S_STROKE] = {{0, 4, 0}, {1, 4, 16}, {-1, 0, 0}},
+    [GEOM_S_STROKE] = {{0, 4, 0}, {1, 4, 16}, {2, 4, 32}, {3, 4, 48}, {-1, 0, 0}},
     [GEOM_S_SHAPE] = {{0, 2, 0}, {1, 4, 8}, {2, 4, 24}, {3, 4, 40}, {4, 4, 56}, {-1, 0, 0}},
     [GEOM_S_TEXT] = {{0, 2, 0}, {1, 2, 8}, {2, 4, 16}, {3, 1, 32}, {-1, 0, 0}},
 };
@@ -146,11 +152,8 @@ static int make_fingerprint(Renderer *r)
 static void get_locs(const GlFuncs *gl, GLuint p, ProgLocs *l)
 {
     l->viewport = gl->GetUniformLocation(p, "u_viewport");
-    l->color = gl->GetUniformLocation(p, "u_color");
-    l->half_width = gl->GetUniformLocation(p, "u_half_width");
-    l->alpha_scale = gl->GetUniformLocation(p, "u_alpha_scale");
-    l->dash = gl->GetUniformLocation(p, "u_dash");
     l->depth_base = gl->GetUniformLocation(p, "u_depth_base");
+    l->alpha_path = gl->GetUniformLocation(p, "u_alpha_path");
     l->edges = gl->GetUniformLocation(p, "u_edges");
     l->atlas = gl->GetUniformLocation(p, "u_atlas");
     l->atlas_size = gl->GetUniformLocation(p, "u_atlas_size");
@@ -160,7 +163,7 @@ static void get_locs(const GlFuncs *gl, GLuint p, ProgLocs *l)
 static int build_programs(Renderer *r, const char *dir, char *err, size_t errsz)
 {
     const GlFuncs *gl = &r->gl;
-    for (int i = 0; i < GEOM_NPROGS; i++) {
+    for (int i = 0; i < N_PROGS; i++) {
         int rc = shader_build(gl, dir, &k_programs[i], &r->progs[i], err, errsz);
         if (rc < 0)
             return rc;
@@ -266,7 +269,7 @@ int renderer_create(Renderer **out, const RendererConfig *cfg, char *err, size_t
 static void delete_gl_objects(Renderer *r)
 {
     const GlFuncs *gl = &r->gl;
-    for (int i = 0; i < GEOM_NPROGS; i++)
+    for (int i = 0; i < N_PROGS; i++)
         if (r->progs[i])
             gl->DeleteProgram(r->progs[i]);
     gl->DeleteVertexArrays(GEOM_NSTREAMS, r->vao);
@@ -293,6 +296,7 @@ void renderer_destroy(Renderer **pr)
     free(r->fingerprint);
     free(r->indices);
     free(r->readback);
+    free(r->unpremul);
     free(r);
     *pr = NULL;
 }
@@ -467,10 +471,31 @@ static void draw_quads(const GlFuncs *gl, int first, int n)
                      (const void *)((uintptr_t)first * 6 * sizeof(uint32_t)));
 }
 
-/* A polyline: a depth pass keeps each pixel's largest coverage (in this polyline's depth band),
- * then a colour pass blends the fragment whose depth equals it, once (stencil marks the pixel
- * done for this polyline). */
-static void draw_stroke(Renderer *r, const GeomCmd *c)
+static void use_program(Renderer *r, const DrawList *dl, int p);
+
+/* Alpha path (the framebuffer is opaque, so its alpha is free to use): pass 1 leaves 1 - the
+ * polyline's largest alpha at each pixel in the destination alpha (MIN blend, colour masked);
+ * pass 2 blends the colour by it and writes alpha 1, so a pixel's later fragments blend with
+ * weight 0. The command's polylines are disjoint, so they share the passes. */
+static void draw_stroke_alpha(Renderer *r, const DrawList *dl, const GeomCmd *c)
+{
+    const GlFuncs *gl = &r->gl;
+    gl->Uniform1f(r->locs[c->prog].alpha_path, 1.0f);
+    gl->ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    gl->BlendEquationSeparate(GL_FUNC_ADD, GL_MIN);
+    draw_quads(gl, c->first_quad, c->n_quads);
+    use_program(r, dl, PROG_RESOLVE);
+    gl->ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl->BlendEquation(GL_FUNC_ADD);
+    gl->BlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_DST_ALPHA, GL_ONE, GL_ZERO);
+    draw_quads(gl, c->first_quad, c->n_quads);
+    gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+/* Depth path (any framebuffer): pass 1 keeps each pixel's largest coverage as the nearest depth
+ * in this polyline's depth band; pass 2 blends the fragment whose depth equals it, once
+ * (stencil marks the pixel done for this polyline). */
+static void draw_stroke_depth(Renderer *r, const GeomCmd *c)
 {
     const GlFuncs *gl = &r->gl;
     const ProgLocs *l = &r->locs[c->prog];
@@ -483,12 +508,8 @@ static void draw_stroke(Renderer *r, const GeomCmd *c)
         r->stencil_ref = 0;
     }
     int ref = ++r->stencil_ref;
-    float base = (float)(DEPTH_MAX - BAND_UNITS * ++r->band);
-    gl->Uniform4f(l->color, c->color.r, c->color.g, c->color.b, c->color.a);
-    gl->Uniform1f(l->half_width, c->half_width);
-    gl->Uniform1f(l->alpha_scale, c->alpha_scale);
-    gl->Uniform2f(l->dash, c->dash_on, c->dash_off);
-    gl->Uniform1f(l->depth_base, base);
+    gl->Uniform1f(l->alpha_path, 0.0f);
+    gl->Uniform1f(l->depth_base, (float)(DEPTH_MAX - BAND_UNITS * ++r->band));
     /* pass 1: depth only, nearest (= most covered) fragment wins */
     gl->Enable(GL_DEPTH_TEST);
     gl->DepthFunc(GL_LESS);
@@ -524,20 +545,26 @@ static void begin_frame(Renderer *r, const DrawList *dl)
     gl->Enable(GL_BLEND);
     gl->BlendEquation(GL_FUNC_ADD);
     gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    gl->ClearColor(dl->background.r, dl->background.g, dl->background.b, dl->background.a);
+    /* the framebuffer holds premultiplied colour (over-blending straight-alpha sources into it
+     * keeps it so); read_back divides it out again when the background is not opaque */
+    Color bg = dl->background;
+    gl->ClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
     gl->ClearDepth(1.0);
     gl->ClearStencil(0);
-    gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    /* the polyline alpha path needs alpha 1 everywhere (over-blending keeps it) and no depth */
+    r->alpha_path = dl->background.a >= 1.0f;
+    gl->Clear(GL_COLOR_BUFFER_BIT |
+              (r->alpha_path ? 0u : (GLbitfield)(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)));
     r->clip = -1;
     r->band = r->stencil_ref = 0;
 }
 
 /* Bind program p with its stream's VAO and per-frame uniforms. */
-static void use_program(Renderer *r, const DrawList *dl, GeomProg p)
+static void use_program(Renderer *r, const DrawList *dl, int p)
 {
     const GlFuncs *gl = &r->gl;
     gl->UseProgram(r->progs[p]);
-    gl->BindVertexArray(r->vao[geom_stream_of(p)]);
+    gl->BindVertexArray(r->vao[p == PROG_RESOLVE ? GEOM_S_STROKE : geom_stream_of((GeomProg)p)]);
     gl->Uniform2f(r->locs[p].viewport, (float)dl->width, (float)dl->height);
     gl->Uniform2f(r->locs[p].atlas_size, (float)r->atlas.width, (float)r->atlas.height);
 }
@@ -548,21 +575,54 @@ static void run_commands(Renderer *r, const DrawList *dl)
     for (int i = 0; i < r->frame.n_cmds; i++) {
         const GeomCmd *c = &r->frame.cmds[i];
         if ((int)c->prog != prog) {
-            use_program(r, dl, c->prog);
+            use_program(r, dl, (int)c->prog);
             prog = (int)c->prog;
         }
         set_clip(r, dl, c->clip);
-        if (geom_stream_of(c->prog) == GEOM_S_STROKE)
-            draw_stroke(r, c);
-        else
+        if (geom_stream_of(c->prog) != GEOM_S_STROKE) {
             draw_quads(&r->gl, c->first_quad, c->n_quads);
+        } else if (r->alpha_path) {
+            draw_stroke_alpha(r, dl, c);
+            prog = PROG_RESOLVE;
+        } else {
+            draw_stroke_depth(r, c);
+        }
     }
     r->gl.BindVertexArray(0);
     r->gl.UseProgram(0);
 }
 
-/* glReadPixels into the bottom-up scratch buffer, then the one flip into out. */
-static int read_back(Renderer *r, Image *out)
+/* The premultiplied-to-straight table: round(v * 255 / a), capped at 255; alpha 0 gives 0. */
+static uint8_t *make_unpremul_table(void)
+{
+    uint8_t *t = malloc(256 * 256);
+    if (!t)
+        return NULL;
+    for (unsigned a = 0; a < 256; a++)
+        for (unsigned v = 0; v < 256; v++) {
+            unsigned s = a ? (v * 255u + a / 2) / a : 0u;
+            t[a * 256 + v] = (uint8_t)(s > 255u ? 255u : s);
+        }
+    return t;
+}
+
+/* Premultiplied to straight alpha, in place. */
+static void unpremultiply(const uint8_t *table, Image *im)
+{
+    for (int y = 0; y < im->height; y++) {
+        uint8_t *p = image_row(im, y);
+        for (int x = 0; x < im->width; x++, p += 4) {
+            const uint8_t *t = table + 256 * (unsigned)p[3];
+            p[0] = t[p[0]];
+            p[1] = t[p[1]];
+            p[2] = t[p[2]];
+        }
+    }
+}
+
+/* glReadPixels into the bottom-up scratch buffer, then the one flip into out (and back to
+ * straight alpha where the frame was not opaque). */
+static int read_back(Renderer *r, Image *out, int premultiplied)
 {
     size_t need = (size_t)out->width * (size_t)out->height * 4;
     if (need > r->readback_cap) {
@@ -578,6 +638,13 @@ static int read_back(Renderer *r, Image *out)
     r->gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
     r->gl.ReadPixels(0, 0, out->width, out->height, GL_RGBA, GL_UNSIGNED_BYTE, r->readback);
     image_copy_flipped_from_bottom_up(out, r->readback);
+    if (premultiplied) {
+        if (!r->unpremul && !(r->unpremul = make_unpremul_table())) {
+            snprintf(r->err, sizeof r->err, "render: out of memory for the alpha table");
+            return -ENOMEM;
+        }
+        unpremultiply(r->unpremul, out);
+    }
     return 0;
 }
 
@@ -616,7 +683,7 @@ int renderer_draw(Renderer *r, const DrawList *dl, Image *out)
         return rc;
     begin_frame(r, dl);
     run_commands(r, dl);
-    rc = read_back(r, out);
+    rc = read_back(r, out, dl->background.a < 1.0f);
     GLenum e = r->gl.GetError();
     if (rc == 0 && e != GL_NO_ERROR) {
         snprintf(r->err, sizeof r->err, "render: GL error 0x%x", (unsigned)e);

@@ -1,6 +1,6 @@
 /* shader.c - reading, assembling, compiling and linking the GLSL program variants.
- * Sources are passed to the driver as separate strings with #line marks, so a log line "2:14"
- * means line 14 of the body file and "1:14" line 14 of header.glsl. */
+ * Sources go to the driver as separate strings with #line marks, so log line numbers count from
+ * 1 in header.glsl and again in the body file (source string 1 and 2; Mesa prints 0 for both). */
 #include "render/shader.h"
 
 #include <errno.h>

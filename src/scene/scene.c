@@ -262,6 +262,42 @@ static int load_initial(Loader *L)
     return 0;
 }
 
+/* "file:line: [system] beta: beta = 95 deg is out of range [-85.9, 85.9] deg" */
+static int range_error(Loader *L, Scope *sc, const SysParam *sp, double v)
+{
+    int ang = !strcmp(sp->unit, "rad");
+    double k = ang ? 180 / 3.14159265358979323846 : 1;
+    snprintf(L->err, L->errsz, "%s: %s = %g%s is out of range [%g, %g]%s",
+             scope_where(sc, sp->name), sp->name, v * k, ang ? " deg" : "", sp->min * k,
+             sp->max * k, ang ? " deg" : "");
+    return -ERANGE;
+}
+
+/* Evaluate every system parameter (range-checked) and every [params] name once in the base
+ * scope, so a bad value is reported at its own line even when nothing uses it. */
+static int check_definitions(Loader *L)
+{
+    const SystemClass *sys = L->s->sys;
+    for (int i = 0; i < sys->n_param; i++) {
+        const SysParam *sp = &sys->params[i];
+        double v;
+        int rc = scope_get(L->s->scope, sp->name, &v, L->err, L->errsz);
+        if (rc < 0)
+            return rc;
+        if (v < sp->min || v > sp->max)
+            return range_error(L, L->s->scope, sp, v);
+    }
+    int sec = ini_find_section(&L->ini, "params");
+    for (int i = 0; sec >= 0 && i < L->ini.n_entries; i++) {
+        double v;
+        IniEntry *e = &L->ini.entries[i];
+        int rc = e->section == sec ? scope_get(L->s->scope, e->key, &v, L->err, L->errsz) : 0;
+        if (rc < 0)
+            return rc;
+    }
+    return 0;
+}
+
 /* --- [integrator], [time] ------------------------------------------------------------------ */
 
 static int load_integrator(Loader *L)
@@ -454,14 +490,8 @@ static int member_params(Loader *L, SceneMember *m)
         if (rc < 0)
             return rc;
         double v = m->params[i];
-        if (v < sp->min || v > sp->max) {
-            int ang = !strcmp(sp->unit, "rad");
-            double k = ang ? 180 / 3.14159265358979323846 : 1;
-            snprintf(L->err, L->errsz, "%s: %s = %g%s is out of range [%g, %g]%s",
-                     scope_where(m->scope, sp->name), sp->name, v * k, ang ? " deg" : "",
-                     sp->min * k, sp->max * k, ang ? " deg" : "");
-            return -ERANGE;
-        }
+        if (v < sp->min || v > sp->max)
+            return range_error(L, m->scope, sp, v);
     }
     if (system_check_params(sys, m->params, msg, sizeof msg) < 0) {
         snprintf(L->err, L->errsz, "%s: %s", L->ini.path, msg);
@@ -651,6 +681,8 @@ static int panel_families(Loader *L, int sec, ScenePanel *p)
         return 0;
     char items[SCENE_MAX_FAMILIES + 1][VALUES_ITEM_MAX];
     int n = values_split(e->value, items, SCENE_MAX_FAMILIES);
+    if (n < 0)
+        return fail(L, e, "more than %d families", SCENE_MAX_FAMILIES);
     p->families_mask = 0;
     for (int i = 0; i < n; i++) {
         int f = -1;
@@ -745,6 +777,10 @@ static int load_panel(Loader *L, int sec)
     if (!rc) rc = opt_bool(L, sec, "path", &p->show_path);
     if (!rc) rc = opt_num(L, sec, "trail", &trail);
     if (!rc) rc = opt_num(L, sec, "body_radius", &body);
+    if (!rc) rc = opt_num(L, sec, "scalebar", &p->scalebar);
+    if (!rc) rc = opt_text(L, sec, "scalebar_label", p->scalebar_label, sizeof p->scalebar_label);
+    if (!rc && p->scalebar < 0)
+        return fail(L, take(L, sec, "scalebar"), "scalebar must not be negative");
     if (!rc) rc = load_panel_axes(L, sec, p);
     if (!rc) rc = panel_families(L, sec, p);
     if (rc)
@@ -889,6 +925,32 @@ static int load_decorations(Loader *L)
     return 0;
 }
 
+/* Titles and axis labels may hold {expr} fields: evaluate them with the first run's values. */
+static int format_titles(Loader *L)
+{
+    Scene *s = L->s;
+    char *texts[1 + 3 * SCENE_MAX_PANELS];
+    size_t sizes[1 + 3 * SCENE_MAX_PANELS];
+    int n = 0;
+    texts[n] = s->title, sizes[n++] = sizeof s->title;
+    for (int i = 0; i < s->n_panels; i++) {
+        ScenePanel *p = &s->panels[i];
+        texts[n] = p->title, sizes[n++] = sizeof p->title;
+        texts[n] = p->xlabel, sizes[n++] = sizeof p->xlabel;
+        texts[n] = p->ylabel, sizes[n++] = sizeof p->ylabel;
+    }
+    for (int i = 0; i < n; i++) {
+        char out[256], tmpl[256];
+        snprintf(tmpl, sizeof tmpl, "%s", texts[i]);
+        int rc = scene_format(s->members[0].scope, tmpl, L->ini.path, out, sizes[i], L->err,
+                              L->errsz);
+        if (rc < 0)
+            return rc;
+        snprintf(texts[i], sizes[i], "%s", out);
+    }
+    return 0;
+}
+
 /* --- unknown keys, overrides, the public entry points --------------------------------------- */
 
 static int check_unknown(Loader *L)
@@ -990,11 +1052,13 @@ int scene_load(Scene **out, const char *path, const char *const *overrides, int 
     if (!rc) rc = load_system(&L);
     if (!rc) rc = load_params(&L);
     if (!rc) rc = load_initial(&L);
+    if (!rc) rc = check_definitions(&L);
     if (!rc) rc = load_integrator(&L);
     if (!rc) rc = load_time(&L);
     if (!rc) rc = load_families(&L);
     if (!rc) rc = load_panels(&L);
     if (!rc) rc = load_decorations(&L);
+    if (!rc) rc = format_titles(&L);
     if (!rc) rc = check_unknown(&L);
     ini_free(&L.ini);
     if (rc < 0) {

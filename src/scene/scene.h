@@ -76,6 +76,8 @@ typedef struct ScenePanel {
     double trail;                   /* world: trail length in simulated seconds, 0 = whole path */
     int show_path;                  /* world: draw each member's whole path faintly */
     float body_radius;              /* world: body disc radius in design px, default 7 */
+    double scalebar;                /* world: length of a scale bar in data units, 0 = none */
+    char scalebar_label[64];        /* its label, e.g. "1 m" */
     int families_mask;              /* bit f set: family f is drawn in this panel */
 } ScenePanel;
 

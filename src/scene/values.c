@@ -74,7 +74,7 @@ int values_color(const char *s, Color *c)
             *c = from_rgb(named[i].rgb, 1);
             return 0;
         }
-    if ((s[0] == 'C' || s[0] == 'c') && isdigit((unsigned char)s[1]) && !s[2]) {
+    if ((s[0] == 'C' || s[0] == 'c') && s[1] >= '0' && s[1] <= '7' && !s[2]) {
         *c = values_palette(s[1] - '0');
         return 0;
     }
@@ -103,25 +103,25 @@ int values_bool(const char *s)
 
 int values_anchor(const char *s, int *anchor)
 {
-    char a[32] = "", b[32] = "";
-    int n = sscanf(s, "%31s %31s", a, b);
+    char w[2][32] = {"", ""};
+    int n = sscanf(s, "%31s %31s", w[0], w[1]);
     if (n < 1)
         return -1;
-    int h = ANCHOR_LEFT, v = ANCHOR_TOP;
+    int h = -1, v = -1, center = 0;
     for (int k = 0; k < n; k++) {
-        const char *w = k ? b : a;
-        if (!strcmp(w, "left")) h = ANCHOR_LEFT;
-        else if (!strcmp(w, "right")) h = ANCHOR_RIGHT;
-        else if (!strcmp(w, "top")) v = ANCHOR_TOP;
-        else if (!strcmp(w, "bottom")) v = ANCHOR_BOTTOM;
-        else if (!strcmp(w, "baseline")) v = ANCHOR_BASELINE;
-        else if (!strcmp(w, "center")) {
-            if (n == 1) h = ANCHOR_HCENTER, v = ANCHOR_VCENTER;
-            else if (k == 0) h = ANCHOR_HCENTER;
-            else v = ANCHOR_VCENTER;
-        } else
-            return -1;
+        if (!strcmp(w[k], "left")) h = ANCHOR_LEFT;
+        else if (!strcmp(w[k], "right")) h = ANCHOR_RIGHT;
+        else if (!strcmp(w[k], "top")) v = ANCHOR_TOP;
+        else if (!strcmp(w[k], "bottom")) v = ANCHOR_BOTTOM;
+        else if (!strcmp(w[k], "baseline")) v = ANCHOR_BASELINE;
+        else if (!strcmp(w[k], "center")) center = 1;
+        else return -1;
     }
+    /* an axis nobody named is centred when "center" was said, else left / top */
+    if (h < 0)
+        h = center ? ANCHOR_HCENTER : ANCHOR_LEFT;
+    if (v < 0)
+        v = center ? ANCHOR_VCENTER : ANCHOR_TOP;
     *anchor = h | v;
     return 0;
 }

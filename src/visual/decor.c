@@ -78,12 +78,13 @@ static void kepler_draw(const Figure *f, const PanelState *p, double t, int laye
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, MUTED, -1);
         drawlist_disc(dl, peri, 2.5f * u, MUTED, MUTED, 0, -1);
         drawlist_disc(dl, apo, 2.5f * u, MUTED, MUTED, 0, -1);
+        /* apsis names inside the orbit, above the major axis */
         int right = peri.x >= apo.x;
-        drawlist_text(dl, "periapsis", (Vec2){peri.x + (right ? 1 : -1) * 6 * u, peri.y - 4 * u},
-                      fs, (right ? ANCHOR_LEFT : ANCHOR_RIGHT) | ANCHOR_BOTTOM, FONT_REGULAR, 0,
-                      MUTED, -1);
-        drawlist_text(dl, "apoapsis", (Vec2){apo.x + (right ? -1 : 1) * 6 * u, apo.y - 4 * u},
+        drawlist_text(dl, "periapsis", (Vec2){peri.x + (right ? -1 : 1) * 6 * u, peri.y - 5 * u},
                       fs, (right ? ANCHOR_RIGHT : ANCHOR_LEFT) | ANCHOR_BOTTOM, FONT_REGULAR, 0,
+                      MUTED, -1);
+        drawlist_text(dl, "apoapsis", (Vec2){apo.x + (right ? 1 : -1) * 6 * u, apo.y - 5 * u},
+                      fs, (right ? ANCHOR_LEFT : ANCHOR_RIGHT) | ANCHOR_BOTTOM, FONT_REGULAR, 0,
                       MUTED, -1);
     }
     drawlist_disc(dl, sun, 10 * u, (Color){0.95f, 0.68f, 0.05f, 1}, (Color){0.75f, 0.45f, 0, 1},
@@ -170,7 +171,7 @@ static void foucault_draw(const Figure *f, const PanelState *p, double t, int la
         /* the sense of precession: clockwise seen from above in the northern hemisphere */
         double lat = param(f, 0, "lat");
         float r = 16 * u;
-        Vec2 c = {p->axes.x0 + 28 * u, p->axes.y1 - 30 * u};
+        Vec2 c = {p->axes.x0 + 24 * u, p->axes.y0 + 22 * u};
         double a0 = lat >= 0 ? 2.4 : 0.7, a1 = lat >= 0 ? 0.7 : 2.4;
         arc(dl, c, r, a0, a1, stroke(MUTED, 1.5f * u, -1));
         Vec2 tip = {c.x + r * (float)cos(a1), c.y - r * (float)sin(a1)};

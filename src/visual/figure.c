@@ -142,7 +142,7 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
         env_set_state(&v, mem->params, s->t0, mem->y0, 1);
         for (int i = 0; i < r->n + stop; i++) {
             int last = i == r->n;
-            const SimEvent *ev = &r->events[r->n_events - 1];
+            const SimEvent *ev = stop ? &r->events[r->n_events - 1] : NULL;
             double t = last ? ev->t : r->t[i];
             env_set_state(&v, mem->params, t, last ? ev->y : r->y + (size_t)i * r->n_state, 0);
             out->t[i] = t;
@@ -158,11 +158,11 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
         for (int k = 0; k < r->n_events; k++) {
             env_set_state(&v, mem->params, r->events[k].t, r->events[k].y, 0);
             out->ev_x[k] = expr_eval(ex, v.slots);
+            out->ev_y[k] = expr_eval(ey, v.slots);
             if (sp->has_xwrap)
                 out->ev_x[k] = wrap(out->ev_x[k], sp->xwrap);
             if (sp->has_ywrap)
                 out->ev_y[k] = wrap(out->ev_y[k], sp->ywrap);
-            out->ev_y[k] = expr_eval(ey, v.slots);
             out->ev_t[k] = r->events[k].t;
             out->ev_which[k] = r->events[k].which;
         }
@@ -288,6 +288,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
 {
     const Scene *s = f->s;
     drawlist_clear(dl);
+    t = fmax(s->t0, fmin(t, s->t1));
     dl->width = f->width, dl->height = f->height;
     dl->background = s->background;
     for (int i = 0; i < f->n_panels; i++) {

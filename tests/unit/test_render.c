@@ -160,6 +160,46 @@ static void test_join(Renderer *r)
     drawlist_free(&dl);
 }
 
+/* On a transparent background polylines take the depth path and the output is straight alpha:
+ * the same join and ring checks on the alpha channel, and 300 polylines (stencil wrap). */
+static void test_transparent(Renderer *r)
+{
+    DrawList dl;
+    drawlist_init(&dl, 200, 100, (Color){0, 0, 0, 0});
+    Color half = {0, 0, 1, 0.5f};
+    Vec2 v[3] = {{110, 80}, {150, 20}, {190, 80}};
+    drawlist_polyline(&dl, v, NULL, 3, stroke(half, 6));
+    Vec2 ring[200];
+    for (int i = 0; i < 200; i++)
+        ring[i] = (Vec2){40 + 25 * cosf(0.0314159f * i), 50 + 25 * sinf(0.0314159f * i)};
+    drawlist_polyline(&dl, ring, NULL, 200, stroke(half, 8));
+    for (int i = 0; i < 300; i++) { /* short translucent ticks along the bottom */
+        Vec2 t[3] = {{60 + 0.3f * i, 92}, {61 + 0.3f * i, 96}, {60 + 0.3f * i, 98}};
+        drawlist_polyline(&dl, t, NULL, 3, stroke((Color){1, 0, 0, 0.02f}, 2));
+    }
+    Image im;
+    CHECK("transparent: draw", draw(r, &dl, &im) == 0);
+    const uint8_t *mid = px(&im, 130, 50), *join = px(&im, 150, 22);
+    CHECK("transparent: straight alpha colour", mid[0] == 0 && mid[1] == 0 && mid[2] == 255);
+    CHECK_NEAR("transparent: alpha 0.5", mid[3], 127.5, 1);
+    CHECK("transparent: join pixel same as mid-segment", !memcmp(mid, join, 4));
+    CHECK("transparent: overlap same as mid-segment", !memcmp(mid, px(&im, 150, 24), 4));
+    CHECK("transparent: untouched pixels stay 0", !memcmp(px(&im, 5, 5), "\0\0\0\0", 4));
+    int lo = 255, hi = 0;
+    for (int y = 20; y < 80; y++)
+        for (int x = 10; x < 70; x++)
+            if (fabsf(hypotf(x + 0.5f - 40, y + 0.5f - 50) - 25) < 3.0f) {
+                lo = px(&im, x, y)[3] < lo ? px(&im, x, y)[3] : lo;
+                hi = px(&im, x, y)[3] > hi ? px(&im, x, y)[3] : hi;
+            }
+    CHECK("transparent: dense ring alpha uniform", hi - lo <= 1 && lo >= 127);
+    /* 300 polylines of alpha 0.02 overlap at x = 100: 1 - 0.98^n with n about 1 / 0.3 * 2 */
+    CHECK("transparent: 300 polylines (stencil wraps) all drawn", px(&im, 100, 95)[3] > 10 &&
+                                                                      px(&im, 145, 95)[3] > 0);
+    image_free(&im);
+    drawlist_free(&dl);
+}
+
 /* Per-point alpha fades a trail; lines under 1 px keep 1 px with alpha scaled by width. */
 static void test_alpha_and_thin(Renderer *r)
 {
@@ -247,6 +287,16 @@ static void test_text(Renderer *r, Font *font)
                                                  b[3] <= 50 + lay.descent + 1);
     CHECK("text: ink reaches the box top and bottom", b[1] <= 50 - lay.ascent + 1 &&
                                                           b[3] >= 50 + lay.descent - 1);
+    image_free(&im);
+    /* centred both ways: the ink box's middle sits on the anchor */
+    drawlist_clear(&dl);
+    drawlist_text(&dl, "Fy", (Vec2){100, 50}, 20, ANCHOR_HCENTER | ANCHOR_VCENTER, FONT_REGULAR,
+                  0, BLACK, -1);
+    CHECK("text centred: draw", draw(r, &dl, &im) == 0);
+    ink_box(&im, b);
+    /* ink vs advance box: side bearings of 'F' and 'y' are about 1-2 px at 20 px */
+    CHECK_NEAR("text centred: ink centre x", 0.5 * (b[0] + b[2] + 1), 100, 2.0);
+    CHECK_NEAR("text centred: ink centre y", 0.5 * (b[1] + b[3] + 1), 50, 1.0);
     image_free(&im);
     /* the same label rotated 90 degrees about a TOP|RIGHT anchor: reads upward */
     drawlist_clear(&dl);
@@ -343,6 +393,33 @@ static void test_determinism_and_resize(Renderer *r)
     drawlist_free(&dl);
 }
 
+/* A second renderer on the same backend, alive at the same time, draws the same bytes. */
+static void test_two_renderers(Renderer *r, const char *backend, Font *font)
+{
+    char err[512];
+    Renderer *r2 = NULL;
+    RendererConfig cfg = {.backend = backend, .font = font};
+    CHECK("two renderers: create second", renderer_create(&r2, &cfg, err, sizeof err) == 0);
+    if (!r2) {
+        printf("      %s\n", err);
+        return;
+    }
+    DrawList dl;
+    sample_figure(&dl, 320, 180, 4, 200);
+    Image a, b, c;
+    int ok = draw(r, &dl, &a) == 0 && draw(r2, &dl, &b) == 0 && draw(r, &dl, &c) == 0;
+    CHECK("two renderers: both draw", ok);
+    CHECK("two renderers: same pixels", ok && !memcmp(a.rgba, b.rgba, (size_t)a.stride * a.height) &&
+                                            !memcmp(a.rgba, c.rgba, (size_t)a.stride * a.height));
+    renderer_destroy(&r2);
+    image_free(&a);
+    image_free(&b);
+    image_free(&c);
+    CHECK("two renderers: first still draws after the second is gone", draw(r, &dl, &a) == 0);
+    image_free(&a);
+    drawlist_free(&dl);
+}
+
 static double now_ms(void)
 {
     struct timespec ts;
@@ -357,14 +434,23 @@ static void bench(Renderer *r)
     sample_figure(&dl, 1280, 720, 20, 500);
     Image im;
     int ok = draw(r, &dl, &im) == 0;
-    double t0 = now_ms();
-    int n = 20;
-    for (int i = 0; i < n && ok; i++)
+    /* wall time per frame: the minimum shows the cost on a quiet machine, the median the rest */
+    enum { N = 15 };
+    double ms[N];
+    int n = strstr(renderer_fingerprint(r), "softpipe") ? 2 : N; /* softpipe is ~20x slower */
+    for (int i = 0; i < n && ok; i++) {
+        double t0 = now_ms();
         ok = renderer_draw(r, &dl, &im) == 0;
-    double ms = (now_ms() - t0) / n;
+        ms[i] = now_ms() - t0;
+        for (int j = i; j > 0 && ms[j] < ms[j - 1]; j--) {
+            double t = ms[j];
+            ms[j] = ms[j - 1];
+            ms[j - 1] = t;
+        }
+    }
     CHECK("bench: 1280x720 frames draw", ok);
-    printf("      1280x720, %d items, %d points: %.2f ms per frame (draw + readback)\n",
-           dl.n_items, dl.n_pts, ms);
+    printf("      1280x720, %d items, %d points: min %.2f ms, median %.2f ms per frame "
+           "(draw + readback)\n", dl.n_items, dl.n_pts, ms[0], ms[n / 2]);
     image_free(&im);
     drawlist_free(&dl);
 }
@@ -418,10 +504,12 @@ int main(int argc, char **argv)
     test_clip(r);
     test_dash(r);
     test_join(r);
+    test_transparent(r);
     test_alpha_and_thin(r);
     test_shapes(r);
     test_text(r, font);
     test_determinism_and_resize(r);
+    test_two_renderers(r, backend, font);
     bench(r);
     const char *png = getenv("MECHANIM_RENDER_PNG");
     if (png && png[0])

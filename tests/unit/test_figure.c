@@ -1,0 +1,362 @@
+/* test_figure.c - the visual stage (src/visual/figure.c and its painters) on shipped scenes:
+ * limits and labels fixed over an animation, still figures differing from frames only by the
+ * moving markers, geometry inside the image, phase-portrait wrap breaks, determinism, and
+ * labels that the font accepts. No GL: everything is checked on the draw list. */
+#include "check.h"
+#include "pipeline/runs.h"
+#include "scene/scene.h"
+#include "text/font.h"
+#include "visual/figure.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#ifndef MECHANIM_ROOT
+#define MECHANIM_ROOT "."
+#endif
+
+#define W 640
+#define H 360
+
+/* A scene with its runs and prepared figure. */
+typedef struct Fixture {
+    Scene *s;
+    SceneRuns runs;
+    Figure *fig;
+} Fixture;
+
+static Font *font;
+
+static int fixture_open(Fixture *fx, const char *path, const double *times, int n_times)
+{
+    char err[512] = "";
+    memset(fx, 0, sizeof *fx);
+    int rc = scene_load(&fx->s, path, NULL, 0, err, sizeof err);
+    if (!rc) rc = runs_simulate(fx->s, times, n_times, &fx->runs, err, sizeof err);
+    if (!rc) rc = figure_prepare(&fx->fig, fx->s, fx->runs.r, font, W, H, err, sizeof err);
+    if (rc)
+        printf("      %s: %s\n", path, err);
+    return rc;
+}
+
+static void fixture_close(Fixture *fx)
+{
+    figure_free(&fx->fig);
+    runs_free(&fx->runs);
+    scene_free(&fx->s);
+}
+
+static int frame(const Fixture *fx, double t, int still, DrawList *dl)
+{
+    drawlist_init(dl, 1, 1, (Color){0, 0, 0, 1});
+    return figure_frame(fx->fig, t, still, dl);
+}
+
+/* ---- comparisons of draw lists ------------------------------------------------------------- */
+
+static const char *text_of(const DrawList *dl, const DrawItem *it)
+{
+    return dl->text + it->text_off;
+}
+
+/* Items a and b are the same picture element (points and text compared by content). */
+static int item_equal(const DrawList *da, const DrawItem *a, const DrawList *db,
+                      const DrawItem *b)
+{
+    if (a->kind != b->kind || a->clip != b->clip || a->count != b->count ||
+        memcmp(&a->color, &b->color, sizeof a->color) || a->width != b->width ||
+        a->center.x != b->center.x || a->center.y != b->center.y || a->radius != b->radius ||
+        a->size != b->size || a->anchor != b->anchor || a->font != b->font ||
+        a->angle != b->angle || (a->alpha_first < 0) != (b->alpha_first < 0))
+        return 0;
+    if (a->kind == DRAW_TEXT)
+        return !strcmp(text_of(da, a), text_of(db, b));
+    if (a->count && memcmp(da->pts + a->first, db->pts + b->first, (size_t)a->count * sizeof(Vec2)))
+        return 0;
+    return 1;
+}
+
+typedef int (*ItemFilter)(const DrawItem *it);
+static int is_text(const DrawItem *it) { return it->kind == DRAW_TEXT; }
+static int is_unclipped(const DrawItem *it) { return it->clip < 0; }
+static int is_not_disc(const DrawItem *it) { return it->kind != DRAW_DISC; }
+
+/* The items of a and b that pass `keep` are equal, in order; the count kept goes to *n. */
+static int filtered_equal(const DrawList *a, const DrawList *b, ItemFilter keep, int *n)
+{
+    int i = 0, j = 0, kept = 0;
+    for (;;) {
+        while (i < a->n_items && !keep(&a->items[i]))
+            i++;
+        while (j < b->n_items && !keep(&b->items[j]))
+            j++;
+        if (i == a->n_items || j == b->n_items)
+            break;
+        if (!item_equal(a, &a->items[i], b, &b->items[j])) {
+            printf("      item %d differs from item %d\n", i, j);
+            return 0;
+        }
+        i++, j++, kept++;
+    }
+    if (n)
+        *n = kept;
+    return i == a->n_items && j == b->n_items;
+}
+
+static int count_kind(const DrawList *dl, DrawKind k)
+{
+    int n = 0;
+    for (int i = 0; i < dl->n_items; i++)
+        n += dl->items[i].kind == k;
+    return n;
+}
+
+/* Is p inside r (with tol px of slack)? */
+static int inside(Vec2 p, Rect r, float tol)
+{
+    return p.x >= r.x0 - tol && p.x <= r.x1 + tol && p.y >= r.y0 - tol && p.y <= r.y1 + tol;
+}
+
+/* Every point of every stroke/polygon, and every disc centre, lies in its clip rectangle (or in
+ * the image when unclipped); text anchors lie in the image. */
+static int geometry_inside(const DrawList *dl)
+{
+    const Rect image = {0, 0, (float)dl->width, (float)dl->height};
+    int bad = 0;
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->clip >= dl->n_clips) {
+            printf("      item %d: clip %d of %d\n", i, it->clip, dl->n_clips);
+            return 0;
+        }
+        Rect r = it->clip >= 0 ? dl->clips[it->clip] : image;
+        /* 1 px: strokes are centred on whole-pixel + 0.5 edges of the axes frame */
+        const float tol = 1.0f;
+        if (it->kind == DRAW_DISC || it->kind == DRAW_TEXT) {
+            if (!inside(it->center, it->kind == DRAW_TEXT ? image : r, tol)) {
+                if (bad++ < 3)
+                    printf("      item %d (%s): anchor (%.1f, %.1f) outside\n", i,
+                           it->kind == DRAW_TEXT ? text_of(dl, it) : "disc", it->center.x,
+                           it->center.y);
+            }
+            continue;
+        }
+        for (int k = 0; k < it->count; k++) {
+            Vec2 p = dl->pts[it->first + k];
+            if (!inside(p, r, tol) || !isfinite(p.x) || !isfinite(p.y)) {
+                if (bad++ < 3)
+                    printf("      item %d point %d (%.1f, %.1f) outside clip %d\n", i, k, p.x,
+                           p.y, it->clip);
+                break;
+            }
+        }
+    }
+    return bad == 0;
+}
+
+/* Every text item lays out with the font. */
+static int texts_lay_out(const DrawList *dl)
+{
+    int n = 0;
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->kind != DRAW_TEXT)
+            continue;
+        TextLayout l;
+        if (font_layout(font, text_of(dl, it), it->size, it->font, &l) != 0) {
+            printf("      label \"%s\" does not lay out\n", text_of(dl, it));
+            return 0;
+        }
+        font_layout_free(&l);
+        n++;
+    }
+    return n > 0;
+}
+
+/* ---- the scenes ---------------------------------------------------------------------------- */
+
+/* Checks every scene gets: two frames, a still, bounds, labels, determinism. */
+static void common_checks(const char *tag, const char *path, const Fixture *fx, double ta,
+                          double tb, int markers)
+{
+    char name[160];
+    DrawList a, b, still, again;
+    int rc = frame(fx, ta, 0, &a);
+    rc |= frame(fx, tb, 0, &b);
+    rc |= frame(fx, tb, 1, &still);
+    snprintf(name, sizeof name, "%s: frames build", tag);
+    CHECK(name, rc == 0 && a.width == W && a.height == H && a.n_items > 0);
+
+    snprintf(name, sizeof name, "%s: frames at t=%g and t=%g differ", tag, ta, tb);
+    CHECK(name, drawlist_digest(&a) != drawlist_digest(&b));
+    int n_text = 0, n_static = 0;
+    snprintf(name, sizeof name, "%s: the same text items at both times (fixed limits, ticks)", tag);
+    CHECK(name, filtered_equal(&a, &b, is_text, &n_text) && n_text > 0);
+    snprintf(name, sizeof name, "%s: unclipped items (axes, ticks, decorations) identical", tag);
+    CHECK(name, filtered_equal(&a, &b, is_unclipped, &n_static) && n_static > n_text);
+
+    int n_rest = 0;
+    snprintf(name, sizeof name, "%s: still and frame differ only in discs", tag);
+    CHECK(name, filtered_equal(&b, &still, is_not_disc, &n_rest) && n_rest > 0);
+    snprintf(name, sizeof name, "%s: the frame has %d more disc(s) (moving markers)", tag,
+             markers);
+    CHECK(name, count_kind(&b, DRAW_DISC) - count_kind(&still, DRAW_DISC) == markers);
+    if (count_kind(&b, DRAW_DISC) - count_kind(&still, DRAW_DISC) != markers)
+        printf("      discs: frame %d, still %d\n", count_kind(&b, DRAW_DISC),
+               count_kind(&still, DRAW_DISC));
+
+    snprintf(name, sizeof name, "%s: geometry inside the image and clip rects (t=%g)", tag, ta);
+    CHECK(name, geometry_inside(&a));
+    snprintf(name, sizeof name, "%s: geometry inside the image and clip rects (still)", tag);
+    CHECK(name, geometry_inside(&still));
+    snprintf(name, sizeof name, "%s: every label lays out with the font", tag);
+    CHECK(name, texts_lay_out(&a) && texts_lay_out(&still));
+
+    /* the same frame twice from one figure, then from a freshly built pipeline */
+    frame(fx, ta, 0, &again);
+    snprintf(name, sizeof name, "%s: the same frame twice has one digest", tag);
+    CHECK(name, drawlist_digest(&again) == drawlist_digest(&a));
+    drawlist_free(&again);
+    Fixture fy;
+    double times[2] = {ta, tb};
+    int ok = fixture_open(&fy, path, times, 2) == 0 && frame(&fy, ta, 0, &again) == 0;
+    snprintf(name, sizeof name, "%s: a rebuilt pipeline gives the same digest (determinism)", tag);
+    CHECK(name, ok && drawlist_digest(&again) == drawlist_digest(&a));
+    drawlist_free(&again);
+    fixture_close(&fy);
+
+    drawlist_free(&a);
+    drawlist_free(&b);
+    drawlist_free(&still);
+}
+
+static void test_kepler(void)
+{
+    const char *path = MECHANIM_ROOT "/scenes/kepler_orbit.scene";
+    double times[2] = {0.37, 2.9};
+    Fixture fx;
+    if (!CHECK("kepler: load, simulate, prepare", fixture_open(&fx, path, times, 2) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    /* one plot marker (the energy panel); the world panel's body is drawn in stills too */
+    common_checks("kepler", path, &fx, times[0], times[1], 1);
+
+    /* t is clamped to the runs: a time past the end shows the end */
+    DrawList end, past;
+    frame(&fx, fx.s->t1, 0, &end);
+    frame(&fx, fx.s->t1 + 0.5, 0, &past);
+    CHECK("kepler: a time past t1 draws the frame at t1 (clamped)",
+          drawlist_digest(&end) == drawlist_digest(&past));
+    drawlist_free(&end);
+    drawlist_free(&past);
+
+    /* the figure is scaled: a 2x larger canvas doubles the text sizes */
+    Figure *big = NULL;
+    char err[256];
+    DrawList small, large;
+    frame(&fx, 1.0, 1, &small);
+    int rc = figure_prepare(&big, fx.s, fx.runs.r, font, 2 * W, 2 * H, err, sizeof err);
+    drawlist_init(&large, 1, 1, (Color){0, 0, 0, 1});
+    if (rc == 0)
+        figure_frame(big, 1.0, 1, &large);
+    int ok = rc == 0 && large.width == 2 * W && count_kind(&small, DRAW_TEXT) > 0;
+    for (int i = 0, j = 0; ok && i < small.n_items; i++) {
+        if (small.items[i].kind != DRAW_TEXT)
+            continue;
+        while (j < large.n_items && large.items[j].kind != DRAW_TEXT)
+            j++;
+        ok = j < large.n_items && fabsf(large.items[j].size - 2 * small.items[i].size) < 1e-3f;
+        j++;
+    }
+    CHECK("kepler: text scales with the canvas", ok);
+    drawlist_free(&small);
+    drawlist_free(&large);
+    figure_free(&big);
+    CHECK("figure_free: NULLs the pointer", big == NULL);
+    fixture_close(&fx);
+}
+
+static void test_pendulum(void)
+{
+    const char *path = MECHANIM_ROOT "/scenes/pendulum_phase.scene";
+    double times[2] = {0.8, 4.2};
+    Fixture fx;
+    if (!CHECK("pendulum: load, simulate, prepare", fixture_open(&fx, path, times, 2) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    /* every one of the 12 members has marker = yes in the plot */
+    common_checks("pendulum", path, &fx, times[0], times[1], fx.s->n_members);
+
+    /* the theta axis wraps into [-pi, pi): curves break instead of crossing the plot */
+    DrawList dl;
+    frame(&fx, fx.s->t1, 1, &dl);
+    int n_data = 0, long_segments = 0;
+    for (int i = 0; i < dl.n_items; i++) {
+        const DrawItem *it = &dl.items[i];
+        if (it->kind != DRAW_POLYLINE || it->clip < 0)
+            continue;
+        n_data++;
+        const Rect r = dl.clips[it->clip];
+        for (int k = 1; k < it->count; k++)
+            long_segments += fabsf(dl.pts[it->first + k].x - dl.pts[it->first + k - 1].x) >
+                             0.5f * (r.x1 - r.x0);
+    }
+    CHECK("pendulum: no segment longer than half the plot width (wrap breaks)",
+          long_segments == 0);
+    /* not vacuous: the rotations pass the wrap, so there are more pieces than curves */
+    CHECK("pendulum: rotations are broken into pieces at the wrap",
+          n_data > fx.s->n_members + fx.s->n_overlays);
+    drawlist_free(&dl);
+    fixture_close(&fx);
+}
+
+/* A plot panel with a y wrap and event marks: the landing mark must be wrapped like the curve. */
+static void test_wrapped_events(void)
+{
+    char dir[] = "/tmp/mechanim_test_figure_XXXXXX", path[128];
+    if (!mkdtemp(dir)) {
+        CHECK("wrap+events: mkdtemp", 0);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/wrapped.scene", dir);
+    FILE *fp = fopen(path, "w");
+    if (fp) {
+        fputs("[system]\nname = incline_projectile\nbeta = 20*deg\nu = 20\nalpha = 60*deg\n"
+              "[time]\nt1 = 5\nsamples = 400\n"
+              "[family.shot]\nmark_events = yes\nmarker = no\n"
+              "[panel.h]\nkind = plot\nx = t\ny = y\nywrap = -1, 1\n",
+              fp);
+        fclose(fp);
+    }
+    Fixture fx;
+    int rc = fixture_open(&fx, path, NULL, 0);
+    CHECK("wrap+events: load, simulate, prepare", rc == 0);
+    if (rc == 0) {
+        DrawList dl;
+        frame(&fx, fx.s->t1, 1, &dl);
+        int discs = count_kind(&dl, DRAW_DISC);
+        CHECK("wrap+events: the landing is marked", discs == 1 && fx.runs.r[0].stopped);
+        CHECK("wrap+events: the landing mark lies in the plot (wrapped y)", geometry_inside(&dl));
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+    remove(path);
+    rmdir(dir);
+}
+
+int main(void)
+{
+    char err[256];
+    if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
+        printf("      %s\n", err);
+        return check_exit();
+    }
+    test_kepler();
+    test_pendulum();
+    test_wrapped_events();
+    font_close(&font);
+    return check_exit();
+}
