@@ -104,5 +104,5 @@ clean:
 # Record the golden baselines for every renderer the tests use (a deliberate act: commit the
 # result on its own, saying what changed in the pictures and why).
 golden-update: all
-	@for cfg in auto:llvmpipe osmesa:softpipe egl:llvmpipe egl:softpipe; do \
+	@for cfg in osmesa:llvmpipe osmesa:softpipe egl:llvmpipe egl:softpipe; do \
 	  GALLIUM_DRIVER=$${cfg#*:} ./mechanim check --update --backend $${cfg%%:*} || exit 1; done

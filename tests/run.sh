@@ -29,13 +29,21 @@ run() {
     fail=$((fail + f))
 }
 
+# a build without OSMesa (Mesa >= 25.1) tests the EGL backend only, and says so
+if ./mechanim --version | grep -q osmesa; then
+    backends="osmesa egl"
+else
+    backends="egl"
+    echo "note: built without OSMesa: testing the EGL backend only"
+fi
+export MECHANIM_TEST_BACKENDS="$backends"
 for t in "$@"; do
     case "$t" in
     */test_render)
-        run "render (auto, llvmpipe)" "$t"
-        run "render (osmesa, softpipe)" env GALLIUM_DRIVER=softpipe "$t" osmesa
-        run "render (egl, llvmpipe)" "$t" egl
-        run "render (egl, softpipe)" env GALLIUM_DRIVER=softpipe "$t" egl
+        for b in $backends; do
+            run "render ($b, llvmpipe)" env GALLIUM_DRIVER=llvmpipe "$t" "$b"
+            run "render ($b, softpipe)" env GALLIUM_DRIVER=softpipe "$t" "$b"
+        done
         ;;
     *) run "$(basename "$t")" "$t" ;;
     esac

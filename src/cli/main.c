@@ -32,7 +32,11 @@ int main(int argc, char **argv)
         return argc < 2 ? EXIT_ERROR : EXIT_OK;
     }
     if (!strcmp(argv[1], "--version")) {
-        printf("mechanim %s\n", MECHANIM_VERSION);
+#ifdef HAVE_OSMESA
+        printf("mechanim %s (GL backends: osmesa egl)\n", MECHANIM_VERSION);
+#else
+        printf("mechanim %s (GL backends: egl)\n", MECHANIM_VERSION);
+#endif
         return EXIT_OK;
     }
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)

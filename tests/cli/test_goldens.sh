@@ -6,7 +6,9 @@
 
 cp -r tests/golden "$TMP/golden"
 nscenes=$(ls scenes/*.scene | wc -l)
-for cfg in auto:llvmpipe osmesa:softpipe egl:llvmpipe egl:softpipe; do
+configs=""
+for b in ${MECHANIM_TEST_BACKENDS:-osmesa egl}; do configs="$configs $b:llvmpipe $b:softpipe"; done
+for cfg in $configs; do
     backend=${cfg%%:*}
     driver=${cfg#*:}
     GALLIUM_DRIVER=$driver $M check --golden "$TMP/golden" --backend "$backend" > "$TMP/check" 2>&1
