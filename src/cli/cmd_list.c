@@ -84,9 +84,9 @@ int cmd_list(int argc, char **argv)
         return EXIT_OK;
     }
     printf("systems:\n");
-    for (int i = 0; system_table[i]; i++)
-        printf("  %-20s %-6s %s\n", system_table[i]->name, system_table[i]->catalog_id,
-               system_table[i]->doc);
+    const SystemClass *s;
+    for (int i = 0; (s = system_at(i)); i++)
+        printf("  %-20s %-6s %s\n", s->name, s->catalog_id, s->doc);
     print_scenes();
     return EXIT_OK;
 }

@@ -30,10 +30,13 @@ typedef struct Run {
     double *y, *f, *y1, *f1;  /* state and derivative at t and t_new */
     double *g0, *g1, *gd;     /* event functions at t, t_new and a trial point */
     double *yd, *work;        /* dense-output scratch, the method's scratch */
+    double *yd_jump;          /* the state after an event's action */
     double *buf;
     Crossing *cross;          /* ne slots */
     IntegratorControl ctl;
-    long k;                   /* fixed-step methods: index of the current step */
+    long k;                   /* fixed-step methods: index of the current step from tb */
+    double tb;                /* fixed-step methods: start of the step grid (t0 or a restart) */
+    double t_restart;         /* the last (re)start time: crossings at it are not reported */
     long max_steps, attempts;
     double max_step;
     int next;                 /* index of the next sample to take */
@@ -116,7 +119,7 @@ static int run_alloc(Run *R, const double *y0)
 {
     int n = R->n, ne = R->ne;
     int wpv = R->ic->work_per_var > 2 ? R->ic->work_per_var : 2;
-    size_t nd = (size_t)n * (5 + (size_t)wpv) + 3 * (size_t)ne;
+    size_t nd = (size_t)n * (6 + (size_t)wpv) + 3 * (size_t)ne;
     R->buf = calloc(nd ? nd : 1, sizeof *R->buf);
     R->cross = calloc(ne ? (size_t)ne : 1, sizeof *R->cross);
     R->out->t = malloc((R->n_times ? (size_t)R->n_times : 1) * sizeof *R->out->t);
@@ -131,6 +134,7 @@ static int run_alloc(Run *R, const double *y0)
     R->y1 = q, q += n;
     R->f1 = q, q += n;
     R->yd = q, q += n;
+    R->yd_jump = q, q += n;
     R->g0 = q, q += ne;
     R->g1 = q, q += ne;
     R->gd = q, q += ne;
@@ -213,7 +217,7 @@ static int step_fixed(Run *R)
     if (rc)
         return rc;
     R->hs = R->h;
-    R->t_new = R->t0 + (double)(R->k + 1) * R->h;
+    R->t_new = R->tb + (double)(R->k + 1) * R->h;
     R->ic->step(&R->pb, R->t, R->hs, R->y, R->f, R->y1, R->f1, R->work);
     R->out->n_evals += R->ic->evals_per_step;
     R->out->n_steps++;
@@ -345,13 +349,14 @@ nomem:
 static int find_crossings(Run *R)
 {
     const SystemClass *s = R->sys;
-    double t_min = R->t0 + 16.0 * DBL_EPSILON * fmax(fabs(R->t0), R->t_new - R->t0);
+    double t_min = R->t_restart +
+                   16.0 * DBL_EPSILON * fmax(fabs(R->t_restart), R->t_new - R->t_restart);
     int nc = 0;
     for (int i = 0; i < R->ne; i++) {
         if (!is_crossing(s->event_defs[i].direction, R->g0[i], R->g1[i]))
             continue;
         double tt = locate(R, i, R->g0[i], R->g1[i]);
-        if ((R->t == R->t0 && tt <= t_min) || tt > R->t_last)
+        if ((R->t == R->t_restart && tt <= t_min) || tt > R->t_last)
             continue;
         /* Insertion keeps the list sorted; equal times stay in event order. */
         int j = nc++;
@@ -364,24 +369,57 @@ static int find_crossings(Run *R)
     return nc;
 }
 
-/* Events of the current step. Sets *t_stop to the time of the first terminal one, else
- * leaves it. */
-static int run_events(Run *R, double *t_stop)
+/* Events of the current step, in time order. Sets *t_stop to the time of the first terminal
+ * one; or, when the system's apply slot changes the state at an event, *t_jump to its time and
+ * y_jump to the new state (later crossings of the step are then not reported). */
+static int run_events(Run *R, double *t_stop, double *t_jump, double *y_jump)
 {
     if (!R->ne)
         return SIM_OK;
     R->sys->events(R->pb.p, R->t_new, R->y1, R->g1);
     int nc = find_crossings(R);
     for (int c = 0; c < nc; c++) {
-        int rc = record_event(R, R->cross[c].which, R->cross[c].t);
+        int which = R->cross[c].which, rc = record_event(R, which, R->cross[c].t);
         if (rc)
             return rc;
-        if (R->sys->event_defs[R->cross[c].which].terminal) {
+        if (R->sys->event_defs[which].terminal) {
             *t_stop = R->cross[c].t;
             break;
         }
+        if (R->sys->apply) {
+            memcpy(y_jump, R->out->events[R->out->n_events - 1].y, (size_t)R->n * sizeof *y_jump);
+            if (R->sys->apply(R->pb.p, R->cross[c].t, y_jump, which)) {
+                *t_jump = R->cross[c].t;
+                break;
+            }
+        }
     }
     return SIM_OK;
+}
+
+/* Continue from the state y_jump at time tj: it replaces the end of the current step. */
+static int restart_at(Run *R, double tj, const double *y_jump)
+{
+    const SystemClass *s = R->sys;
+    memcpy(R->y1, y_jump, (size_t)R->n * sizeof *R->y1);
+    R->t_new = tj;
+    s->rhs(R->pb.p, tj, R->y1, R->f1);
+    R->out->n_evals++;
+    if (R->ne) {
+        s->events(R->pb.p, tj, R->y1, R->g1);
+        /* An event function left at exactly zero (a ball put back on the floor) takes the
+         * sign it has just after the restart, so that its next crossing is seen. */
+        double dt = 1e-9 * fmax(fabs(tj), R->h > 0.0 ? R->h : 1.0);
+        for (int i = 0; i < R->n; i++)
+            R->yd[i] = R->y1[i] + dt * R->f1[i];
+        s->events(R->pb.p, tj + dt, R->yd, R->gd);
+        for (int i = 0; i < R->ne; i++)
+            if (R->g1[i] == 0.0)
+                R->g1[i] = R->gd[i];
+    }
+    R->tb = tj, R->k = 0, R->t_restart = tj;
+    R->ctl = (IntegratorControl){0}; /* the error history belongs to the old trajectory */
+    return check_finite(R);
 }
 
 /* ------------------------------------------------------------------------------ driver ---- */
@@ -414,16 +452,18 @@ static int run_loop(Run *R)
 {
     while (R->next < R->n_times) {
         int rc = R->ic->adaptive ? step_adaptive(R) : step_fixed(R);
-        double t_stop = INFINITY;
+        double t_stop = INFINITY, t_jump = INFINITY;
         if (!rc)
-            rc = run_events(R, &t_stop);
+            rc = run_events(R, &t_stop, &t_jump, R->yd_jump);
         if (rc)
             return rc;
-        take_samples(R, fmin(t_stop, R->t_new));
+        take_samples(R, fmin(fmin(t_stop, t_jump), R->t_new));
         if (t_stop < INFINITY) {
             R->out->stopped = 1;
             return SIM_OK;
         }
+        if (t_jump < INFINITY && (rc = restart_at(R, t_jump, R->yd_jump)))
+            return rc;
         /* The end of this step starts the next. */
         double *sw;
         sw = R->y, R->y = R->y1, R->y1 = sw;
@@ -458,7 +498,8 @@ int sim_run(const SystemClass *sys, const double *p, double t0, const double *y0
         .sys = sys, .ic = ic, .n = sys->n_state, .ne = sys->events ? sys->n_event : 0,
         .pb = {.sys = sys, .p = p, .rtol = opt->rtol > 0.0 ? opt->rtol : 1e-10,
                .atol = opt->atol > 0.0 ? opt->atol : 1e-12},
-        .t0 = t0, .t = t0, .t_last = n_times ? times[n_times - 1] : t0,
+        .t0 = t0, .t = t0, .tb = t0, .t_restart = t0,
+        .t_last = n_times ? times[n_times - 1] : t0,
         .max_steps = opt->max_steps > 0 ? opt->max_steps : 10000000L,
         .max_step = opt->max_step, .times = times, .n_times = n_times, .out = out,
         .err = err, .errsz = errsz,

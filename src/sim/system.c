@@ -1,35 +1,40 @@
 /* system.c - the table of all systems and the helpers that read a SystemClass.
- * Adding a system: write src/sim/sys_<name>.c exporting `const SystemClass sys_<name>`, declare it
- * in system.h and list it here. */
+ * Adding a system: write src/sim/sys_<name>.c exporting `const SystemClass sys_<name>` and list
+ * it in its group's table (src/sim/group_<group>.c). */
 #include "sim/system.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-const SystemClass *const system_table[] = {
-    &sys_incline_projectile, /* S-31 */
-    &sys_foucault,           /* S-29 */
-    &sys_pendulum,           /* S-40 */
-    &sys_kepler,             /* S-78 */
-    NULL,
+/* The groups in catalog order; each is a NULL-terminated list in src/sim/group_<name>.c. */
+static const SystemClass *const *const groups[] = {
+    system_group_orbits, system_group_inclines, system_group_pendulums,
+    system_group_oscillators, system_group_particles,
 };
+
+const SystemClass *system_at(int i)
+{
+    for (size_t g = 0; g < sizeof groups / sizeof groups[0] && i >= 0; g++)
+        for (int k = 0; groups[g][k]; k++)
+            if (i-- == 0)
+                return groups[g][k];
+    return NULL;
+}
 
 const SystemClass *system_find(const char *name)
 {
-    if (!name)
-        return NULL;
-    for (int i = 0; system_table[i]; i++) {
-        if (strcmp(system_table[i]->name, name) == 0)
-            return system_table[i];
-    }
+    const SystemClass *s;
+    for (int i = 0; name && (s = system_at(i)); i++)
+        if (strcmp(s->name, name) == 0)
+            return s;
     return NULL;
 }
 
 int system_count(void)
 {
     int n = 0;
-    while (system_table[n])
+    while (system_at(n))
         n++;
     return n;
 }

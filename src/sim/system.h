@@ -61,6 +61,11 @@ typedef struct SystemClass {
     int (*validate)(const double *p, char *err, size_t errsz);
     /* Optional (NULL): a sensible default initial state (n_state values) for parameters p. */
     void (*init)(const double *p, double *y0);
+    /* Optional (NULL): the action of a located, non-terminal event `which` at time t on the
+     * state y (n_state values, changed in place): a velocity reversal at a bounce, a switch of
+     * friction regime. Returns 1 when it changed y (the integration restarts from the new
+     * state at t, and crossings later in that step are dropped), 0 when it did not. */
+    int (*apply)(const double *p, double t, double *y, int which);
 
     /* Hints for the visual stage. Each is an index into the combined vector
      * [state[0..n_state), derived[0..n_derived)] (so n_state + j names derived j), or -1. */
@@ -68,14 +73,16 @@ typedef struct SystemClass {
     int phase_q, phase_p; /* the horizontal and vertical axes of a phase portrait */
 } SystemClass;
 
-/* The systems, one per file src/sim/sys_<name>.c. */
-extern const SystemClass sys_kepler;
-extern const SystemClass sys_incline_projectile;
-extern const SystemClass sys_foucault;
-extern const SystemClass sys_pendulum;
 
-/* Every system, in catalog order, terminated by NULL. */
-extern const SystemClass *const system_table[];
+/* The groups of systems, each a NULL-terminated list in src/sim/group_<name>.c. */
+extern const SystemClass *const system_group_orbits[];      /* central forces, Kepler, two-body */
+extern const SystemClass *const system_group_inclines[];    /* inclined planes, wedges */
+extern const SystemClass *const system_group_pendulums[];   /* pendulums, rotating frames */
+extern const SystemClass *const system_group_oscillators[]; /* oscillators, resisting media */
+extern const SystemClass *const system_group_particles[];   /* particles, collisions, rockets */
+
+/* System i (0-based, the groups in order), or NULL past the last. */
+const SystemClass *system_at(int i);
 
 /* The system called `name`, or NULL when there is none. */
 const SystemClass *system_find(const char *name);

@@ -8,6 +8,10 @@
 #include "sim/integrator.h"
 #include "sim/sim.h"
 
+/* the systems under test (each file exports one; the group tables list them) */
+extern const SystemClass sys_kepler;
+extern const SystemClass sys_pendulum;
+
 static const double PI = 3.14159265358979323846;
 
 /* Monotonic wall-clock seconds (timing only; nothing in the library reads a clock). */

@@ -10,6 +10,12 @@
 #include "check.h"
 #include "sim/sim.h"
 
+/* the systems under test (each file exports one; the group tables list them) */
+extern const SystemClass sys_kepler;
+extern const SystemClass sys_incline_projectile;
+extern const SystemClass sys_foucault;
+extern const SystemClass sys_pendulum;
+
 static const double PI = 3.14159265358979323846;
 
 /* Run with the given method, fixed step and dp45 rtol (0 = defaults); prints failures. */
@@ -90,8 +96,8 @@ static void test_table(void)
     }
     CHECK("system_count counts the table", system_count() >= 4);
     CHECK("unknown system gives NULL", system_find("no_such") == NULL);
-    for (int i = 0; system_table[i]; i++)
-        check_one_system(system_table[i]);
+    for (int i = 0; system_at(i); i++)
+        check_one_system(system_at(i));
     CHECK("param and state lookup by name",
           system_param_index(&sys_incline_projectile, "alpha") == 3 &&
               system_state_index(&sys_kepler, "vy") == 3 &&
