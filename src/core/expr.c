@@ -1,6 +1,7 @@
 /* expr.c - recursive-descent parser, name binding and tree evaluation for expr.h.
  * The parser keeps its cursor in a local struct (no globals), so it is re-entrant. */
 #include "core/expr.h"
+#include "core/expr_int.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -11,19 +12,7 @@
 
 #define EXPR_PI 3.14159265358979323846
 
-typedef enum ExprOp {
-    OP_NUM, OP_NAME, OP_NEG, OP_ADD, OP_SUB, OP_MUL, OP_DIV, OP_POW, OP_CALL
-} ExprOp;
-
-typedef enum ExprFunc {
-    F_SIN, F_COS, F_TAN, F_ASIN, F_ACOS, F_ATAN, F_ATAN2, F_SINH, F_COSH, F_TANH, F_EXP, F_LOG,
-    F_LOG10, F_SQRT, F_ABS, F_MIN, F_MAX, F_POW, F_HYPOT, F_FLOOR, F_CEIL, F_SIGN
-} ExprFunc;
-
-static const struct {
-    const char *name;
-    int nargs;
-} func_info[] = {
+const ExprFuncInfo expr_func_info[] = {
     [F_SIN] = {"sin", 1},     [F_COS] = {"cos", 1},     [F_TAN] = {"tan", 1},
     [F_ASIN] = {"asin", 1},   [F_ACOS] = {"acos", 1},   [F_ATAN] = {"atan", 1},
     [F_ATAN2] = {"atan2", 2}, [F_SINH] = {"sinh", 1},   [F_COSH] = {"cosh", 1},
@@ -32,17 +21,6 @@ static const struct {
     [F_MIN] = {"min", 2},     [F_MAX] = {"max", 2},     [F_POW] = {"pow", 2},
     [F_HYPOT] = {"hypot", 2}, [F_FLOOR] = {"floor", 1}, [F_CEIL] = {"ceil", 1},
     [F_SIGN] = {"sign", 1},
-};
-#define N_FUNCS ((int)(sizeof func_info / sizeof func_info[0]))
-
-struct Expr {
-    ExprOp op;
-    double value; /* OP_NUM */
-    char *name;   /* OP_NAME */
-    int slot;     /* OP_NAME after binding, else -1 */
-    int func;     /* OP_CALL: an ExprFunc */
-    int nkids;
-    Expr *kid[2];
 };
 
 /* Parser state: the text, the cursor, and the first error. */
@@ -115,8 +93,8 @@ static Expr *number(Parser *ps)
 
 static int find_func(const char *name)
 {
-    for (int i = 0; i < N_FUNCS; i++)
-        if (!strcmp(func_info[i].name, name))
+    for (int i = 0; i < EXPR_N_FUNCS; i++)
+        if (!strcmp(expr_func_info[i].name, name))
             return i;
     return -1;
 }
@@ -160,10 +138,10 @@ static Expr *call(Parser *ps, const char *name)
         return NULL;
     }
     ps->p++;
-    if (e->nkids != func_info[f].nargs) {
+    if (e->nkids != expr_func_info[f].nargs) {
         char msg[96];
-        snprintf(msg, sizeof msg, "%s() takes %d argument%s", name, func_info[f].nargs,
-                 func_info[f].nargs == 1 ? "" : "s");
+        snprintf(msg, sizeof msg, "%s() takes %d argument%s", name, expr_func_info[f].nargs,
+                 expr_func_info[f].nargs == 1 ? "" : "s");
         fail(ps, msg);
         expr_free(&e);
     }
@@ -175,6 +153,9 @@ static Expr *name_or_call(Parser *ps)
 {
     const char *start = ps->p;
     while (isalnum((unsigned char)*ps->p) || *ps->p == '_')
+        ps->p++;
+    /* a time derivative: x' and x'' (Lagrangian coordinates' velocities and accelerations) */
+    while (*ps->p == '\'')
         ps->p++;
     size_t len = (size_t)(ps->p - start);
     char name[64];

@@ -5,6 +5,7 @@
  * Grammar:  expr := term (('+' | '-') term)* ; term := unary (('*' | '/') unary)* ;
  *           unary := ('-' | '+') unary | power ; power := atom ('^' unary)?   (right-assoc.)
  *           atom := number | name | name '(' args ')' | '(' expr ')'
+ * A name may end in primes, x' and x'', the time derivatives of a coordinate x.
  * Built-in constants: pi, deg (= pi/180). Functions: sin cos tan asin acos atan atan2 sinh cosh
  * tanh exp log log10 sqrt abs min max pow hypot floor ceil sign. */
 #ifndef MECHANIM_EXPR_H

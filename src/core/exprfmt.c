@@ -1,0 +1,229 @@
+/* exprfmt.c - printing expression trees as plain text or LaTeX, by operator precedence. */
+#include "core/exprfmt.h"
+
+#include "core/expr_int.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+/* An output buffer that counts what it would have needed. */
+typedef struct Out {
+    char *buf;
+    size_t n, len;
+    int latex;
+} Out;
+
+static void put(Out *o, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    size_t room = o->len < o->n ? o->n - o->len : 0;
+    int k = vsnprintf(room ? o->buf + o->len : NULL, room, fmt, ap);
+    va_end(ap);
+    if (k > 0)
+        o->len += (size_t)k;
+}
+
+enum { P_SUM = 1, P_NEG = 2, P_PRODUCT = 3, P_POWER = 4, P_ATOM = 5 };
+
+static int prec(const Expr *e)
+{
+    switch (e->op) {
+    case OP_ADD:
+    case OP_SUB: return P_SUM;
+    case OP_NEG: return P_NEG;
+    case OP_MUL:
+    case OP_DIV: return P_PRODUCT;
+    case OP_POW: return P_POWER;
+    case OP_NUM: return e->value < 0 ? P_NEG : P_ATOM;
+    default: return P_ATOM;
+    }
+}
+
+static void emit(Out *o, const Expr *e, int min_prec);
+
+static void number(Out *o, double v)
+{
+    if (v == floor(v) && fabs(v) < 1e15)
+        put(o, "%.0f", v);
+    else
+        put(o, "%.6g", v);
+}
+
+static const char *const greek[] = {
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+    "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
+    "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Phi", "Psi", "Omega",
+    NULL};
+
+/* A LaTeX name: primes as dots, a Greek stem as its letter, a trailing part as subscript. */
+static void latex_name(Out *o, const char *name)
+{
+    char stem[64];
+    size_t n = strcspn(name, "'");
+    int primes = (int)strlen(name + n);
+    snprintf(stem, sizeof stem, "%.*s", (int)n, name);
+    char *us = strchr(stem, '_'), *sub = NULL;
+    if (us)
+        *us = 0, sub = us + 1;
+    else {
+        size_t k = strlen(stem);
+        while (k > 1 && stem[k - 1] >= '0' && stem[k - 1] <= '9')
+            k--;
+        if (stem[k])
+            sub = stem + k + 1, memmove(stem + k + 1, stem + k, strlen(stem + k) + 1), stem[k] = 0;
+    }
+    const char *acc = primes == 1 ? "\\dot{" : primes == 2 ? "\\ddot{" : NULL;
+    if (acc)
+        put(o, "%s", acc);
+    int is_greek = 0;
+    for (int i = 0; greek[i]; i++)
+        is_greek |= !strcmp(stem, greek[i]);
+    put(o, is_greek ? "\\%s" : strlen(stem) > 1 ? "\\mathrm{%s}" : "%s", stem);
+    if (acc)
+        put(o, "}");
+    if (sub && *sub)
+        put(o, "_{%s}", sub);
+}
+
+static void call(Out *o, const Expr *e)
+{
+    const char *f = expr_func_info[e->func].name;
+    if (o->latex && e->func == F_SQRT) {
+        put(o, "\\sqrt{");
+        emit(o, e->kid[0], 0);
+        put(o, "}");
+        return;
+    }
+    int known = o->latex && (e->func <= F_ATAN || (e->func >= F_SINH && e->func <= F_LOG));
+    put(o, o->latex ? (known ? "\\%s" : "\\operatorname{%s}") : "%s", f);
+    put(o, o->latex ? "\\left(" : "(");
+    for (int i = 0; i < e->nkids; i++) {
+        if (i)
+            put(o, ", ");
+        emit(o, e->kid[i], 0);
+    }
+    put(o, o->latex ? "\\right)" : ")");
+}
+
+/* A negative power a^-k, shown as a denominator. */
+static int is_reciprocal(const Expr *e)
+{
+    return e->op == OP_POW && e->kid[1]->op == OP_NUM && e->kid[1]->value < 0;
+}
+
+/* The denominator of a reciprocal factor, a^k for a^-k. */
+static void denominator(Out *o, const Expr *e, int min_prec)
+{
+    double k = -e->kid[1]->value;
+    if (k == 1) {
+        emit(o, e->kid[0], min_prec);
+        return;
+    }
+    emit(o, e->kid[0], P_ATOM);
+    put(o, "^");
+    put(o, o->latex ? "{" : "");
+    number(o, k);
+    put(o, o->latex ? "}" : "");
+}
+
+static void product(Out *o, const Expr *e)
+{
+    const Expr *a = e->kid[0], *b = e->kid[1];
+    if (o->latex && (e->op == OP_DIV || is_reciprocal(b))) {
+        put(o, "\\frac{");
+        emit(o, a, 0);
+        put(o, "}{");
+        if (e->op == OP_DIV)
+            emit(o, b, 0);
+        else
+            denominator(o, b, 0);
+        put(o, "}");
+        return;
+    }
+    emit(o, a, P_PRODUCT);
+    if (e->op == OP_DIV || is_reciprocal(b)) {
+        put(o, "/");
+        if (e->op == OP_DIV)
+            emit(o, b, P_POWER);
+        else
+            denominator(o, b, P_POWER);
+        return;
+    }
+    if (o->latex)
+        put(o, a->op == OP_NUM && b->op == OP_NUM ? " \\cdot " : " ");
+    else
+        put(o, "*");
+    emit(o, b, P_PRODUCT); /* a*(b*c) reads as a*b*c */
+}
+
+static void emit(Out *o, const Expr *e, int min_prec)
+{
+    int paren = prec(e) < min_prec;
+    if (paren)
+        put(o, o->latex ? "\\left(" : "(");
+    switch (e->op) {
+    case OP_NUM: number(o, e->value); break;
+    case OP_NAME:
+        if (o->latex)
+            latex_name(o, e->name);
+        else
+            put(o, "%s", e->name);
+        break;
+    case OP_NEG:
+        put(o, "-");
+        emit(o, e->kid[0], P_PRODUCT);
+        break;
+    case OP_ADD:
+    case OP_SUB:
+        emit(o, e->kid[0], P_SUM);
+        put(o, e->op == OP_ADD ? " + " : " - ");
+        emit(o, e->kid[1], P_SUM + 1);
+        break;
+    case OP_MUL:
+    case OP_DIV: product(o, e); break;
+    case OP_POW:
+        if (is_reciprocal(e) && !o->latex) {
+            put(o, "1/");
+            denominator(o, e, P_POWER);
+            break;
+        }
+        if (is_reciprocal(e)) {
+            put(o, "\\frac{1}{");
+            denominator(o, e, 0);
+            put(o, "}");
+            break;
+        }
+        emit(o, e->kid[0], P_ATOM);
+        put(o, o->latex ? "^{" : "^");
+        emit(o, e->kid[1], o->latex ? 0 : P_POWER);
+        put(o, o->latex ? "}" : "");
+        break;
+    case OP_CALL: call(o, e); break;
+    }
+    if (paren)
+        put(o, o->latex ? "\\right)" : ")");
+}
+
+static size_t format(const Expr *e, char *buf, size_t n, int latex)
+{
+    Out o = {buf, n, 0, latex};
+    if (n)
+        buf[0] = 0;
+    emit(&o, e, 0);
+    if (n)
+        buf[o.len < n ? o.len : n - 1] = 0;
+    return o.len;
+}
+
+size_t exprfmt_text(const Expr *e, char *buf, size_t n)
+{
+    return format(e, buf, n, 0);
+}
+
+size_t exprfmt_latex(const Expr *e, char *buf, size_t n)
+{
+    return format(e, buf, n, 1);
+}
