@@ -1,0 +1,371 @@
+/* lagrange.c - symbolic derivation of the equations of motion from L, and their numerical
+ * solution for q'' (and the constraint forces) at a state. */
+#include "sim/lagrange.h"
+
+#include "core/symbolic.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define N_MAX LAGRANGE_MAX_COORDS
+#define C_MAX LAGRANGE_MAX_CONSTRAINTS
+#define K_MAX (N_MAX + C_MAX)
+
+struct LagrangeModel {
+    int n, nc, np;
+    char coord[N_MAX][32], vel[N_MAX][34], acc[N_MAX][35], lam[C_MAX][16];
+    char param[LAGRANGE_MAX_PARAMS][32];
+    Expr *L, *h;
+    Expr *mom[N_MAX];       /* dL/dq_i' */
+    Expr *M[N_MAX][N_MAX];  /* d2L/dq_i'dq_j' */
+    Expr *F[N_MAX];         /* dL/dq_i + Q_i - (d2L/dq_i'dq) q' - d2L/dq_i'dt */
+    Expr *A[C_MAX][N_MAX];  /* df_k/dq_j */
+    Expr *c[C_MAX];         /* A q'' = c */
+    Expr *lhs[N_MAX], *rhs[N_MAX];
+    int conservative;
+};
+
+/* Slots: t, q, q', q'', lambda, parameters. */
+static int slot_of(void *ctx, const char *name)
+{
+    const LagrangeModel *m = ctx;
+    int n = m->n;
+    if (!strcmp(name, "t"))
+        return 0;
+    for (int i = 0; i < n; i++) {
+        if (!strcmp(name, m->coord[i])) return 1 + i;
+        if (!strcmp(name, m->vel[i])) return 1 + n + i;
+        if (!strcmp(name, m->acc[i])) return 1 + 2 * n + i;
+    }
+    for (int k = 0; k < m->nc; k++)
+        if (!strcmp(name, m->lam[k]))
+            return 1 + 3 * n + k;
+    for (int k = 0; k < m->np; k++)
+        if (!strcmp(name, m->param[k]))
+            return 1 + 3 * n + m->nc + k;
+    return -1;
+}
+
+static int n_slots(const LagrangeModel *m)
+{
+    return 1 + 3 * m->n + m->nc + m->np;
+}
+
+/* Parse src (what names it in messages) and check its names against the model. */
+static int parse(LagrangeModel *m, const char *src, const char *what, Expr **out, char *err,
+                 size_t errsz)
+{
+    char msg[192];
+    if (expr_parse(src, out, msg, sizeof msg) < 0 ||
+        expr_bind(*out, slot_of, m, msg, sizeof msg) < 0) {
+        snprintf(err, errsz, "%s = %s: %s", what, src, msg);
+        expr_free(out);
+        return -EINVAL;
+    }
+    return 0;
+}
+
+/* sum_j d e/d q_j q_j' + d e/d t: the time derivative of e(q, q', t) along q'' = 0. */
+static Expr *convective(const LagrangeModel *m, const Expr *e)
+{
+    Expr *s = sym_diff(e, "t");
+    for (int j = 0; j < m->n && s; j++)
+        s = sym_add(s, sym_mul(sym_diff(e, m->coord[j]), sym_name(m->vel[j])));
+    return sym_simplify(s);
+}
+
+static int set_names(LagrangeModel *m, const LagrangeSpec *sp, char *err, size_t errsz)
+{
+    if (sp->n_coords < 1 || sp->n_coords > N_MAX || sp->n_constraints < 0 ||
+        sp->n_constraints > C_MAX || sp->n_params < 0 || sp->n_params > LAGRANGE_MAX_PARAMS) {
+        snprintf(err, errsz, "1 to %d coordinates, at most %d constraints and %d parameters",
+                 N_MAX, C_MAX, LAGRANGE_MAX_PARAMS);
+        return -EINVAL;
+    }
+    m->n = sp->n_coords, m->nc = sp->n_constraints, m->np = sp->n_params;
+    for (int i = 0; i < m->n; i++) {
+        if (strlen(sp->coords[i]) > 30)
+            return snprintf(err, errsz, "coordinate name too long"), -EINVAL;
+        snprintf(m->coord[i], sizeof m->coord[i], "%s", sp->coords[i]);
+        snprintf(m->vel[i], sizeof m->vel[i], "%s'", sp->coords[i]);
+        snprintf(m->acc[i], sizeof m->acc[i], "%s''", sp->coords[i]);
+    }
+    for (int k = 0; k < m->nc; k++)
+        snprintf(m->lam[k], sizeof m->lam[k], "lambda_%d", k + 1);
+    for (int k = 0; k < m->np; k++)
+        snprintf(m->param[k], sizeof m->param[k], "%s", sp->params[k]);
+    return 0;
+}
+
+/* L itself: the given one, or T - V. */
+static int build_L(LagrangeModel *m, const LagrangeSpec *sp, char *err, size_t errsz)
+{
+    if (sp->L)
+        return parse(m, sp->L, "L", &m->L, err, errsz);
+    if (!sp->T) {
+        snprintf(err, errsz, "give L, or T (and V)");
+        return -EINVAL;
+    }
+    Expr *T, *V = NULL;
+    int rc = parse(m, sp->T, "T", &T, err, errsz);
+    if (!rc && sp->V && (rc = parse(m, sp->V, "V", &V, err, errsz)) < 0)
+        expr_free(&T);
+    if (rc)
+        return rc;
+    m->L = sym_simplify(V ? sym_sub(T, V) : T);
+    return m->L ? 0 : -ENOMEM;
+}
+
+/* Momenta, mass matrix, force terms, printed equations. */
+static int build_dynamics(LagrangeModel *m, const LagrangeSpec *sp, char *err, size_t errsz)
+{
+    int n = m->n, forced = 0;
+    for (int i = 0; i < n; i++) {
+        Expr *Q = NULL;
+        char what[48];
+        snprintf(what, sizeof what, "Q_%s", m->coord[i]);
+        if (sp->Q[i] && parse(m, sp->Q[i], what, &Q, err, errsz) < 0)
+            return -EINVAL;
+        Q = Q ? sym_simplify(Q) : sym_number(0);
+        forced |= !sym_is_number(Q, 0);
+        m->mom[i] = sym_diff(m->L, m->vel[i]);
+        Expr *dLdq = sym_diff(m->L, m->coord[i]);
+        Expr *b = m->mom[i] ? convective(m, m->mom[i]) : NULL;
+        Expr *acc_terms = sym_number(0);
+        for (int j = 0; j < n; j++) {
+            m->M[i][j] = m->mom[i] ? sym_diff(m->mom[i], m->vel[j]) : NULL;
+            acc_terms = sym_add(acc_terms, sym_mul(sym_clone(m->M[i][j]), sym_name(m->acc[j])));
+        }
+        m->F[i] = sym_simplify(sym_sub(sym_add(sym_clone(dLdq), sym_clone(Q)), sym_clone(b)));
+        m->lhs[i] = sym_simplify(sym_sub(sym_add(acc_terms, b), dLdq));
+        m->rhs[i] = Q;
+        if (!m->F[i] || !m->lhs[i])
+            return -ENOMEM;
+    }
+    m->conservative = !forced && !sym_depends(m->L, "t");
+    return 0;
+}
+
+/* Constraint rows: A = df/dq and c = -d/dt(A q' + df/dt) without its q'' part. */
+static int build_constraints(LagrangeModel *m, const LagrangeSpec *sp, char *err, size_t errsz)
+{
+    for (int k = 0; k < m->nc; k++) {
+        Expr *f;
+        char what[32];
+        snprintf(what, sizeof what, "constraint %d", k + 1);
+        if (parse(m, sp->constraints[k], what, &f, err, errsz) < 0)
+            return -EINVAL;
+        m->conservative &= !sym_depends(f, "t");
+        Expr *g = sym_diff(f, "t");
+        for (int j = 0; j < m->n; j++) {
+            m->A[k][j] = sym_diff(f, m->coord[j]);
+            g = sym_add(g, sym_mul(sym_clone(m->A[k][j]), sym_name(m->vel[j])));
+            /* the multiplier's force on coordinate j appears on the equation's right side */
+            m->rhs[j] = sym_simplify(sym_add(m->rhs[j], sym_mul(sym_name(m->lam[k]),
+                                                                   sym_clone(m->A[k][j]))));
+        }
+        g = sym_simplify(g);
+        m->c[k] = sym_simplify(sym_neg(convective(m, g)));
+        expr_free(&g), expr_free(&f);
+        if (!m->c[k])
+            return -ENOMEM;
+    }
+    return 0;
+}
+
+/* h = sum q' dL/dq' - L. */
+static int build_energy(LagrangeModel *m)
+{
+    Expr *h = sym_neg(sym_clone(m->L));
+    for (int i = 0; i < m->n; i++)
+        h = sym_add(h, sym_mul(sym_name(m->vel[i]), sym_clone(m->mom[i])));
+    m->h = sym_simplify(h);
+    return m->h ? 0 : -ENOMEM;
+}
+
+/* Bind every derived tree to the slot layout. */
+static int bind_all(LagrangeModel *m, char *err, size_t errsz)
+{
+    Expr *all[N_MAX * N_MAX + 4 * N_MAX + C_MAX * (N_MAX + 1) + 2];
+    int k = 0;
+    all[k++] = m->L, all[k++] = m->h;
+    for (int i = 0; i < m->n; i++) {
+        all[k++] = m->mom[i], all[k++] = m->F[i], all[k++] = m->lhs[i], all[k++] = m->rhs[i];
+        for (int j = 0; j < m->n; j++)
+            all[k++] = m->M[i][j];
+    }
+    for (int c = 0; c < m->nc; c++) {
+        all[k++] = m->c[c];
+        for (int j = 0; j < m->n; j++)
+            all[k++] = m->A[c][j];
+    }
+    for (int i = 0; i < k; i++) {
+        if (!all[i]) {
+            snprintf(err, errsz, "out of memory");
+            return -ENOMEM;
+        }
+        if (expr_bind(all[i], slot_of, m, err, errsz) < 0)
+            return -EINVAL;
+    }
+    return 0;
+}
+
+int lagrange_build(LagrangeModel **out, const LagrangeSpec *spec, char *err, size_t errsz)
+{
+    LagrangeModel *m = calloc(1, sizeof *m);
+    *out = NULL;
+    if (!m) {
+        snprintf(err, errsz, "out of memory");
+        return -ENOMEM;
+    }
+    int rc = set_names(m, spec, err, errsz);
+    if (!rc) rc = build_L(m, spec, err, errsz);
+    if (!rc) rc = build_dynamics(m, spec, err, errsz);
+    if (!rc) rc = build_constraints(m, spec, err, errsz);
+    if (!rc) rc = build_energy(m);
+    if (!rc) rc = bind_all(m, err, errsz);
+    if (rc < 0) {
+        if (rc == -ENOMEM)
+            snprintf(err, errsz, "out of memory");
+        lagrange_free(&m);
+        return rc;
+    }
+    *out = m;
+    return 0;
+}
+
+void lagrange_free(LagrangeModel **mp)
+{
+    if (!mp || !*mp)
+        return;
+    LagrangeModel *m = *mp;
+    expr_free(&m->L), expr_free(&m->h);
+    for (int i = 0; i < N_MAX; i++) {
+        expr_free(&m->mom[i]), expr_free(&m->F[i]), expr_free(&m->lhs[i]), expr_free(&m->rhs[i]);
+        for (int j = 0; j < N_MAX; j++)
+            expr_free(&m->M[i][j]);
+    }
+    for (int k = 0; k < C_MAX; k++) {
+        expr_free(&m->c[k]);
+        for (int j = 0; j < N_MAX; j++)
+            expr_free(&m->A[k][j]);
+    }
+    free(m);
+    *mp = NULL;
+}
+
+/* Fill the slots for (t, y, p); accelerations and multipliers zero. */
+static void fill(const LagrangeModel *m, const double *p, double t, const double *y, double *s)
+{
+    int n = m->n;
+    memset(s, 0, (size_t)n_slots(m) * sizeof *s);
+    s[0] = t;
+    memcpy(s + 1, y, 2 * (size_t)n * sizeof *s);
+    memcpy(s + 1 + 3 * n + m->nc, p, (size_t)m->np * sizeof *s);
+}
+
+/* Solve K x = r (k x k, row-major, destroyed) by Gaussian elimination with partial pivoting.
+ * Returns -1 - col for a (numerically) singular column. */
+static int solve(int k, double *K, double *r, double *x)
+{
+    double scale = 0;
+    for (int i = 0; i < k * k; i++)
+        scale = fmax(scale, fabs(K[i]));
+    for (int c = 0; c < k; c++) {
+        int piv = c;
+        for (int i = c + 1; i < k; i++)
+            if (fabs(K[i * k + c]) > fabs(K[piv * k + c]))
+                piv = i;
+        if (!(fabs(K[piv * k + c]) > 1e-12 * scale))
+            return -1 - c;
+        for (int j = 0; piv != c && j < k; j++) {
+            double tmp = K[c * k + j];
+            K[c * k + j] = K[piv * k + j], K[piv * k + j] = tmp;
+        }
+        double tr = r[c];
+        r[c] = r[piv], r[piv] = tr;
+        for (int i = c + 1; i < k; i++) {
+            double f = K[i * k + c] / K[c * k + c];
+            for (int j = c; j < k; j++)
+                K[i * k + j] -= f * K[c * k + j];
+            r[i] -= f * r[c];
+        }
+    }
+    for (int i = k - 1; i >= 0; i--) {
+        double v = r[i];
+        for (int j = i + 1; j < k; j++)
+            v -= K[i * k + j] * x[j];
+        x[i] = v / K[i * k + i];
+    }
+    return 0;
+}
+
+/* "the mass matrix is singular in coordinate(s) X, x": the coordinates whose column failed
+ * and every coordinate with a zero mass-matrix row. */
+static void singular_message(const LagrangeModel *m, const double *s, int col, char *err,
+                             size_t errsz)
+{
+    char names[256] = "";
+    size_t len = 0;
+    for (int i = 0; i < m->n; i++) {
+        double row = 0;
+        for (int j = 0; j < m->n; j++)
+            row = fmax(row, fabs(expr_eval(m->M[i][j], s)));
+        if (i == col || row == 0)
+            len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", len ? ", " : "",
+                                    m->coord[i]);
+    }
+    if (col >= m->n && !len)
+        snprintf(names, sizeof names, "constraint %d", col - m->n + 1);
+    snprintf(err, errsz, "the mass matrix is singular in coordinate(s) %s", names);
+}
+
+int lagrange_accel(const LagrangeModel *m, const double *p, double t, const double *y,
+                   double *qdd, double *lambda, char *err, size_t errsz)
+{
+    int n = m->n, k = n + m->nc;
+    double s[1 + 3 * N_MAX + C_MAX + LAGRANGE_MAX_PARAMS], K[K_MAX * K_MAX], r[K_MAX], x[K_MAX];
+    fill(m, p, t, y, s);
+    memset(K, 0, sizeof K);
+    for (int i = 0; i < n; i++) {
+        r[i] = expr_eval(m->F[i], s);
+        for (int j = 0; j < n; j++)
+            K[i * k + j] = expr_eval(m->M[i][j], s);
+    }
+    for (int c = 0; c < m->nc; c++) {
+        r[n + c] = expr_eval(m->c[c], s);
+        for (int j = 0; j < n; j++) {
+            double a = expr_eval(m->A[c][j], s);
+            K[(n + c) * k + j] = a;  /* A q'' = c */
+            K[j * k + n + c] = -a;   /* M q'' - A^T lambda = F */
+        }
+    }
+    int rc = solve(k, K, r, x);
+    if (rc < 0) {
+        singular_message(m, s, -1 - rc, err, errsz);
+        return -EDOM;
+    }
+    memcpy(qdd, x, (size_t)n * sizeof *qdd);
+    if (lambda)
+        memcpy(lambda, x + n, (size_t)m->nc * sizeof *lambda);
+    return 0;
+}
+
+double lagrange_energy(const LagrangeModel *m, const double *p, double t, const double *y)
+{
+    double s[1 + 3 * N_MAX + C_MAX + LAGRANGE_MAX_PARAMS];
+    fill(m, p, t, y, s);
+    return expr_eval(m->h, s);
+}
+
+int lagrange_coords(const LagrangeModel *m) { return m->n; }
+int lagrange_constraints(const LagrangeModel *m) { return m->nc; }
+int lagrange_conservative(const LagrangeModel *m) { return m->conservative; }
+const Expr *lagrange_eom_lhs(const LagrangeModel *m, int i) { return m->lhs[i]; }
+const Expr *lagrange_eom_rhs(const LagrangeModel *m, int i) { return m->rhs[i]; }
+const Expr *lagrange_momentum(const LagrangeModel *m, int i) { return m->mom[i]; }
+const Expr *lagrange_energy_expr(const LagrangeModel *m) { return m->h; }
+const char *lagrange_coord_name(const LagrangeModel *m, int i) { return m->coord[i]; }
