@@ -36,5 +36,6 @@ int cmd_sim(int argc, char **argv);
 int cmd_check(int argc, char **argv);
 int cmd_hash(int argc, char **argv);
 int cmd_list(int argc, char **argv);
+int cmd_eom(int argc, char **argv);
 
 #endif

@@ -16,6 +16,7 @@ static const char usage[] =
     "  check [SCENE]  compare renders with the golden baselines (tests/golden)\n"
     "  hash FILE.png  print the pixel digest of PNG files\n"
     "  list [SYSTEM]  list the systems, their parameters, and the shipped scenes\n"
+    "  eom SCENE      print the equations of motion derived from a [lagrangian] section\n"
     "\n"
     "Run 'mechanim <command> --help' for a command's options; 'mechanim --version'.\n"
     "Exit status: 0 success, 1 check found a difference, 2 bad input or another error.\n";
@@ -26,7 +27,7 @@ int main(int argc, char **argv)
         const char *name;
         int (*run)(int, char **);
     } cmds[] = {{"render", cmd_render}, {"sim", cmd_sim}, {"check", cmd_check},
-                {"hash", cmd_hash},     {"list", cmd_list}};
+                {"hash", cmd_hash},     {"list", cmd_list},   {"eom", cmd_eom}};
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
         fputs(usage, argc < 2 ? stderr : stdout);
         return argc < 2 ? EXIT_ERROR : EXIT_OK;

@@ -311,9 +311,25 @@ static void product_collect(Product *p, const Expr *e, double k)
     }
 }
 
+/* Display rank: constants and parameters first, then functions, then velocities and
+ * accelerations (names ending in primes), so "m*cos(theta)*x''" reads as on a slide. */
+static int rank(const Expr *e)
+{
+    if (e->op == OP_NAME)
+        return strchr(e->name, '\'') ? 3 - (int)(strchr(e->name, '\'')[1] == '\'') : 0;
+    if (e->op == OP_CALL)
+        return 1;
+    int r = 0;
+    for (int i = 0; i < e->nkids; i++)
+        r = r > rank(e->kid[i]) ? r : rank(e->kid[i]);
+    return r;
+}
+
 static int factor_cmp(const void *a, const void *b)
 {
-    return sym_compare(((const Factor *)a)->base, ((const Factor *)b)->base);
+    const Expr *x = ((const Factor *)a)->base, *y = ((const Factor *)b)->base;
+    int rx = rank(x), ry = rank(y);
+    return rx != ry ? rx - ry : sym_compare(x, y);
 }
 
 /* Rebuild prod(base^exp) without the coefficient (NULL for an empty product). */
@@ -401,12 +417,27 @@ static void sum_collect(Sum *s, const Expr *e, double k)
     }
 }
 
+/* 2 when e holds an acceleration (x''), 1 a velocity, else 0. */
+static int order_of(const Expr *e)
+{
+    if (e->op == OP_NAME) {
+        const char *q = strchr(e->name, '\'');
+        return q ? (q[1] == '\'' ? 2 : 1) : 0;
+    }
+    int r = 0;
+    for (int i = 0; i < e->nkids; i++)
+        r = r > order_of(e->kid[i]) ? r : order_of(e->kid[i]);
+    return r;
+}
+
+/* Terms with accelerations first, then velocities, then the rest; the number last. */
 static int term_cmp(const void *a, const void *b)
 {
     const Term *x = a, *y = b;
     if (!x->mono || !y->mono)
-        return (!x->mono) - (!y->mono); /* the number last */
-    return sym_compare(x->mono, y->mono);
+        return (!x->mono) - (!y->mono);
+    int ox = order_of(x->mono), oy = order_of(y->mono);
+    return ox != oy ? oy - ox : sym_compare(x->mono, y->mono);
 }
 
 /* c * m, with c = +-1 folded away and a simple fraction c = p/q shown as (p m)/q. */
@@ -443,7 +474,7 @@ static Expr *sum_build(Sum *s)
             continue;
         }
         if (!r)
-            r = scaled(c, m);
+            r = c < 0 && m ? sym_neg(scaled(-c, m)) : scaled(c, m);
         else if (c < 0)
             r = sym_sub(r, scaled(-c, m));
         else
@@ -521,4 +552,62 @@ static Expr *simp(Expr *e)
 Expr *sym_simplify(Expr *e)
 {
     return simp(e);
+}
+
+/* --- expansion ----------------------------------------------------------------------------- */
+
+/* Distribute a product over the sums among its two (expanded) factors. */
+static Expr *distribute(Expr *a, Expr *b)
+{
+    if (!a || !b) {
+        expr_free(&a), expr_free(&b);
+        return NULL;
+    }
+    if (a->op == OP_ADD || a->op == OP_SUB) {
+        ExprOp op = a->op;
+        Expr *l = a->kid[0], *r = a->kid[1];
+        a->kid[0] = a->kid[1] = NULL;
+        expr_free(&a);
+        Expr *b2 = sym_clone(b);
+        return node(op, 2, distribute(l, b), distribute(r, b2));
+    }
+    if (b->op == OP_ADD || b->op == OP_SUB)
+        return distribute(b, a);
+    return sym_mul(a, b);
+}
+
+static Expr *expand(const Expr *e)
+{
+    switch (e->op) {
+    case OP_MUL: return distribute(expand(e->kid[0]), expand(e->kid[1]));
+    case OP_DIV: return distribute(expand(e->kid[0]), sym_pow(expand(e->kid[1]), sym_number(-1)));
+    case OP_POW: {
+        const Expr *k = e->kid[1];
+        int whole = k->op == OP_NUM && k->value >= 2 && k->value <= 4 && k->value == floor(k->value);
+        Expr *base = expand(e->kid[0]);
+        if (!whole || !base || (base->op != OP_ADD && base->op != OP_SUB))
+            return sym_pow(base, sym_clone(k));
+        Expr *r = sym_clone(base);
+        for (int i = 1; i < (int)k->value; i++)
+            r = distribute(r, sym_clone(base));
+        expr_free(&base);
+        return r;
+    }
+    default: {
+        Expr *c = sym_clone(e);
+        for (int i = 0; c && i < c->nkids; i++) {
+            Expr *k = expand(e->kid[i]);
+            expr_free(&c->kid[i]);
+            c->kid[i] = k;
+            if (!k)
+                expr_free(&c);
+        }
+        return c;
+    }
+    }
+}
+
+Expr *sym_expand(const Expr *e)
+{
+    return sym_simplify(expand(e));
 }

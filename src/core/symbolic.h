@@ -30,6 +30,10 @@ Expr *sym_diff(const Expr *e, const char *var);
 /* A simplified equivalent of e. Takes ownership of e. */
 Expr *sym_simplify(Expr *e);
 
+/* e with products distributed over sums (and whole powers 2 to 4 of sums multiplied out),
+ * then simplified, so like terms collect: the form printed on a slide. */
+Expr *sym_expand(const Expr *e);
+
 /* Replace every occurrence of the name `var` by a copy of `with`. */
 Expr *sym_subst(const Expr *e, const char *var, const Expr *with);
 

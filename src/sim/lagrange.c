@@ -16,7 +16,7 @@
 
 struct LagrangeModel {
     int n, nc, np;
-    char coord[N_MAX][32], vel[N_MAX][34], acc[N_MAX][35], lam[C_MAX][16];
+    char coord[N_MAX][32], vel[N_MAX][34], acc[N_MAX][35], lam[C_MAX][24];
     char param[LAGRANGE_MAX_PARAMS][32];
     Expr *L, *h;
     Expr *mom[N_MAX];       /* dL/dq_i' */
@@ -115,7 +115,9 @@ static int build_L(LagrangeModel *m, const LagrangeSpec *sp, char *err, size_t e
         expr_free(&T);
     if (rc)
         return rc;
-    m->L = sym_simplify(V ? sym_sub(T, V) : T);
+    Expr *L = V ? sym_sub(T, V) : T;
+    m->L = L ? sym_expand(L) : NULL;
+    expr_free(&L);
     return m->L ? 0 : -ENOMEM;
 }
 
@@ -131,7 +133,9 @@ static int build_dynamics(LagrangeModel *m, const LagrangeSpec *sp, char *err, s
             return -EINVAL;
         Q = Q ? sym_simplify(Q) : sym_number(0);
         forced |= !sym_is_number(Q, 0);
-        m->mom[i] = sym_diff(m->L, m->vel[i]);
+        Expr *mom = sym_diff(m->L, m->vel[i]);
+        m->mom[i] = mom ? sym_expand(mom) : NULL;
+        expr_free(&mom);
         Expr *dLdq = sym_diff(m->L, m->coord[i]);
         Expr *b = m->mom[i] ? convective(m, m->mom[i]) : NULL;
         Expr *acc_terms = sym_number(0);
@@ -140,7 +144,9 @@ static int build_dynamics(LagrangeModel *m, const LagrangeSpec *sp, char *err, s
             acc_terms = sym_add(acc_terms, sym_mul(sym_clone(m->M[i][j]), sym_name(m->acc[j])));
         }
         m->F[i] = sym_simplify(sym_sub(sym_add(sym_clone(dLdq), sym_clone(Q)), sym_clone(b)));
-        m->lhs[i] = sym_simplify(sym_sub(sym_add(acc_terms, b), dLdq));
+        Expr *lhs = sym_sub(sym_add(acc_terms, b), dLdq);
+        m->lhs[i] = lhs ? sym_expand(lhs) : NULL; /* expanded: the form printed on a slide */
+        expr_free(&lhs);
         m->rhs[i] = Q;
         if (!m->F[i] || !m->lhs[i])
             return -ENOMEM;
@@ -182,7 +188,13 @@ static int build_energy(LagrangeModel *m)
     Expr *h = sym_neg(sym_clone(m->L));
     for (int i = 0; i < m->n; i++)
         h = sym_add(h, sym_mul(sym_name(m->vel[i]), sym_clone(m->mom[i])));
-    m->h = sym_simplify(h);
+    m->h = h ? sym_expand(h) : NULL;
+    expr_free(&h);
+    for (int i = 0; m->h && i < m->n; i++) { /* printed forms */
+        Expr *r = sym_expand(m->rhs[i]);
+        expr_free(&m->rhs[i]);
+        m->rhs[i] = r;
+    }
     return m->h ? 0 : -ENOMEM;
 }
 
@@ -368,4 +380,5 @@ const Expr *lagrange_eom_lhs(const LagrangeModel *m, int i) { return m->lhs[i]; 
 const Expr *lagrange_eom_rhs(const LagrangeModel *m, int i) { return m->rhs[i]; }
 const Expr *lagrange_momentum(const LagrangeModel *m, int i) { return m->mom[i]; }
 const Expr *lagrange_energy_expr(const LagrangeModel *m) { return m->h; }
+const Expr *lagrange_lagrangian(const LagrangeModel *m) { return m->L; }
 const char *lagrange_coord_name(const LagrangeModel *m, int i) { return m->coord[i]; }

@@ -59,6 +59,7 @@ const Expr *lagrange_eom_lhs(const LagrangeModel *m, int i);
 const Expr *lagrange_eom_rhs(const LagrangeModel *m, int i);
 const Expr *lagrange_momentum(const LagrangeModel *m, int i);
 const Expr *lagrange_energy_expr(const LagrangeModel *m);
+const Expr *lagrange_lagrangian(const LagrangeModel *m);
 const char *lagrange_coord_name(const LagrangeModel *m, int i);
 
 #endif

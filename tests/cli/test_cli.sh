@@ -5,7 +5,7 @@
 
 expect_exit 0 "--version exits 0" $M --version
 grep -q '^mechanim [0-9].*GL backends: .*egl' "$TMP/stdout" && ok "--version prints the version" || bad "--version prints the version"
-for c in render sim check hash list; do
+for c in render sim check hash list eom; do
     expect_exit 0 "$c --help exits 0" $M $c --help
     grep -q "usage: mechanim $c" "$TMP/stdout" && ok "$c --help prints usage" || bad "$c --help prints usage"
 done
@@ -117,3 +117,15 @@ expect_exit 0 "render twice" $M render scenes/incline_projectile.scene --size 32
 [ "$($M hash "$TMP/a.png" | cut -d' ' -f1)" = "$($M hash "$TMP/b.png" | cut -d' ' -f1)" ] && ok "the same render gives the same pixels" || bad "the same render gives the same pixels"
 expect_exit 0 "render a frame sequence" $M render scenes/kepler_orbit.scene --size 160x90 --frames 10:14 -o "$TMP/seq/"
 [ "$(ls "$TMP/seq" | wc -l)" -eq 4 ] && ok "--frames 10:14 writes 4 frames" || bad "--frames 10:14 writes 4 frames" "$(ls "$TMP/seq")"
+
+# eom: equations of motion from a [lagrangian] section
+printf '[params]\nm = 1\nk = 4\n[lagrangian]\ncoords = x\nT = m*x'"'"'^2/2\nV = k*x^2/2\n' > "$TMP/spring.scene"
+expect_exit 0 "eom prints the derived equations" $M eom "$TMP/spring.scene"
+grep -qF "x:  m*x'' + k*x = 0" "$TMP/stdout" && ok "eom: the mass-spring equation m*x'' + k*x = 0" || bad "eom: the mass-spring equation" "$(cat "$TMP/stdout")"
+grep -qF "p_x = m*x'" "$TMP/stdout" && ok "eom: the momentum p_x = m*x'" || bad "eom: the momentum"
+grep -q "conserved" "$TMP/stdout" && ok "eom: h reported as conserved" || bad "eom: h reported as conserved"
+expect_exit 0 "eom --latex" $M eom "$TMP/spring.scene" --latex
+grep -qF 'm \ddot{x} + k x &= 0' "$TMP/stdout" && ok "eom --latex puts dots over the coordinates" || bad "eom --latex" "$(cat "$TMP/stdout")"
+printf '[params]\nm = 1\n[lagrangian]\ncoords = x\nT = m*x'"'"'^2/2 + q\n' > "$TMP/bad.scene"
+expect_exit 2 "eom with an unknown name: exit 2" $M eom "$TMP/bad.scene"
+stderr_has "eom names the expression and the name" "[lagrangian] T = m*x'^2/2 + q: unknown name 'q'"

@@ -104,7 +104,7 @@ static void spring_and_rod(void)
     char text[256], err[256];
     exprfmt_text(lagrange_eom_lhs(L, 0), text, sizeof text);
     /* the slides print m x'' - k x = 0; the corrected equation is m x'' + k x = 0 (S-93) */
-    if (!CHECK("mass-spring (S-93): the equation is k*x + m*x'' = 0", !strcmp(text, "k*x + m*x''")))
+    if (!CHECK("mass-spring (S-93): the equation is m*x'' + k*x = 0", !strcmp(text, "m*x'' + k*x")))
         printf("      got %s\n", text);
     double p[2] = {2, 8}, y[2] = {0.3, -1.2};
     CHECK_REL("mass-spring: h = m x'^2/2 + k x^2/2", lagrange_energy(L, p, 0, y),

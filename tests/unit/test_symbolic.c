@@ -116,7 +116,7 @@ int main(void)
     expr_free(&d);
     expr_free(&L);
 
-    check_latex("m*x'' + k*x", "k x + m \\ddot{x}");
+    check_latex("m*x'' + k*x", "m \\ddot{x} + k x");
     check_latex("theta'^2*l/2", "\\frac{l \\dot{\\theta}^{2}}{2}");
     check_latex("M1*g/(M1 + m2)", "\\frac{M_{1} g}{M_{1} + m_{2}}");
     check_latex("theta_dot*Omega", "\\Omega \\theta_{dot}");

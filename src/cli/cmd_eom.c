@@ -1,0 +1,106 @@
+/* cmd_eom.c - `mechanim eom`: the equations of motion, momenta and energy function derived
+ * from a scene's [lagrangian] section, as text or LaTeX for a slide. */
+#include "cli/cli.h"
+#include "core/exprfmt.h"
+#include "scene/lagspec.h"
+#include "sim/lagrange.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
+static const char help[] =
+    "usage: mechanim eom SCENE [--latex]\n"
+    "\n"
+    "Derives the equations of motion d/dt(dL/dq') - dL/dq = Q (+ constraint forces) of the\n"
+    "scene's [lagrangian] section and prints one per coordinate, the generalized momenta and the\n"
+    "energy function h = sum q' dL/dq' - L. --latex prints LaTeX (dots over the coordinates).\n";
+
+typedef size_t (*Fmt)(const Expr *, char *, size_t);
+
+static void print_text(const LagrangeModel *m, Fmt fmt)
+{
+    char a[4096], b[4096];
+    int n = lagrange_coords(m);
+    fmt(lagrange_lagrangian(m), a, sizeof a);
+    printf("L = %s\n\nequations of motion:\n", a);
+    for (int i = 0; i < n; i++) {
+        fmt(lagrange_eom_lhs(m, i), a, sizeof a);
+        fmt(lagrange_eom_rhs(m, i), b, sizeof b);
+        printf("  %s:  %s = %s\n", lagrange_coord_name(m, i), a, b);
+    }
+    printf("\ngeneralized momenta:\n");
+    for (int i = 0; i < n; i++) {
+        fmt(lagrange_momentum(m, i), a, sizeof a);
+        printf("  p_%s = %s\n", lagrange_coord_name(m, i), a);
+    }
+    fmt(lagrange_energy_expr(m), a, sizeof a);
+    printf("\nenergy function:\n  h = %s\n  %s\n", a,
+           lagrange_conservative(m) ? "conserved: L has no explicit t and every Q is zero"
+                                    : "not conserved: L depends on t or a force Q acts");
+}
+
+static void print_latex(const LagrangeModel *m)
+{
+    char a[4096], b[4096];
+    int n = lagrange_coords(m);
+    printf("\\begin{align}\n");
+    for (int i = 0; i < n; i++) {
+        exprfmt_latex(lagrange_eom_lhs(m, i), a, sizeof a);
+        exprfmt_latex(lagrange_eom_rhs(m, i), b, sizeof b);
+        printf("  %s &= %s \\\\\n", a, b);
+    }
+    for (int i = 0; i < n; i++) {
+        exprfmt_latex(lagrange_momentum(m, i), a, sizeof a);
+        printf("  p_{%s} &= %s \\\\\n", lagrange_coord_name(m, i), a);
+    }
+    exprfmt_latex(lagrange_energy_expr(m), a, sizeof a);
+    printf("  h &= %s\n\\end{align}\n", a);
+}
+
+int cmd_eom(int argc, char **argv)
+{
+    const char *scene = NULL;
+    int latex = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+            return fputs(help, stdout), EXIT_OK;
+        if (!strcmp(argv[i], "--latex"))
+            latex = 1;
+        else if (argv[i][0] == '-')
+            return cli_error("eom: unknown option '%s' (see --help)", argv[i]), EXIT_ERROR;
+        else if (scene)
+            return cli_error("eom: one scene at a time"), EXIT_ERROR;
+        else
+            scene = argv[i];
+    }
+    if (!scene)
+        return cli_error("eom: no scene given (see --help)"), EXIT_ERROR;
+    char err[1024];
+    IniFile f;
+    LagrangeSpec spec;
+    LagSpecText text;
+    LagrangeModel *m = NULL;
+    if (ini_load(scene, &f, err, sizeof err) < 0)
+        return cli_error("%s", err), EXIT_ERROR;
+    int rc = lagspec_from_ini(&f, &spec, &text, err, sizeof err);
+    if (rc == -ENOENT)
+        snprintf(err, sizeof err, "%s: no [lagrangian] section", scene);
+    char msg[900];
+    if (rc == 0 && (rc = lagrange_build(&m, &spec, msg, sizeof msg)) < 0)
+        snprintf(err, sizeof err, "%s: [lagrangian] %s", scene, msg);
+    if (rc < 0) {
+        cli_error("%s", err);
+    } else if (latex) {
+        print_latex(m);
+    } else {
+        printf("%s: coordinates", scene);
+        for (int i = 0; i < lagrange_coords(m); i++)
+            printf("%s %s", i ? "," : "", lagrange_coord_name(m, i));
+        printf("\n");
+        print_text(m, exprfmt_text);
+    }
+    lagrange_free(&m);
+    ini_free(&f);
+    return rc < 0 ? EXIT_ERROR : EXIT_OK;
+}
