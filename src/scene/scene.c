@@ -640,22 +640,28 @@ static int var_known(void *ctx, const char *name)
     return -1;
 }
 
-/* Check that entry e holds an expression over the run's variables; copy it to buf. */
-static int var_expr(Loader *L, IniEntry *e, char *buf, size_t n)
+/* Check that `text` (from entry e) is an expression over the run's variables; copy it. */
+static int var_text(Loader *L, IniEntry *e, const char *text, char *buf, size_t n)
 {
     Expr *x;
     char msg[256];
-    if (strlen(e->value) >= n)
+    if (strlen(text) >= n)
         return fail(L, e, "expression too long");
-    if (expr_parse(e->value, &x, msg, sizeof msg) < 0)
-        return fail(L, e, "bad expression '%s': %s", e->value, msg);
+    if (expr_parse(text, &x, msg, sizeof msg) < 0)
+        return fail(L, e, "bad expression '%s': %s", text, msg);
     VarCheck vc = {L->s};
     int rc = expr_bind(x, var_known, &vc, msg, sizeof msg);
     expr_free(&x);
     if (rc < 0)
         return fail(L, e, "%s (names: t, parameters, state and derived variables, NAME_0)", msg);
-    strcpy(buf, e->value);
+    strcpy(buf, text);
     return 0;
+}
+
+/* Check that entry e holds an expression over the run's variables; copy it to buf. */
+static int var_expr(Loader *L, IniEntry *e, char *buf, size_t n)
+{
+    return var_text(L, e, e->value, buf, n);
 }
 
 static int opt_var_expr(Loader *L, int sec, const char *key, char *buf, size_t n)
@@ -851,6 +857,7 @@ static int load_overlay(Loader *L, int sec, SceneOverlay *o)
     if (!rc) rc = opt_numbers(L, sec, "range", o->range, 2, &has_range);
     if (!rc) rc = opt_num(L, sec, "samples", &samples);
     if (!rc) rc = opt_text(L, sec, "label", o->label, sizeof o->label);
+    if (!rc) rc = opt_bool(L, sec, "above", &o->above);
     if (!rc) rc = load_style(L, sec, &o->style);
     if (rc)
         return rc;
@@ -904,6 +911,112 @@ static int load_label(Loader *L, int sec, SceneLabel *lb)
                         L->errsz);
 }
 
+static const char *const shape_kinds[] = {"polygon", "line",  "rod",  "spring", "arrow",
+                                          "plane",   "disc",  "box",  "pivot",  NULL};
+
+/* "x1, y1; x2, y2; ...": `want` points (0 = 2 to 8), each expression checked, into sh->expr. */
+static int shape_points(Loader *L, IniEntry *e, SceneShape *sh, int want)
+{
+    char pts[SCENE_SHAPE_EXPRS / 2 + 1][VALUES_ITEM_MAX], xy[3][VALUES_ITEM_MAX];
+    int n = 0;
+    for (const char *p = e->value; *p && n <= SCENE_SHAPE_EXPRS / 2; n++) {
+        size_t k = strcspn(p, ";");
+        if (k >= VALUES_ITEM_MAX)
+            return fail(L, e, "a point is too long");
+        memcpy(pts[n], p, k), pts[n][k] = 0;
+        p += k + (p[k] == ';');
+    }
+    if ((want && n != want) || (!want && (n < 2 || n > SCENE_SHAPE_EXPRS / 2)))
+        return fail(L, e, want == 1 ? "expected one point x, y" : "expected points x, y; x, y...");
+    for (int i = 0; i < n; i++) {
+        if (values_split(pts[i], xy, 2) != 2)
+            return fail(L, e, "point %d: expected x, y", i + 1);
+        for (int c = 0; c < 2; c++) {
+            int rc = var_text(L, e, xy[c], sh->expr[sh->n_exprs], sizeof sh->expr[0]);
+            if (rc < 0)
+                return rc;
+            sh->n_exprs++;
+        }
+    }
+    return 0;
+}
+
+static int shape_geometry(Loader *L, int sec, SceneShape *sh)
+{
+    int k = sh->kind, rc = 0;
+    const char *need = k == SHAPE_POLYGON ? "points" : k >= SHAPE_DISC ? "at" : "from";
+    IniEntry *e = take(L, sec, need);
+    if (!e) {
+        snprintf(L->err, L->errsz, "%s:%d: [%s] needs '%s'", L->ini.path,
+                 L->ini.sections[sec].line, L->ini.sections[sec].name, need);
+        return -EINVAL;
+    }
+    rc = shape_points(L, e, sh, k == SHAPE_POLYGON ? 0 : 1);
+    if (!rc && k < SHAPE_DISC && k != SHAPE_POLYGON) {
+        IniEntry *to = take(L, sec, "to");
+        if (!to)
+            return fail(L, e, "a %s also needs 'to = x, y'", shape_kinds[k]);
+        rc = shape_points(L, to, sh, 1);
+    }
+    IniEntry *r = take(L, sec, k == SHAPE_BOX ? "size" : "radius");
+    if (!rc && r && k == SHAPE_BOX) {
+        char wh[3][VALUES_ITEM_MAX];
+        if (values_split(r->value, wh, 2) != 2)
+            return fail(L, r, "expected width, height");
+        rc = var_text(L, r, wh[0], sh->size[0], sizeof sh->size[0]);
+        if (!rc) rc = var_text(L, r, wh[1], sh->size[1], sizeof sh->size[1]);
+    } else if (!rc && r) {
+        rc = var_text(L, r, r->value, sh->size[0], sizeof sh->size[0]);
+    } else if (!rc && (k == SHAPE_DISC || k == SHAPE_BOX)) {
+        return fail(L, e, "a %s also needs '%s'", shape_kinds[k], k == SHAPE_BOX ? "size" : "radius");
+    }
+    if (!rc) rc = opt_var_expr(L, sec, "angle", sh->angle, sizeof sh->angle);
+    return rc;
+}
+
+static int load_shape(Loader *L, int sec, SceneShape *sh)
+{
+    snprintf(sh->name, sizeof sh->name, "%s", sub_name(L->ini.sections[sec].name));
+    IniEntry *e = take(L, sec, "kind");
+    sh->kind = -1;
+    for (int i = 0; e && shape_kinds[i]; i++)
+        if (!strcmp(e->value, shape_kinds[i]))
+            sh->kind = i;
+    if ((int)sh->kind < 0) {
+        if (e)
+            return fail(L, e, "expected polygon, line, rod, spring, arrow, plane, disc, box or "
+                              "pivot, not '%s'", e->value);
+        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'kind'", L->ini.path,
+                 L->ini.sections[sec].line, L->ini.sections[sec].name);
+        return -EINVAL;
+    }
+    double width = 2, coils = 8;
+    sh->color = (Color){0.15f, 0.15f, 0.15f, 1};
+    sh->fill = sh->kind == SHAPE_POLYGON ? (Color){0.88f, 0.88f, 0.88f, 1}
+                                         : (Color){0.55f, 0.72f, 0.86f, 1};
+    int rc = panel_ref(L, sec, &sh->panel);
+    if (!rc) rc = shape_geometry(L, sec, sh);
+    if (!rc) rc = opt_num(L, sec, "width", &width);
+    if (!rc) rc = opt_num(L, sec, "coils", &coils);
+    if (!rc) rc = opt_color(L, sec, "color", &sh->color);
+    if (!rc) rc = opt_color(L, sec, "fill", &sh->fill);
+    if (rc)
+        return rc;
+    if (!(width > 0 && width <= 50))
+        return fail(L, take(L, sec, "width"), "width must be in (0, 50] px");
+    if (!(coils >= 1 && coils <= 100))
+        return fail(L, take(L, sec, "coils"), "coils must be in [1, 100]");
+    sh->width = (float)width, sh->coils = coils;
+    if ((e = take(L, sec, "runs"))) {
+        if (strcmp(e->value, "all") && strcmp(e->value, "first"))
+            return fail(L, e, "expected all or first");
+        sh->first_only = !strcmp(e->value, "first");
+    }
+    if (L->s->panels[sh->panel].kind != PANEL_WORLD)
+        return fail(L, take(L, sec, "panel"), "shapes go in world panels");
+    return 0;
+}
+
 static int load_decorations(Loader *L)
 {
     Scene *s = L->s;
@@ -914,6 +1027,10 @@ static int load_decorations(Loader *L)
             if (s->n_overlays == SCENE_MAX_OVERLAYS)
                 return fail(L, &L->ini.entries[0], "too many overlays");
             rc = load_overlay(L, sec, &s->overlays[s->n_overlays++]);
+        } else if (!strncmp(name, "shape.", 6)) {
+            if (s->n_shapes == SCENE_MAX_SHAPES)
+                return fail(L, &L->ini.entries[0], "too many shapes");
+            rc = load_shape(L, sec, &s->shapes[s->n_shapes++]);
         } else if (!strncmp(name, "label.", 6)) {
             if (s->n_labels == SCENE_MAX_LABELS)
                 return fail(L, &L->ini.entries[0], "too many labels");
@@ -925,12 +1042,12 @@ static int load_decorations(Loader *L)
     return 0;
 }
 
-/* Titles and axis labels may hold {expr} fields: evaluate them with the first run's values. */
+/* Titles, axis labels and overlay labels may hold {expr} fields: evaluate them with the first run's values. */
 static int format_titles(Loader *L)
 {
     Scene *s = L->s;
-    char *texts[1 + 3 * SCENE_MAX_PANELS];
-    size_t sizes[1 + 3 * SCENE_MAX_PANELS];
+    char *texts[1 + 3 * SCENE_MAX_PANELS + SCENE_MAX_OVERLAYS];
+    size_t sizes[1 + 3 * SCENE_MAX_PANELS + SCENE_MAX_OVERLAYS];
     int n = 0;
     texts[n] = s->title, sizes[n++] = sizeof s->title;
     for (int i = 0; i < s->n_panels; i++) {
@@ -939,6 +1056,8 @@ static int format_titles(Loader *L)
         texts[n] = p->xlabel, sizes[n++] = sizeof p->xlabel;
         texts[n] = p->ylabel, sizes[n++] = sizeof p->ylabel;
     }
+    for (int i = 0; i < s->n_overlays; i++)
+        texts[n] = s->overlays[i].label, sizes[n++] = sizeof s->overlays[i].label;
     for (int i = 0; i < n; i++) {
         char out[256], tmpl[256];
         snprintf(tmpl, sizeof tmpl, "%s", texts[i]);
@@ -956,13 +1075,13 @@ static int format_titles(Loader *L)
 static int check_unknown(Loader *L)
 {
     static const char *fixed[] = {"scene", "system", "params", "initial", "integrator", "time"};
-    static const char *prefixed[] = {"family.", "panel.", "overlay.", "label."};
+    static const char *prefixed[] = {"family.", "panel.", "overlay.", "label.", "shape."};
     for (int sec = 0; sec < L->ini.n_sections; sec++) {
         const char *name = L->ini.sections[sec].name;
         int ok = 0;
         for (int i = 0; i < 6; i++)
             ok |= !strcmp(name, fixed[i]);
-        for (int i = 0; i < 4; i++)
+        for (int i = 0; i < 5; i++)
             ok |= !strncmp(name, prefixed[i], strlen(prefixed[i])) &&
                   name[strlen(prefixed[i])] != 0;
         if (!ok) {

@@ -17,6 +17,8 @@
 #define SCENE_MAX_MEMBERS 64
 #define SCENE_MAX_OVERLAYS 16
 #define SCENE_MAX_LABELS 16
+#define SCENE_MAX_SHAPES 24
+#define SCENE_SHAPE_EXPRS 16
 
 /* How a family's curves look. Sizes are in design pixels (scaled with the canvas). */
 typedef struct SceneStyle {
@@ -91,6 +93,7 @@ typedef struct SceneOverlay {
     char x[256], y[256];
     char label[160];
     SceneStyle style;
+    int above;        /* 1: drawn over the runs ("above = yes"), else under them */
 } SceneOverlay;
 
 /* A text placed in a panel at fractional panel coordinates, with {expr:fmt} fields. */
@@ -103,6 +106,34 @@ typedef struct SceneLabel {
     int anchor;
     Color color;
 } SceneLabel;
+
+/* What a [shape.NAME] draws in a world panel, at positions that are expressions of the run's
+ * variables (so a mechanism moves with its coordinates). */
+typedef enum ShapeKind {
+    SHAPE_POLYGON, /* points = x1, y1; x2, y2; ...   filled, outlined */
+    SHAPE_LINE,    /* from = x, y   to = x, y        a string, a thin line */
+    SHAPE_ROD,     /* from, to                        a thick bar with round ends */
+    SHAPE_SPRING,  /* from, to, coils, radius         a zig-zag coil */
+    SHAPE_ARROW,   /* from, to                        a force or velocity arrow */
+    SHAPE_PLANE,   /* from, to                        a surface with hatching below it */
+    SHAPE_DISC,    /* at = x, y   radius = r (world)  a body, a pulley */
+    SHAPE_BOX,     /* at, size = w, h, angle          a block */
+    SHAPE_PIVOT,   /* at                              a fixed support */
+} ShapeKind;
+
+typedef struct SceneShape {
+    char name[32];
+    int panel;
+    ShapeKind kind;
+    int n_exprs;                             /* coordinate expressions, x and y alternating */
+    char expr[SCENE_SHAPE_EXPRS][160];
+    char size[2][160];                       /* radius, or box width and height (world) */
+    char angle[160];                         /* box angle (rad), "" = 0 */
+    double coils;                            /* spring coils, default 8 */
+    float width;                             /* stroke width in design px, default 2 */
+    Color color, fill;
+    int first_only;                          /* 1: only for the first run ("runs = first") */
+} SceneShape;
 
 /* The compiled scene: immutable after scene_load. */
 typedef struct Scene {
@@ -132,6 +163,8 @@ typedef struct Scene {
     SceneOverlay overlays[SCENE_MAX_OVERLAYS];
     int n_labels;
     SceneLabel labels[SCENE_MAX_LABELS];
+    int n_shapes;
+    SceneShape shapes[SCENE_MAX_SHAPES];
     char params_text[1024]; /* "GM=1 a=1 e=0.6 ..." for the PNG text chunk */
 } Scene;
 

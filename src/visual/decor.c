@@ -233,6 +233,10 @@ static const Decor *find(const Figure *f)
 
 void decor_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl)
 {
+    /* a panel that draws its own mechanism ([shape.*] sections) gets no stock decorations */
+    for (int i = 0; i < f->s->n_shapes; i++)
+        if (f->s->shapes[i].panel == p->index)
+            return;
     const Decor *d = find(f);
     if (d)
         d->draw(f, p, t, layer, dl);

@@ -3,97 +3,13 @@
 #include "visual/figure_int.h"
 
 #include "core/expr.h"
+#include "visual/varenv.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* The variables an axis expression of member m sees: t, the state, the derived quantities, the
- * same at t0 with a "_0" suffix, then any scope name (evaluated once). */
-typedef struct VarEnv {
-    const SystemClass *sys;
-    Scope *scope;
-    const char *param;  /* overlay parameter name, or NULL */
-    double *slots;      /* [t, state, derived, state_0, derived_0, param, extras...] */
-    int n_fixed;        /* slots before the extras */
-    int n_extra;
-    char extra[32][64]; /* names of the extras */
-    int failed;
-    char why[192];
-} VarEnv;
-
-enum { SLOT_T = 0 };
-
-static int env_resolve(void *ctx, const char *name)
-{
-    VarEnv *v = ctx;
-    const SystemClass *sys = v->sys;
-    int ns = sys->n_state, nd = sys->n_derived;
-    char base[64];
-    snprintf(base, sizeof base, "%s", name);
-    size_t n = strlen(base);
-    int initial = n > 2 && !strcmp(base + n - 2, "_0");
-    if (initial)
-        base[n - 2] = 0;
-    if (!strcmp(name, "t"))
-        return SLOT_T;
-    if (v->param && !strcmp(name, v->param))
-        return 1 + 2 * (ns + nd);
-    for (int i = 0; i < ns; i++)
-        if (!strcmp(sys->state[i].name, base))
-            return 1 + i + (initial ? ns + nd : 0);
-    for (int j = 0; j < nd; j++)
-        if (!strcmp(sys->derived_vars[j].name, base))
-            return 1 + ns + j + (initial ? ns + nd : 0);
-    for (int k = 0; k < v->n_extra; k++)
-        if (!strcmp(v->extra[k], name))
-            return v->n_fixed + k;
-    if (v->n_extra == 32)
-        return -1;
-    double val;
-    if (scope_get(v->scope, name, &val, v->why, sizeof v->why) < 0)
-        return -1;
-    snprintf(v->extra[v->n_extra], sizeof v->extra[0], "%s", name);
-    v->slots[v->n_fixed + v->n_extra] = val;
-    return v->n_fixed + v->n_extra++;
-}
-
-static int env_init(VarEnv *v, const SystemClass *sys, Scope *scope, const char *param)
-{
-    memset(v, 0, sizeof *v);
-    v->sys = sys, v->scope = scope, v->param = param;
-    v->n_fixed = 2 + 2 * (sys->n_state + sys->n_derived);
-    v->slots = calloc((size_t)v->n_fixed + 32, sizeof(double));
-    return v->slots ? 0 : -ENOMEM;
-}
-
-/* Put time t and state y (with its derived values) into the slots; `initial` for the _0 set. */
-static void env_set_state(VarEnv *v, const double *p, double t, const double *y, int initial)
-{
-    const SystemClass *sys = v->sys;
-    int ns = sys->n_state, nd = sys->n_derived, off = 1 + (initial ? ns + nd : 0);
-    if (!initial)
-        v->slots[SLOT_T] = t;
-    memcpy(v->slots + off, y, (size_t)ns * sizeof(double));
-    if (sys->derived)
-        sys->derived(p, t, y, v->slots + off + ns);
-}
-
-/* Parse and bind an expression in env; message names the scene and panel. */
-static int compile(VarEnv *v, const char *src, const char *what, Expr **out, char *err,
-                   size_t errsz)
-{
-    char msg[192];
-    if (expr_parse(src, out, msg, sizeof msg) < 0 ||
-        expr_bind(*out, env_resolve, v, msg, sizeof msg) < 0) {
-        snprintf(err, errsz, "%s: '%s': %s%s%s", what, src, msg, v->why[0] ? ": " : "", v->why);
-        expr_free(out);
-        return -EINVAL;
-    }
-    return 0;
-}
 
 static void series_free(Series *s)
 {
@@ -133,18 +49,18 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
     Expr *ex = NULL, *ey = NULL;
     char what[600];
     snprintf(what, sizeof what, "%s: [panel.%s]", s->path, sp->name);
-    int rc = env_init(&v, s->sys, mem->scope, NULL);
-    if (!rc) rc = compile(&v, sp->x, what, &ex, err, errsz);
-    if (!rc) rc = compile(&v, sp->y, what, &ey, err, errsz);
+    int rc = varenv_init(&v, s->sys, mem->scope, NULL);
+    if (!rc) rc = varenv_compile(&v, sp->x, what, &ex, err, errsz);
+    if (!rc) rc = varenv_compile(&v, sp->y, what, &ey, err, errsz);
     int stop = r->stopped && r->n_events > 0;
     if (!rc) rc = series_alloc(out, r->n + stop, r->n_events);
     if (!rc) {
-        env_set_state(&v, mem->params, s->t0, mem->y0, 1);
+        varenv_set_state(&v, mem->params, s->t0, mem->y0, 1);
         for (int i = 0; i < r->n + stop; i++) {
             int last = i == r->n;
             const SimEvent *ev = stop ? &r->events[r->n_events - 1] : NULL;
             double t = last ? ev->t : r->t[i];
-            env_set_state(&v, mem->params, t, last ? ev->y : r->y + (size_t)i * r->n_state, 0);
+            varenv_set_state(&v, mem->params, t, last ? ev->y : r->y + (size_t)i * r->n_state, 0);
             out->t[i] = t;
             out->x[i] = expr_eval(ex, v.slots);
             out->y[i] = expr_eval(ey, v.slots);
@@ -156,7 +72,7 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
         out->n = r->n + stop;
         out->stopped = stop;
         for (int k = 0; k < r->n_events; k++) {
-            env_set_state(&v, mem->params, r->events[k].t, r->events[k].y, 0);
+            varenv_set_state(&v, mem->params, r->events[k].t, r->events[k].y, 0);
             out->ev_x[k] = expr_eval(ex, v.slots);
             out->ev_y[k] = expr_eval(ey, v.slots);
             if (sp->has_xwrap)
@@ -168,7 +84,7 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
         }
         out->n_events = r->n_events;
     }
-    expr_free(&ex), expr_free(&ey), free(v.slots);
+    expr_free(&ex), expr_free(&ey), varenv_free(&v);
     return rc;
 }
 
@@ -181,14 +97,14 @@ static int overlay_series(Figure *f, const SceneOverlay *o, Series *out, char *e
     Expr *ex = NULL, *ey = NULL;
     char what[600];
     snprintf(what, sizeof what, "%s: [overlay.%s]", s->path, o->name);
-    int rc = env_init(&v, s->sys, s->members[0].scope, o->param);
-    if (!rc) rc = compile(&v, o->x, what, &ex, err, errsz);
-    if (!rc) rc = compile(&v, o->y, what, &ey, err, errsz);
+    int rc = varenv_init(&v, s->sys, s->members[0].scope, o->param);
+    if (!rc) rc = varenv_compile(&v, o->x, what, &ex, err, errsz);
+    if (!rc) rc = varenv_compile(&v, o->y, what, &ey, err, errsz);
     if (!rc) rc = series_alloc(out, o->samples, 0);
     if (!rc) {
-        env_set_state(&v, s->members[0].params, s->t0, s->members[0].y0, 1);
-        env_set_state(&v, s->members[0].params, s->t0, s->members[0].y0, 0);
-        int ps = 1 + 2 * (s->sys->n_state + s->sys->n_derived);
+        varenv_set_state(&v, s->members[0].params, s->t0, s->members[0].y0, 1);
+        varenv_set_state(&v, s->members[0].params, s->t0, s->members[0].y0, 0);
+        int ps = varenv_param_slot(&v);
         for (int i = 0; i < o->samples; i++) {
             v.slots[ps] = o->range[0] + (o->range[1] - o->range[0]) * i / (o->samples - 1);
             out->t[i] = NAN;
@@ -202,7 +118,7 @@ static int overlay_series(Figure *f, const SceneOverlay *o, Series *out, char *e
         }
         out->n = o->samples;
     }
-    expr_free(&ex), expr_free(&ey), free(v.slots);
+    expr_free(&ex), expr_free(&ey), varenv_free(&v);
     return rc;
 }
 
@@ -253,6 +169,13 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
     f->u = fminf((float)width / (float)s->width, (float)height / (float)s->height);
     f->fs = s->font_size * f->u;
     f->n_panels = s->n_panels;
+    int rc0 = shapes_prepare(f, err, errsz);
+    if (rc0 < 0) {
+        if (rc0 == -ENOMEM)
+            snprintf(err, errsz, "out of memory");
+        figure_free(&f);
+        return rc0;
+    }
     for (int i = 0; i < s->n_panels; i++) {
         int rc = prepare_panel(f, i, err, errsz);
         if (rc < 0) {
@@ -280,6 +203,7 @@ void figure_free(Figure **fp)
         free(p->series);
         free(p->overlay);
     }
+    shapes_free(f);
     free(f);
     *fp = NULL;
 }
@@ -392,4 +316,17 @@ void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, d
     if (last > a)
         emit_run(dl, p, s, a, last, t, fade, st, pts, alpha);
     free(pts), free(alpha);
+}
+
+void overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl)
+{
+    const Scene *s = f->s;
+    for (int k = 0; k < s->n_overlays; k++) {
+        const SceneStyle *st = &s->overlays[k].style;
+        if (p->overlay[k].n && s->overlays[k].above == above)
+            series_draw(dl, p, &p->overlay[k], NAN, 0,
+                        (Stroke){.color = color_alpha(st->color, st->alpha),
+                                 .width = st->width * f->u, .dash_on = st->dash_on * f->u,
+                                 .dash_off = st->dash_off * f->u, .clip = clip});
+    }
 }

@@ -27,6 +27,8 @@ typedef struct PanelState {
     Series *overlay; /* one per scene overlay (n = 0 when it belongs to another panel) */
 } PanelState;
 
+typedef struct ShapeRun ShapeRun; /* a [shape.*] compiled for one run (shapes.c) */
+
 struct Figure {
     const Scene *s;
     const SimResult *runs;
@@ -36,6 +38,8 @@ struct Figure {
     float fs;         /* base font size in output px */
     int n_panels;
     PanelState panels[SCENE_MAX_PANELS];
+    ShapeRun *shape_runs;
+    int n_shape_runs;
 };
 
 /* Data -> pixel mapping of a panel (y up in data, down in px). */
@@ -60,6 +64,9 @@ int series_index_at(const Series *s, double t);
 void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, double fade,
                  Stroke st);
 
+/* Draw the overlays of panel p that go under (above = 0) or over (above = 1) the runs. */
+void overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl);
+
 /* Painters. */
 void plot_layout(Figure *f, PanelState *p);
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
@@ -72,6 +79,13 @@ void legend_draw(const Figure *f, const PanelState *p, DrawList *dl);
 void decor_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl);
 /* Extra world-space points a system's decorations need to stay in view (bounding box). */
 void decor_extent(const Figure *f, double *xmin, double *xmax, double *ymin, double *ymax);
+
+/* Shapes: compile every [shape.*] for its runs; draw those of panel p at time t; widen a
+ * bounding box b = {xmin, xmax, ymin, ymax} by where they go over the runs; free. */
+int shapes_prepare(Figure *f, char *err, size_t errsz);
+void shapes_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
+void shapes_extent(const Figure *f, int panel, double *b);
+void shapes_free(Figure *f);
 
 /* A colour with its alpha scaled. */
 static inline Color color_alpha(Color c, float a)

@@ -186,18 +186,11 @@ static void draw_members(const Figure *f, const PanelState *p, double t, int sti
 
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
 {
-    const Scene *s = f->s;
     int clip = drawlist_add_clip(dl, p->axes);
     if (p->spec->grid)
         draw_grid(f, p, dl);
-    for (int k = 0; k < s->n_overlays; k++) {
-        const SceneStyle *st = &s->overlays[k].style;
-        if (p->overlay[k].n)
-            series_draw(dl, p, &p->overlay[k], NAN, 0,
-                        (Stroke){.color = color_alpha(st->color, st->alpha),
-                                 .width = st->width * f->u, .dash_on = st->dash_on * f->u,
-                                 .dash_off = st->dash_off * f->u, .clip = clip});
-    }
+    overlays_draw(f, p, 0, clip, dl);
     draw_members(f, p, t, still, clip, dl);
+    overlays_draw(f, p, 1, clip, dl);
     draw_axes(f, p, dl);
 }

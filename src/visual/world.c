@@ -26,6 +26,7 @@ void world_layout(Figure *f, PanelState *p)
         for (int i = 0; i < p->overlay[k].n; i++)
             grow(p->overlay[k].x[i], p->overlay[k].y[i], b);
     decor_extent(f, &b[0], &b[1], &b[2], &b[3]);
+    shapes_extent(f, p->index, b);
     if (!(b[1] >= b[0]))
         b[0] = -1, b[1] = 1;
     if (!(b[3] >= b[2]))
@@ -96,18 +97,12 @@ static void scale_bar(const Figure *f, const PanelState *p, DrawList *dl)
 void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
 {
     (void)still;
-    const Scene *s = f->s;
-    int clip = drawlist_add_clip(dl, p->box);
+    int clip = drawlist_add_clip(dl, p->axes);
     decor_draw(f, p, t, 0, dl);
-    for (int k = 0; k < s->n_overlays; k++) {
-        const SceneStyle *st = &s->overlays[k].style;
-        if (p->overlay[k].n)
-            series_draw(dl, p, &p->overlay[k], NAN, 0,
-                        (Stroke){.color = color_alpha(st->color, st->alpha),
-                                 .width = st->width * f->u, .dash_on = st->dash_on * f->u,
-                                 .dash_off = st->dash_off * f->u, .clip = clip});
-    }
+    overlays_draw(f, p, 0, clip, dl);
+    shapes_draw(f, p, t, dl);
     draw_members(f, p, t, clip, dl);
+    overlays_draw(f, p, 1, clip, dl);
     decor_draw(f, p, t, 1, dl);
     if (p->spec->scalebar > 0)
         scale_bar(f, p, dl);

@@ -1,0 +1,263 @@
+/* shapes.c - the [shape.*] items of world panels: polygons, lines, rods, springs, arrows,
+ * planes, discs, boxes and pivots whose positions are expressions of each run's variables,
+ * evaluated at the frame's time, so a mechanism moves with its coordinates. */
+#include "visual/figure_int.h"
+
+#include "visual/varenv.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const Color MUTED = {0.45f, 0.45f, 0.45f, 1};
+
+/* One shape compiled for one run. */
+struct ShapeRun {
+    const SceneShape *shape;
+    int member;
+    VarEnv env;
+    Expr *e[SCENE_SHAPE_EXPRS];
+    Expr *size[2];
+    Expr *angle;
+};
+
+static int compile_run(Figure *f, ShapeRun *r, char *err, size_t errsz)
+{
+    const Scene *s = f->s;
+    const SceneShape *sh = r->shape;
+    const SceneMember *m = &s->members[r->member];
+    char what[600];
+    snprintf(what, sizeof what, "%s: [shape.%s]", s->path, sh->name);
+    int rc = varenv_init(&r->env, s->sys, m->scope, NULL);
+    for (int i = 0; !rc && i < sh->n_exprs; i++)
+        rc = varenv_compile(&r->env, sh->expr[i], what, &r->e[i], err, errsz);
+    for (int i = 0; !rc && i < 2; i++)
+        if (sh->size[i][0])
+            rc = varenv_compile(&r->env, sh->size[i], what, &r->size[i], err, errsz);
+    if (!rc && sh->angle[0])
+        rc = varenv_compile(&r->env, sh->angle, what, &r->angle, err, errsz);
+    if (!rc)
+        varenv_set_state(&r->env, m->params, s->t0, m->y0, 1);
+    return rc;
+}
+
+int shapes_prepare(Figure *f, char *err, size_t errsz)
+{
+    const Scene *s = f->s;
+    int n = 0;
+    for (int k = 0; k < s->n_shapes; k++)
+        n += s->shapes[k].first_only ? 1 : s->n_members;
+    f->shape_runs = calloc((size_t)n + 1, sizeof(ShapeRun));
+    if (!f->shape_runs)
+        return -ENOMEM;
+    for (int k = 0; k < s->n_shapes; k++) {
+        int members = s->shapes[k].first_only ? 1 : s->n_members;
+        for (int m = 0; m < members; m++) {
+            ShapeRun *r = &f->shape_runs[f->n_shape_runs++];
+            r->shape = &s->shapes[k], r->member = m;
+            int rc = compile_run(f, r, err, errsz);
+            if (rc < 0)
+                return rc;
+        }
+    }
+    return 0;
+}
+
+void shapes_free(Figure *f)
+{
+    for (int i = 0; i < f->n_shape_runs; i++) {
+        ShapeRun *r = &f->shape_runs[i];
+        for (int k = 0; k < SCENE_SHAPE_EXPRS; k++)
+            expr_free(&r->e[k]);
+        expr_free(&r->size[0]), expr_free(&r->size[1]), expr_free(&r->angle);
+        varenv_free(&r->env);
+    }
+    free(f->shape_runs);
+    f->shape_runs = NULL, f->n_shape_runs = 0;
+}
+
+/* Put run r's state at time t (the last sample at or before t, or the stop state) into its
+ * slots. */
+static void state_at(const Figure *f, ShapeRun *r, double t)
+{
+    const SimResult *run = &f->runs[r->member];
+    const double *p = f->s->members[r->member].params;
+    int lo = 0, hi = run->n - 1;
+    if (run->stopped && run->n_events > 0 && (run->n == 0 || t >= run->events[run->n_events - 1].t)) {
+        const SimEvent *ev = &run->events[run->n_events - 1];
+        varenv_set_state(&r->env, p, ev->t, ev->y, 0);
+        return;
+    }
+    if (run->n == 0)
+        return;
+    while (lo < hi) {
+        int mid = (lo + hi + 1) / 2;
+        if (run->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    varenv_set_state(&r->env, p, run->t[lo], run->y + (size_t)lo * run->n_state, 0);
+}
+
+static double value(const ShapeRun *r, const Expr *e, double def)
+{
+    return e ? expr_eval(e, r->env.slots) : def;
+}
+
+/* Pixels per world unit of a world panel. */
+static float px_per_unit(const PanelState *p)
+{
+    return (float)((p->axes.x1 - p->axes.x0) / (p->xhi - p->xlo));
+}
+
+static void segment(DrawList *dl, Vec2 a, Vec2 b, Color c, float w)
+{
+    Vec2 pts[2] = {a, b};
+    drawlist_polyline(dl, pts, NULL, 2, (Stroke){.color = c, .width = w, .clip = -1});
+}
+
+/* A zig-zag coil between a and b: straight leads, then 2 coils + 1 corners. */
+static void spring(DrawList *dl, Vec2 a, Vec2 b, int coils, float amp, Color c, float w)
+{
+    Vec2 pts[2 * 100 + 5];
+    float dx = b.x - a.x, dy = b.y - a.y, len = hypotf(dx, dy);
+    if (len < 1e-3f)
+        return;
+    float ux = dx / len, uy = dy / len, lead = 0.12f * len;
+    int n = 0;
+    pts[n++] = a;
+    pts[n++] = (Vec2){a.x + ux * lead, a.y + uy * lead};
+    for (int k = 1; k < 2 * coils; k++) {
+        float s = lead + (len - 2 * lead) * (float)k / (float)(2 * coils);
+        float side = (k & 1) ? amp : -amp;
+        pts[n++] = (Vec2){a.x + ux * s - uy * side, a.y + uy * s + ux * side};
+    }
+    pts[n++] = (Vec2){b.x - ux * lead, b.y - uy * lead};
+    pts[n++] = b;
+    drawlist_polyline(dl, pts, NULL, n, (Stroke){.color = c, .width = w, .clip = -1});
+}
+
+/* A surface from a to b with short hatch strokes under it. */
+static void plane(DrawList *dl, Vec2 a, Vec2 b, float u, Color c, float w)
+{
+    float dx = b.x - a.x, dy = b.y - a.y, len = hypotf(dx, dy);
+    if (len < 1e-3f)
+        return;
+    float ux = dx / len, uy = dy / len, step = 9 * u, h = 6 * u;
+    /* the normal that points down the screen is "under" the surface */
+    float nx = -uy, ny = ux;
+    if (ny < 0)
+        nx = -nx, ny = -ny;
+    for (float s = 4 * u; s < len; s += step) {
+        Vec2 p = {a.x + ux * s, a.y + uy * s};
+        segment(dl, p, (Vec2){p.x + nx * h - ux * h, p.y + ny * h - uy * h}, MUTED, fmaxf(1, u));
+    }
+    segment(dl, a, b, c, w);
+}
+
+/* A hinge at o on a support that lies in direction a (rad, counter-clockwise from +x in the
+ * world: -pi/2 = a support below, pi/2 = hanging from a ceiling). */
+static void pivot(DrawList *dl, Vec2 o, double a, float u, Color c)
+{
+    float dx = (float)cos(a), dy = -(float)sin(a), nx = -dy, ny = dx, d = 14 * u, h = 9 * u;
+    Vec2 base = {o.x + dx * d, o.y + dy * d};
+    Vec2 tri[3] = {o, {base.x + nx * h, base.y + ny * h}, {base.x - nx * h, base.y - ny * h}};
+    drawlist_polygon(dl, tri, 3, (Color){0.85f, 0.85f, 0.85f, 1}, -1);
+    Vec2 e0 = {base.x + nx * 1.6f * h, base.y + ny * 1.6f * h};
+    Vec2 e1 = {base.x - nx * 1.6f * h, base.y - ny * 1.6f * h};
+    /* hatching on the far side of the support line */
+    for (float s = 0.1f; s < 1.0f; s += 0.18f) {
+        Vec2 q = {e0.x + (e1.x - e0.x) * s, e0.y + (e1.y - e0.y) * s};
+        segment(dl, q, (Vec2){q.x + dx * 6 * u + nx * 4 * u, q.y + dy * 6 * u + ny * 4 * u}, MUTED,
+                fmaxf(1, u));
+    }
+    segment(dl, e0, e1, c, 1.5f * u);
+    drawlist_disc(dl, o, 3.5f * u, (Color){1, 1, 1, 1}, c, 1.2f * u, -1);
+}
+
+static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, DrawList *dl)
+{
+    const SceneShape *sh = r->shape;
+    float u = f->u, w = sh->width * u, k = px_per_unit(p);
+    Vec2 pt[SCENE_SHAPE_EXPRS / 2];
+    int n = sh->n_exprs / 2;
+    for (int i = 0; i < n; i++)
+        pt[i] = panel_map(p, value(r, r->e[2 * i], 0), value(r, r->e[2 * i + 1], 0));
+    switch (sh->kind) {
+    case SHAPE_POLYGON: {
+        Vec2 loop[SCENE_SHAPE_EXPRS / 2 + 1];
+        memcpy(loop, pt, (size_t)n * sizeof *pt);
+        loop[n] = pt[0];
+        drawlist_polygon(dl, pt, n, sh->fill, -1);
+        drawlist_polyline(dl, loop, NULL, n + 1, (Stroke){.color = sh->color, .width = w, .clip = -1});
+        break;
+    }
+    case SHAPE_LINE: segment(dl, pt[0], pt[1], sh->color, w); break;
+    case SHAPE_ROD: segment(dl, pt[0], pt[1], sh->color, fmaxf(w, 4 * u)); break;
+    case SHAPE_SPRING: {
+        float amp = r->size[0] ? (float)value(r, r->size[0], 0) * k : 6 * u;
+        spring(dl, pt[0], pt[1], (int)sh->coils, amp, sh->color, w);
+        break;
+    }
+    case SHAPE_ARROW:
+        drawlist_arrow(dl, pt[0], pt[1], 8 * u, (Stroke){.color = sh->color, .width = w, .clip = -1});
+        break;
+    case SHAPE_PLANE: plane(dl, pt[0], pt[1], u, sh->color, w); break;
+    case SHAPE_DISC:
+        drawlist_disc(dl, pt[0], (float)value(r, r->size[0], 0) * k, sh->fill, sh->color, w, -1);
+        break;
+    case SHAPE_BOX: {
+        double bw = value(r, r->size[0], 0) * k / 2, bh = value(r, r->size[1], 0) * k / 2;
+        double a = value(r, r->angle, 0), ca = cos(a), sa = sin(a);
+        Vec2 box[5];
+        for (int i = 0; i < 4; i++) {
+            double x = (i == 1 || i == 2) ? bw : -bw, y = i >= 2 ? bh : -bh;
+            box[i] = (Vec2){pt[0].x + (float)(x * ca - y * sa), pt[0].y - (float)(x * sa + y * ca)};
+        }
+        box[4] = box[0];
+        drawlist_polygon(dl, box, 4, sh->fill, -1);
+        drawlist_polyline(dl, box, NULL, 5, (Stroke){.color = sh->color, .width = w, .clip = -1});
+        break;
+    }
+    case SHAPE_PIVOT: pivot(dl, pt[0], value(r, r->angle, -1.5707963267948966), u, sh->color); break;
+    }
+}
+
+void shapes_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
+{
+    for (int i = 0; i < f->n_shape_runs; i++) {
+        ShapeRun *r = &f->shape_runs[i];
+        if (r->shape->panel != p->index)
+            continue;
+        state_at(f, r, t);
+        draw_one(f, p, r, dl);
+    }
+}
+
+void shapes_extent(const Figure *f, int panel, double *b)
+{
+    for (int i = 0; i < f->n_shape_runs; i++) {
+        ShapeRun *r = &f->shape_runs[i];
+        const SimResult *run = &f->runs[r->member];
+        if (r->shape->panel != panel)
+            continue;
+        /* the shape's points over the run, every 16th sample and the last */
+        for (int k = 0;; k += 16) {
+            int last = k >= run->n;
+            state_at(f, r, last ? INFINITY : run->t[k]);
+            double rad = r->size[0] && r->shape->kind == SHAPE_DISC ? value(r, r->size[0], 0) : 0;
+            for (int j = 0; j + 1 < r->shape->n_exprs; j += 2) {
+                double x = value(r, r->e[j], 0), y = value(r, r->e[j + 1], 0);
+                if (!isfinite(x) || !isfinite(y))
+                    continue;
+                b[0] = fmin(b[0], x - rad), b[1] = fmax(b[1], x + rad);
+                b[2] = fmin(b[2], y - rad), b[3] = fmax(b[3], y + rad);
+            }
+            if (last)
+                break;
+        }
+    }
+}
