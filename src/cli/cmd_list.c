@@ -86,7 +86,7 @@ int cmd_list(int argc, char **argv)
     printf("systems:\n");
     const SystemClass *s;
     for (int i = 0; (s = system_at(i)); i++)
-        printf("  %-20s %-6s %s\n", s->name, s->catalog_id, s->doc);
+        printf("  %-22s %-6s %s\n", s->name, s->catalog_id, s->doc);
     print_scenes();
     return EXIT_OK;
 }

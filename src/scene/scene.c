@@ -165,14 +165,24 @@ static int load_scene_section(Loader *L)
 
 /* --- [system], [params], [initial] ---------------------------------------------------------- */
 
-/* 1 when `name` is a name the scene may not redefine as a user parameter. */
+/* 1 when `name` is a name the scene may not redefine as a user parameter: a built-in, a
+ * system parameter, a state or derived variable, or one of those with the _0 suffix (plot
+ * expressions read them as the run's variables). */
 static int reserved_name(const SystemClass *sys, const char *name)
 {
     static const char *builtin[] = {"t", "pi", "deg"};
+    char base[64];
+    snprintf(base, sizeof base, "%s", name);
+    size_t n = strlen(base);
+    if (n > 2 && !strcmp(base + n - 2, "_0"))
+        base[n - 2] = 0;
     for (int i = 0; i < 3; i++)
         if (!strcmp(name, builtin[i]))
             return 1;
-    return system_param_index(sys, name) >= 0 || system_state_index(sys, name) >= 0;
+    for (int j = 0; j < sys->n_derived; j++)
+        if (!strcmp(base, sys->derived_vars[j].name))
+            return 1;
+    return system_param_index(sys, name) >= 0 || system_state_index(sys, base) >= 0;
 }
 
 static int valid_identifier(const char *s)
@@ -236,8 +246,8 @@ static int load_params(Loader *L)
         if (!valid_identifier(p->key))
             return fail(L, p, "'%s' is not a valid name", p->key);
         if (reserved_name(L->s->sys, p->key))
-            return fail(L, p, "'%s' is a system parameter, state variable or built-in name; "
-                              "set it in [system] or [initial]", p->key);
+            return fail(L, p, "'%s' is a system parameter, a state or derived variable (or one "
+                              "with _0) or a built-in name: choose another name", p->key);
         int rc = define_entry(L, p);
         if (rc < 0)
             return rc;

@@ -5,8 +5,20 @@
 #include "sim/system.h"
 
 extern const SystemClass sys_kepler;
+extern const SystemClass sys_central_power;
+extern const SystemClass sys_central_h_k;
+extern const SystemClass sys_rutherford;
+extern const SystemClass sys_two_body;
+extern const SystemClass sys_log_spiral;
+extern const SystemClass sys_circle_through_centre;
 
 const SystemClass *const system_group_orbits[] = {
     &sys_kepler,
+    &sys_central_power,
+    &sys_central_h_k,
+    &sys_rutherford,
+    &sys_two_body,
+    &sys_log_spiral,
+    &sys_circle_through_centre,
     NULL,
 };

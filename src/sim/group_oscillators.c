@@ -4,7 +4,15 @@
 
 #include "sim/system.h"
 
+extern const SystemClass sys_oscillator;
+extern const SystemClass sys_spring_input;
+extern const SystemClass sys_rod_torque;
+extern const SystemClass sys_drag;
 
 const SystemClass *const system_group_oscillators[] = {
+    &sys_oscillator,
+    &sys_spring_input,
+    &sys_rod_torque,
+    &sys_drag,
     NULL,
 };

@@ -4,7 +4,19 @@
 
 #include "sim/system.h"
 
+extern const SystemClass sys_rocket;
+extern const SystemClass sys_accretion;
+extern const SystemClass sys_collision_1d;
+extern const SystemClass sys_collision_2d;
+extern const SystemClass sys_atwood_double;
+extern const SystemClass sys_gravity_height;
 
 const SystemClass *const system_group_particles[] = {
+    &sys_rocket,
+    &sys_accretion,
+    &sys_collision_1d,
+    &sys_collision_2d,
+    &sys_atwood_double,
+    &sys_gravity_height,
     NULL,
 };

@@ -6,9 +6,17 @@
 
 extern const SystemClass sys_pendulum;
 extern const SystemClass sys_foucault;
+extern const SystemClass sys_coriolis;
+extern const SystemClass sys_physical_pendulum;
+extern const SystemClass sys_spherical_pendulum;
+extern const SystemClass sys_bead_hoop;
 
 const SystemClass *const system_group_pendulums[] = {
     &sys_pendulum,
     &sys_foucault,
+    &sys_coriolis,
+    &sys_physical_pendulum,
+    &sys_spherical_pendulum,
+    &sys_bead_hoop,
     NULL,
 };

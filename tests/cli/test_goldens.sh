@@ -35,7 +35,7 @@ detect() {
     [ -s "$TMP/golden/$scene.actual.png" ] && [ -s "$TMP/golden/$scene.diff.png" ] &&
         ok "writes actual and diff images for $name" || bad "writes actual and diff images for $name"
 }
-detect "a perturbed eccentricity (0.6 -> 0.62)" kepler_orbit --set params.e=0.62
+detect "a perturbed eccentricity (0.6 -> 0.62)" kepler_orbit --set params.ecc=0.62
 detect "a perturbed plane angle (20 -> 21 deg)" incline_projectile --set system.beta=21*deg
 detect "a perturbed latitude (48.85 -> 45 deg)" foucault_pendulum --set system.lat=45*deg
 detect "a missing body (planet radius 0)" kepler_orbit --set panel.orbit.body_radius=0
