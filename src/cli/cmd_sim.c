@@ -44,7 +44,7 @@ static void write_row(FILE *fp, const Scene *s, int m, const char *event, double
     for (int i = 0; i < sys->n_state; i++)
         fprintf(fp, ",%.17g", y[i]);
     if (sys->derived && sys->n_derived <= 64)
-        sys->derived(s->members[m].params, t, y, d);
+        sys->derived(sys, s->members[m].params, t, y, d);
     for (int j = 0; j < sys->n_derived && j < 64; j++)
         fprintf(fp, ",%.17g", d[j]);
     fputc('\n', fp);

@@ -515,7 +515,7 @@ static int member_state(Loader *L, SceneMember *m)
 {
     const SystemClass *sys = L->s->sys;
     if (sys->init)
-        sys->init(m->params, m->y0);
+        sys->init(sys, m->params, m->y0);
     for (int i = 0; i < sys->n_state; i++) {
         const char *name = sys->state[i].name;
         if (scope_has(m->scope, name)) {

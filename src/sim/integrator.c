@@ -26,15 +26,15 @@ static double rk4_step(const IntegratorProblem *pb, double t, double h, const do
 
     /* Stages at t + h/2 (twice) and t + h. */
     axpy(n, yt, y0, 0.5 * h, f0);
-    s->rhs(pb->p, t + 0.5 * h, yt, k2);
+    s->rhs(s, pb->p, t + 0.5 * h, yt, k2);
     axpy(n, yt, y0, 0.5 * h, k2);
-    s->rhs(pb->p, t + 0.5 * h, yt, k3);
+    s->rhs(s, pb->p, t + 0.5 * h, yt, k3);
     axpy(n, yt, y0, h, k3);
-    s->rhs(pb->p, t + h, yt, k4);
+    s->rhs(s, pb->p, t + h, yt, k4);
     /* Weighted sum, then the end derivative for the next step and the interpolant. */
     for (int i = 0; i < n; i++)
         y1[i] = y0[i] + (h / 6.0) * (f0[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    s->rhs(pb->p, t + h, y1, f1);
+    s->rhs(s, pb->p, t + h, y1, f1);
     return 0.0;
 }
 
@@ -130,7 +130,7 @@ static double dp45_step(const IntegratorProblem *pb, double t, double h, const d
             ys[i] = y0[i] + h * acc;
         }
         double *kst = st == 6 ? f1 : work + (size_t)(st - 1) * n;
-        s->rhs(pb->p, t + DP_C[st] * h, ys, kst);
+        s->rhs(s, pb->p, t + DP_C[st] * h, ys, kst);
     }
     return dp45_error_norm(pb, n, h, y0, y1, k);
 }
@@ -174,7 +174,7 @@ static void kdk(const IntegratorProblem *pb, double t, double h, const double *y
         y1[m + i] = vh;
         y1[i] = y0[i] + h * vh;
     }
-    pb->sys->accel(pb->p, t + h, y1, f1 + m);
+    pb->sys->accel(pb->sys, pb->p, t + h, y1, f1 + m);
     for (int i = 0; i < m; i++) {
         y1[m + i] += 0.5 * h * f1[m + i];
         f1[i] = y1[m + i];
@@ -299,7 +299,7 @@ double integrator_initial_step(const IntegratorProblem *pb, int order, double t,
     if (hmax > 0.0)
         h0 = fmin(h0, hmax);
     axpy(n, y1, y0, h0, f0);
-    pb->sys->rhs(pb->p, t + h0, y1, f1);
+    pb->sys->rhs(pb->sys, pb->p, t + h0, y1, f1);
     for (int i = 0; i < n; i++)
         f1[i] -= f0[i];
     double d2 = scaled_rms(pb, n, y0, f1) / h0;

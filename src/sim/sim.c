@@ -153,7 +153,7 @@ static int run_start(Run *R, const SimOptions *opt)
                  R->y[bad]);
         return SIM_EINVAL;
     }
-    s->rhs(R->pb.p, R->t0, R->y, R->f);
+    s->rhs(s, R->pb.p, R->t0, R->y, R->f);
     R->out->n_evals++;
     bad = first_nonfinite(R->n, R->f);
     if (bad >= 0) {
@@ -162,7 +162,7 @@ static int run_start(Run *R, const SimOptions *opt)
         return SIM_ENONFINITE;
     }
     if (R->ne)
-        s->events(R->pb.p, R->t0, R->y, R->g0);
+        s->events(s, R->pb.p, R->t0, R->y, R->g0);
     /* Step size: the caller's, else an estimate from the tolerances. */
     if (opt->dt < 0.0 || !isfinite(opt->dt) || opt->max_step < 0.0) {
         snprintf(R->err, R->errsz, "%s: dt and max_step must be >= 0", s->name);
@@ -284,7 +284,7 @@ static int is_crossing(int dir, double a, double b)
 static double g_at(const Run *R, int i, double tt)
 {
     dense_at(R, tt, R->yd);
-    R->sys->events(R->pb.p, tt, R->yd, R->gd);
+    R->sys->events(R->sys, R->pb.p, tt, R->yd, R->gd);
     return R->gd[i];
 }
 
@@ -376,7 +376,7 @@ static int run_events(Run *R, double *t_stop, double *t_jump, double *y_jump)
 {
     if (!R->ne)
         return SIM_OK;
-    R->sys->events(R->pb.p, R->t_new, R->y1, R->g1);
+    R->sys->events(R->sys, R->pb.p, R->t_new, R->y1, R->g1);
     int nc = find_crossings(R);
     for (int c = 0; c < nc; c++) {
         int which = R->cross[c].which, rc = record_event(R, which, R->cross[c].t);
@@ -388,7 +388,7 @@ static int run_events(Run *R, double *t_stop, double *t_jump, double *y_jump)
         }
         if (R->sys->apply) {
             memcpy(y_jump, R->out->events[R->out->n_events - 1].y, (size_t)R->n * sizeof *y_jump);
-            if (R->sys->apply(R->pb.p, R->cross[c].t, y_jump, which)) {
+            if (R->sys->apply(R->sys, R->pb.p, R->cross[c].t, y_jump, which)) {
                 *t_jump = R->cross[c].t;
                 break;
             }
@@ -403,16 +403,16 @@ static int restart_at(Run *R, double tj, const double *y_jump)
     const SystemClass *s = R->sys;
     memcpy(R->y1, y_jump, (size_t)R->n * sizeof *R->y1);
     R->t_new = tj;
-    s->rhs(R->pb.p, tj, R->y1, R->f1);
+    s->rhs(s, R->pb.p, tj, R->y1, R->f1);
     R->out->n_evals++;
     if (R->ne) {
-        s->events(R->pb.p, tj, R->y1, R->g1);
+        s->events(s, R->pb.p, tj, R->y1, R->g1);
         /* An event function left at exactly zero (a ball put back on the floor) takes the
          * sign it has just after the restart, so that its next crossing is seen. */
         double dt = 1e-9 * fmax(fabs(tj), R->h > 0.0 ? R->h : 1.0);
         for (int i = 0; i < R->n; i++)
             R->yd[i] = R->y1[i] + dt * R->f1[i];
-        s->events(R->pb.p, tj + dt, R->yd, R->gd);
+        s->events(s, R->pb.p, tj + dt, R->yd, R->gd);
         for (int i = 0; i < R->ne; i++)
             if (R->g1[i] == 0.0)
                 R->g1[i] = R->gd[i];

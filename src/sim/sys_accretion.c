@@ -34,16 +34,20 @@ static double accretion_acc(const double *p, const double *y)
     return (p[P_F] + y[S_M] * p[P_G] - p[P_K] * y[S_V]) / y[S_M];
 }
 
-static void accretion_rhs(const double *p, double t, const double *y, double *dydt)
+static void accretion_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *dydt)
 {
+    (void)sys;
     (void)t;
     dydt[S_X] = y[S_V];
     dydt[S_V] = accretion_acc(p, y);
     dydt[S_M] = p[P_K];
 }
 
-static void accretion_derived_fn(const double *p, double t, const double *y, double *out)
+static void accretion_derived_fn(const SystemClass *sys, const double *p, double t,
+                                 const double *y, double *out)
 {
+    (void)sys;
     (void)t;
     double m = y[S_M], v = y[S_V];
     out[0] = m * v;
@@ -53,8 +57,9 @@ static void accretion_derived_fn(const double *p, double t, const double *y, dou
 }
 
 /* A 1 kg body at rest at the origin. */
-static void accretion_init(const double *p, double *y0)
+static void accretion_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_X] = 0.0;
     y0[S_V] = 0.0;

@@ -54,8 +54,10 @@ static double atwood_det(const double *p)
 
 /* Constant accelerations: X1'' = g [(M1 - M2)(m1 + m2) + 4 m1 m2] / D, x1'' = 2 M2 (m1 - m2) g
  * / D (the notes print 2 M1 here, which is wrong: with M2 = 0 all falls freely and x1'' = 0). */
-static void atwood_accel(const double *p, double t, const double *q, double *a)
+static void atwood_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                         double *a)
 {
+    (void)sys;
     (void)t, (void)q;
     double M1 = p[P_M1], M2 = p[P_M2], m1 = p[P_SM1], m2 = p[P_SM2], g = p[P_G];
     double D = atwood_det(p);
@@ -63,18 +65,22 @@ static void atwood_accel(const double *p, double t, const double *q, double *a)
     a[1] = 2.0 * M2 * (m1 - m2) * g / D;
 }
 
-static void atwood_rhs(const double *p, double t, const double *y, double *dydt)
+static void atwood_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                       double *dydt)
 {
+    (void)sys;
     dydt[S_X1] = y[S_V1];
     dydt[S_XS1] = y[S_VS1];
-    atwood_accel(p, t, y, dydt + S_V1);
+    atwood_accel(sys, p, t, y, dydt + S_V1);
 }
 
-static void atwood_derived_fn(const double *p, double t, const double *y, double *out)
+static void atwood_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                              double *out)
 {
+    (void)sys;
     double M1 = p[P_M1], M2 = p[P_M2], m1 = p[P_SM1], m2 = p[P_SM2], g = p[P_G];
     double X = y[S_X1], x = y[S_XS1], V = y[S_V1], v = y[S_VS1], a[2];
-    atwood_accel(p, t, y, a);
+    atwood_accel(sys, p, t, y, a);
     out[0] = p[P_K1] - X;
     out[1] = p[P_K2] - x;
     out[2] = -X;
@@ -89,8 +95,10 @@ static void atwood_derived_fn(const double *p, double t, const double *y, double
 }
 
 /* A mass reaching its pulley: X1 (M1), k1 - X1 (M2), x1 (m1), k2 - x1 (m2) falling to 0. */
-static void atwood_events_fn(const double *p, double t, const double *y, double *g)
+static void atwood_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *g)
 {
+    (void)sys;
     (void)t;
     g[0] = y[S_X1];
     g[1] = p[P_K1] - y[S_X1];
@@ -99,8 +107,9 @@ static void atwood_events_fn(const double *p, double t, const double *y, double 
 }
 
 /* The mass matrix must be invertible: some mass on each side of it. */
-static int atwood_validate(const double *p, char *err, size_t errsz)
+static int atwood_validate(const SystemClass *sys, const double *p, char *err, size_t errsz)
 {
+    (void)sys;
     if (!(atwood_det(p) > 0.0)) {
         snprintf(err, errsz, "(M1 + M2)(m1 + m2) + 4 m1 m2 must be positive: give the movable "
                  "pulley or its masses some mass");
@@ -110,8 +119,9 @@ static int atwood_validate(const double *p, char *err, size_t errsz)
 }
 
 /* At rest, each pulley in the middle of its string. */
-static void atwood_init(const double *p, double *y0)
+static void atwood_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X1] = 0.5 * p[P_K1];
     y0[S_XS1] = 0.5 * p[P_K2];
     y0[S_V1] = 0.0;

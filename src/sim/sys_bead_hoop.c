@@ -33,21 +33,27 @@ static const SysEvent hoop_events[] = {
     {"turning", 0, 0},
 };
 
-static void hoop_accel(const double *p, double t, const double *q, double *a)
+static void hoop_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                       double *a)
 {
+    (void)sys;
     (void)t;
     double s = sin(q[S_THETA]), c = cos(q[S_THETA]);
     a[0] = (p[P_OMEGA] * p[P_OMEGA] * c - p[P_G] / p[P_A]) * s;
 }
 
-static void hoop_rhs(const double *p, double t, const double *y, double *dydt)
+static void hoop_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                     double *dydt)
 {
+    (void)sys;
     dydt[S_THETA] = y[S_WTH];
-    hoop_accel(p, t, y, dydt + S_WTH);
+    hoop_accel(sys, p, t, y, dydt + S_WTH);
 }
 
-static void hoop_derived_fn(const double *p, double t, const double *y, double *out)
+static void hoop_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *out)
 {
+    (void)sys;
     (void)t;
     double a = p[P_A], w = p[P_OMEGA], s = sin(y[S_THETA]), c = cos(y[S_THETA]);
     double veff = -0.5 * w * w * a * a * s * s - p[P_G] * a * c;
@@ -58,16 +64,19 @@ static void hoop_derived_fn(const double *p, double t, const double *y, double *
 }
 
 /* g = theta': a turning point each time it crosses zero, either way. */
-static void hoop_events_fn(const double *p, double t, const double *y, double *g)
+static void hoop_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = y[S_WTH];
 }
 
 /* Default: released at rest (relative to the hoop) 0.3 rad from the bottom. */
-static void hoop_init(const double *p, double *y0)
+static void hoop_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_THETA] = 0.3;
     y0[S_WTH] = 0.0;

@@ -39,8 +39,9 @@ static const SysEvent hk_events[] = {
 };
 
 /* a = -(h/r^2 + k/r^4) (x, y)/r. */
-static void hk_accel(const double *p, double t, const double *q, double *a)
+static void hk_accel(const SystemClass *sys, const double *p, double t, const double *q, double *a)
 {
+    (void)sys;
     (void)t;
     double r2 = q[0] * q[0] + q[1] * q[1], r = sqrt(r2);
     double c = -(p[P_H] + p[P_K] / r2) / (r2 * r);
@@ -48,15 +49,18 @@ static void hk_accel(const double *p, double t, const double *q, double *a)
     a[1] = c * q[1];
 }
 
-static void hk_rhs(const double *p, double t, const double *y, double *dydt)
+static void hk_rhs(const SystemClass *sys, const double *p, double t, const double *y, double *dydt)
 {
+    (void)sys;
     dydt[S_X] = y[S_VX];
     dydt[S_Y] = y[S_VY];
-    hk_accel(p, t, y, dydt + S_VX);
+    hk_accel(sys, p, t, y, dydt + S_VX);
 }
 
-static void hk_derived_fn(const double *p, double t, const double *y, double *out)
+static void hk_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *out)
 {
+    (void)sys;
     (void)t;
     double r = hypot(y[S_X], y[S_Y]);
     double v2 = y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY];
@@ -71,8 +75,10 @@ static void hk_derived_fn(const double *p, double t, const double *y, double *ou
 }
 
 /* r' rising through 0 at periapsis, falling at apoapsis; r - r_stop falling at the centre. */
-static void hk_events_fn(const double *p, double t, const double *y, double *g)
+static void hk_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                         double *g)
 {
+    (void)sys;
     (void)t;
     double r = hypot(y[S_X], y[S_Y]);
     double rdot = (y[S_X] * y[S_VX] + y[S_Y] * y[S_VY]) / r;
@@ -83,8 +89,9 @@ static void hk_events_fn(const double *p, double t, const double *y, double *g)
 
 /* Default: on the +x axis at a = 2 sqrt(k/h) (the stable side; a = 1 m when k = 0), moving
  * counter-clockwise at 0.97 of the circular speed sqrt(h/a + k/a^3). */
-static void hk_init(const double *p, double *y0)
+static void hk_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     double h = p[P_H], k = p[P_K];
     double a = k > 0.0 ? 2.0 * sqrt(k / h) : 1.0;
     y0[S_X] = a;

@@ -39,8 +39,10 @@ static const SysEvent power_events[] = {
 };
 
 /* Attraction k r^n towards the origin: a = -k r^(n-1) (x, y). */
-static void power_accel(const double *p, double t, const double *q, double *a)
+static void power_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                        double *a)
 {
+    (void)sys;
     (void)t;
     double r = hypot(q[0], q[1]);
     double c = -p[P_K] * pow(r, p[P_N] - 1.0);
@@ -48,11 +50,13 @@ static void power_accel(const double *p, double t, const double *q, double *a)
     a[1] = c * q[1];
 }
 
-static void power_rhs(const double *p, double t, const double *y, double *dydt)
+static void power_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                      double *dydt)
 {
+    (void)sys;
     dydt[S_X] = y[S_VX];
     dydt[S_Y] = y[S_VY];
-    power_accel(p, t, y, dydt + S_VX);
+    power_accel(sys, p, t, y, dydt + S_VX);
 }
 
 /* V(r) = k (r^(n+1) - 1)/(n+1): zero at r = 1 m and continuous through n = -1 (k ln r). */
@@ -62,8 +66,10 @@ static double power_potential(double k, double n, double r)
     return m == 0.0 ? k * lr : k * expm1(m * lr) / m;
 }
 
-static void power_derived_fn(const double *p, double t, const double *y, double *out)
+static void power_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *out)
 {
+    (void)sys;
     (void)t;
     double r = hypot(y[S_X], y[S_Y]);
     double v2 = y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY];
@@ -78,8 +84,10 @@ static void power_derived_fn(const double *p, double t, const double *y, double 
 }
 
 /* r' rising through 0 at periapsis, falling at apoapsis; r - r_stop falling at the centre. */
-static void power_events_fn(const double *p, double t, const double *y, double *g)
+static void power_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *g)
 {
+    (void)sys;
     (void)t;
     double r = hypot(y[S_X], y[S_Y]);
     double rdot = (y[S_X] * y[S_VX] + y[S_Y] * y[S_VY]) / r;
@@ -90,8 +98,9 @@ static void power_events_fn(const double *p, double t, const double *y, double *
 
 /* Default: at r = 1 m on the +x axis, moving counter-clockwise at 0.9 of the circular speed
  * sqrt(k) there, so the orbit is a visibly non-circular rosette. */
-static void power_init(const double *p, double *y0)
+static void power_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X] = 1.0;
     y0[S_Y] = 0.0;
     y0[S_VX] = 0.0;

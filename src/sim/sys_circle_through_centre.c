@@ -37,8 +37,10 @@ static const SysEvent ctc_events[] = {
 };
 
 /* a = -8 h^2 a^2 (x, y) / r^6. */
-static void ctc_accel(const double *p, double t, const double *q, double *acc)
+static void ctc_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                      double *acc)
 {
+    (void)sys;
     (void)t;
     double a = p[P_A], h = p[P_H], r2 = q[0] * q[0] + q[1] * q[1];
     double c = -8.0 * h * h * a * a / (r2 * r2 * r2);
@@ -46,15 +48,19 @@ static void ctc_accel(const double *p, double t, const double *q, double *acc)
     acc[1] = c * q[1];
 }
 
-static void ctc_rhs(const double *p, double t, const double *y, double *dydt)
+static void ctc_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                    double *dydt)
 {
+    (void)sys;
     dydt[S_X] = y[S_VX];
     dydt[S_Y] = y[S_VY];
-    ctc_accel(p, t, y, dydt + S_VX);
+    ctc_accel(sys, p, t, y, dydt + S_VX);
 }
 
-static void ctc_derived_fn(const double *p, double t, const double *y, double *out)
+static void ctc_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *out)
 {
+    (void)sys;
     (void)t;
     double a = p[P_A], h = p[P_H], r = hypot(y[S_X], y[S_Y]), r2 = r * r;
     double v2 = y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY];
@@ -67,14 +73,17 @@ static void ctc_derived_fn(const double *p, double t, const double *y, double *o
 }
 
 /* r - r_stop falling through 0: the particle nears the force centre. */
-static void ctc_events_fn(const double *p, double t, const double *y, double *g)
+static void ctc_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *g)
 {
+    (void)sys;
     (void)t;
     g[0] = hypot(y[S_X], y[S_Y]) - p[P_RSTOP];
 }
 
-static int ctc_validate(const double *p, char *err, size_t errsz)
+static int ctc_validate(const SystemClass *sys, const double *p, char *err, size_t errsz)
 {
+    (void)sys;
     if (!(p[P_RSTOP] < 2.0 * p[P_A])) {
         snprintf(err, errsz, "r_stop = %.6g m must be below the diameter 2a = %.6g m",
                  p[P_RSTOP], 2.0 * p[P_A]);
@@ -84,8 +93,9 @@ static int ctc_validate(const double *p, char *err, size_t errsz)
 }
 
 /* At the far point (2a, 0) moving counter-clockwise: theta' = h/(2a)^2, so v = h/(2a). */
-static void ctc_init(const double *p, double *y0)
+static void ctc_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X] = 2.0 * p[P_A];
     y0[S_Y] = 0.0;
     y0[S_VX] = 0.0;

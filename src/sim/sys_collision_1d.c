@@ -37,22 +37,27 @@ static const SysEvent c1d_events[] = {
 };
 
 /* Free motion between collisions. */
-static void c1d_accel(const double *p, double t, const double *q, double *a)
+static void c1d_accel(const SystemClass *sys, const double *p, double t, const double *q, double *a)
 {
+    (void)sys;
     (void)p, (void)t, (void)q;
     a[0] = 0.0;
     a[1] = 0.0;
 }
 
-static void c1d_rhs(const double *p, double t, const double *y, double *dydt)
+static void c1d_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                    double *dydt)
 {
+    (void)sys;
     dydt[S_X1] = y[S_V1];
     dydt[S_X2] = y[S_V2];
-    c1d_accel(p, t, y, dydt + S_V1);
+    c1d_accel(sys, p, t, y, dydt + S_V1);
 }
 
-static void c1d_derived_fn(const double *p, double t, const double *y, double *out)
+static void c1d_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *out)
 {
+    (void)sys;
     (void)t;
     double m1 = p[P_M1], m2 = p[P_M2], v1 = y[S_V1], v2 = y[S_V2];
     out[0] = m1 * v1 + m2 * v2;
@@ -63,16 +68,19 @@ static void c1d_derived_fn(const double *p, double t, const double *y, double *o
 }
 
 /* g = the gap; it falls through 0 when the spheres touch. */
-static void c1d_events_fn(const double *p, double t, const double *y, double *g)
+static void c1d_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *g)
 {
+    (void)sys;
     (void)t;
     g[0] = y[S_X2] - y[S_X1] - p[P_R1] - p[P_R2];
 }
 
 /* Newton's rule with momentum conservation: in the CM frame each velocity reverses and shrinks by
  * e, v_if = v_cm - e (v_ii - v_cm). Only an approaching pair (v1 > v2) collides. */
-static int c1d_apply(const double *p, double t, double *y, int which)
+static int c1d_apply(const SystemClass *sys, const double *p, double t, double *y, int which)
 {
+    (void)sys;
     (void)t, (void)which;
     double m1 = p[P_M1], m2 = p[P_M2], e = p[P_E];
     double v1 = y[S_V1], v2 = y[S_V2];
@@ -85,8 +93,9 @@ static int c1d_apply(const double *p, double t, double *y, int which)
 }
 
 /* Sphere 1 at the origin moving at 1 m/s towards sphere 2 at rest, 1 m away. */
-static void c1d_init(const double *p, double *y0)
+static void c1d_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X1] = 0.0;
     y0[S_X2] = 1.0 + p[P_R1] + p[P_R2];
     y0[S_V1] = 1.0;

@@ -46,22 +46,27 @@ static const SysEvent c2d_events[] = {
 };
 
 /* Free motion between collisions. */
-static void c2d_accel(const double *p, double t, const double *q, double *a)
+static void c2d_accel(const SystemClass *sys, const double *p, double t, const double *q, double *a)
 {
+    (void)sys;
     (void)p, (void)t, (void)q;
     for (int i = 0; i < 4; i++)
         a[i] = 0.0;
 }
 
-static void c2d_rhs(const double *p, double t, const double *y, double *dydt)
+static void c2d_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                    double *dydt)
 {
+    (void)sys;
     for (int i = 0; i < 4; i++)
         dydt[i] = y[4 + i];
-    c2d_accel(p, t, y, dydt + 4);
+    c2d_accel(sys, p, t, y, dydt + 4);
 }
 
-static void c2d_derived_fn(const double *p, double t, const double *y, double *out)
+static void c2d_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *out)
 {
+    (void)sys;
     (void)t;
     double m1 = p[P_M1], m2 = p[P_M2];
     double vx1 = y[S_VX1], vy1 = y[S_VY1], vx2 = y[S_VX2], vy2 = y[S_VY2];
@@ -81,8 +86,10 @@ static void c2d_derived_fn(const double *p, double t, const double *y, double *o
  * contact and stays negative, so no step can jump over a short overlap (the gap |rho| - D would
  * turn positive again past the chord); a pair that misses (b >= D) or does not move relative to
  * the other keeps the true gap |rho| - D >= 0. */
-static void c2d_events_fn(const double *p, double t, const double *y, double *g)
+static void c2d_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *g)
 {
+    (void)sys;
     (void)t;
     double rx = y[S_X1] - y[S_X2], ry = y[S_Y1] - y[S_Y2];
     double wx = y[S_VX1] - y[S_VX2], wy = y[S_VY1] - y[S_VY2];
@@ -98,8 +105,9 @@ static void c2d_events_fn(const double *p, double t, const double *y, double *g)
 /* The impulse J n along the unit vector n from centre 1 to centre 2: the normal relative velocity
  * w = (v1 - v2).n becomes -e w (Newton's rule), so J = (1 + e) mu w; the tangential components of
  * smooth discs do not change. Only an approaching pair (w > 0) collides. */
-static int c2d_apply(const double *p, double t, double *y, int which)
+static int c2d_apply(const SystemClass *sys, const double *p, double t, double *y, int which)
 {
+    (void)sys;
     (void)t, (void)which;
     double m1 = p[P_M1], m2 = p[P_M2];
     double dx = y[S_X2] - y[S_X1], dy = y[S_Y2] - y[S_Y1], d = hypot(dx, dy);
@@ -118,8 +126,9 @@ static int c2d_apply(const double *p, double t, double *y, int which)
 }
 
 /* Disc 2 at rest at the origin; disc 1 at height b, 2 (r1 + r2) to the left, moving at u. */
-static void c2d_init(const double *p, double *y0)
+static void c2d_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X1] = -2.0 * (p[P_R1] + p[P_R2]);
     y0[S_Y1] = p[P_B];
     y0[S_X2] = 0.0;

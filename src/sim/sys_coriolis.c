@@ -36,8 +36,10 @@ static const SysEvent coriolis_events[] = {
 };
 
 /* a = -g z_hat - 2 Omega x v, Omega = Om (0, cos lat, sin lat). */
-static void coriolis_rhs(const double *p, double t, const double *y, double *dydt)
+static void coriolis_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                         double *dydt)
 {
+    (void)sys;
     (void)t;
     double om = p[P_OM], cl = cos(p[P_LAT]), sl = sin(p[P_LAT]);
     double vx = y[S_VX], vy = y[S_VY], vz = y[S_VZ];
@@ -49,8 +51,10 @@ static void coriolis_rhs(const double *p, double t, const double *y, double *dyd
     dydt[S_VZ] = -p[P_G] + 2.0 * om * cl * vx;
 }
 
-static void coriolis_derived_fn(const double *p, double t, const double *y, double *out)
+static void coriolis_derived_fn(const SystemClass *sys, const double *p, double t,
+                                const double *y, double *out)
 {
+    (void)sys;
     (void)t;
     double v2 = y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY] + y[S_VZ] * y[S_VZ];
     out[0] = 0.5 * v2 + p[P_G] * y[S_Z];
@@ -59,16 +63,19 @@ static void coriolis_derived_fn(const double *p, double t, const double *y, doub
 }
 
 /* g = z: falling through 0 when the body reaches the ground. */
-static void coriolis_events_fn(const double *p, double t, const double *y, double *g)
+static void coriolis_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                               double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = y[S_Z];
 }
 
 /* Default: dropped from rest at height h above the origin (S-21). */
-static void coriolis_init(const double *p, double *y0)
+static void coriolis_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X] = 0.0;
     y0[S_Y] = 0.0;
     y0[S_Z] = p[P_H];

@@ -49,8 +49,10 @@ static double drag_k(const double *p, double speed)
     return p[P_C] * pow(speed, n - 1.0);
 }
 
-static void drag_rhs(const double *p, double t, const double *y, double *dydt)
+static void drag_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                     double *dydt)
 {
+    (void)sys;
     (void)t;
     double k = drag_k(p, hypot(y[S_VX], y[S_VY]));
     dydt[S_X] = y[S_VX];
@@ -59,8 +61,10 @@ static void drag_rhs(const double *p, double t, const double *y, double *dydt)
     dydt[S_VY] = -p[P_G] - k * y[S_VY];
 }
 
-static void drag_derived_fn(const double *p, double t, const double *y, double *out)
+static void drag_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *out)
 {
+    (void)sys;
     (void)t;
     double s = hypot(y[S_VX], y[S_VY]), c = p[P_C];
     out[0] = s;
@@ -69,8 +73,10 @@ static void drag_derived_fn(const double *p, double t, const double *y, double *
     out[3] = -drag_k(p, s) * s * s;
 }
 
-static void drag_events_fn(const double *p, double t, const double *y, double *g)
+static void drag_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = y[S_VY];
@@ -78,8 +84,9 @@ static void drag_events_fn(const double *p, double t, const double *y, double *g
 }
 
 /* Launch from the origin with speed u at elevation alpha. */
-static void drag_init(const double *p, double *y0)
+static void drag_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X] = 0.0;
     y0[S_Y] = 0.0;
     y0[S_VX] = p[P_U] * cos(p[P_ALPHA]);

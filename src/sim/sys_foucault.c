@@ -45,8 +45,10 @@ static double foucault_w(const double *p, const double *y, double *vz)
     return w;
 }
 
-static void foucault_rhs(const double *p, double t, const double *y, double *dydt)
+static void foucault_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                         double *dydt)
 {
+    (void)sys;
     (void)t;
     double L = p[P_L], vz, w = foucault_w(p, y, &vz);
     double om = p[P_OM], sl = sin(p[P_LAT]), cl = cos(p[P_LAT]);
@@ -78,8 +80,10 @@ static double foucault_azimuth(const double *p, const double *y)
     return psi <= -0.5 * pi ? psi + pi : psi;
 }
 
-static void foucault_derived_fn(const double *p, double t, const double *y, double *out)
+static void foucault_derived_fn(const SystemClass *sys, const double *p, double t,
+                                const double *y, double *out)
 {
+    (void)sys;
     (void)t;
     double vz, w = foucault_w(p, y, &vz);
     double z = p[P_L] - w;
@@ -91,16 +95,19 @@ static void foucault_derived_fn(const double *p, double t, const double *y, doub
 }
 
 /* g = x vx + y vy = (1/2) d(rho^2)/dt: falling through 0 at each maximum of rho. */
-static void foucault_events_fn(const double *p, double t, const double *y, double *g)
+static void foucault_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                               double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = y[S_X] * y[S_VX] + y[S_Y] * y[S_VY];
 }
 
 /* Default: released at rest, displaced 5 % of L to the east. */
-static void foucault_init(const double *p, double *y0)
+static void foucault_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X] = 0.05 * p[P_L];
     y0[S_Y] = 0.0;
     y0[S_VX] = 0.0;

@@ -31,21 +31,25 @@ static const SysEvent gh_events[] = {
     {"surface", -1, 1},
 };
 
-static void gh_accel(const double *p, double t, const double *q, double *a)
+static void gh_accel(const SystemClass *sys, const double *p, double t, const double *q, double *a)
 {
+    (void)sys;
     (void)t;
     double r = q[S_Y] + p[P_R];
     a[0] = -p[P_GS] * p[P_R] * p[P_R] / (r * r);
 }
 
-static void gh_rhs(const double *p, double t, const double *y, double *dydt)
+static void gh_rhs(const SystemClass *sys, const double *p, double t, const double *y, double *dydt)
 {
+    (void)sys;
     dydt[S_Y] = y[S_V];
-    gh_accel(p, t, y, dydt + S_V);
+    gh_accel(sys, p, t, y, dydt + S_V);
 }
 
-static void gh_derived_fn(const double *p, double t, const double *y, double *out)
+static void gh_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *out)
 {
+    (void)sys;
     (void)t;
     double R = p[P_R], mu = p[P_GS] * R * R, r = R + y[S_Y];
     out[0] = 0.5 * y[S_V] * y[S_V] - mu / r;
@@ -55,16 +59,19 @@ static void gh_derived_fn(const double *p, double t, const double *y, double *ou
 }
 
 /* apex: v falls through 0; surface: y falls through 0. */
-static void gh_events_fn(const double *p, double t, const double *y, double *g)
+static void gh_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                         double *g)
 {
+    (void)sys;
     (void)p, (void)t;
     g[0] = y[S_V];
     g[1] = y[S_Y];
 }
 
 /* Launched from the surface at 5 km/s (below the escape speed 11.2 km/s of the defaults). */
-static void gh_init(const double *p, double *y0)
+static void gh_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_Y] = 0.0;
     y0[S_V] = 5000.0;

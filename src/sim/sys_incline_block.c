@@ -55,8 +55,10 @@ static double block_acc(const double *p, int mode)
     return -g * (st + mode * p[P_MUK] * ct);
 }
 
-static void block_rhs(const double *p, double t, const double *y, double *dydt)
+static void block_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                      double *dydt)
 {
+    (void)sys;
     (void)t;
     int mode = block_mode(y);
     dydt[S_X] = mode ? y[S_V] : 0.0;
@@ -65,8 +67,10 @@ static void block_rhs(const double *p, double t, const double *y, double *dydt)
     dydt[S_MODE] = 0.0;
 }
 
-static void block_derived_fn(const double *p, double t, const double *y, double *out)
+static void block_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *out)
 {
+    (void)sys;
     (void)t;
     double g = p[P_G], st = sin(p[P_THETA]), ct = cos(p[P_THETA]);
     out[0] = 0.5 * y[S_V] * y[S_V] + g * y[S_X] * st;
@@ -78,8 +82,10 @@ static void block_derived_fn(const double *p, double t, const double *y, double 
 }
 
 /* Each regime's own zero: v in the up regime, -v in the down one; 1 (no crossing) otherwise. */
-static void block_events_fn(const double *p, double t, const double *y, double *g)
+static void block_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     int mode = block_mode(y);
@@ -89,8 +95,9 @@ static void block_events_fn(const double *p, double t, const double *y, double *
 }
 
 /* At rest after "top" or "stop": static friction holds the block iff tan(theta) <= mu_s. */
-static int block_apply(const double *p, double t, double *y, int which)
+static int block_apply(const SystemClass *sys, const double *p, double t, double *y, int which)
 {
+    (void)sys;
     (void)t;
     if (which == E_BACK)
         return 0;
@@ -100,8 +107,9 @@ static int block_apply(const double *p, double t, double *y, int which)
     return 1;
 }
 
-static int block_validate(const double *p, char *err, size_t errsz)
+static int block_validate(const SystemClass *sys, const double *p, char *err, size_t errsz)
 {
+    (void)sys;
     if (p[P_MUS] < p[P_MUK]) {
         snprintf(err, errsz, "mu_s (%.6g) must be at least mu_k (%.6g)", p[P_MUS], p[P_MUK]);
         return -1;
@@ -110,8 +118,9 @@ static int block_validate(const double *p, char *err, size_t errsz)
 }
 
 /* Default: launched up the slope from the origin at 5 m/s. */
-static void block_init(const double *p, double *y0)
+static void block_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_X] = 0.0;
     y0[S_V] = 5.0;

@@ -34,23 +34,29 @@ static const SysEvent incline_events[] = {
     {"landing", -1, 1},
 };
 
-static void incline_accel(const double *p, double t, const double *q, double *a)
+static void incline_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                          double *a)
 {
+    (void)sys;
     (void)t;
     (void)q;
     a[0] = 0.0;
     a[1] = -p[P_G];
 }
 
-static void incline_rhs(const double *p, double t, const double *y, double *dydt)
+static void incline_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                        double *dydt)
 {
+    (void)sys;
     dydt[S_X] = y[S_VX];
     dydt[S_Y] = y[S_VY];
-    incline_accel(p, t, y, dydt + S_VX);
+    incline_accel(sys, p, t, y, dydt + S_VX);
 }
 
-static void incline_derived_fn(const double *p, double t, const double *y, double *out)
+static void incline_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                               double *out)
 {
+    (void)sys;
     (void)t;
     double cb = cos(p[P_BETA]), sb = sin(p[P_BETA]);
     out[0] = y[S_X] * cb + y[S_Y] * sb;
@@ -60,14 +66,17 @@ static void incline_derived_fn(const double *p, double t, const double *y, doubl
 
 /* The perpendicular height y cos(beta) - x sin(beta): the same zero as y - x tan(beta), but
  * without the 1/cos(beta) growth of the slope form near beta = +-pi/2. */
-static void incline_events_fn(const double *p, double t, const double *y, double *g)
+static void incline_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                              double *g)
 {
+    (void)sys;
     (void)t;
     g[0] = y[S_Y] * cos(p[P_BETA]) - y[S_X] * sin(p[P_BETA]);
 }
 
-static int incline_validate(const double *p, char *err, size_t errsz)
+static int incline_validate(const SystemClass *sys, const double *p, char *err, size_t errsz)
 {
+    (void)sys;
     if (!(p[P_ALPHA] > p[P_BETA])) {
         snprintf(err, errsz, "alpha (%.6g rad) must exceed beta (%.6g rad) to leave the plane",
                  p[P_ALPHA], p[P_BETA]);
@@ -77,8 +86,9 @@ static int incline_validate(const double *p, char *err, size_t errsz)
 }
 
 /* Launch from the origin with speed u at elevation alpha. */
-static void incline_init(const double *p, double *y0)
+static void incline_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X] = 0.0;
     y0[S_Y] = 0.0;
     y0[S_VX] = p[P_U] * cos(p[P_ALPHA]);

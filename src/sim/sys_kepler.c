@@ -34,8 +34,10 @@ static const SysEvent kepler_events[] = {
 };
 
 /* Inverse-square attraction towards the origin. */
-static void kepler_accel(const double *p, double t, const double *q, double *a)
+static void kepler_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                         double *a)
 {
+    (void)sys;
     (void)t;
     double r2 = q[0] * q[0] + q[1] * q[1];
     double k = -p[P_GM] / (r2 * sqrt(r2));
@@ -43,15 +45,19 @@ static void kepler_accel(const double *p, double t, const double *q, double *a)
     a[1] = k * q[1];
 }
 
-static void kepler_rhs(const double *p, double t, const double *y, double *dydt)
+static void kepler_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                       double *dydt)
 {
+    (void)sys;
     dydt[S_X] = y[S_VX];
     dydt[S_Y] = y[S_VY];
-    kepler_accel(p, t, y, dydt + S_VX);
+    kepler_accel(sys, p, t, y, dydt + S_VX);
 }
 
-static void kepler_derived_fn(const double *p, double t, const double *y, double *out)
+static void kepler_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                              double *out)
 {
+    (void)sys;
     (void)t;
     double gm = p[P_GM];
     double r = hypot(y[S_X], y[S_Y]);
@@ -68,8 +74,10 @@ static void kepler_derived_fn(const double *p, double t, const double *y, double
 }
 
 /* g = r' for both events: periapsis where it rises through 0, apoapsis where it falls. */
-static void kepler_events_fn(const double *p, double t, const double *y, double *g)
+static void kepler_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     double rdot = (y[S_X] * y[S_VX] + y[S_Y] * y[S_VY]) / hypot(y[S_X], y[S_Y]);
@@ -91,8 +99,9 @@ int sys_kepler_periapsis_state(double GM, double a, double e, double *y0)
 }
 
 /* Default: the ellipse a = 1 m, e = 0.5, starting at periapsis. */
-static void kepler_init(const double *p, double *y0)
+static void kepler_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     sys_kepler_periapsis_state(p[P_GM], 1.0, 0.5, y0);
 }
 

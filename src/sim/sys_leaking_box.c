@@ -38,8 +38,10 @@ static const SysEvent leak_events[] = {
     {"empty", -1, 1}, /* the last sand leaves: m falls to m_box */
 };
 
-static void leak_rhs(const double *p, double t, const double *y, double *dydt)
+static void leak_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                     double *dydt)
 {
+    (void)sys;
     (void)t;
     double c = p[P_C], m = y[S_M];
     dydt[S_X] = y[S_V];
@@ -50,8 +52,10 @@ static void leak_rhs(const double *p, double t, const double *y, double *dydt)
     dydt[S_M] = -c; /* the terminal event "empty" ends the run at m = m_box */
 }
 
-static void leak_derived_fn(const double *p, double t, const double *y, double *out)
+static void leak_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *out)
 {
+    (void)sys;
     (void)t;
     double m = y[S_M], v = y[S_V];
     out[D_P] = m * v;
@@ -61,14 +65,17 @@ static void leak_derived_fn(const double *p, double t, const double *y, double *
     out[D_YW] = -y[S_X] * sin(p[P_THETA]);
 }
 
-static void leak_events_fn(const double *p, double t, const double *y, double *g)
+static void leak_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *g)
 {
+    (void)sys;
     (void)t;
     g[0] = y[S_M] - p[P_MBOX];
 }
 
-static int leak_validate(const double *p, char *err, size_t errsz)
+static int leak_validate(const SystemClass *sys, const double *p, char *err, size_t errsz)
 {
+    (void)sys;
     if (!(p[P_M0] > p[P_MBOX])) {
         snprintf(err, errsz, "m0 (%.6g kg) must exceed m_box (%.6g kg)", p[P_M0], p[P_MBOX]);
         return -1;
@@ -81,8 +88,9 @@ static int leak_validate(const double *p, char *err, size_t errsz)
 }
 
 /* Default: from rest at the origin, full. */
-static void leak_init(const double *p, double *y0)
+static void leak_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X] = 0.0;
     y0[S_V] = 0.0;
     y0[S_M] = p[P_M0];

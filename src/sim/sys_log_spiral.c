@@ -37,8 +37,10 @@ static const SysEvent spiral_events[] = {
 };
 
 /* a = -h^2 (1 + k^2) (x, y) / r^4. */
-static void spiral_accel(const double *p, double t, const double *q, double *a)
+static void spiral_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                         double *a)
 {
+    (void)sys;
     (void)t;
     double h = p[P_H], k = p[P_K], r2 = q[0] * q[0] + q[1] * q[1];
     double c = -h * h * (1.0 + k * k) / (r2 * r2);
@@ -46,15 +48,19 @@ static void spiral_accel(const double *p, double t, const double *q, double *a)
     a[1] = c * q[1];
 }
 
-static void spiral_rhs(const double *p, double t, const double *y, double *dydt)
+static void spiral_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                       double *dydt)
 {
+    (void)sys;
     dydt[S_X] = y[S_VX];
     dydt[S_Y] = y[S_VY];
-    spiral_accel(p, t, y, dydt + S_VX);
+    spiral_accel(sys, p, t, y, dydt + S_VX);
 }
 
-static void spiral_derived_fn(const double *p, double t, const double *y, double *out)
+static void spiral_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                              double *out)
 {
+    (void)sys;
     (void)t;
     double h = p[P_H], k = p[P_K], r = hypot(y[S_X], y[S_Y]);
     double v2 = y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY];
@@ -66,14 +72,17 @@ static void spiral_derived_fn(const double *p, double t, const double *y, double
 }
 
 /* r - r_stop falling through 0: the inward spiral nears the centre. */
-static void spiral_events_fn(const double *p, double t, const double *y, double *g)
+static void spiral_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *g)
 {
+    (void)sys;
     (void)t;
     g[0] = hypot(y[S_X], y[S_Y]) - p[P_RSTOP];
 }
 
-static int spiral_validate(const double *p, char *err, size_t errsz)
+static int spiral_validate(const SystemClass *sys, const double *p, char *err, size_t errsz)
 {
+    (void)sys;
     if (!(p[P_RSTOP] < p[P_R0])) {
         snprintf(err, errsz, "r_stop = %.6g m must be below r0 = %.6g m", p[P_RSTOP], p[P_R0]);
         return -1;
@@ -82,8 +91,9 @@ static int spiral_validate(const double *p, char *err, size_t errsz)
 }
 
 /* On the spiral at theta = 0: r = r0, theta' = h/r0^2, r' = k r theta' = k h / r0. */
-static void spiral_init(const double *p, double *y0)
+static void spiral_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X] = p[P_R0];
     y0[S_Y] = 0.0;
     y0[S_VX] = p[P_K] * p[P_H] / p[P_R0];

@@ -39,8 +39,10 @@ static const SysEvent osc_events[] = {
     {"upcross", +1, 0}, /* x rises through 0 */
 };
 
-static void osc_rhs(const double *p, double t, const double *y, double *dydt)
+static void osc_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                    double *dydt)
 {
+    (void)sys;
     double w0 = p[P_W0];
     dydt[S_X] = y[S_V];
     dydt[S_V] = p[P_F0] * cos(p[P_P] * t) - p[P_C] * y[S_V] - w0 * w0 * y[S_X];
@@ -67,8 +69,10 @@ static void osc_steady(const double *p, double t, double *out)
     out[D_VSS] = -a * w * sin(w * t - phi);
 }
 
-static void osc_derived_fn(const double *p, double t, const double *y, double *out)
+static void osc_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *out)
 {
+    (void)sys;
     double w0 = p[P_W0], c = p[P_C];
     out[D_E] = 0.5 * y[S_V] * y[S_V] + 0.5 * w0 * w0 * y[S_X] * y[S_X];
     osc_steady(p, t, out);
@@ -77,8 +81,10 @@ static void osc_derived_fn(const double *p, double t, const double *y, double *o
 }
 
 /* Extremes of x where v crosses 0, and the upward zero crossings of x. */
-static void osc_events_fn(const double *p, double t, const double *y, double *g)
+static void osc_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = y[S_V];
@@ -87,8 +93,9 @@ static void osc_events_fn(const double *p, double t, const double *y, double *g)
 }
 
 /* Default: released from rest at x = 1 m. */
-static void osc_init(const double *p, double *y0)
+static void osc_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_X] = 1.0;
     y0[S_V] = 0.0;

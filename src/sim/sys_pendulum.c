@@ -30,20 +30,26 @@ static const SysEvent pendulum_events[] = {
     {"turning", 0, 0},
 };
 
-static void pendulum_accel(const double *p, double t, const double *q, double *a)
+static void pendulum_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                           double *a)
 {
+    (void)sys;
     (void)t;
     a[0] = -(p[P_G] / p[P_L]) * sin(q[S_THETA]);
 }
 
-static void pendulum_rhs(const double *p, double t, const double *y, double *dydt)
+static void pendulum_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                         double *dydt)
 {
+    (void)sys;
     dydt[S_THETA] = y[S_OMEGA];
-    pendulum_accel(p, t, y, dydt + S_OMEGA);
+    pendulum_accel(sys, p, t, y, dydt + S_OMEGA);
 }
 
-static void pendulum_derived_fn(const double *p, double t, const double *y, double *out)
+static void pendulum_derived_fn(const SystemClass *sys, const double *p, double t,
+                                const double *y, double *out)
 {
+    (void)sys;
     (void)t;
     double g = p[P_G], l = p[P_L], w = y[S_OMEGA];
     out[0] = 0.5 * w * w * l * l - g * l * cos(y[S_THETA]);
@@ -53,16 +59,19 @@ static void pendulum_derived_fn(const double *p, double t, const double *y, doub
 }
 
 /* g = omega: a turning point each time it crosses zero, either way. */
-static void pendulum_events_fn(const double *p, double t, const double *y, double *g)
+static void pendulum_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                               double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = y[S_OMEGA];
 }
 
 /* Default: released from rest at 60 degrees. */
-static void pendulum_init(const double *p, double *y0)
+static void pendulum_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_THETA] = 1.0471975511965976;
     y0[S_OMEGA] = 0.0;

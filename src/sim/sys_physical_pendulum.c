@@ -40,20 +40,26 @@ static double phys_leq(const double *p)
     return (p[P_KC] * p[P_KC] + p[P_L] * p[P_L]) / p[P_L];
 }
 
-static void phys_accel(const double *p, double t, const double *q, double *a)
+static void phys_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                       double *a)
 {
+    (void)sys;
     (void)t;
     a[0] = -(p[P_G] / phys_leq(p)) * sin(q[S_THETA]);
 }
 
-static void phys_rhs(const double *p, double t, const double *y, double *dydt)
+static void phys_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                     double *dydt)
 {
+    (void)sys;
     dydt[S_THETA] = y[S_OMEGA];
-    phys_accel(p, t, y, dydt + S_OMEGA);
+    phys_accel(sys, p, t, y, dydt + S_OMEGA);
 }
 
-static void phys_derived_fn(const double *p, double t, const double *y, double *out)
+static void phys_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *out)
 {
+    (void)sys;
     (void)t;
     double g = p[P_G], L = p[P_L], k2 = p[P_KC] * p[P_KC] + L * L, w = y[S_OMEGA];
     out[0] = 0.5 * k2 * w * w - g * L * cos(y[S_THETA]);
@@ -65,16 +71,19 @@ static void phys_derived_fn(const double *p, double t, const double *y, double *
 }
 
 /* g = omega: a turning point each time it crosses zero, either way. */
-static void phys_events_fn(const double *p, double t, const double *y, double *g)
+static void phys_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = y[S_OMEGA];
 }
 
 /* Default: released from rest at 30 degrees. */
-static void phys_init(const double *p, double *y0)
+static void phys_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_THETA] = 0.5235987755982988;
     y0[S_OMEGA] = 0.0;

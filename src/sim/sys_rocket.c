@@ -49,8 +49,10 @@ static double rocket_acc(const double *p, const double *y)
     return y[S_BURN] * p[P_C] * p[P_VE] / m - p[P_G];
 }
 
-static void rocket_rhs(const double *p, double t, const double *y, double *dydt)
+static void rocket_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                       double *dydt)
 {
+    (void)sys;
     (void)t;
     dydt[S_Y] = y[S_V];
     dydt[S_V] = rocket_acc(p, y);
@@ -58,8 +60,10 @@ static void rocket_rhs(const double *p, double t, const double *y, double *dydt)
     dydt[S_BURN] = 0.0;
 }
 
-static void rocket_derived_fn(const double *p, double t, const double *y, double *out)
+static void rocket_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                              double *out)
 {
+    (void)sys;
     (void)t;
     double m = y[S_M], v = y[S_V];
     out[0] = y[S_BURN] * p[P_C] * p[P_VE];
@@ -70,8 +74,10 @@ static void rocket_derived_fn(const double *p, double t, const double *y, double
 }
 
 /* burnout: m - m_R (the mass reaches the empty rocket's); apex: v; landing: y. */
-static void rocket_events_fn(const double *p, double t, const double *y, double *g)
+static void rocket_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *g)
 {
+    (void)sys;
     (void)t;
     g[E_BURNOUT] = y[S_M] - p[P_MR];
     g[E_APEX] = y[S_V];
@@ -79,8 +85,9 @@ static void rocket_events_fn(const double *p, double t, const double *y, double 
 }
 
 /* At burnout the engine stops: burn = 0, and the mass is set to m_R exactly. */
-static int rocket_apply(const double *p, double t, double *y, int which)
+static int rocket_apply(const SystemClass *sys, const double *p, double t, double *y, int which)
 {
+    (void)sys;
     (void)t;
     if (which != E_BURNOUT || y[S_BURN] == 0.0)
         return 0;
@@ -90,8 +97,9 @@ static int rocket_apply(const double *p, double t, double *y, int which)
 }
 
 /* A launch from rest against gravity needs a thrust above the initial weight. */
-static int rocket_validate(const double *p, char *err, size_t errsz)
+static int rocket_validate(const SystemClass *sys, const double *p, char *err, size_t errsz)
 {
+    (void)sys;
     double w = (p[P_MR] + p[P_MF]) * p[P_G], thrust = p[P_C] * p[P_VE];
     if (p[P_G] > 0.0 && p[P_U0] <= 0.0 && p[P_MF] > 0.0 && !(thrust > w)) {
         snprintf(err, errsz, "thrust c v_e = %.6g N does not exceed the initial weight "
@@ -102,8 +110,9 @@ static int rocket_validate(const double *p, char *err, size_t errsz)
 }
 
 /* Start at y = 0 with speed u0, full of fuel, the engine firing (if there is fuel). */
-static void rocket_init(const double *p, double *y0)
+static void rocket_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_Y] = 0.0;
     y0[S_V] = p[P_U0];
     y0[S_M] = p[P_MR] + p[P_MF];

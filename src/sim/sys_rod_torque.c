@@ -36,21 +36,26 @@ static const SysEvent rod_events[] = {
     {"turning", 0, 0},  /* omega = 0 */
 };
 
-static void rod_accel(const double *p, double t, const double *q, double *a)
+static void rod_accel(const SystemClass *sys, const double *p, double t, const double *q, double *a)
 {
+    (void)sys;
     (void)t;
     double m = p[P_M], l = p[P_L];
     a[0] = 3.0 * p[P_TAU] / (m * l * l) - 1.5 * (p[P_G] / l) * cos(q[S_THETA]);
 }
 
-static void rod_rhs(const double *p, double t, const double *y, double *dydt)
+static void rod_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                    double *dydt)
 {
+    (void)sys;
     dydt[S_THETA] = y[S_OMEGA];
-    rod_accel(p, t, y, dydt + S_OMEGA);
+    rod_accel(sys, p, t, y, dydt + S_OMEGA);
 }
 
-static void rod_derived_fn(const double *p, double t, const double *y, double *out)
+static void rod_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *out)
 {
+    (void)sys;
     (void)t;
     double m = p[P_M], l = p[P_L], th = y[S_THETA], w = y[S_OMEGA];
     out[0] = m * l * l * w * w / 6.0;
@@ -62,8 +67,10 @@ static void rod_derived_fn(const double *p, double t, const double *y, double *o
 }
 
 /* sin((theta + pi/2)/2) vanishes, with a sign change, exactly at theta = -pi/2 + 2 pi k. */
-static void rod_events_fn(const double *p, double t, const double *y, double *g)
+static void rod_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = sin(0.5 * y[S_THETA] + 0.25 * 3.14159265358979323846);
@@ -71,8 +78,9 @@ static void rod_events_fn(const double *p, double t, const double *y, double *g)
 }
 
 /* Default: released from rest at the horizontal. */
-static void rod_init(const double *p, double *y0)
+static void rod_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_THETA] = 0.0;
     y0[S_OMEGA] = 0.0;

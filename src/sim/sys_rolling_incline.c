@@ -59,8 +59,10 @@ static double roll_friction(const double *p, int mode)
     return mode * p[P_MU] * g * cos(p[P_THETA]);
 }
 
-static void roll_rhs(const double *p, double t, const double *y, double *dydt)
+static void roll_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                     double *dydt)
 {
+    (void)sys;
     (void)t;
     int mode = roll_mode(y);
     double f = roll_friction(p, mode), a = p[P_A];
@@ -72,8 +74,10 @@ static void roll_rhs(const double *p, double t, const double *y, double *dydt)
     dydt[S_MODE] = 0.0;
 }
 
-static void roll_derived_fn(const double *p, double t, const double *y, double *out)
+static void roll_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *out)
 {
+    (void)sys;
     (void)t;
     double a = p[P_A], w = y[S_OMEGA], v = y[S_V];
     out[D_U] = v - a * w;
@@ -85,16 +89,19 @@ static void roll_derived_fn(const double *p, double t, const double *y, double *
 }
 
 /* While slipping, mode * u > 0 and falls to 0 at the grip; 1 (no crossing) while rolling. */
-static void roll_events_fn(const double *p, double t, const double *y, double *g)
+static void roll_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *g)
 {
+    (void)sys;
     (void)t;
     int mode = roll_mode(y);
     g[0] = mode ? mode * (y[S_V] - p[P_A] * y[S_OMEGA]) : 1.0;
 }
 
 /* At a grip the body rolls on if mu >= mu_crit; else it slips forward (u' > 0 then). */
-static int roll_apply(const double *p, double t, double *y, int which)
+static int roll_apply(const SystemClass *sys, const double *p, double t, double *y, int which)
 {
+    (void)sys;
     (void)t;
     (void)which;
     y[S_OMEGA] = y[S_V] / p[P_A];
@@ -103,8 +110,9 @@ static int roll_apply(const double *p, double t, double *y, int which)
 }
 
 /* Default: released from rest at the origin, rolling when friction allows it. */
-static void roll_init(const double *p, double *y0)
+static void roll_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     y0[S_X] = 0.0;
     y0[S_V] = 0.0;
     y0[S_PHI] = 0.0;

@@ -42,8 +42,10 @@ static const SysEvent ruth_events[] = {
 };
 
 /* Repulsion +k/r^2 away from the origin. */
-static void ruth_accel(const double *p, double t, const double *q, double *a)
+static void ruth_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                       double *a)
 {
+    (void)sys;
     (void)t;
     double r2 = q[0] * q[0] + q[1] * q[1];
     double c = p[P_K] / (r2 * sqrt(r2));
@@ -51,15 +53,19 @@ static void ruth_accel(const double *p, double t, const double *q, double *a)
     a[1] = c * q[1];
 }
 
-static void ruth_rhs(const double *p, double t, const double *y, double *dydt)
+static void ruth_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                     double *dydt)
 {
+    (void)sys;
     dydt[S_X] = y[S_VX];
     dydt[S_Y] = y[S_VY];
-    ruth_accel(p, t, y, dydt + S_VX);
+    ruth_accel(sys, p, t, y, dydt + S_VX);
 }
 
-static void ruth_derived_fn(const double *p, double t, const double *y, double *out)
+static void ruth_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *out)
 {
+    (void)sys;
     (void)t;
     double r = hypot(y[S_X], y[S_Y]);
     double v2 = y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY];
@@ -74,8 +80,10 @@ static void ruth_derived_fn(const double *p, double t, const double *y, double *
 }
 
 /* Closest approach where r' rises through 0; escape where r - fesc d0 rises through 0. */
-static void ruth_events_fn(const double *p, double t, const double *y, double *g)
+static void ruth_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *g)
 {
+    (void)sys;
     (void)t;
     double r = hypot(y[S_X], y[S_Y]);
     g[0] = (y[S_X] * y[S_VX] + y[S_Y] * y[S_VY]) / r;
@@ -89,8 +97,9 @@ static double ruth_rmin(const double *p)
     return p[P_K] / (p[P_V0] * p[P_V0]) * (1.0 + sqrt(1.0 + beta * beta));
 }
 
-static int ruth_validate(const double *p, char *err, size_t errsz)
+static int ruth_validate(const SystemClass *sys, const double *p, char *err, size_t errsz)
 {
+    (void)sys;
     double rmin = ruth_rmin(p);
     if (!(p[P_D0] > rmin)) {
         snprintf(err, errsz, "d0 = %.6g m must exceed the closest approach %.6g m", p[P_D0],
@@ -103,8 +112,9 @@ static int ruth_validate(const double *p, char *err, size_t errsz)
 /* The point at r = d0 on the incoming branch of p/r = e cos(theta - theta_p) - 1 (p = h^2/k),
  * first for the mirror orbit y -> -y (asymptote y = -b, L = +b v0 > 0, theta_p = phi - pi,
  * cos phi = 1/e), then reflected so the particle passes above the centre. */
-static void ruth_init(const double *p, double *y0)
+static void ruth_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     double k = p[P_K], v0 = p[P_V0], d0 = p[P_D0], h = p[P_B] * v0;
     double beta = p[P_B] * v0 * v0 / k, e = sqrt(1.0 + beta * beta), pl = h * h / k;
     double c = fmin(1.0, (pl / d0 + 1.0) / e);

@@ -36,8 +36,10 @@ static const SysEvent sph_events[] = {
     {"theta_min", +1, 0}, /* lowest point */
 };
 
-static void sph_rhs(const double *p, double t, const double *y, double *dydt)
+static void sph_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                    double *dydt)
 {
+    (void)sys;
     (void)t;
     double s = sin(y[S_THETA]), c = cos(y[S_THETA]);
     double wth = y[S_WTH], wph = y[S_WPH];
@@ -48,8 +50,10 @@ static void sph_rhs(const double *p, double t, const double *y, double *dydt)
     dydt[S_WPH] = s != 0.0 ? -2.0 * c * wth * wph / s : 0.0;
 }
 
-static void sph_derived_fn(const double *p, double t, const double *y, double *out)
+static void sph_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *out)
 {
+    (void)sys;
     (void)t;
     double a = p[P_A], s = sin(y[S_THETA]), c = cos(y[S_THETA]);
     double wth = y[S_WTH], wph = y[S_WPH];
@@ -61,8 +65,10 @@ static void sph_derived_fn(const double *p, double t, const double *y, double *o
 }
 
 /* g = theta': falling through 0 at each maximum of theta, rising at each minimum. */
-static void sph_events_fn(const double *p, double t, const double *y, double *g)
+static void sph_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = y[S_WTH];
@@ -71,8 +77,9 @@ static void sph_events_fn(const double *p, double t, const double *y, double *g)
 
 /* Default: from rest in theta at 60 degrees with 0.8 of the steady circle's phi' there
  * (sqrt(g / (a cos theta))), so the path dips below the circle: a precessing rosette. */
-static void sph_init(const double *p, double *y0)
+static void sph_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     double th = 1.0471975511965976;
     y0[S_THETA] = th;
     y0[S_PHI] = 0.0;

@@ -39,19 +39,25 @@ static double spring_u(const double *p, double t)
     return p[P_WU] == 0.0 ? p[P_U0] : p[P_U0] * sin(p[P_WU] * t);
 }
 
-static void spring_accel(const double *p, double t, const double *q, double *a)
+static void spring_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                         double *a)
 {
+    (void)sys;
     a[0] = (spring_u(p, t) - p[P_K] * q[S_X]) / p[P_M];
 }
 
-static void spring_rhs(const double *p, double t, const double *y, double *dydt)
+static void spring_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                       double *dydt)
 {
+    (void)sys;
     dydt[S_X] = y[S_V];
-    spring_accel(p, t, y, dydt + S_V);
+    spring_accel(sys, p, t, y, dydt + S_V);
 }
 
-static void spring_derived_fn(const double *p, double t, const double *y, double *out)
+static void spring_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                              double *out)
 {
+    (void)sys;
     double m = p[P_M], k = p[P_K], u = spring_u(p, t), x = y[S_X], v = y[S_V];
     double xe = u / k;
     out[0] = 0.5 * m * v * v + 0.5 * k * x * x;
@@ -60,16 +66,19 @@ static void spring_derived_fn(const double *p, double t, const double *y, double
     out[3] = 0.5 * m * v * v + 0.5 * k * (x - xe) * (x - xe);
 }
 
-static void spring_events_fn(const double *p, double t, const double *y, double *g)
+static void spring_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     g[0] = y[S_V];
 }
 
 /* Default: at rest at the unstretched length when the input starts. */
-static void spring_init(const double *p, double *y0)
+static void spring_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_X] = 0.0;
     y0[S_V] = 0.0;

@@ -44,8 +44,9 @@ static const SysEvent tb_events[] = {
 };
 
 /* Each body accelerates towards the other: a1 = G m2 R / r^3, a2 = -G m1 R / r^3, R = r2 - r1. */
-static void tb_accel(const double *p, double t, const double *q, double *a)
+static void tb_accel(const SystemClass *sys, const double *p, double t, const double *q, double *a)
 {
+    (void)sys;
     (void)t;
     double dx = q[S_X2] - q[S_X1], dy = q[S_Y2] - q[S_Y1];
     double r2 = dx * dx + dy * dy, c = p[P_G] / (r2 * sqrt(r2));
@@ -55,15 +56,18 @@ static void tb_accel(const double *p, double t, const double *q, double *a)
     a[S_Y2] = -c * p[P_M1] * dy;
 }
 
-static void tb_rhs(const double *p, double t, const double *y, double *dydt)
+static void tb_rhs(const SystemClass *sys, const double *p, double t, const double *y, double *dydt)
 {
+    (void)sys;
     for (int i = 0; i < 4; i++)
         dydt[i] = y[4 + i];
-    tb_accel(p, t, y, dydt + 4);
+    tb_accel(sys, p, t, y, dydt + 4);
 }
 
-static void tb_derived_fn(const double *p, double t, const double *y, double *out)
+static void tb_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *out)
 {
+    (void)sys;
     (void)t;
     double m1 = p[P_M1], m2 = p[P_M2], M = m1 + m2;
     double dx = y[S_X2] - y[S_X1], dy = y[S_Y2] - y[S_Y1];
@@ -82,8 +86,10 @@ static void tb_derived_fn(const double *p, double t, const double *y, double *ou
 }
 
 /* g = r' of the relative orbit: periapsis where it rises through 0, apoapsis where it falls. */
-static void tb_events_fn(const double *p, double t, const double *y, double *g)
+static void tb_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                         double *g)
 {
+    (void)sys;
     (void)p;
     (void)t;
     double dx = y[S_X2] - y[S_X1], dy = y[S_Y2] - y[S_Y1];
@@ -95,8 +101,9 @@ static void tb_events_fn(const double *p, double t, const double *y, double *g)
 /* Default: the centre of mass at rest at the origin; the relative orbit R = r2 - r1 an ellipse
  * with a = 1 m, e = 0.5, starting at periapsis on the +x axis, counter-clockwise. Each body sits
  * at r_i' = -+ (m_j / M) R about the centre of mass (8.16). */
-static void tb_init(const double *p, double *y0)
+static void tb_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     double m1 = p[P_M1], m2 = p[P_M2], M = m1 + m2, e = 0.5, a = 1.0;
     double q = a * (1.0 - e), v = sqrt(p[P_G] * M * (1.0 + e) / q);
     double f1 = m2 / M, f2 = m1 / M;

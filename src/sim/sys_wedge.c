@@ -40,8 +40,10 @@ static const SysEvent wedge_events[] = {
 };
 
 /* Both accelerations are constant: X'' and s'' of S-86. */
-static void wedge_accel(const double *p, double t, const double *q, double *acc)
+static void wedge_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                        double *acc)
 {
+    (void)sys;
     (void)t;
     (void)q;
     double g = p[P_G], m = p[P_M], M = p[P_MW], st = sin(p[P_THETA]), ct = cos(p[P_THETA]);
@@ -50,15 +52,19 @@ static void wedge_accel(const double *p, double t, const double *q, double *acc)
     acc[1] = (M + m) * g * st / den;
 }
 
-static void wedge_rhs(const double *p, double t, const double *y, double *dydt)
+static void wedge_rhs(const SystemClass *sys, const double *p, double t, const double *y,
+                      double *dydt)
 {
+    (void)sys;
     dydt[S_X] = y[S_VX];
     dydt[S_S] = y[S_VS];
-    wedge_accel(p, t, y, dydt + S_VX);
+    wedge_accel(sys, p, t, y, dydt + S_VX);
 }
 
-static void wedge_derived_fn(const double *p, double t, const double *y, double *out)
+static void wedge_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *out)
 {
+    (void)sys;
     (void)t;
     double g = p[P_G], m = p[P_M], M = p[P_MW], st = sin(p[P_THETA]), ct = cos(p[P_THETA]);
     double vx = y[S_VX], vs = y[S_VS];
@@ -74,15 +80,18 @@ static void wedge_derived_fn(const double *p, double t, const double *y, double 
                m * g * y[S_S] * st;
 }
 
-static void wedge_events_fn(const double *p, double t, const double *y, double *g)
+static void wedge_events_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *g)
 {
+    (void)sys;
     (void)t;
     g[0] = p[P_H] / sin(p[P_THETA]) - y[S_S];
 }
 
 /* Default: released from rest at the top, the wedge at rest. */
-static void wedge_init(const double *p, double *y0)
+static void wedge_init(const SystemClass *sys, const double *p, double *y0)
 {
+    (void)sys;
     (void)p;
     y0[S_X] = 0.0;
     y0[S_S] = 0.0;

@@ -77,7 +77,7 @@ int system_check_params(const SystemClass *sys, const double *p, char *err, size
     /* Then the constraints between parameters, prefixed with the system's name. */
     if (sys->validate) {
         char msg[256] = "";
-        if (sys->validate(p, msg, sizeof msg) < 0) {
+        if (sys->validate(sys, p, msg, sizeof msg) < 0) {
             snprintf(err, errsz, "%s: %s", sys->name, msg);
             return -1;
         }

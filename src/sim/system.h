@@ -47,25 +47,29 @@ typedef struct SystemClass {
     const SysEvent *event_defs; /* n_event entries */
 
     /* Required. dydt = f(t, y): n_state values in, n_state values out. */
-    void (*rhs)(const double *p, double t, const double *y, double *dydt);
+    void (*rhs)(const struct SystemClass *sys, const double *p, double t, const double *y,
+          double *dydt);
     /* Optional (NULL): for separable systems whose state is n_state/2 positions q then the same
      * number of velocities, a = d2q/dt2 as a function of t and q only; must agree with rhs.
      * Symplectic integrators (leapfrog, yoshida4) need it. */
-    void (*accel)(const double *p, double t, const double *q, double *a);
+    void (*accel)(const struct SystemClass *sys, const double *p, double t, const double *q,
+          double *a);
     /* Optional (NULL): the n_derived quantities at (t, y) into out. */
-    void (*derived)(const double *p, double t, const double *y, double *out);
+    void (*derived)(const struct SystemClass *sys, const double *p, double t, const double *y,
+          double *out);
     /* Optional (NULL): the n_event event functions at (t, y) into g; must be continuous in y. */
-    void (*events)(const double *p, double t, const double *y, double *g);
+    void (*events)(const struct SystemClass *sys, const double *p, double t, const double *y,
+          double *g);
     /* Optional (NULL): constraints between parameters beyond each one's [min, max]; returns 0 or
      * -1 with a one-line message in err (caller-owned, errsz bytes). */
-    int (*validate)(const double *p, char *err, size_t errsz);
+    int (*validate)(const struct SystemClass *sys, const double *p, char *err, size_t errsz);
     /* Optional (NULL): a sensible default initial state (n_state values) for parameters p. */
-    void (*init)(const double *p, double *y0);
+    void (*init)(const struct SystemClass *sys, const double *p, double *y0);
     /* Optional (NULL): the action of a located, non-terminal event `which` at time t on the
      * state y (n_state values, changed in place): a velocity reversal at a bounce, a switch of
      * friction regime. Returns 1 when it changed y (the integration restarts from the new
      * state at t, and crossings later in that step are dropped), 0 when it did not. */
-    int (*apply)(const double *p, double t, double *y, int which);
+    int (*apply)(const struct SystemClass *sys, const double *p, double t, double *y, int which);
 
     /* Hints for the visual stage. Each is an index into the combined vector
      * [state[0..n_state), derived[0..n_derived)] (so n_state + j names derived j), or -1. */

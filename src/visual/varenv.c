@@ -65,7 +65,7 @@ void varenv_set_state(VarEnv *v, const double *p, double t, const double *y, int
         v->slots[SLOT_T] = t;
     memcpy(v->slots + off, y, (size_t)ns * sizeof(double));
     if (sys->derived)
-        sys->derived(p, t, y, v->slots + off + ns);
+        sys->derived(sys, p, t, y, v->slots + off + ns);
 }
 
 /* Parse and bind an expression in env; message names the scene and panel. */

@@ -9,27 +9,33 @@
 #include <string.h>
 
 /* A ball dropped from height h (p[1]) under gravity g (p[0]), restitution e (p[2]). */
-static void ball_rhs(const double *p, double t, const double *y, double *dy)
+static void ball_rhs(const SystemClass *sys, const double *p, double t, const double *y, double *dy)
 {
+    (void)sys;
     (void)t;
     dy[0] = y[1];
     dy[1] = -p[0];
 }
 
-static void ball_accel(const double *p, double t, const double *q, double *a)
+static void ball_accel(const SystemClass *sys, const double *p, double t, const double *q,
+                       double *a)
 {
+    (void)sys;
     (void)t, (void)q;
     a[0] = -p[0];
 }
 
-static void ball_events(const double *p, double t, const double *y, double *g)
+static void ball_events(const SystemClass *sys, const double *p, double t, const double *y,
+                        double *g)
 {
+    (void)sys;
     (void)p, (void)t;
     g[0] = y[0];
 }
 
-static int ball_apply(const double *p, double t, double *y, int which)
+static int ball_apply(const SystemClass *sys, const double *p, double t, double *y, int which)
 {
+    (void)sys;
     (void)t, (void)which;
     y[0] = 0;
     y[1] = -p[2] * y[1];

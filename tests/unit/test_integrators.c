@@ -15,18 +15,21 @@ static const double PI = 3.14159265358979323846;
 /* ------------------------------------------------------------- test systems (oracles) ---- */
 
 /* Harmonic oscillator x'' = -x: from (1, 0), x = cos t and v = -sin t. */
-static void osc_accel(const double *p, double t, const double *q, double *a)
+static void osc_accel(const SystemClass *sys, const double *p, double t, const double *q, double *a)
 {
+    (void)sys;
     (void)p, (void)t;
     a[0] = -q[0];
 }
-static void osc_rhs(const double *p, double t, const double *y, double *f)
+static void osc_rhs(const SystemClass *sys, const double *p, double t, const double *y, double *f)
 {
+    (void)sys;
     f[0] = y[1];
-    osc_accel(p, t, y, f + 1);
+    osc_accel(sys, p, t, y, f + 1);
 }
-static void osc_events(const double *p, double t, const double *y, double *g)
+static void osc_events(const SystemClass *sys, const double *p, double t, const double *y, double *g)
 {
+    (void)sys;
     (void)p, (void)t;
     g[0] = y[0]; /* "down": x falls through 0 */
     g[1] = y[0]; /* "any": x crosses 0 either way */
@@ -41,8 +44,9 @@ static const SystemClass osc = {
 };
 
 /* y' = sqrt(1 - t): the derivative is NaN after t = 1. */
-static void sqrt_rhs(const double *p, double t, const double *y, double *f)
+static void sqrt_rhs(const SystemClass *sys, const double *p, double t, const double *y, double *f)
 {
+    (void)sys;
     (void)p, (void)y;
     f[0] = sqrt(1.0 - t);
 }
@@ -53,8 +57,9 @@ static const SystemClass sqrtsys = {
 };
 
 /* y' = y^2 from y(0) = 1: y = 1 / (1 - t) blows up at t = 1. */
-static void blow_rhs(const double *p, double t, const double *y, double *f)
+static void blow_rhs(const SystemClass *sys, const double *p, double t, const double *y, double *f)
 {
+    (void)sys;
     (void)p, (void)t;
     f[0] = y[0] * y[0];
 }
@@ -82,7 +87,7 @@ static double fixed_error(const IntegratorClass *ic, double T, int N)
     IntegratorProblem pb = {.sys = &osc, .p = NULL, .rtol = 1e-10, .atol = 1e-12};
     double y[2] = {1, 0}, f[2], y1[2], f1[2], work[16];
     double h = T / N;
-    osc_rhs(NULL, 0, y, f);
+    osc_rhs(&osc, NULL, 0, y, f);
     for (int k = 0; k < N; k++) {
         ic->step(&pb, k * h, h, y, f, y1, f1, work);
         memcpy(y, y1, sizeof y), memcpy(f, f1, sizeof f);
@@ -107,7 +112,7 @@ static double dense_mid_error(const IntegratorClass *ic, double h)
 {
     IntegratorProblem pb = {.sys = &osc, .p = NULL, .rtol = 1e-10, .atol = 1e-12};
     double y0[2] = {1, 0}, f0[2], y1[2], f1[2], work[16], ym[2];
-    osc_rhs(NULL, 0, y0, f0);
+    osc_rhs(&osc, NULL, 0, y0, f0);
     ic->step(&pb, 0, h, y0, f0, y1, f1, work);
     ic->dense(&pb, h, 0.5, y0, f0, y1, f1, work, ym);
     return hypot(ym[0] - cos(0.5 * h), ym[1] + sin(0.5 * h));

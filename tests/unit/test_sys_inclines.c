@@ -83,9 +83,9 @@ static void check_table(const SystemClass *s)
     CHECK(name, ok && s->init && s->catalog_id[0] == 'S');
     if (s->accel) {
         double f[16], a[16];
-        s->init(p, y);
-        s->rhs(p, 0.0, y, f);
-        s->accel(p, 0.0, y, a);
+        s->init(s, p, y);
+        s->rhs(s, p, 0.0, y, f);
+        s->accel(s, p, 0.0, y, a);
         int m = s->n_state / 2, same = 1;
         for (int i = 0; i < m; i++)
             same = same && a[i] == f[m + i] && f[i] == y[m + i];
@@ -130,8 +130,8 @@ static void test_block_slides_back(void)
     CHECK("incline_block: slides back (mode -1 after the top)", back->y[3] == -1.0);
     /* energy lost = mu_k m g cos(theta) x path (2 x1 at the return), per unit mass */
     double d0[6], d1[6];
-    sys_incline_block.derived(p, 0, y0, d0);
-    sys_incline_block.derived(p, back->t, back->y, d1);
+    sys_incline_block.derived(&sys_incline_block, p, 0, y0, d0);
+    sys_incline_block.derived(&sys_incline_block, p, back->t, back->y, d1);
     double lost = d0[0] - d1[0];
     CHECK("incline_block: friction loses energy (nonzero)", lost > 0.1 * d0[0]);
     CHECK_REL_SHOW("incline_block: energy lost = mu_k g cos(theta) x 2 x1", lost,
@@ -216,7 +216,7 @@ static void test_rolling(void)
     for (int k = 0; k < 3; k++) {
         double th = 25 * DEG, g = 9.8, T = 2.0;
         double p[5] = {g, th, 1.0, qs[k], 0.1}, y0[5], d0[6], d1[6];
-        sys_rolling_incline.init(p, y0);
+        sys_rolling_incline.init(&sys_rolling_incline, p, y0);
         SimResult r;
         char name[128];
         int rc = run(&sys_rolling_incline, p, y0, &T, 1, NULL, 0, &r);
@@ -231,8 +231,8 @@ static void test_rolling(void)
         CHECK_REL_SHOW(name, y[1] / T, frac[k] * g * sin(th), 1e-12);
         snprintf(name, sizeof name, "rolling_incline %s: x = x'' t^2/2", body[k]);
         CHECK_REL_SHOW(name, y[0], 0.5 * frac[k] * g * sin(th) * T * T, 1e-12);
-        sys_rolling_incline.derived(p, 0, y0, d0);
-        sys_rolling_incline.derived(p, T, y, d1);
+        sys_rolling_incline.derived(&sys_rolling_incline, p, 0, y0, d0);
+        sys_rolling_incline.derived(&sys_rolling_incline, p, T, y, d1);
         snprintf(name, sizeof name, "rolling_incline %s: no slip, energy conserved", body[k]);
         CHECK(name, fabs(d1[0]) < 1e-12 * y[1] && fabs(d1[1] - d0[1]) < 1e-12 * g * y[0]);
         snprintf(name, sizeof name, "rolling_incline %s: rolling friction g sin q/(1+q)", body[k]);
@@ -240,11 +240,11 @@ static void test_rolling(void)
         sim_result_free(&r);
     }
     double p[5] = {9.8, 25 * DEG, 1.0, 0.4, 0.1}, d[6], y[5] = {0};
-    sys_rolling_incline.derived(p, 0, y, d);
+    sys_rolling_incline.derived(&sys_rolling_incline, p, 0, y, d);
     CHECK_REL_SHOW("rolling_incline: sphere mu_crit = (2/7) tan(theta)", d[3], 2.0 / 7.0 * tan(p[1]),
               1e-15);
     p[3] = 0.5;
-    sys_rolling_incline.derived(p, 0, y, d);
+    sys_rolling_incline.derived(&sys_rolling_incline, p, 0, y, d);
     CHECK_REL_SHOW("rolling_incline: cylinder mu_crit = tan(theta)/3", d[3], tan(p[1]) / 3.0, 1e-15);
 }
 
@@ -255,7 +255,7 @@ static void test_slipping(void)
     double th = 30 * DEG, g = 9.8, q = 0.4, a = 0.2, T = 1.5;
     double muc = tan(th) / (1 + 1 / q), mu = 0.5 * muc;
     double p[5] = {g, th, mu, q, a}, y0[5], d[6];
-    sys_rolling_incline.init(p, y0);
+    sys_rolling_incline.init(&sys_rolling_incline, p, y0);
     SimResult r;
     int rc = run(&sys_rolling_incline, p, y0, &T, 1, NULL, 0, &r);
     CHECK("rolling_incline: mu = mu_crit/2 slips from rest, no grip", rc == 0 && y0[4] == 1.0 &&
@@ -265,16 +265,16 @@ static void test_slipping(void)
                   g * (sin(th) - mu * cos(th)), 1e-12);
         CHECK_REL_SHOW("rolling_incline: slipping omega' = mu g cos / (q a)", r.y[3] / T,
                   mu * g * cos(th) / (q * a), 1e-12);
-        sys_rolling_incline.derived(p, T, r.y, d);
+        sys_rolling_incline.derived(&sys_rolling_incline, p, T, r.y, d);
         CHECK_REL_SHOW("rolling_incline: slip u = g (sin - mu cos (1 + 1/q)) t", d[0],
                   g * (sin(th) - mu * cos(th) * (1 + 1 / q)) * T, 1e-12);
     }
     sim_result_free(&r);
     p[2] = muc * (1 + 1e-9);
-    sys_rolling_incline.init(p, y0);
+    sys_rolling_incline.init(&sys_rolling_incline, p, y0);
     double m_lo = y0[4];
     p[2] = muc * (1 - 1e-9);
-    sys_rolling_incline.init(p, y0);
+    sys_rolling_incline.init(&sys_rolling_incline, p, y0);
     CHECK("rolling_incline: rolls just above mu_crit, slips just below",
           m_lo == 0.0 && y0[4] == 1.0);
 }
@@ -326,7 +326,7 @@ static void test_wedge(const char *method, double dt)
     double Xdd = m * g * sin(th) * cos(th) / den, sdd = (M + m) * g * sin(th) / den;
     double L = h / sin(th), tb = sqrt(2 * L / sdd);
     char name[128];
-    sys_wedge.init(p, y0);
+    sys_wedge.init(&sys_wedge, p, y0);
     SimResult r;
     int rc = run(&sys_wedge, p, y0, &tend, 1, method, dt, &r);
     const SimEvent *b = first_event(&r, 0);
@@ -343,8 +343,8 @@ static void test_wedge(const char *method, double dt)
     CHECK_REL_SHOW(name, y[2] / b->t, Xdd, 1e-12);
     snprintf(name, sizeof name, "wedge %s: s'' = (M + m) g sin / (M + m sin^2)", method);
     CHECK_REL_SHOW(name, y[3] / b->t, sdd, 1e-12);
-    sys_wedge.derived(p, 0, y0, d0);
-    sys_wedge.derived(p, b->t, y, d1);
+    sys_wedge.derived(&sys_wedge, p, 0, y0, d0);
+    sys_wedge.derived(&sys_wedge, p, b->t, y, d1);
     snprintf(name, sizeof name, "wedge %s: N = M m g cos / (M + m sin^2) = M X''/sin", method);
     CHECK(name, fabs(d1[0] - M * m * g * cos(th) / den) <= 1e-12 * d1[0] &&
                     fabs(d1[0] - M * (y[2] / b->t) / sin(th)) <= 1e-12 * d1[0]);
@@ -377,7 +377,7 @@ static void test_leaking(void)
     for (int model = 1; model <= 2; model++) {
         double p[6] = {g, th, m0, mb, c, model}, y0[3];
         char name[128];
-        sys_leaking_box.init(p, y0);
+        sys_leaking_box.init(&sys_leaking_box, p, y0);
         SimResult r;
         int rc = run(&sys_leaking_box, p, y0, times, 4, NULL, 0, &r);
         const SimEvent *e = first_event(&r, 0);

@@ -84,7 +84,7 @@ static void test_power_circular(void)
         SimResult r;
         int rc = run(&sys_central_power, p, y0, ts, 300, 1e-12, &r);
         for (int i = 0; rc == 0 && i < r.n; i++) {
-            sys_central_power.derived(p, r.t[i], r.y + 4 * (size_t)i, d);
+            sys_central_power.derived(&sys_central_power, p, r.t[i], r.y + 4 * (size_t)i, d);
             worst = fmax(worst, fabs(d[2] - a) / a);
         }
         const double *ye = r.y + 4 * (size_t)(r.n - 1);
@@ -179,7 +179,7 @@ static double power_perturbed(double n, double d, double tend, double *grow)
     int rc = run(&sys_central_power, p, y0, ts, ns, 1e-12, &r);
     *grow = 0;
     for (int i = 0; rc == 0 && i < r.n; i++) {
-        sys_central_power.derived(p, r.t[i], r.y + 4 * (size_t)i, dd);
+        sys_central_power.derived(&sys_central_power, p, r.t[i], r.y + 4 * (size_t)i, dd);
         double s = sqrt(fabs(w2)) * r.t[i];
         double want = a * d * (w2 > 0 ? cos(s) : cosh(s)), x = dd[2] - a;
         worst = fmax(worst, fabs(x - want) / (a * d * (w2 > 0 ? 1.0 : cosh(s))));
@@ -212,11 +212,11 @@ static void test_power_energy(void)
 {
     double p[3], y0[4], d0[6], d1[6], tend = 40.0;
     system_defaults(&sys_central_power, p);
-    sys_central_power.init(p, y0);
+    sys_central_power.init(&sys_central_power, p, y0);
     SimResult r;
     int rc = run(&sys_central_power, p, y0, &tend, 1, 0.0, &r);
-    sys_central_power.derived(p, 0, y0, d0);
-    sys_central_power.derived(p, tend, r.y, d1);
+    sys_central_power.derived(&sys_central_power, p, 0, y0, d0);
+    sys_central_power.derived(&sys_central_power, p, tend, r.y, d1);
     printf("      default rosette: |dE/E| %.2g, |dL/L| %.2g after t = 40\n",
            fabs(d1[0] - d0[0]) / fabs(d0[0]), fabs(d1[1] - d0[1]) / d0[1]);
     CHECK("central_power: energy and angular momentum conserved (1e-8)",
@@ -273,7 +273,7 @@ static double hk_perturbed(double a, double d, double tend, double *grow)
     int rc = run(&sys_central_h_k, p, y0, ts, ns, 1e-12, &r);
     *grow = 0;
     for (int i = 0; rc == 0 && i < r.n; i++) {
-        sys_central_h_k.derived(p, r.t[i], r.y + 4 * (size_t)i, dd);
+        sys_central_h_k.derived(&sys_central_h_k, p, r.t[i], r.y + 4 * (size_t)i, dd);
         double s = sqrt(fabs(w2)) * r.t[i], big = w2 > 0 ? 1.0 : cosh(s);
         double want = a * d * (w2 > 0 ? cos(s) : cosh(s));
         worst = fmax(worst, fabs(dd[2] - a - want) / (a * d * big));
@@ -350,7 +350,7 @@ static void test_conic(double e, double th0)
     int rc = run(&sys_kepler, &GM, y0, ts, 60, 0.0, &r);
     for (int i = 0; rc == 0 && i < r.n; i++) {
         const double *y = r.y + 4 * (size_t)i;
-        sys_kepler.derived(&GM, r.t[i], y, d);
+        sys_kepler.derived(&sys_kepler, &GM, r.t[i], y, d);
         double th = atan2(y[1], y[0]);
         worst_orb = fmax(worst_orb, fabs(l / d[2] - (1 + e * cos(th))) / (1 + e * cos(th)));
         double e922 = sqrt(fmax(0.0, 1 + 2 * d[0] * d[1] * d[1] / (GM * GM)));
@@ -408,8 +408,8 @@ static void test_ruth_case(double k, double v0, double b, double *rmin_out)
 {
     double d0 = 20 * (k / (v0 * v0) + b), p[5] = {k, v0, b, d0, 1.0}, y0[4], dd[6];
     double Th = 2 * atan2(k, b * v0 * v0), rmin = k / (v0 * v0) * (1 + 1 / sin(Th / 2));
-    sys_rutherford.init(p, y0);
-    sys_rutherford.derived(p, 0, y0, dd);
+    sys_rutherford.init(&sys_rutherford, p, y0);
+    sys_rutherford.derived(&sys_rutherford, p, 0, y0, dd);
     char name[160];
     snprintf(name, sizeof name, "rutherford b=%g: init on the hyperbola, E = v0^2/2, L = -b v0",
              b);
@@ -460,7 +460,7 @@ static void test_rutherford(void)
     /* Without the correction: the escape at R = 1e4 d0 sees the asymptote to O((b/R)^2) ~ 1e-12,
      * below dp45's error at the default rtol, so 1e-9 (the brief's) holds uncorrected. */
     double p[5] = {k, v0, b90, 100 * b90, 1e4}, y0[4], tend = 1e9;
-    sys_rutherford.init(p, y0);
+    sys_rutherford.init(&sys_rutherford, p, y0);
     SimResult r;
     int rc = run(&sys_rutherford, p, y0, &tend, 1, 0.0, &r);
     double defl = rc == 0 && r.stopped ? atan2(r.events[r.n_events - 1].y[3],
@@ -500,11 +500,11 @@ static void two_body_devs(const double *p, const double *y0, const SimResult *r,
 {
     double m1 = p[1], m2 = p[2], M = m1 + m2, d0[8], d[8];
     double E = 0.5 * M * (0.05 * 0.05 + 0.02 * 0.02) - p[0] * m1 * m2 / (2 * a);
-    sys_two_body.derived(p, 0, y0, d0);
+    sys_two_body.derived(&sys_two_body, p, 0, y0, d0);
     for (int i = 0; i < r->n && i < rk->n; i++) {
         const double *y = r->y + 8 * (size_t)i, *yk = rk->y + 4 * (size_t)i;
         double t = r->t[i];
-        sys_two_body.derived(p, t, y, d);
+        sys_two_body.derived(&sys_two_body, p, t, y, d);
         dev[0] = fmax(dev[0], hypot(d[0] - d0[0] - d0[2] * t, d[1] - d0[1] - d0[3] * t) / a);
         double r1[2] = {y[0] - d[0], y[1] - d[1]}, r2[2] = {y[2] - d[0], y[3] - d[1]};
         double R[2] = {y[2] - y[0], y[3] - y[1]};
@@ -548,7 +548,7 @@ static void test_two_body(void)
             tp[np++] = r.events[i].t;
         if (r.events[i].which == 1 && ra == 0) {
             double d[8], *y = r.events[i].y;
-            sys_two_body.derived(p, r.events[i].t, y, d);
+            sys_two_body.derived(&sys_two_body, p, r.events[i].t, y, d);
             ra = hypot(y[2] - d[0], y[3] - d[1]);
         }
     }
@@ -573,7 +573,7 @@ static void test_two_body(void)
 static void test_spiral_case(double k, double tend, int inward)
 {
     double p[4] = {1.3, k, 0.9, 0.05}, y0[4], d[5];
-    sys_log_spiral.init(p, y0);
+    sys_log_spiral.init(&sys_log_spiral, p, y0);
     int ns = 3000;
     double *ts = grid(ns, tend);
     SimResult r;
@@ -583,7 +583,7 @@ static void test_spiral_case(double k, double tend, int inward)
         const double *y = r.y + 4 * (size_t)i;
         double a = atan2(y[1], y[0]);
         acc += wrap_pi(a - prev), prev = a;
-        sys_log_spiral.derived(p, r.t[i], y, d);
+        sys_log_spiral.derived(&sys_log_spiral, p, r.t[i], y, d);
         w_th = fmax(w_th, fabs(d[2] / (p[0] * exp(k * acc)) - 1));
         double t_th = p[0] * p[0] * expm1(2 * k * acc) / (2 * k * p[2]);
         w_t = fmax(w_t, fabs(t_th - r.t[i]) / tend);
@@ -629,7 +629,7 @@ static void test_log_spiral(void)
 static void test_circle(void)
 {
     double p[3] = {1.4, 0.7, 0.03}, y0[4], d[6];
-    sys_circle_through_centre.init(p, y0);
+    sys_circle_through_centre.init(&sys_circle_through_centre, p, y0);
     double ths = acos(p[2] / (2 * p[0]));
     double tc = 2 * p[0] * p[0] / p[1] * (ths + sin(ths) * cos(ths));
     int ns = 500;
@@ -637,14 +637,16 @@ static void test_circle(void)
     SimResult r;
     int rc = run(&sys_circle_through_centre, p, y0, ts, ns, 0.0, &r);
     for (int i = 0; rc == 0 && i < r.n; i++) {
-        sys_circle_through_centre.derived(p, r.t[i], r.y + 4 * (size_t)i, d);
+        sys_circle_through_centre.derived(&sys_circle_through_centre, p, r.t[i],
+                                          r.y + 4 * (size_t)i, d);
         w_dev = fmax(w_dev, fabs(d[5]) / p[0]);
         w_E = fmax(w_E, fabs(d[0]) / (2 * p[1] * p[1] * p[0] * p[0] / pow(d[2], 4)));
     }
     int ok = rc == 0 && r.stopped && r.n_events == 1;
     double dev_ev = 0, th_ev = 0;
     if (ok) {
-        sys_circle_through_centre.derived(p, r.events[0].t, r.events[0].y, d);
+        sys_circle_through_centre.derived(&sys_circle_through_centre, p, r.events[0].t,
+                                          r.events[0].y, d);
         dev_ev = fabs(d[5]) / p[0], th_ev = d[4];
     }
     printf("      %d samples before the centre, max |dev|/a %.2g (at the event %.2g), E %.2g\n",

@@ -94,7 +94,7 @@ static void test_shm(void)
         CHECK_REL("shm: period 2 pi / w0 from up-crossings", (tu[9] - tu[0]) / 9, T, 1e-9);
     double dx = worst_dev(&r, 0, shm_x, q, a);
     for (int i = 0; i < r.n; i++) {
-        sys_oscillator.derived(p, r.t[i], r.y + 2 * (size_t)i, d);
+        sys_oscillator.derived(&sys_oscillator, p, r.t[i], r.y + 2 * (size_t)i, d);
         double e0 = 0.5 * p[0] * p[0] * a * a;
         worst_e = fmax(worst_e, fabs(d[0] - e0) / e0);
     }
@@ -191,7 +191,7 @@ static double forced_amplitude(const double *p, double *phase_err)
     int n = rc ? 0 : event_times(&r, 0, tm, xm, 4096);
     double A = n ? xm[n - 1] : NAN, d[6];
     if (n) {
-        sys_oscillator.derived(p, tm[n - 1], y0, d); /* phi: a constant */
+        sys_oscillator.derived(&sys_oscillator, p, tm[n - 1], y0, d); /* phi: a constant */
         double ph = p[3] * tm[n - 1] - d[2];
         *phase_err = fabs(ph - 2 * PI * floor(ph / (2 * PI) + 0.5));
     }
@@ -219,7 +219,7 @@ static void test_forced(void)
         CHECK_REL(name, got, A, 1e-9);
         snprintf(name, sizeof name, "forced p = %.2f: maxima at p t = phi (mod 2 pi)", ps[k]);
         CHECK(name, ph < 1e-8);
-        sys_oscillator.derived(p, 0.0, y, d);
+        sys_oscillator.derived(&sys_oscillator, p, 0.0, y, d);
         snprintf(name, sizeof name, "forced p = %.2f: derived A and phi in [0, pi]", ps[k]);
         CHECK(name, fabs(d[1] - A) <= 1e-15 * A && d[2] >= 0 && d[2] <= PI &&
                         fabs(tan(d[2]) - ps[k] * p[1] / dw) <= 1e-12 * fabs(tan(d[2])));
@@ -249,7 +249,7 @@ static void test_resonance(void)
     double pu[4] = {w0, 0.0, f0, w0}, y0[2] = {0, 0}, tend = 30.0, d[6];
     SimResult r;
     int rc = run(&sys_oscillator, pu, y0, &tend, 1, &r);
-    sys_oscillator.derived(pu, tend, r.y, d);
+    sys_oscillator.derived(&sys_oscillator, pu, tend, r.y, d);
     printf("      undamped resonance: x(30) = %.12g, x_ss = %.12g\n", r.y[0], d[3]);
     /* x_ss also solves the equation and starts at rest at 0, so x = x_ss; the amplitude grows
      * to A ~ 10 m, and 1e-9 of it is the integration's relative error (v ~ w0 A: 1e-8 A). */
@@ -349,7 +349,7 @@ static void test_free_spring(void)
     double *t = grid(4000, 200 * T), d[4], e0 = 0.5 * p[1] * y0[0] * y0[0], lo = 0, hi = 0;
     rc = run_opt(&sys_spring_input, p, y0, t, 4000, "leapfrog", T / 200, 0, &r);
     for (int i = 0; rc == 0 && i < r.n; i++) {
-        sys_spring_input.derived(p, r.t[i], r.y + 2 * (size_t)i, d);
+        sys_spring_input.derived(&sys_spring_input, p, r.t[i], r.y + 2 * (size_t)i, d);
         double e = fabs(d[0] - e0) / e0;
         if (i < r.n / 10)
             lo = fmax(lo, e);
@@ -469,7 +469,7 @@ static void test_drag_horizontal(void)
         double c = law == 1 ? 0.4 : 0.05, p[5] = {c, law, 0.0, v0, 0.0}, y0[4], q[2] = {v0, c};
         double dv = 0, xs = law == 1 ? v0 / c : 1.0 / c;
         SimResult r;
-        sys_drag.init(p, y0);
+        sys_drag.init(&sys_drag, p, y0);
         int rc = run(&sys_drag, p, y0, t, 300, &r);
         double dx = worst_dev(&r, 0, law == 1 ? lin_x : quad_x, q, xs);
         for (int i = 0; rc == 0 && i < r.n; i++) {
@@ -525,7 +525,7 @@ static void test_drag_fall(void)
         int rc = run(&sys_drag, p, y0, t, 300, &r);
         double dv = worst_dev(&r, 3, law == 1 ? fall_lin_v : fall_quad_v, q, vt);
         double dy = worst_dev(&r, 1, law == 1 ? fall_lin_y : fall_quad_y, q, vt * vt / g);
-        sys_drag.derived(p, 0, y0, d);
+        sys_drag.derived(&sys_drag, p, 0, y0, d);
         printf("      fall n=%d: v error %.2g, y error %.2g of the scales, v(20) = %.12g\n", law,
                dv, dy, r.y[4 * 299 + 3]);
         CHECK(law == 1 ? "drag S-53: v = (g/c)(1 - e^{-ct}), y from (7.13) (1e-9)"
@@ -563,7 +563,7 @@ static void test_drag_rise(void)
             ymax = log1p(v0 * v0 / (vt * vt)) / (2 * c);
         }
         SimResult r;
-        sys_drag.init(p, y0);
+        sys_drag.init(&sys_drag, p, y0);
         int rc = run(&sys_drag, p, y0, &tend, 1, &r);
         int ok = rc == 0 && r.n_events == 2 && r.events[0].which == 0 && r.stopped;
         CHECK(law == 1 ? "drag S-54: apex then landing (terminal)"
@@ -614,7 +614,7 @@ static void test_drag_projectile(void)
     double c = 0.25, g = 9.8, u = 40.0, al = 50 * PI / 180, p[5] = {c, 1, g, u, al}, y0[4];
     double q[4] = {u * cos(al), u * sin(al), c, g}, *t = grid(400, 20.0);
     SimResult r;
-    sys_drag.init(p, y0);
+    sys_drag.init(&sys_drag, p, y0);
     int rc = run(&sys_drag, p, y0, t, 400, &r);
     double dx = worst_dev(&r, 0, proj_x, q, u / c), dy = worst_dev(&r, 1, proj_y, q, u / c);
     double tl = proj_landing(q), tt = log1p(c * q[1] / g) / c;
@@ -643,10 +643,10 @@ static void test_drag_power(void)
 {
     double p[5] = {0.02, 1.5, 9.8, 25, 0.6}, y0[4], ts[3] = {1.0 - 1e-4, 1.0, 1.0 + 1e-4}, d[3][4];
     SimResult r;
-    sys_drag.init(p, y0);
+    sys_drag.init(&sys_drag, p, y0);
     int rc = run_opt(&sys_drag, p, y0, ts, 3, NULL, 0, 1e-13, &r);
     for (int i = 0; rc == 0 && i < 3; i++)
-        sys_drag.derived(p, ts[i], r.y + 4 * i, d[i]);
+        sys_drag.derived(&sys_drag, p, ts[i], r.y + 4 * i, d[i]);
     double dedt = (d[2][1] - d[0][1]) / 2e-4;
     printf("      power: dE/dt %.10g, Pd %.10g\n", dedt, d[1][3]);
     CHECK("drag n = 1.5: dE/dt = Pd = -c |v|^(n+1) (1e-6)",

@@ -85,7 +85,7 @@ static double rocket_y(const double *p, double t)
 static void test_rocket_free(void)
 {
     double p[6] = {30, 2500, 1000, 3000, 100, 0}, y0[4], times[150];
-    sys_rocket.init(p, y0);
+    sys_rocket.init(&sys_rocket, p, y0);
     grid(times, 150, 150.0);
     SimResult r;
     int rc = run(&sys_rocket, p, y0, times, 150, NULL, 0, &r);
@@ -125,7 +125,7 @@ static void test_rocket_free(void)
 static void test_rocket_gravity(void)
 {
     double p[6] = {30, 2500, 1000, 3000, 0, 9.8}, y0[4], t1 = 1000;
-    sys_rocket.init(p, y0);
+    sys_rocket.init(&sys_rocket, p, y0);
     SimResult r;
     int rc = run(&sys_rocket, p, y0, &t1, 1, NULL, 0, &r);
     const SimEvent *eb = first_event(&r, 0), *ea = first_event(&r, 1), *el = first_event(&r, 2);
@@ -182,7 +182,7 @@ static int accretion_case(const double *p, double m0, double v0, double t1, doub
         accretion_exact(p, m0, v0, r.t[i], &x, &v);
         /* dv/dt = (F + m g - k v)/m with the exact v */
         double a = (p[1] + u * p[0] - p[2] * v) / u;
-        sys_accretion.derived(p, r.t[i], y, d);
+        sys_accretion.derived(&sys_accretion, p, r.t[i], y, d);
         *ex = fmax(*ex, fabs(y[0] - x) / fabs(x));
         *ev = fmax(*ev, fabs(y[1] - v) / fabs(v));
         double scale = (fabs(p[1]) + u * fabs(p[0]) + p[2] * fabs(v)) / u;
@@ -206,7 +206,7 @@ static void test_accretion(void)
     CHECK("accretion rain: derived a = (g/2)(1 + m0^2/m^2) (rel 1e-9)", ea <= 1e-9);
     /* the acceleration falls from g to g/2; at t = 80 s it is g/2 (1 + 1/41^2) */
     double d[4], y[3] = {0, vend, 1 + 0.5 * 80};
-    sys_accretion.derived(rain, 80, y, d);
+    sys_accretion.derived(&sys_accretion, rain, 80, y, d);
     CHECK("accretion rain: the acceleration tends to g/2",
           fabs(d[1] - 4.9) < 0.01 && d[1] > 4.9);
     /* a craft pushed through dust by F = 2 N, v0 = 1 m/s: v -> F/k = 8 m/s */
@@ -240,8 +240,8 @@ static void c1d_case(double m1, double m2, double e, const char *method)
     double M = m1 + m2, mu = m1 * m2 / M;
     double v1f = ((m1 - e * m2) * v1 + (1 + e) * m2 * v2) / M;
     double v2f = ((1 + e) * m1 * v1 + (m2 - e * m1) * v2) / M;
-    sys_collision_1d.derived(p, 0, y0, d0);
-    sys_collision_1d.derived(p, 2.0, yf, d1);
+    sys_collision_1d.derived(&sys_collision_1d, p, 0, y0, d0);
+    sys_collision_1d.derived(&sys_collision_1d, p, 2.0, yf, d1);
     /* free flight is linear in t, so every method is exact up to rounding (~1e-15); the root
      * finder leaves ~1e-16 relative in the contact time: 1e-12 covers both with margin */
     snprintf(name, sizeof name, "collision_1d %s e=%g: contact at gap0/(v1 - v2)", method, e);
@@ -286,7 +286,7 @@ static void test_collision_1d(void)
 static void c2d_case(double m1, double m2, double e, double b)
 {
     double p[7] = {m1, m2, e, 0.5, 0.5, 1.0, b}, y0[8], t1 = 6, d0[8], d1[8];
-    sys_collision_2d.init(p, y0);
+    sys_collision_2d.init(&sys_collision_2d, p, y0);
     SimResult r;
     char name[160];
     int rc = run(&sys_collision_2d, p, y0, &t1, 1, NULL, 0, &r);
@@ -298,8 +298,8 @@ static void c2d_case(double m1, double m2, double e, double b)
     }
     const double *yf = r.y;
     double M = m1 + m2, mu = m1 * m2 / M, phi = asin(b), vc = m1 / M;
-    sys_collision_2d.derived(p, 0, y0, d0);
-    sys_collision_2d.derived(p, t1, yf, d1);
+    sys_collision_2d.derived(&sys_collision_2d, p, 0, y0, d0);
+    sys_collision_2d.derived(&sys_collision_2d, p, t1, yf, d1);
     /* contact when the centres are D = 1 apart: x1 = -sqrt(1 - b^2), from x1(0) = -2; the
      * hypot event function is smooth, so the root is good to ~1e-15 */
     snprintf(name, sizeof name, "collision_2d b=%g e=%g: contact at (2 - sqrt(1 - b^2))/u", b, e);
@@ -338,7 +338,7 @@ static void test_collision_2d(void)
     c2d_case(1, 2, 0.5, 0.5);
     /* equal masses, elastic: the discs leave at right angles */
     double p[7] = {1, 1, 1, 0.5, 0.5, 1, 0.4}, y0[8], t1 = 6;
-    sys_collision_2d.init(p, y0);
+    sys_collision_2d.init(&sys_collision_2d, p, y0);
     SimResult r;
     int rc = run(&sys_collision_2d, p, y0, &t1, 1, NULL, 0, &r);
     CHECK("collision_2d equal masses: one contact", rc == 0 && r.n_events == 1 && r.n == 1);
@@ -351,7 +351,7 @@ static void test_collision_2d(void)
     /* fixed steps of 1 s, longer than the 0.87 s for which the straight paths at b = 0.9 would
      * overlap: the event function decreases linearly to contact, so no step jumps over it */
     double pt[7] = {1, 2, 1, 0.5, 0.5, 1, 0.9};
-    sys_collision_2d.init(pt, y0);
+    sys_collision_2d.init(&sys_collision_2d, pt, y0);
     rc = run(&sys_collision_2d, pt, y0, &t1, 1, "rk4", 1.0, &r);
     CHECK("collision_2d rk4 dt = 1 s: contact found despite the short overlap",
           rc == 0 && r.n_events == 1);
@@ -361,7 +361,7 @@ static void test_collision_2d(void)
     sim_result_free(&r);
     /* a miss: b > r1 + r2 */
     double pm[7] = {1, 2, 1, 0.5, 0.5, 1, 1.2};
-    sys_collision_2d.init(pm, y0);
+    sys_collision_2d.init(&sys_collision_2d, pm, y0);
     rc = run(&sys_collision_2d, pm, y0, &t1, 1, NULL, 0, &r);
     CHECK("collision_2d: b > r1 + r2 misses", rc == 0 && r.n_events == 0);
     sim_result_free(&r);
@@ -392,7 +392,7 @@ static double atwood_energy(const double *p, double X, double x, double V, doubl
 static void test_atwood_defaults(void)
 {
     double p[7] = {3, 4, 1, 2, 9.8, 2, 1}, y0[4], t1 = 5, A, a, a_doc, d[9];
-    sys_atwood_double.init(p, y0);
+    sys_atwood_double.init(&sys_atwood_double, p, y0);
     atwood_exact(p, &A, &a, &a_doc);
     SimResult r;
     int rc = run(&sys_atwood_double, p, y0, &t1, 1, NULL, 0, &r);
@@ -412,7 +412,7 @@ static void test_atwood_defaults(void)
     CHECK_REL("atwood_double: x1'' = 2 M2 (m1 - m2) g / D", ev->y[3] / ev->t, a, 1e-12);
     CHECK("atwood_double: the printed 2 M1 form differs by > 10 %",
           fabs(ev->y[3] / ev->t - a_doc) > 0.1 * fabs(a));
-    sys_atwood_double.derived(p, ev->t, ev->y, d);
+    sys_atwood_double.derived(&sys_atwood_double, p, ev->t, ev->y, d);
     CHECK("atwood_double: string lengths X1 + X2 = k1, x1 + x2 = k2",
           fabs(ev->y[0] + d[0] - p[A_K1]) < 1e-15 && fabs(ev->y[1] + d[1] - p[A_K2]) < 1e-15);
     double E0 = atwood_energy(p, y0[0], y0[1], 0, 0);
@@ -435,7 +435,7 @@ static void test_atwood_defaults(void)
 static void test_atwood_free_fall(void)
 {
     double p[7] = {3, 0, 1, 2, 9.8, 2, 1}, y0[4], times[20], A, a, a_doc;
-    sys_atwood_double.init(p, y0);
+    sys_atwood_double.init(&sys_atwood_double, p, y0);
     atwood_exact(p, &A, &a, &a_doc);
     grid(times, 20, 0.6);
     SimResult r;
@@ -528,7 +528,7 @@ static void test_gravity_height(void)
                                                                r.n_events == 0);
     double vinf2 = v0 * v0 - vesc * vesc, werr = 0, vmin = INFINITY;
     for (int i = 0; i < r.n; i++) {
-        sys_gravity_height.derived(p, r.t[i], r.y + 2 * (size_t)i, d);
+        sys_gravity_height.derived(&sys_gravity_height, p, r.t[i], r.y + 2 * (size_t)i, d);
         double v = r.y[2 * i + 1];
         werr = fmax(werr, fabs(v * v - d[2] * d[2] - vinf2) / vinf2);
         vmin = fmin(vmin, v);

@@ -208,8 +208,8 @@ static void test_coriolis_exact(void)
     CHECK_NEAR("coriolis: on the ground at the event (1e-9 m)", yl[2], 0.0, 1e-9);
     /* The Coriolis force does no work: E is exact in the model. */
     double d0[3], d1[3];
-    sys_coriolis.derived(p, 0, y0, d0);
-    sys_coriolis.derived(p, tl, yl, d1);
+    sys_coriolis.derived(&sys_coriolis, p, 0, y0, d0);
+    sys_coriolis.derived(&sys_coriolis, p, tl, yl, d1);
     CHECK_REL("coriolis: energy conserved (rel 1e-9)", d1[0], d0[0], 1e-9);
 }
 
@@ -218,7 +218,7 @@ static void test_coriolis_exact(void)
 static void test_coriolis_drop(void)
 {
     double p[4] = {9.8, PI / 4, 7.3e-5, 100.0}, y0[6], tl, yl[6];
-    sys_coriolis.init(p, y0);
+    sys_coriolis.init(&sys_coriolis, p, y0);
     int rc = coriolis_land(p, y0, &tl, yl);
     double t1 = sqrt(2 * p[3] / p[0]), om_t = p[2] * t1;
     double x1 = p[2] * cos(p[1]) / 3.0 * sqrt(8 * pow(p[3], 3) / p[0]);
@@ -377,11 +377,11 @@ static void test_physical_pendulum(void)
     /* Energy: dp45 at rtol 1e-10 over two periods, the default state. */
     double p[3] = {g, L, kc}, y0[2], d0[6], d1[6], tend = 2 * T0;
     SimResult r;
-    sys_physical_pendulum.init(p, y0);
+    sys_physical_pendulum.init(&sys_physical_pendulum, p, y0);
     int rc = run(&sys_physical_pendulum, p, y0, &tend, 1, 0.0, &r);
-    sys_physical_pendulum.derived(p, 0, y0, d0);
+    sys_physical_pendulum.derived(&sys_physical_pendulum, p, 0, y0, d0);
     if (rc == 0)
-        sys_physical_pendulum.derived(p, tend, r.y, d1);
+        sys_physical_pendulum.derived(&sys_physical_pendulum, p, tend, r.y, d1);
     CHECK("physical pendulum: energy conserved (rel 1e-9)",
           rc == 0 && fabs(d1[0] - d0[0]) < 1e-9 * fabs(d0[0]));
     /* the derived leq and T0 are the closed forms, to rounding */
@@ -468,12 +468,12 @@ static void test_spherical_invariants(void)
     double p[2] = {9.8, 1.0}, y0[4], times[200], d0[5], d[5], we = 0, wl = 0, zmin = 0;
     for (int i = 0; i < 200; i++)
         times[i] = 0.1 * (i + 1);
-    sys_spherical_pendulum.init(p, y0);
-    sys_spherical_pendulum.derived(p, 0, y0, d0);
+    sys_spherical_pendulum.init(&sys_spherical_pendulum, p, y0);
+    sys_spherical_pendulum.derived(&sys_spherical_pendulum, p, 0, y0, d0);
     SimResult r;
     int rc = run(&sys_spherical_pendulum, p, y0, times, 200, 0.0, &r);
     for (int i = 0; rc == 0 && i < r.n; i++) {
-        sys_spherical_pendulum.derived(p, r.t[i], r.y + 4 * i, d);
+        sys_spherical_pendulum.derived(&sys_spherical_pendulum, p, r.t[i], r.y + 4 * i, d);
         we = fmax(we, fabs(d[0] - d0[0]) / d0[0]);
         wl = fmax(wl, fabs(d[1] - d0[1]) / d0[1]);
         zmin = fmin(zmin, r.y[4 * i] - y0[0]);
@@ -515,7 +515,7 @@ static void test_bead_hoop(void)
     double g = 9.8, a = 0.5, w = 6.0, p[3] = {g, a, w}, al = acos(g / (w * w * a));
     /* relative rest at cos(alpha) = g / (omega^2 a): the acceleration vanishes to rounding */
     double q[1] = {al}, acc[1];
-    sys_bead_hoop.accel(p, 0, q, acc);
+    sys_bead_hoop.accel(&sys_bead_hoop, p, 0, q, acc);
     CHECK_NEAR("bead hoop: relative rest at cos(alpha) = g/(omega^2 a)", acc[0], 0.0, 1e-13);
     /* oscillation about alpha: T = 2 pi / (omega sin alpha); an amplitude eps = 1e-4 shifts
      * it by O(eps^2) ~ 1e-8 (measured 5e-9) */
@@ -554,11 +554,11 @@ static void test_bead_hoop_invariants(void)
     int rc;
     for (int i = 0; i < 100; i++)
         times[i] = 0.05 * (i + 1);
-    sys_bead_hoop.derived(p, 0, yj, d0);
+    sys_bead_hoop.derived(&sys_bead_hoop, p, 0, yj, d0);
     double lab0 = d0[0] + w * w * a * a * sin(yj[0]) * sin(yj[0]);
     rc = run(&sys_bead_hoop, p, yj, times, 100, 0.0, &r);
     for (int i = 0; rc == 0 && i < r.n; i++) {
-        sys_bead_hoop.derived(p, r.t[i], r.y + 2 * i, d);
+        sys_bead_hoop.derived(&sys_bead_hoop, p, r.t[i], r.y + 2 * i, d);
         double s = sin(r.y[2 * i]);
         wj = fmax(wj, fabs(d[0] - d0[0]) / fabs(d0[0]));
         wlab = fmax(wlab, fabs(d[0] + w * w * a * a * s * s - lab0) / fabs(lab0));

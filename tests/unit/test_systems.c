@@ -53,18 +53,18 @@ static void check_one_system(const SystemClass *s)
     system_defaults(s, p);
     snprintf(name, sizeof name, "%s: defaults pass the parameter check", s->name);
     CHECK(name, system_check_params(s, p, err, sizeof err) == 0);
-    s->init(p, y);
-    s->rhs(p, 0.0, y, f);
+    s->init(s, p, y);
+    s->rhs(s, p, 0.0, y, f);
     int fin = 1;
     for (int i = 0; i < s->n_state; i++)
         fin = fin && isfinite(y[i]) && isfinite(f[i]) && s->state[i].name && s->state[i].unit;
     if (s->derived) {
-        s->derived(p, 0.0, y, d);
+        s->derived(s, p, 0.0, y, d);
         for (int i = 0; i < s->n_derived; i++)
             fin = fin && isfinite(d[i]);
     }
     if (s->events) {
-        s->events(p, 0.0, y, g);
+        s->events(s, p, 0.0, y, g);
         for (int i = 0; i < s->n_event; i++)
             fin = fin && isfinite(g[i]);
     }
@@ -78,7 +78,7 @@ static void check_one_system(const SystemClass *s)
     CHECK(name, hok);
     if (s->accel) {
         int m = s->n_state / 2, same = s->n_state % 2 == 0;
-        s->accel(p, 0.0, y, a);
+        s->accel(s, p, 0.0, y, a);
         for (int i = 0; i < m; i++)
             same = same && a[i] == f[m + i] && f[i] == y[m + i];
         snprintf(name, sizeof name, "%s: rhs = (v, accel(q))", s->name);
@@ -125,7 +125,7 @@ static void test_kepler_events(void)
         double tp[8], ta[8], werr_r = 0, d[5];
         for (int i = 0; rc == 0 && i < r.n_events && np < 8 && na < 8; i++) {
             const SimEvent *ev = &r.events[i];
-            sys_kepler.derived(&GM, ev->t, ev->y, d);
+            sys_kepler.derived(&sys_kepler, &GM, ev->t, ev->y, d);
             double want = ev->which == 0 ? a * (1 - e) : a * (1 + e);
             werr_r = fmax(werr_r, fabs(d[2] - want) / want);
             if (ev->which == 0)
@@ -162,7 +162,7 @@ static double energy_err(const SimResult *r, double GM, double E0, int per, int 
 {
     double worst = 0, d[5];
     for (int i = o0 * per; i < o1 * per && i < r->n; i++) {
-        sys_kepler.derived(&GM, r->t[i], r->y + 4 * (size_t)i, d);
+        sys_kepler.derived(&sys_kepler, &GM, r->t[i], r->y + 4 * (size_t)i, d);
         worst = fmax(worst, fabs(d[0] - E0) / fabs(E0));
     }
     return worst;
@@ -222,11 +222,11 @@ static double incline_range(double beta, double alpha, double *t_land)
 {
     double p[4] = {9.8, beta, 25.0, alpha}, y0[4], tend = 1e3, d[3];
     SimResult r;
-    sys_incline_projectile.init(p, y0);
+    sys_incline_projectile.init(&sys_incline_projectile, p, y0);
     int rc = run(&sys_incline_projectile, p, y0, &tend, 1, NULL, 0.0, &r);
     double range = -1;
     if (rc == 0 && r.stopped && r.n_events == 1 && r.n == 0) {
-        sys_incline_projectile.derived(p, r.events[0].t, r.events[0].y, d);
+        sys_incline_projectile.derived(&sys_incline_projectile, p, r.events[0].t, r.events[0].y, d);
         range = d[0];
         *t_land = r.events[0].t;
     }
@@ -306,8 +306,8 @@ static double foucault_rate(double lat, double *half_period, double *e_drift)
         sx += t, sy += phi, sxx += t * t, sxy += t * phi;
     }
     *half_period = (r.events[n - 1].t - r.events[0].t) / (n - 1);
-    sys_foucault.derived(p, 0, y0, d);
-    sys_foucault.derived(p, tend, r.y, dend);
+    sys_foucault.derived(&sys_foucault, p, 0, y0, d);
+    sys_foucault.derived(&sys_foucault, p, tend, r.y, dend);
     *e_drift = fabs(dend[2] - d[2]) / d[2];
     sim_result_free(&r);
     return (n * sxy - sx * sy) / (n * sxx - sx * sx);
@@ -349,7 +349,7 @@ static void test_foucault(void)
     int rca = run(&sys_foucault, pa, ya, &ta, 1, NULL, 0.0, &ra);
     for (int i = 0; rca == 0 && i < ra.n_events; i++) {
         double dv[5], *yy = ra.events[i].y;
-        sys_foucault.derived(pa, ra.events[i].t, yy, dv);
+        sys_foucault.derived(&sys_foucault, pa, ra.events[i].t, yy, dv);
         double dd = dv[4] - atan2(yy[1], yy[0]);
         dd -= PI * floor(dd / PI + 0.5);
         worst = fmax(worst, fabs(dd));
@@ -419,7 +419,7 @@ static void test_pendulum(void)
         snprintf(name, sizeof name, "pendulum %g deg: turns at -theta0 after T/2", deg[c]);
         CHECK_REL(name, r.events[0].y[0], -th0, 1e-9);
         double d[4];
-        sys_pendulum.derived(p, 0, y0, d);
+        sys_pendulum.derived(&sys_pendulum, p, 0, y0, d);
         snprintf(name, sizeof name, "pendulum %g deg: libration, E below the separatrix", deg[c]);
         CHECK(name, d[0] < d[1]);
         sim_result_free(&r);
