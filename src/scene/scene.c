@@ -4,7 +4,9 @@
 #include "scene/scene.h"
 
 #include "core/expr.h"
+#include "scene/lagspec.h"
 #include "scene/values.h"
+#include "sim/lagsys.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -204,8 +206,54 @@ static int define_entry(Loader *L, IniEntry *e)
     return scope_define(L->s->scope, e->key, e->value, w, L->err, L->errsz);
 }
 
+/* A [lagrangian] section instead of [system]: derive the equations and make the system. */
+static int load_lagrangian(Loader *L)
+{
+    LagrangeSpec spec;
+    LagSpecText text;
+    char msg[768];
+    int rc = lagspec_from_ini(&L->ini, &spec, &text, msg, sizeof msg);
+    if (rc == -ENOENT)
+        return 0;
+    if (rc == 0 && ini_find_section(&L->ini, "system") >= 0) {
+        snprintf(L->err, L->errsz, "%s:%d: a scene has [system] or [lagrangian], not both",
+                 L->ini.path, L->ini.sections[ini_find_section(&L->ini, "system")].line);
+        return -EINVAL;
+    }
+    if (rc < 0) {
+        snprintf(L->err, L->errsz, "%s", msg);
+        return rc;
+    }
+    rc = lagsys_create(&L->s->sys_owned, &spec, L->s->name, msg, sizeof msg);
+    if (rc < 0) {
+        snprintf(L->err, L->errsz, "%s: [lagrangian] %s", L->ini.path, msg);
+        return rc;
+    }
+    L->s->sys = L->s->sys_owned;
+    return 0;
+}
+
+/* A Lagrangian system must be able to solve for the accelerations at every run's start. */
+static int check_lagrangian_start(Loader *L)
+{
+    const LagrangeModel *m = lagsys_model(L->s->sys);
+    for (int i = 0; m && i < L->s->n_members; i++) {
+        double qdd[LAGRANGE_MAX_COORDS], lam[LAGRANGE_MAX_CONSTRAINTS];
+        char msg[512];
+        const SceneMember *mem = &L->s->members[i];
+        if (lagrange_accel(m, mem->params, L->s->t0, mem->y0, qdd, lam, msg, sizeof msg) < 0) {
+            snprintf(L->err, L->errsz, "%s: [lagrangian] %s at the start of run %d", L->ini.path,
+                     msg, i + 1);
+            return -EDOM;
+        }
+    }
+    return 0;
+}
+
 static int load_system(Loader *L)
 {
+    if (L->s->sys)
+        return 0; /* built from [lagrangian]: its parameters are the [params] names */
     int sec = ini_find_section(&L->ini, "system");
     IniEntry *e = take(L, sec, "name");
     if (!e) {
@@ -245,7 +293,8 @@ static int load_params(Loader *L)
             continue;
         if (!valid_identifier(p->key))
             return fail(L, p, "'%s' is not a valid name", p->key);
-        if (reserved_name(L->s->sys, p->key))
+        int lag_param = lagsys_model(L->s->sys) && system_param_index(L->s->sys, p->key) >= 0;
+        if (!lag_param && reserved_name(L->s->sys, p->key))
             return fail(L, p, "'%s' is a system parameter, a state or derived variable (or one "
                               "with _0) or a built-in name: choose another name", p->key);
         int rc = define_entry(L, p);
@@ -1084,12 +1133,13 @@ static int format_titles(Loader *L)
 
 static int check_unknown(Loader *L)
 {
-    static const char *fixed[] = {"scene", "system", "params", "initial", "integrator", "time"};
+    static const char *fixed[] = {"scene",      "system", "params", "initial",
+                                  "integrator", "time",   "lagrangian"};
     static const char *prefixed[] = {"family.", "panel.", "overlay.", "label.", "shape."};
     for (int sec = 0; sec < L->ini.n_sections; sec++) {
         const char *name = L->ini.sections[sec].name;
         int ok = 0;
-        for (int i = 0; i < 6; i++)
+        for (int i = 0; i < 7; i++)
             ok |= !strcmp(name, fixed[i]);
         for (int i = 0; i < 5; i++)
             ok |= !strncmp(name, prefixed[i], strlen(prefixed[i])) &&
@@ -1178,6 +1228,7 @@ int scene_load(Scene **out, const char *path, const char *const *overrides, int 
     scene_name_from_path(L.s, path);
     rc = apply_overrides(&L, overrides, n_overrides);
     if (!rc) rc = load_scene_section(&L);
+    if (!rc) rc = load_lagrangian(&L);
     if (!rc) rc = load_system(&L);
     if (!rc) rc = load_params(&L);
     if (!rc) rc = load_initial(&L);
@@ -1185,6 +1236,7 @@ int scene_load(Scene **out, const char *path, const char *const *overrides, int 
     if (!rc) rc = load_integrator(&L);
     if (!rc) rc = load_time(&L);
     if (!rc) rc = load_families(&L);
+    if (!rc) rc = check_lagrangian_start(&L);
     if (!rc) rc = load_panels(&L);
     if (!rc) rc = load_decorations(&L);
     if (!rc) rc = format_titles(&L);
@@ -1210,6 +1262,7 @@ void scene_free(Scene **sp)
         free(s->members[i].y0);
     }
     scope_free(&s->scope);
+    lagsys_destroy(&s->sys_owned);
     free(s);
     *sp = NULL;
 }

@@ -145,6 +145,7 @@ typedef struct Scene {
     Color background;
     float font_size;        /* design px, default 16 */
     const SystemClass *sys;
+    const SystemClass *sys_owned; /* a system built from [lagrangian], freed with the scene */
     SimOptions sim;
     char method[16];
     double t0, t1;

@@ -2,6 +2,7 @@
  * solution for q'' (and the constraint forces) at a state. */
 #include "sim/lagrange.h"
 
+#include "core/exprprog.h"
 #include "core/symbolic.h"
 
 #include <errno.h>
@@ -26,6 +27,8 @@ struct LagrangeModel {
     Expr *c[C_MAX];         /* A q'' = c */
     Expr *lhs[N_MAX], *rhs[N_MAX];
     int conservative;
+    /* M, F, A and c compiled for the right-hand side */
+    ExprProg *pM[N_MAX][N_MAX], *pF[N_MAX], *pA[C_MAX][N_MAX], *pc[C_MAX];
 };
 
 /* Slots: t, q, q', q'', lambda, parameters. */
@@ -198,6 +201,25 @@ static int build_energy(LagrangeModel *m)
     return m->h ? 0 : -ENOMEM;
 }
 
+/* Compile what the right-hand side evaluates. */
+static int compile_all(LagrangeModel *m, char *err, size_t errsz)
+{
+    int ok = 1;
+    for (int i = 0; i < m->n; i++) {
+        ok &= (m->pF[i] = exprprog_compile(m->F[i])) != NULL;
+        for (int j = 0; j < m->n; j++)
+            ok &= (m->pM[i][j] = exprprog_compile(m->M[i][j])) != NULL;
+    }
+    for (int c = 0; c < m->nc; c++) {
+        ok &= (m->pc[c] = exprprog_compile(m->c[c])) != NULL;
+        for (int j = 0; j < m->n; j++)
+            ok &= (m->pA[c][j] = exprprog_compile(m->A[c][j])) != NULL;
+    }
+    if (!ok)
+        snprintf(err, errsz, "out of memory");
+    return ok ? 0 : -ENOMEM;
+}
+
 /* Bind every derived tree to the slot layout. */
 static int bind_all(LagrangeModel *m, char *err, size_t errsz)
 {
@@ -222,7 +244,7 @@ static int bind_all(LagrangeModel *m, char *err, size_t errsz)
         if (expr_bind(all[i], slot_of, m, err, errsz) < 0)
             return -EINVAL;
     }
-    return 0;
+    return compile_all(m, err, errsz);
 }
 
 int lagrange_build(LagrangeModel **out, const LagrangeSpec *spec, char *err, size_t errsz)
@@ -257,17 +279,21 @@ void lagrange_free(LagrangeModel **mp)
     expr_free(&m->L), expr_free(&m->h);
     for (int i = 0; i < N_MAX; i++) {
         expr_free(&m->mom[i]), expr_free(&m->F[i]), expr_free(&m->lhs[i]), expr_free(&m->rhs[i]);
+        exprprog_free(&m->pF[i]);
         for (int j = 0; j < N_MAX; j++)
-            expr_free(&m->M[i][j]);
+            expr_free(&m->M[i][j]), exprprog_free(&m->pM[i][j]);
     }
     for (int k = 0; k < C_MAX; k++) {
-        expr_free(&m->c[k]);
+        expr_free(&m->c[k]), exprprog_free(&m->pc[k]);
         for (int j = 0; j < N_MAX; j++)
-            expr_free(&m->A[k][j]);
+            expr_free(&m->A[k][j]), exprprog_free(&m->pA[k][j]);
     }
     free(m);
     *mp = NULL;
 }
+
+static void singular_message(const LagrangeModel *m, const double *s, int col, char *err,
+                             size_t errsz);
 
 /* Fill the slots for (t, y, p); accelerations and multipliers zero. */
 static void fill(const LagrangeModel *m, const double *p, double t, const double *y, double *s)
@@ -340,17 +366,30 @@ int lagrange_accel(const LagrangeModel *m, const double *p, double t, const doub
 {
     int n = m->n, k = n + m->nc;
     double s[1 + 3 * N_MAX + C_MAX + LAGRANGE_MAX_PARAMS], K[K_MAX * K_MAX], r[K_MAX], x[K_MAX];
-    fill(m, p, t, y, s);
-    memset(K, 0, sizeof K);
+    /* only t, q, q' and the parameters: M, F, A and c read nothing else */
+    s[0] = t;
+    memcpy(s + 1, y, 2 * (size_t)n * sizeof *s);
+    memcpy(s + 1 + 3 * n + m->nc, p, (size_t)m->np * sizeof *s);
+    if (k == 1) { /* one coordinate, no constraint: q'' = F / M */
+        double M = exprprog_eval(m->pM[0][0], s);
+        if (!(fabs(M) > 0)) {
+            fill(m, p, t, y, s);
+            singular_message(m, s, 0, err, errsz);
+            return -EDOM;
+        }
+        qdd[0] = exprprog_eval(m->pF[0], s) / M;
+        return 0;
+    }
+    memset(K, 0, (size_t)(k * k) * sizeof *K);
     for (int i = 0; i < n; i++) {
-        r[i] = expr_eval(m->F[i], s);
+        r[i] = exprprog_eval(m->pF[i], s);
         for (int j = 0; j < n; j++)
-            K[i * k + j] = expr_eval(m->M[i][j], s);
+            K[i * k + j] = exprprog_eval(m->pM[i][j], s);
     }
     for (int c = 0; c < m->nc; c++) {
-        r[n + c] = expr_eval(m->c[c], s);
+        r[n + c] = exprprog_eval(m->pc[c], s);
         for (int j = 0; j < n; j++) {
-            double a = expr_eval(m->A[c][j], s);
+            double a = exprprog_eval(m->pA[c][j], s);
             K[(n + c) * k + j] = a;  /* A q'' = c */
             K[j * k + n + c] = -a;   /* M q'' - A^T lambda = F */
         }
@@ -364,6 +403,18 @@ int lagrange_accel(const LagrangeModel *m, const double *p, double t, const doub
     if (lambda)
         memcpy(lambda, x + n, (size_t)m->nc * sizeof *lambda);
     return 0;
+}
+
+double lagrange_eval(const LagrangeModel *m, const Expr *e, const double *p, double t,
+                     const double *y, const double *qdd, const double *lambda)
+{
+    double s[1 + 3 * N_MAX + C_MAX + LAGRANGE_MAX_PARAMS];
+    fill(m, p, t, y, s);
+    if (qdd)
+        memcpy(s + 1 + 2 * m->n, qdd, (size_t)m->n * sizeof *s);
+    if (lambda)
+        memcpy(s + 1 + 3 * m->n, lambda, (size_t)m->nc * sizeof *s);
+    return expr_eval(e, s);
 }
 
 double lagrange_energy(const LagrangeModel *m, const double *p, double t, const double *y)

@@ -46,6 +46,11 @@ int lagrange_constraints(const LagrangeModel *m);
 int lagrange_accel(const LagrangeModel *m, const double *p, double t, const double *y,
                    double *qdd, double *lambda, char *err, size_t errsz);
 
+/* Evaluate one of the model's expressions (the ones returned below) at (t, y) with
+ * accelerations qdd and multipliers lambda (either may be NULL: taken as zero). */
+double lagrange_eval(const LagrangeModel *m, const Expr *e, const double *p, double t,
+                     const double *y, const double *qdd, const double *lambda);
+
 /* The energy function h = sum q' dL/dq' - L at (t, y). */
 double lagrange_energy(const LagrangeModel *m, const double *p, double t, const double *y);
 
