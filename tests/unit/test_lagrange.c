@@ -154,8 +154,70 @@ static void ring_and_errors(void)
           lagrange_build(&L, &unknown, err, sizeof err) < 0 && strstr(err, "'q'") != NULL);
 }
 
+/* A reproducible pseudo-random number in [lo, hi) (a 64-bit LCG). */
+static double rnd(unsigned long long *s, double lo, double hi)
+{
+    *s = *s * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * (double)(*s >> 11) / 9007199254740992.0;
+}
+
+/* The catalog's equations of S-88, S-90 and S-91, evaluated with the derived accelerations
+ * at 20 random states each: their residuals must vanish (not a string comparison). */
+static void catalog_equations(void)
+{
+    unsigned long long seed = 12345;
+    char err[256];
+    LagrangeSpec s88 = {.n_coords = 2, .coords = {"x", "th"},
+                        .T = "((M + m)*x'^2 - 2*m*l*x'*th'*sin(th) + 4/3*m*l^2*th'^2)/2",
+                        .V = "-(M + m)*g*x*cos(al) - m*g*l*cos(th - al)",
+                        .n_params = 5, .params = {"M", "m", "l", "g", "al"}};
+    LagrangeSpec s90 = {.n_coords = 2, .coords = {"r", "th"},
+                        .L = "m/2*(r'^2 + r^2*th'^2) - k*r^2/2", .Q = {NULL, "lam"},
+                        .n_params = 3, .params = {"m", "k", "lam"}};
+    LagrangeSpec s91 = {.n_coords = 3, .coords = {"rho", "phi", "z"},
+                        .L = "m/2*(rho'^2 + rho^2*phi'^2 + z'^2) - m*g*z",
+                        .n_constraints = 1, .constraints = {"rho^2 - a*z"},
+                        .n_params = 3, .params = {"m", "g", "a"}};
+    LagrangeModel *a = build(&s88), *b = build(&s90), *c = build(&s91);
+    double w88 = 0, w90 = 0, w91 = 0;
+    for (int k = 0; k < 20 && a && b && c; k++) {
+        double M = rnd(&seed, 1, 3), m = rnd(&seed, 0.5, 2), l = rnd(&seed, 0.2, 1), g = 9.8;
+        double al = rnd(&seed, 0.2, 1.2), p88[5] = {M, m, l, g, al};
+        double y[6] = {rnd(&seed, -1, 1), rnd(&seed, -2, 2), rnd(&seed, -1, 1),
+                       rnd(&seed, -2, 2), rnd(&seed, -1, 1), rnd(&seed, -1, 1)}, q[3], lam[1];
+        lagrange_accel(a, p88, 0, y, q, NULL, err, sizeof err);
+        double th = y[1], w = y[3];
+        /* (M + m) x'' - m l (sin th th'' + cos th th'^2) = (M + m) g cos al */
+        w88 = fmax(w88, fabs((M + m) * q[0] - m * l * (sin(th) * q[1] + cos(th) * w * w) -
+                             (M + m) * g * cos(al)));
+        /* -sin th x'' + (4/3) l th'' = -g sin(th - al) */
+        w88 = fmax(w88, fabs(-sin(th) * q[0] + 4.0 / 3 * l * q[1] + g * sin(th - al)));
+        double k9 = rnd(&seed, 0.5, 3), lm = rnd(&seed, -1, 1), p90[3] = {m, k9, lm};
+        double r = 0.5 + fabs(y[0]);
+        double y90[4] = {r, y[1], y[2], y[3]};
+        lagrange_accel(b, p90, 0, y90, q, NULL, err, sizeof err);
+        /* m (r'' - r th'^2) = -k r;  d(m r^2 th')/dt = m (2 r r' th' + r^2 th'') = lambda */
+        w90 = fmax(w90, fabs(m * (q[0] - r * y[3] * y[3]) + k9 * r));
+        w90 = fmax(w90, fabs(m * (2 * r * y[2] * y[3] + r * r * q[1]) - lm));
+        double aa = rnd(&seed, 0.3, 2), p91[3] = {m, g, aa}, rho = 0.3 + fabs(y[0]);
+        double rd = y[2], zd = 2 * rho * rd / aa; /* velocities tangent to the surface */
+        double y91[6] = {rho, y[1], rho * rho / aa, rd, y[3], zd};
+        lagrange_accel(c, p91, 0, y91, q, lam, err, sizeof err);
+        /* m (rho'' - rho phi'^2) = 2 lambda rho;  d(rho^2 phi')/dt = 0;  m z'' = -m g - lambda a */
+        w91 = fmax(w91, fabs(m * (q[0] - rho * y[3] * y[3]) - 2 * lam[0] * rho));
+        w91 = fmax(w91, fabs(2 * rho * rd * y[3] + rho * rho * q[1]));
+        w91 = fmax(w91, fabs(m * q[2] + m * g + lam[0] * aa));
+    }
+    /* residuals of O(10) terms in double precision: a few 1e-15, allow 1e-11 */
+    CHECK_NEAR("S-88 (corrected): the catalog's two equations hold at 20 random states", w88, 0, 1e-11);
+    CHECK_NEAR("S-90: m(r'' - r th'^2) = -k r and d(m r^2 th')/dt = lambda at 20 states", w90, 0, 1e-11);
+    CHECK_NEAR("S-91: the three constrained equations hold at 20 states", w91, 0, 1e-11);
+    lagrange_free(&a), lagrange_free(&b), lagrange_free(&c);
+}
+
 int main(void)
 {
+    catalog_equations();
     wedge();
     atwood();
     paraboloid();
