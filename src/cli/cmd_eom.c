@@ -2,6 +2,7 @@
  * from a scene's [lagrangian] section, as text or LaTeX for a slide. */
 #include "cli/cli.h"
 #include "core/exprfmt.h"
+#include "core/symbolic.h"
 #include "scene/lagspec.h"
 #include "sim/lagrange.h"
 
@@ -35,9 +36,7 @@ static void print_text(const LagrangeModel *m, Fmt fmt)
         printf("  p_%s = %s\n", lagrange_coord_name(m, i), a);
     }
     fmt(lagrange_energy_expr(m), a, sizeof a);
-    printf("\nenergy function:\n  h = %s\n  %s\n", a,
-           lagrange_conservative(m) ? "conserved: L has no explicit t and every Q is zero"
-                                    : "not conserved: L depends on t or a force Q acts");
+    printf("\nenergy function:\n  h = %s\n  %s\n", a, lagrange_conservation_note(m));
 }
 
 static void print_latex(const LagrangeModel *m)
@@ -51,8 +50,11 @@ static void print_latex(const LagrangeModel *m)
         printf("  %s &= %s \\\\\n", a, b);
     }
     for (int i = 0; i < n; i++) {
+        Expr *q = sym_name(lagrange_coord_name(m, i));
         exprfmt_latex(lagrange_momentum(m, i), a, sizeof a);
-        printf("  p_{%s} &= %s \\\\\n", lagrange_coord_name(m, i), a);
+        exprfmt_latex(q, b, sizeof b); /* the coordinate as LaTeX: \theta, x_{1} */
+        printf("  p_{%s} &= %s \\\\\n", b, a);
+        expr_free(&q);
     }
     exprfmt_latex(lagrange_energy_expr(m), a, sizeof a);
     printf("  h &= %s\n\\end{align}\n", a);

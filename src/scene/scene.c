@@ -191,10 +191,10 @@ static int valid_identifier(const char *s)
 {
     if (!isalpha((unsigned char)*s) && *s != '_')
         return 0;
-    for (; *s; s++)
+    for (; *s && *s != '\''; s++)
         if (!isalnum((unsigned char)*s) && *s != '_')
             return 0;
-    return 1;
+    return strspn(s, "'") == strlen(s); /* a velocity x' of a Lagrangian coordinate */
 }
 
 /* Define an entry's value under its key in the base scope. */
@@ -291,7 +291,7 @@ static int load_params(Loader *L)
         IniEntry *p = &L->ini.entries[i];
         if (p->section != sec)
             continue;
-        if (!valid_identifier(p->key))
+        if (!valid_identifier(p->key) || strchr(p->key, '\''))
             return fail(L, p, "'%s' is not a valid name", p->key);
         int lag_param = lagsys_model(L->s->sys) && system_param_index(L->s->sys, p->key) >= 0;
         if (!lag_param && reserved_name(L->s->sys, p->key))
@@ -835,11 +835,13 @@ static int load_panel(Loader *L, int sec)
         p->rect[i] = (float)rect[i];
     p->legend = 0;
     p->show_path = 1;
+    p->trace = 1;
     if (!rc) rc = opt_text(L, sec, "title", p->title, sizeof p->title);
     if (!rc) rc = opt_text(L, sec, "xlabel", p->xlabel, sizeof p->xlabel);
     if (!rc) rc = opt_text(L, sec, "ylabel", p->ylabel, sizeof p->ylabel);
     if (!rc) rc = opt_bool(L, sec, "grid", &p->grid);
     if (!rc) rc = opt_bool(L, sec, "path", &p->show_path);
+    if (!rc) rc = opt_bool(L, sec, "trace", &p->trace);
     if (!rc) rc = opt_num(L, sec, "trail", &trail);
     if (!rc) rc = opt_num(L, sec, "body_radius", &body);
     if (!rc) rc = opt_num(L, sec, "scalebar", &p->scalebar);

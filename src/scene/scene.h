@@ -77,6 +77,8 @@ typedef struct ScenePanel {
     int grid;
     double trail;                   /* world: trail length in simulated seconds, 0 = whole path */
     int show_path;                  /* world: draw each member's whole path faintly */
+    int trace;                      /* world: draw the run's trail or path at all ("trace"),
+                                       default yes */
     float body_radius;              /* world: body disc radius in design px, default 7 */
     double scalebar;                /* world: length of a scale bar in data units, 0 = none */
     char scalebar_label[64];        /* its label, e.g. "1 m" */

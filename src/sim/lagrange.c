@@ -27,6 +27,7 @@ struct LagrangeModel {
     Expr *c[C_MAX];         /* A q'' = c */
     Expr *lhs[N_MAX], *rhs[N_MAX];
     int conservative;
+    int explicit_t, forced, moving; /* why h is not conserved */
     /* M, F, A and c compiled for the right-hand side */
     ExprProg *pM[N_MAX][N_MAX], *pF[N_MAX], *pA[C_MAX][N_MAX], *pc[C_MAX];
 };
@@ -154,7 +155,8 @@ static int build_dynamics(LagrangeModel *m, const LagrangeSpec *sp, char *err, s
         if (!m->F[i] || !m->lhs[i])
             return -ENOMEM;
     }
-    m->conservative = !forced && !sym_depends(m->L, "t");
+    m->forced = forced, m->explicit_t = sym_depends(m->L, "t");
+    m->conservative = !forced && !m->explicit_t;
     return 0;
 }
 
@@ -167,7 +169,8 @@ static int build_constraints(LagrangeModel *m, const LagrangeSpec *sp, char *err
         snprintf(what, sizeof what, "constraint %d", k + 1);
         if (parse(m, sp->constraints[k], what, &f, err, errsz) < 0)
             return -EINVAL;
-        m->conservative &= !sym_depends(f, "t");
+        m->moving |= sym_depends(f, "t");
+        m->conservative &= !m->moving;
         Expr *g = sym_diff(f, "t");
         for (int j = 0; j < m->n; j++) {
             m->A[k][j] = sym_diff(f, m->coord[j]);
@@ -427,6 +430,17 @@ double lagrange_energy(const LagrangeModel *m, const double *p, double t, const 
 int lagrange_coords(const LagrangeModel *m) { return m->n; }
 int lagrange_constraints(const LagrangeModel *m) { return m->nc; }
 int lagrange_conservative(const LagrangeModel *m) { return m->conservative; }
+
+const char *lagrange_conservation_note(const LagrangeModel *m)
+{
+    if (m->conservative)
+        return "conserved: L has no explicit t, every Q is zero and no constraint moves";
+    if (m->moving)
+        return "not conserved: a constraint moves with t (it does work)";
+    if (m->forced)
+        return "not conserved: a generalized force Q acts";
+    return "not conserved: L depends on t explicitly";
+}
 const Expr *lagrange_eom_lhs(const LagrangeModel *m, int i) { return m->lhs[i]; }
 const Expr *lagrange_eom_rhs(const LagrangeModel *m, int i) { return m->rhs[i]; }
 const Expr *lagrange_momentum(const LagrangeModel *m, int i) { return m->mom[i]; }

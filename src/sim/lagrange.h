@@ -56,6 +56,8 @@ double lagrange_energy(const LagrangeModel *m, const double *p, double t, const 
 
 /* 1 when h is conserved: L has no explicit t, every Q is zero and no constraint moves. */
 int lagrange_conservative(const LagrangeModel *m);
+/* One line saying whether h is conserved and, if not, why. Static string. */
+const char *lagrange_conservation_note(const LagrangeModel *m);
 
 /* The derived expressions, for printing (borrowed, valid until lagrange_free): equation i as
  * "lhs = rhs" with lhs = d/dt(dL/dq_i') - dL/dq_i (it holds q'') and rhs = Q_i (+ constraint

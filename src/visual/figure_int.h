@@ -83,7 +83,7 @@ void decor_extent(const Figure *f, double *xmin, double *xmax, double *ymin, dou
 /* Shapes: compile every [shape.*] for its runs; draw those of panel p at time t; widen a
  * bounding box b = {xmin, xmax, ymin, ymax} by where they go over the runs; free. */
 int shapes_prepare(Figure *f, char *err, size_t errsz);
-void shapes_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
+void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl);
 void shapes_extent(const Figure *f, int panel, double *b);
 void shapes_free(Figure *f);
 

@@ -63,13 +63,14 @@ static void draw_members(const Figure *f, const PanelState *p, double t, int cli
         Color c = color_alpha(s->members[m].color, st->alpha);
         Stroke k = {.color = c, .width = st->width * f->u, .dash_on = st->dash_on * f->u,
                     .dash_off = st->dash_off * f->u, .clip = clip};
-        if (sp->show_path && sp->trail > 0) {
+        if (sp->trace && sp->show_path && sp->trail > 0) {
             Stroke faint = k;
             faint.color = color_alpha(c, 0.22f);
             faint.width = fmaxf(1.0f, 0.6f * k.width);
             series_draw(dl, p, se, NAN, 0, faint);
         }
-        series_draw(dl, p, se, t, sp->trail, k);
+        if (sp->trace)
+            series_draw(dl, p, se, t, sp->trail, k);
         float r = fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
         for (int e = 0; st->mark_events && e < se->n_events; e++)
             if (se->ev_t[e] <= t && s->sys->event_defs[se->ev_which[e]].terminal)
@@ -100,8 +101,8 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
     int clip = drawlist_add_clip(dl, p->axes);
     decor_draw(f, p, t, 0, dl);
     overlays_draw(f, p, 0, clip, dl);
-    shapes_draw(f, p, t, dl);
     draw_members(f, p, t, clip, dl);
+    shapes_draw(f, p, t, clip, dl);
     overlays_draw(f, p, 1, clip, dl);
     decor_draw(f, p, t, 1, dl);
     if (p->spec->scalebar > 0)
