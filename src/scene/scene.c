@@ -563,10 +563,13 @@ static int member_params(Loader *L, SceneMember *m)
 static int member_state(Loader *L, SceneMember *m)
 {
     const SystemClass *sys = L->s->sys;
+    int given[64] = {0};
     if (sys->init)
         sys->init(sys, m->params, m->y0);
     for (int i = 0; i < sys->n_state; i++) {
         const char *name = sys->state[i].name;
+        if (i < 64)
+            given[i] = scope_has(m->scope, name);
         if (scope_has(m->scope, name)) {
             int rc = scope_get(m->scope, name, &m->y0[i], L->err, L->errsz);
             if (rc < 0)
@@ -580,6 +583,8 @@ static int member_state(Loader *L, SceneMember *m)
             scope_define_value(m->scope, name, m->y0[i], w);
         }
     }
+    if (sys->settle && sys->n_state <= 64)
+        sys->settle(sys, m->params, m->y0, given);
     return 0;
 }
 

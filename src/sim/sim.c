@@ -225,14 +225,19 @@ static int step_fixed(Run *R)
     return check_finite(R);
 }
 
-/* Adaptive methods: attempts until one is accepted; the last one is cut to end at t_last. */
+/* Adaptive methods: attempts until one is accepted; the last one is cut to end at t_last.
+ * A trial that leaves the finite numbers (a stage past a singularity the true path avoids)
+ * is rejected with a quarter of the step; only a run of such rejections is an error. */
 static int step_adaptive(Run *R)
 {
+    int nonfinite = 0;
     for (;;) {
         int accept = 0, rc = count_attempt(R);
         if (rc)
             return rc;
         if (!(R->h > 0.0 && R->h >= 16.0 * DBL_EPSILON * fabs(R->t))) {
+            if (nonfinite) /* shrinking did not get past it: the state itself blows up */
+                return check_finite(R);
             snprintf(R->err, R->errsz, "%s: step size underflow (h = %.3g) at t = %.10g",
                      R->sys->name, R->h, R->t);
             return SIM_ESTEP;
@@ -245,8 +250,14 @@ static int step_adaptive(Run *R)
         }
         double e = R->ic->step(&R->pb, R->t, R->hs, R->y, R->f, R->y1, R->f1, R->work);
         R->out->n_evals += R->ic->evals_per_step;
-        if ((rc = check_finite(R)))
-            return rc;
+        if (first_nonfinite(R->n, R->y1) >= 0 || first_nonfinite(R->n, R->f1) >= 0) {
+            if (++nonfinite > 40)
+                return check_finite(R);
+            R->h = 0.25 * R->hs;
+            R->out->n_rejected++;
+            R->ctl.rejected = 1;
+            continue;
+        }
         /* The error estimate of dp45 is of order 4, one below the solution's. */
         double hn = integrator_control(&R->ctl, R->ic->order - 1, R->hs, e, &accept);
         R->h = R->max_step > 0.0 ? fmin(hn, R->max_step) : hn;

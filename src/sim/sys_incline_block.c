@@ -128,6 +128,17 @@ static void block_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_MODE] = 1.0;
 }
 
+/* A scene that sets v but not the mode: the regime follows the sign of v; at rest the block
+ * stays when static friction holds it, else it starts down. */
+static void block_settle(const SystemClass *sys, const double *p, double *y0, const int *given)
+{
+    (void)sys;
+    if (given[S_MODE] || !given[S_V])
+        return;
+    double v = y0[S_V];
+    y0[S_MODE] = v > 0 ? 1.0 : v < 0 ? -1.0 : tan(p[P_THETA]) <= p[P_MUS] ? 0.0 : -1.0;
+}
+
 const SystemClass sys_incline_block = {
     .name = "incline_block",
     .doc = "block projected up a rough incline, stopping or sliding back (static/kinetic mu)",
@@ -142,6 +153,7 @@ const SystemClass sys_incline_block = {
     .events = block_events_fn,
     .validate = block_validate,
     .init = block_init,
+    .settle = block_settle,
     .apply = block_apply,
     .view_x = 4 + 4, .view_y = 4 + 5, /* derived xw, yw */
     .phase_q = S_X, .phase_p = S_V,

@@ -120,6 +120,17 @@ static void roll_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_MODE] = p[P_MU] >= roll_mu_crit(p) ? 0.0 : 1.0;
 }
 
+/* A scene that sets v or omega but not the mode: slipping in the sense of v - a omega, or
+ * rolling (when friction allows it) if they match. */
+static void roll_settle(const SystemClass *sys, const double *p, double *y0, const int *given)
+{
+    (void)sys;
+    if (given[S_MODE] || (!given[S_V] && !given[S_OMEGA]))
+        return;
+    double u = y0[S_V] - p[P_A] * y0[S_OMEGA];
+    y0[S_MODE] = u > 0 ? 1.0 : u < 0 ? -1.0 : p[P_MU] >= roll_mu_crit(p) ? 0.0 : 1.0;
+}
+
 const SystemClass sys_rolling_incline = {
     .name = "rolling_incline",
     .doc = "sphere, cylinder or hoop rolling or slipping down a rough incline",
@@ -134,6 +145,7 @@ const SystemClass sys_rolling_incline = {
     .events = roll_events_fn,
     .validate = NULL,
     .init = roll_init,
+    .settle = roll_settle,
     .apply = roll_apply,
     .view_x = 5 + D_XW, .view_y = 5 + D_YW,
     .phase_q = S_X, .phase_p = S_V,

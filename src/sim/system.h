@@ -70,6 +70,10 @@ typedef struct SystemClass {
      * friction regime. Returns 1 when it changed y (the integration restarts from the new
      * state at t, and crossings later in that step are dropped), 0 when it did not. */
     int (*apply)(const struct SystemClass *sys, const double *p, double t, double *y, int which);
+    /* Optional (NULL): complete an initial state that a scene set in part: given[i] is 1 for
+     * the variables it set; derive the others that depend on them (a regime flag from the
+     * velocity) in place. Called after init and the scene's values. */
+    void (*settle)(const struct SystemClass *sys, const double *p, double *y0, const int *given);
 
     /* Hints for the visual stage. Each is an index into the combined vector
      * [state[0..n_state), derived[0..n_derived)] (so n_state + j names derived j), or -1. */

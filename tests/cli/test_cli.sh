@@ -129,3 +129,12 @@ grep -qF 'm \ddot{x} + k x &= 0' "$TMP/stdout" && ok "eom --latex puts dots over
 printf '[params]\nm = 1\n[lagrangian]\ncoords = x\nT = m*x'"'"'^2/2 + q\n' > "$TMP/bad.scene"
 expect_exit 2 "eom with an unknown name: exit 2" $M eom "$TMP/bad.scene"
 stderr_has "eom names the expression and the name" "[lagrangian] T = m*x'^2/2 + q: unknown name 'q'"
+
+# a state given in part is completed by the system: a block launched down the slope without a
+# regime flag slides down (mode -1), not up
+printf '[system]\nname = incline_block\ntheta = 30*deg\nmu_k = 0.1\nmu_s = 0.2\n[initial]\nx = 0\nv = -2\nd = 0\n[time]\nt1 = 0.5\n[panel.p]\nkind = plot\nx = t\ny = x\n' > "$TMP/down.scene"
+expect_exit 0 "sim of a block launched down the slope" $M sim "$TMP/down.scene" --dt 0.25
+m=$(sed -n 2p "$TMP/stdout" | cut -d, -f5)
+[ "$m" = "-1" ] && ok "the regime follows the launch direction (mode -1)" || bad "the regime follows the launch direction" "mode $m: $(sed -n 1,2p "$TMP/stdout")"
+v=$(sed -n 4p "$TMP/stdout" | cut -d, -f3)
+python3 -c "import sys; v=float(sys.argv[1]); sys.exit(0 if abs(v - (-2 - 9.8*(0.5 - 0.1*0.8660254037844386)*0.5)) < 1e-9 else 1)" "$v" && ok "it accelerates down at g (sin - mu_k cos)" || bad "it accelerates down at g (sin - mu_k cos)" "v(0.5) = $v"

@@ -300,9 +300,11 @@ static void test_errors(void)
 
     rc = sim_run(&sqrtsys, NULL, 0.0, y0, &tend, 1, NULL, &r, err, sizeof err);
     printf("      %s\n", err);
-    CHECK("dp45 NaN message names system and variable, t > 1",
+    /* dp45 rejects non-finite trials and shrinks the step until it cannot pass t = 1: the
+     * error then names the variable that becomes NaN there */
+    CHECK("dp45 NaN message names system and variable, t >= 1",
           rc == SIM_ENONFINITE && strncmp(err, "sqrtsys: state y became NaN at t = ", 35) == 0 &&
-              atof(err + 35) > 1.0 && atof(err + 35) <= 2.0);
+              atof(err + 35) >= 1.0 && atof(err + 35) <= 2.0);
     sim_result_free(&r);
 
     rc = sim_run(&blowsys, NULL, 0.0, y2, &tend, 1, NULL, &r, err, sizeof err);
