@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "sim/planar.h"
 #include "sim/system.h"
 
 enum { P_H, P_K, P_RSTOP };
@@ -63,15 +64,7 @@ static void hk_derived_fn(const SystemClass *sys, const double *p, double t, con
     (void)sys;
     (void)t;
     double r = hypot(y[S_X], y[S_Y]);
-    double v2 = y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY];
-    double L = y[S_X] * y[S_VY] - y[S_Y] * y[S_VX];
-    double V = -p[P_H] / r - p[P_K] / (3.0 * r * r * r);
-    out[D_E] = 0.5 * v2 + V;
-    out[D_L] = L;
-    out[D_R] = r;
-    out[D_RDOT] = (y[S_X] * y[S_VX] + y[S_Y] * y[S_VY]) / r;
-    out[D_THETA] = atan2(y[S_Y], y[S_X]);
-    out[D_VEFF] = V + 0.5 * L * L / (r * r);
+    planar_central_derived(y, -p[P_H] / r - p[P_K] / (3.0 * r * r * r), out);
 }
 
 /* r' rising through 0 at periapsis, falling at apoapsis; r - r_stop falling at the centre. */
@@ -80,11 +73,7 @@ static void hk_events_fn(const SystemClass *sys, const double *p, double t, cons
 {
     (void)sys;
     (void)t;
-    double r = hypot(y[S_X], y[S_Y]);
-    double rdot = (y[S_X] * y[S_VX] + y[S_Y] * y[S_VY]) / r;
-    g[0] = rdot;
-    g[1] = rdot;
-    g[2] = r - p[P_RSTOP];
+    planar_apsis_events(y, p[P_RSTOP], g);
 }
 
 /* Default: on the +x axis at a = 2 sqrt(k/h) (the stable side; a = 1 m when k = 0), moving

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "sim/planar.h"
 #include "sim/system.h"
 
 enum { P_K, P_N, P_RSTOP };
@@ -72,15 +73,7 @@ static void power_derived_fn(const SystemClass *sys, const double *p, double t, 
     (void)sys;
     (void)t;
     double r = hypot(y[S_X], y[S_Y]);
-    double v2 = y[S_VX] * y[S_VX] + y[S_VY] * y[S_VY];
-    double L = y[S_X] * y[S_VY] - y[S_Y] * y[S_VX];
-    double V = power_potential(p[P_K], p[P_N], r);
-    out[D_E] = 0.5 * v2 + V;
-    out[D_L] = L;
-    out[D_R] = r;
-    out[D_RDOT] = (y[S_X] * y[S_VX] + y[S_Y] * y[S_VY]) / r;
-    out[D_THETA] = atan2(y[S_Y], y[S_X]);
-    out[D_VEFF] = V + 0.5 * L * L / (r * r);
+    planar_central_derived(y, power_potential(p[P_K], p[P_N], r), out);
 }
 
 /* r' rising through 0 at periapsis, falling at apoapsis; r - r_stop falling at the centre. */
@@ -89,11 +82,7 @@ static void power_events_fn(const SystemClass *sys, const double *p, double t, c
 {
     (void)sys;
     (void)t;
-    double r = hypot(y[S_X], y[S_Y]);
-    double rdot = (y[S_X] * y[S_VX] + y[S_Y] * y[S_VY]) / r;
-    g[0] = rdot;
-    g[1] = rdot;
-    g[2] = r - p[P_RSTOP];
+    planar_apsis_events(y, p[P_RSTOP], g);
 }
 
 /* Default: at r = 1 m on the +x axis, moving counter-clockwise at 0.9 of the circular speed
