@@ -39,8 +39,7 @@ int cli_number(const char *opt, const char *s, double *v)
 int cli_size(const char *opt, const char *s, int *w, int *h)
 {
     char extra;
-    if (sscanf(s, "%dx%d%c", w, h, &extra) != 2 || *w < 16 || *h < 16 || *w > 16384 ||
-        *h > 16384) {
+    if (sscanf(s, "%dx%d%c", w, h, &extra) != 2 || *w < 16 || *h < 16 || *w > 16384 || *h > 16384) {
         cli_error("%s: expected WIDTHxHEIGHT between 16x16 and 16384x16384, not '%s'", opt, s);
         return -1;
     }

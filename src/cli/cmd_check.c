@@ -170,8 +170,7 @@ int cmd_check(int argc, char **argv)
     }
     pipeline_close(&p);
     if (!c.update)
-        printf("%d of %d scenes match their baselines\n", c.n_scenes - failed - errors,
-               c.n_scenes);
+        printf("%d of %d scenes match their baselines\n", c.n_scenes - failed - errors, c.n_scenes);
     return errors ? EXIT_ERROR : failed ? EXIT_DIFFERENT : EXIT_OK;
 }
 

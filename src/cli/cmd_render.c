@@ -63,8 +63,8 @@ static int option(RenderArgs *r, int argc, char **argv, int *i)
         return r->quiet = 1;
     if (!strcmp(o, "--stats"))
         return r->stats = 1;
-    static const char *valued[] = {"-o", "--size", "--scale", "--frames", "--at", "--backend",
-                                   "--crf", "--preset"};
+    static const char *valued[] = {"-o",   "--size",    "--scale", "--frames",
+                                   "--at", "--backend", "--crf",   "--preset"};
     int k = -1;
     for (int j = 0; j < 8; j++)
         if (!strcmp(o, valued[j]))

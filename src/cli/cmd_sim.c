@@ -31,8 +31,7 @@ static void write_header(FILE *fp, const Scene *s, int events)
     fputc('\n', fp);
 }
 
-static void write_row(FILE *fp, const Scene *s, int m, const char *event, double t,
-                      const double *y)
+static void write_row(FILE *fp, const Scene *s, int m, const char *event, double t, const double *y)
 {
     const SystemClass *sys = s->sys;
     double d[64];
@@ -58,8 +57,7 @@ static void write_samples(FILE *fp, const Scene *s, const SceneRuns *runs)
         for (int i = 0; i < r->n; i++)
             write_row(fp, s, m, NULL, r->t[i], r->y + (size_t)i * r->n_state);
         if (r->stopped && r->n_events > 0)
-            write_row(fp, s, m, NULL, r->events[r->n_events - 1].t,
-                      r->events[r->n_events - 1].y);
+            write_row(fp, s, m, NULL, r->events[r->n_events - 1].t, r->events[r->n_events - 1].y);
     }
 }
 

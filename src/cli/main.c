@@ -26,8 +26,8 @@ int main(int argc, char **argv)
     static const struct {
         const char *name;
         int (*run)(int, char **);
-    } cmds[] = {{"render", cmd_render}, {"sim", cmd_sim}, {"check", cmd_check},
-                {"hash", cmd_hash},     {"list", cmd_list},   {"eom", cmd_eom}};
+    } cmds[] = {{"render", cmd_render}, {"sim", cmd_sim},   {"check", cmd_check},
+                {"hash", cmd_hash},     {"list", cmd_list}, {"eom", cmd_eom}};
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
         fputs(usage, argc < 2 ? stderr : stdout);
         return argc < 2 ? EXIT_ERROR : EXIT_OK;

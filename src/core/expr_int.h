@@ -7,14 +7,41 @@
 #include "core/expr.h"
 
 typedef enum ExprOp {
-    OP_NUM, OP_NAME, OP_NEG, OP_ADD, OP_SUB, OP_MUL, OP_DIV, OP_POW, OP_CALL
+    OP_NUM,
+    OP_NAME,
+    OP_NEG,
+    OP_ADD,
+    OP_SUB,
+    OP_MUL,
+    OP_DIV,
+    OP_POW,
+    OP_CALL
 } ExprOp;
 
 typedef enum ExprFunc {
-    F_SIN, F_COS, F_TAN, F_ASIN, F_ACOS, F_ATAN, F_ATAN2, F_SINH, F_COSH, F_TANH, F_EXP, F_LOG,
-    F_LOG10, F_SQRT, F_ABS, F_MIN, F_MAX, F_POW, F_HYPOT, F_FLOOR, F_CEIL, F_SIGN
+    F_SIN,
+    F_COS,
+    F_TAN,
+    F_ASIN,
+    F_ACOS,
+    F_ATAN,
+    F_ATAN2,
+    F_SINH,
+    F_COSH,
+    F_TANH,
+    F_EXP,
+    F_LOG,
+    F_LOG10,
+    F_SQRT,
+    F_ABS,
+    F_MIN,
+    F_MAX,
+    F_POW,
+    F_HYPOT,
+    F_FLOOR,
+    F_CEIL,
+    F_SIGN
 } ExprFunc;
-
 
 struct Expr {
     ExprOp op;

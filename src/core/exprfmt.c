@@ -52,11 +52,11 @@ static void number(Out *o, double v)
         put(o, "%.6g", v);
 }
 
-static const char *const greek[] = {
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
-    "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
-    "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Phi", "Psi", "Omega",
-    NULL};
+static const char *const greek[] = {"alpha", "beta",  "gamma", "delta",  "epsilon", "zeta",   "eta",
+                                    "theta", "iota",  "kappa", "lambda", "mu",      "nu",     "xi",
+                                    "pi",    "rho",   "sigma", "tau",    "upsilon", "phi",    "chi",
+                                    "psi",   "omega", "Gamma", "Delta",  "Theta",   "Lambda", "Xi",
+                                    "Pi",    "Sigma", "Phi",   "Psi",    "Omega",   NULL};
 
 /* A LaTeX name: primes as dots, a Greek stem as its letter, a trailing part as subscript. */
 static void latex_name(Out *o, const char *name)

@@ -7,8 +7,19 @@
 #include <stdlib.h>
 
 typedef enum Code {
-    C_CONST, C_SLOT, C_NEG, C_ADD, C_SUB, C_MUL, C_DIV, C_POW, C_SQUARE, C_CUBE, C_RECIP,
-    C_CALL1, C_CALL2
+    C_CONST,
+    C_SLOT,
+    C_NEG,
+    C_ADD,
+    C_SUB,
+    C_MUL,
+    C_DIV,
+    C_POW,
+    C_SQUARE,
+    C_CUBE,
+    C_RECIP,
+    C_CALL1,
+    C_CALL2
 } Code;
 
 typedef struct Instr {
@@ -20,7 +31,7 @@ typedef struct Instr {
 struct ExprProg {
     Instr *code;
     int n, cap;
-    int depth;    /* stack needed */
+    int depth; /* stack needed */
 };
 
 #define STACK_MAX 64
@@ -63,8 +74,11 @@ static int gen(ExprProg *p, const Expr *e)
     case OP_MUL:
     case OP_DIV: {
         int a = gen(p, e->kid[0]), b = a < 0 ? -1 : gen(p, e->kid[1]);
-        Code c = e->op == OP_ADD ? C_ADD : e->op == OP_SUB ? C_SUB : e->op == OP_MUL ? C_MUL
-                 : e->op == OP_DIV ? C_DIV : C_POW;
+        Code c = e->op == OP_ADD   ? C_ADD
+                 : e->op == OP_SUB ? C_SUB
+                 : e->op == OP_MUL ? C_MUL
+                 : e->op == OP_DIV ? C_DIV
+                                   : C_POW;
         if (b < 0 || emit(p, c, 0, 0))
             return -1;
         return a > b + 1 ? a : b + 1;
@@ -125,8 +139,9 @@ double exprprog_eval(const ExprProg *p, const double *slots)
         case C_CUBE: st[sp - 1] *= st[sp - 1] * st[sp - 1]; break;
         case C_RECIP: st[sp - 1] = 1.0 / st[sp - 1]; break;
         case C_CALL1:
-            st[sp - 1] = i->arg == F_SIN ? sin(st[sp - 1]) : i->arg == F_COS ? cos(st[sp - 1])
-                                                           : call(i->arg, 1, st[sp - 1], 0);
+            st[sp - 1] = i->arg == F_SIN   ? sin(st[sp - 1])
+                         : i->arg == F_COS ? cos(st[sp - 1])
+                                           : call(i->arg, 1, st[sp - 1], 0);
             break;
         case C_CALL2: sp--, st[sp - 1] = call(i->arg, 2, st[sp - 1], st[sp]); break;
         }

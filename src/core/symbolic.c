@@ -46,12 +46,30 @@ Expr *sym_name(const char *name)
     return e;
 }
 
-Expr *sym_add(Expr *a, Expr *b) { return node(OP_ADD, 2, a, b); }
-Expr *sym_sub(Expr *a, Expr *b) { return node(OP_SUB, 2, a, b); }
-Expr *sym_mul(Expr *a, Expr *b) { return node(OP_MUL, 2, a, b); }
-Expr *sym_div(Expr *a, Expr *b) { return node(OP_DIV, 2, a, b); }
-Expr *sym_neg(Expr *a) { return node(OP_NEG, 1, a, NULL); }
-Expr *sym_pow(Expr *a, Expr *b) { return node(OP_POW, 2, a, b); }
+Expr *sym_add(Expr *a, Expr *b)
+{
+    return node(OP_ADD, 2, a, b);
+}
+Expr *sym_sub(Expr *a, Expr *b)
+{
+    return node(OP_SUB, 2, a, b);
+}
+Expr *sym_mul(Expr *a, Expr *b)
+{
+    return node(OP_MUL, 2, a, b);
+}
+Expr *sym_div(Expr *a, Expr *b)
+{
+    return node(OP_DIV, 2, a, b);
+}
+Expr *sym_neg(Expr *a)
+{
+    return node(OP_NEG, 1, a, NULL);
+}
+Expr *sym_pow(Expr *a, Expr *b)
+{
+    return node(OP_POW, 2, a, b);
+}
 
 static Expr *call1(int f, Expr *a)
 {
@@ -148,10 +166,13 @@ static Expr *dcall1(int f, const Expr *u)
     case F_SIN: return call1(F_COS, C(u));
     case F_COS: return sym_neg(call1(F_SIN, C(u)));
     case F_TAN: return sym_pow(call1(F_COS, C(u)), sym_number(-2));
-    case F_ASIN: return sym_pow(sym_sub(sym_number(1), sym_pow(C(u), sym_number(2))), sym_number(-0.5));
+    case F_ASIN:
+        return sym_pow(sym_sub(sym_number(1), sym_pow(C(u), sym_number(2))), sym_number(-0.5));
     case F_ACOS:
-        return sym_neg(sym_pow(sym_sub(sym_number(1), sym_pow(C(u), sym_number(2))), sym_number(-0.5)));
-    case F_ATAN: return sym_pow(sym_add(sym_number(1), sym_pow(C(u), sym_number(2))), sym_number(-1));
+        return sym_neg(
+            sym_pow(sym_sub(sym_number(1), sym_pow(C(u), sym_number(2))), sym_number(-0.5)));
+    case F_ATAN:
+        return sym_pow(sym_add(sym_number(1), sym_pow(C(u), sym_number(2))), sym_number(-1));
     case F_SINH: return call1(F_COSH, C(u));
     case F_COSH: return call1(F_SINH, C(u));
     case F_TANH: return sym_pow(call1(F_COSH, C(u)), sym_number(-2));
@@ -210,8 +231,7 @@ static Expr *diff(const Expr *e, const char *v)
                        sym_div(sym_mul(C(a), diff(b, v)), sym_pow(C(b), sym_number(2))));
     case OP_POW:
         if (!sym_depends(b, v)) /* b a^(b-1) a' */
-            return sym_mul(sym_mul(C(b), sym_pow(C(a), sym_sub(C(b), sym_number(1)))),
-                           diff(a, v));
+            return sym_mul(sym_mul(C(b), sym_pow(C(a), sym_sub(C(b), sym_number(1)))), diff(a, v));
         /* a^b (b' log a + b a'/a) */
         return sym_mul(C(e), sym_add(sym_mul(diff(b, v), call1(F_LOG, C(a))),
                                      sym_div(sym_mul(C(b), diff(a, v)), C(a))));
@@ -381,8 +401,8 @@ static void sum_put(Sum *s, double coef, Expr *mono)
         return;
     }
     for (int i = 0; i < s->n; i++) {
-        int same = (!mono && !s->t[i].mono) ||
-                   (mono && s->t[i].mono && sym_equal(mono, s->t[i].mono));
+        int same =
+            (!mono && !s->t[i].mono) || (mono && s->t[i].mono && sym_equal(mono, s->t[i].mono));
         if (same) {
             s->t[i].coef += coef;
             expr_free(&mono);
@@ -583,7 +603,8 @@ static Expr *expand(const Expr *e)
     case OP_DIV: return distribute(expand(e->kid[0]), sym_pow(expand(e->kid[1]), sym_number(-1)));
     case OP_POW: {
         const Expr *k = e->kid[1];
-        int whole = k->op == OP_NUM && k->value >= 2 && k->value <= 4 && k->value == floor(k->value);
+        int whole =
+            k->op == OP_NUM && k->value >= 2 && k->value <= 4 && k->value == floor(k->value);
         Expr *base = expand(e->kid[0]);
         if (!whole || !base || (base->op != OP_ADD && base->op != OP_SUB))
             return sym_pow(base, sym_clone(k));

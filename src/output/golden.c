@@ -10,9 +10,9 @@
 #include <string.h>
 
 #define FILE_MAGIC "mechanim-golden 1"
-#define CELLS_PER_LINE 40       /* signature cells per hex line: 8 + 80 chars */
-#define FP_FIRST_CHUNK 84       /* fingerprint chars on the "# renderer: " line */
-#define FP_NEXT_CHUNK 92        /* fingerprint chars on each "#   " continuation line */
+#define CELLS_PER_LINE 40 /* signature cells per hex line: 8 + 80 chars */
+#define FP_FIRST_CHUNK 84 /* fingerprint chars on the "# renderer: " line */
+#define FP_NEXT_CHUNK 92  /* fingerprint chars on each "#   " continuation line */
 
 static const char CHANNEL_TAGS[GOLDEN_CHANNELS + 1] = "RGBxXyY";
 static const char *const CHANNEL_NAMES[GOLDEN_CHANNELS] = {
@@ -103,11 +103,11 @@ static const int SIN8[GOLDEN_CELL] = {1567, 3784, 3784, 1567, -1567, -3784, -378
 
 /* Per-cell integer sums while scanning an image. S = R + G + B of a composited pixel. */
 typedef struct CellSums {
-    int64_t rgb[3];  /* sums of composited R, G, B */
-    int64_t s;       /* sum of S */
-    int64_t sw[4];   /* sums of S * weight for the weights x cos, x sin, y cos, y sin */
-    int64_t w[4];    /* sums of the weights alone (non-zero only in partial cells) */
-    int64_t n;       /* pixels */
+    int64_t rgb[3]; /* sums of composited R, G, B */
+    int64_t s;      /* sum of S */
+    int64_t sw[4];  /* sums of S * weight for the weights x cos, x sin, y cos, y sin */
+    int64_t w[4];   /* sums of the weights alone (non-zero only in partial cells) */
+    int64_t n;      /* pixels */
 } CellSums;
 
 /* num / den rounded half away from zero; den > 0. */
@@ -185,8 +185,12 @@ int golden_signature(const Image *img, GoldenSignature *sig)
             cell_bytes(&sums[c], data + ((size_t)r * cols + c) * GOLDEN_CHANNELS);
     }
     free(sums);
-    *sig = (GoldenSignature){.width = img->width, .height = img->height, .cell = cell,
-                             .cols = cols, .rows = rows, .data = data};
+    *sig = (GoldenSignature){.width = img->width,
+                             .height = img->height,
+                             .cell = cell,
+                             .cols = cols,
+                             .rows = rows,
+                             .data = data};
     return 0;
 }
 
@@ -302,8 +306,8 @@ static void cell_rect(const GoldenSignature *sig, int i, int span, int *x, int *
 
 /* Fill the fuzzy part of a verdict from a signature comparison; the message names the region
  * of the first failed criterion (cells, blocks, mean), or the worst cell when it passes. */
-static void fuzzy_verdict(const GoldenSignature *want, const SigDiff *s,
-                          const GoldenTolerance *t, GoldenVerdict *v)
+static void fuzzy_verdict(const GoldenSignature *want, const SigDiff *s, const GoldenTolerance *t,
+                          GoldenVerdict *v)
 {
     v->n_bad_cells = s->n_bad_cells;
     v->n_bad_blocks = s->n_bad_blocks;
@@ -316,17 +320,16 @@ static void fuzzy_verdict(const GoldenSignature *want, const SigDiff *s,
         return;
     }
     int by_block = s->n_bad_cells == 0 && s->n_bad_blocks > 0;
-    cell_rect(want, by_block ? s->block_at : s->cell_at, by_block ? 2 : 1, &v->worst_x,
-              &v->worst_y, &v->worst_w, &v->worst_h);
+    cell_rect(want, by_block ? s->block_at : s->cell_at, by_block ? 2 : 1, &v->worst_x, &v->worst_y,
+              &v->worst_w, &v->worst_h);
     char where[64];
-    snprintf(where, sizeof where, "x %d..%d, y %d..%d px", v->worst_x,
-             v->worst_x + v->worst_w - 1, v->worst_y, v->worst_y + v->worst_h - 1);
+    snprintf(where, sizeof where, "x %d..%d, y %d..%d px", v->worst_x, v->worst_x + v->worst_w - 1,
+             v->worst_y, v->worst_y + v->worst_h - 1);
     if (by_block)
         snprintf(v->why, sizeof v->why,
                  "fuzzy mismatch: %d block(s) over %.0f; worst at %s: ink of %s changed by %.0f "
                  "cell-levels",
-                 s->n_bad_blocks, t->block, where, CHANNEL_NAMES[s->block_channel],
-                 s->worst_block);
+                 s->n_bad_blocks, t->block, where, CHANNEL_NAMES[s->block_channel], s->worst_block);
     else if (s->n_bad_cells > 0 || v->pass)
         snprintf(v->why, sizeof v->why,
                  "fuzzy %s: %d cell(s) over %.0f levels; worst at %s: %s differs by %.0f "
@@ -456,8 +459,7 @@ static void put_exact(GoldenBaseline *b, const GoldenExact *e)
     b->n_exact++;
 }
 
-int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint,
-                  const Image *img)
+int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint, const Image *img)
 {
     if (!b || !scene || !scene[0] || strpbrk(scene, " \t\r\n") || !img || !img->rgba ||
         img->width <= 0 || img->height <= 0)
@@ -560,8 +562,7 @@ static void write_baseline(FILE *f, const GoldenBaseline *b)
 int golden_save(const char *path, const GoldenBaseline *b, char *err, size_t errsz)
 {
     if (!b->scene || !b->scene[0] || strpbrk(b->scene, " \t\r\n") || !b->sig.data) {
-        snprintf(err, errsz, "%s: baseline has no scene name (without spaces) or signature",
-                 path);
+        snprintf(err, errsz, "%s: baseline has no scene name (without spaces) or signature", path);
         return -EINVAL;
     }
     size_t n = strlen(path) + 5;
@@ -596,11 +597,11 @@ int golden_save(const char *path, const GoldenBaseline *b, char *err, size_t err
 typedef struct Reader {
     FILE *f;
     const char *path;
-    int line;         /* number of the line in buf (1-based) */
-    char *buf;        /* current line without its end of line */
+    int line;  /* number of the line in buf (1-based) */
+    char *buf; /* current line without its end of line */
     size_t cap;
-    char *fp;         /* pending fingerprint text, owned, or NULL */
-    int fp_open;      /* 1 while continuation lines may extend fp */
+    char *fp;    /* pending fingerprint text, owned, or NULL */
+    int fp_open; /* 1 while continuation lines may extend fp */
     char *err;
     size_t errsz;
 } Reader;

@@ -102,20 +102,19 @@ typedef struct GoldenTolerance {
  * against the old signature, i.e. the intended picture did not change; else they are dropped
  * as stale. `scene` must be non-empty without white space. Returns 0, -EINVAL or -ENOMEM
  * (b unchanged on failure). */
-int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint,
-                  const Image *img);
+int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint, const Image *img);
 
 /* The outcome of golden_compare. */
 typedef struct GoldenVerdict {
-    int exact;       /* 1: the pixels equal a stored digest */
-    int pass;        /* 1: exact, or the fuzzy comparison passed */
-    int n_bad_cells; /* cells whose difference exceeds the cell tolerance */
-    int n_bad_blocks; /* 2x2-cell blocks whose ink change exceeds the block tolerance */
-    double worst;    /* largest per-cell difference (levels of 255); 0 when exact */
+    int exact;          /* 1: the pixels equal a stored digest */
+    int pass;           /* 1: exact, or the fuzzy comparison passed */
+    int n_bad_cells;    /* cells whose difference exceeds the cell tolerance */
+    int n_bad_blocks;   /* 2x2-cell blocks whose ink change exceeds the block tolerance */
+    double worst;       /* largest per-cell difference (levels of 255); 0 when exact */
     double worst_block; /* largest block ink change (levels of 255); 0 when exact */
-    double mean;     /* mean per-cell difference over all cells (levels of 255) */
+    double mean;        /* mean per-cell difference over all cells (levels of 255) */
     int worst_x, worst_y, worst_w, worst_h; /* region named in `why` (px), zero when exact */
-    char why[256];   /* one line saying why it passed or failed */
+    char why[256];                          /* one line saying why it passed or failed */
 } GoldenVerdict;
 
 /* Compare `img` with `b`: a digest equal to any renderer's stored digest passes exactly (the

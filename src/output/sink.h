@@ -26,8 +26,8 @@ typedef struct SinkOptions {
     const PngText *text; /* n_text metadata entries: PNG tEXt/iTXt chunks for png/frames;
                             "Title" -> title and "Comment" -> comment for mp4/webm */
     int n_text;
-    int first_frame;     /* frames: the number of the first frame written (its file name),
-                            default 0 */
+    int first_frame; /* frames: the number of the first frame written (its file name),
+                        default 0 */
 } SinkOptions;
 
 /* Default x264 preset. Measured on 60-90 frames of 1280x720 line art, CRF 18, 2 cores

@@ -69,8 +69,8 @@ const char *pipeline_fingerprint(const Pipeline *p)
 }
 
 /* Build and render the frame at time t into img (already allocated). */
-static int draw_frame(Pipeline *p, const Figure *fig, double t, int still, Image *img,
-                      char *err, size_t errsz)
+static int draw_frame(Pipeline *p, const Figure *fig, double t, int still, Image *img, char *err,
+                      size_t errsz)
 {
     if (figure_frame(fig, t, still, &p->dl) < 0) {
         snprintf(err, errsz, "out of memory building the draw list");
@@ -91,12 +91,14 @@ int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t,
     Figure *fig = NULL;
     memset(out, 0, sizeof *out);
     int rc = runs_simulate(s, &t, 1, &runs, err, errsz);
-    if (!rc) rc = figure_prepare(&fig, s, runs.r, p->font, width, height, err, errsz);
+    if (!rc)
+        rc = figure_prepare(&fig, s, runs.r, p->font, width, height, err, errsz);
     if (!rc && image_alloc(out, width, height) < 0) {
         snprintf(err, errsz, "out of memory");
         rc = -ENOMEM;
     }
-    if (!rc) rc = draw_frame(p, fig, t, 1, out, err, errsz);
+    if (!rc)
+        rc = draw_frame(p, fig, t, 1, out, err, errsz);
     if (rc < 0)
         image_free(out);
     figure_free(&fig);
@@ -120,8 +122,8 @@ typedef struct FramePlan {
     int n;
 } FramePlan;
 
-static int plan_frames(const Scene *s, const RenderJob *job, int still, FramePlan *fp,
-                       char *err, size_t errsz)
+static int plan_frames(const Scene *s, const RenderJob *job, int still, FramePlan *fp, char *err,
+                       size_t errsz)
 {
     memset(fp, 0, sizeof *fp);
     fp->still = still;
@@ -164,8 +166,8 @@ static void progress(int done, int total, double t_start)
     if (now() - t_start < 1.0 && done < total)
         return;
     int w = 30, fill = (int)((long)w * done / total);
-    fprintf(stderr, "\r[%.*s%*s] %3d%%  frame %d/%d", fill, "==============================",
-            w - fill, "", 100 * done / total, done, total);
+    fprintf(stderr, "\r[%.*s%*s] %3d%%  frame %d/%d", fill,
+            "==============================", w - fill, "", 100 * done / total, done, total);
     if (done == total)
         fputc('\n', stderr);
 }
@@ -177,14 +179,15 @@ typedef struct Output {
     AsyncSink *async;
 } Output;
 
-static int output_open(Output *o, const char *path, const SinkOptions *so, char *err,
-                       size_t errsz)
+static int output_open(Output *o, const char *path, const SinkOptions *so, char *err, size_t errsz)
 {
     memset(o, 0, sizeof *o);
     o->cls = sink_for_path(path);
     if (!o->cls) {
-        snprintf(err, errsz, "cannot tell the output kind of '%s' (use .png, .mp4, .webm, .gif, "
-                             "a directory/ or a name_%%05d.png pattern)", path);
+        snprintf(err, errsz,
+                 "cannot tell the output kind of '%s' (use .png, .mp4, .webm, .gif, "
+                 "a directory/ or a name_%%05d.png pattern)",
+                 path);
         return -EINVAL;
     }
     if (o->cls == &sink_png)
@@ -217,8 +220,7 @@ static void output_abort(Output *o)
 }
 
 /* The frame size: the job's or the scene's, scaled, even for the yuv420p video sinks. */
-static void frame_size(const Scene *s, const RenderJob *job, const SinkClass *cls, int *w,
-                       int *h)
+static void frame_size(const Scene *s, const RenderJob *job, const SinkClass *cls, int *w, int *h)
 {
     double k = job->scale > 0 ? job->scale : 1;
     *w = (int)lround((job->width ? job->width : s->width) * k);
@@ -228,9 +230,8 @@ static void frame_size(const Scene *s, const RenderJob *job, const SinkClass *cl
 }
 
 /* Render every planned frame into the output. */
-static int render_frames(Pipeline *p, const Figure *fig, const FramePlan *fp, Output *o,
-                         Image *img, const RenderJob *job, RenderStats *st, char *err,
-                         size_t errsz)
+static int render_frames(Pipeline *p, const Figure *fig, const FramePlan *fp, Output *o, Image *img,
+                         const RenderJob *job, RenderStats *st, char *err, size_t errsz)
 {
     double t_start = now();
     for (int k = fp->first; k < fp->last; k++) {
@@ -280,21 +281,31 @@ int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderSta
                        {"mechanim:scene", s->name},
                        {"mechanim:params", params}};
     frame_size(s, job, cls, &st->width, &st->height);
-    SinkOptions so = {.width = st->width, .height = st->height, .fps = s->fps, .crf = job->crf,
-                      .preset = job->preset, .text = text, .n_text = 4};
+    SinkOptions so = {.width = st->width,
+                      .height = st->height,
+                      .fps = s->fps,
+                      .crf = job->crf,
+                      .preset = job->preset,
+                      .text = text,
+                      .n_text = 4};
     int rc = plan_frames(s, job, cls == &sink_png, &fp, err, errsz);
     so.first_frame = fp.first;
-    if (!rc) rc = output_open(&o, st->path, &so, err, errsz);
+    if (!rc)
+        rc = output_open(&o, st->path, &so, err, errsz);
     double t_sim = now();
-    if (!rc) rc = runs_simulate(s, fp.times, fp.n, &runs, err, errsz);
+    if (!rc)
+        rc = runs_simulate(s, fp.times, fp.n, &runs, err, errsz);
     double t_prep = now();
-    if (!rc) rc = figure_prepare(&fig, s, runs.r, p->font, st->width, st->height, err, errsz);
+    if (!rc)
+        rc = figure_prepare(&fig, s, runs.r, p->font, st->width, st->height, err, errsz);
     if (!rc && image_alloc(&img, st->width, st->height) < 0)
         rc = -ENOMEM, snprintf(err, errsz, "out of memory");
     double t_frames = now();
-    if (!rc) rc = render_frames(p, fig, &fp, &o, &img, job, st, err, errsz);
+    if (!rc)
+        rc = render_frames(p, fig, &fp, &o, &img, job, st, err, errsz);
     double t_fin = now();
-    if (!rc) rc = output_finish(&o, err, errsz);
+    if (!rc)
+        rc = output_finish(&o, err, errsz);
     if (rc < 0)
         output_abort(&o);
     st->simulate = t_prep - t_sim, st->prepare = t_frames - t_prep;

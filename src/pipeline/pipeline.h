@@ -26,12 +26,12 @@ int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t,
 
 /* What to render and where. Zero means default for every field. */
 typedef struct RenderJob {
-    const char *output;     /* file, directory/ or pattern; NULL = out/<scene>.<scene's kind> */
-    int width, height;      /* px; 0 = the scene's size */
-    double scale;           /* multiplies the size (and so every length); 0 = 1 */
-    int has_at;             /* still at time `at` instead of the end */
+    const char *output; /* file, directory/ or pattern; NULL = out/<scene>.<scene's kind> */
+    int width, height;  /* px; 0 = the scene's size */
+    double scale;       /* multiplies the size (and so every length); 0 = 1 */
+    int has_at;         /* still at time `at` instead of the end */
     double at;
-    int frame_first;        /* animation frames [frame_first, frame_last); 0, 0 = all */
+    int frame_first; /* animation frames [frame_first, frame_last); 0, 0 = all */
     int frame_last;
     int crf;                /* video quality, 0 = the sink's default */
     const char *preset;     /* x264 preset, NULL = the sink's default */
@@ -44,7 +44,7 @@ typedef struct RenderStats {
     int frames;
     double simulate, prepare, draw, render, encode_wait, finish, total;
     int width, height;
-    char path[1024];        /* where the output went */
+    char path[1024]; /* where the output went */
 } RenderStats;
 
 /* Render scene s as the job says. Returns 0, or a negative code with a one-line message;

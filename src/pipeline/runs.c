@@ -21,8 +21,8 @@ static int build_grid(const Scene *s, const double *extra, int n_extra, SceneRun
         return -ENOMEM;
     int k = 0;
     for (int i = 0; i < s->samples; i++)
-        out->times[k++] = i == s->samples - 1 ? s->t1
-                                              : s->t0 + (s->t1 - s->t0) * i / (s->samples - 1);
+        out->times[k++] =
+            i == s->samples - 1 ? s->t1 : s->t0 + (s->t1 - s->t0) * i / (s->samples - 1);
     for (int i = 0; i < n_extra; i++)
         if (extra[i] >= s->t0 && extra[i] <= s->t1)
             out->times[k++] = extra[i];

@@ -9,9 +9,9 @@
 #include "sim/sim.h"
 
 typedef struct SceneRuns {
-    int n;            /* = scene->n_members */
-    SimResult *r;     /* one result per member */
-    double *times;    /* the sorted, distinct sample times */
+    int n;         /* = scene->n_members */
+    SimResult *r;  /* one result per member */
+    double *times; /* the sorted, distinct sample times */
     int n_times;
 } SceneRuns;
 

@@ -10,22 +10,22 @@
 
 /* Where one glyph's bitmap sits in the atlas, plus its bearing (see GlyphBitmap). */
 typedef struct AtlasGlyph {
-    int x, y;       /* top-left texel of the bitmap in the atlas */
-    int w, h;       /* bitmap size in texels; 0 for blank glyphs (space) */
-    int left, top;  /* bitmap offset from the pen position, as in GlyphBitmap */
+    int x, y;      /* top-left texel of the bitmap in the atlas */
+    int w, h;      /* bitmap size in texels; 0 for blank glyphs (space) */
+    int left, top; /* bitmap offset from the pen position, as in GlyphBitmap */
 } AtlasGlyph;
 
 typedef struct AtlasSlot AtlasSlot; /* private hash table entry */
 
 /* A plain struct owned by its user: atlas_init, then atlas_free. */
 typedef struct Atlas {
-    int width, height;  /* texels; height doubles when full, up to max_height */
-    int max_height;     /* texels */
-    uint8_t *pixels;    /* width * height coverage bytes, top row first, zero outside glyphs */
+    int width, height; /* texels; height doubles when full, up to max_height */
+    int max_height;    /* texels */
+    uint8_t *pixels;   /* width * height coverage bytes, top row first, zero outside glyphs */
     int shelf_x, shelf_y, shelf_h; /* the packer's current shelf */
     int dirty_y0, dirty_y1; /* rows [y0, y1) changed since atlas_mark_clean; y0 >= y1: none */
-    int resized;        /* 1 when the size changed since atlas_mark_clean */
-    AtlasSlot *slots;   /* open-addressing table */
+    int resized;            /* 1 when the size changed since atlas_mark_clean */
+    AtlasSlot *slots;       /* open-addressing table */
     int n_slots, n_used;
 } Atlas;
 

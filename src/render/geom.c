@@ -43,12 +43,9 @@ GeomStream geom_stream_of(GeomProg p)
 {
     switch (p) {
     case GEOM_STROKE:
-    case GEOM_STROKE_DASHED:
-        return GEOM_S_STROKE;
-    case GEOM_TEXT:
-        return GEOM_S_TEXT;
-    default:
-        return GEOM_S_SHAPE;
+    case GEOM_STROKE_DASHED: return GEOM_S_STROKE;
+    case GEOM_TEXT: return GEOM_S_TEXT;
+    default: return GEOM_S_SHAPE;
     }
 }
 
@@ -204,10 +201,17 @@ static int build_polyline(GeomFrame *f, const DrawList *dl, const DrawItem *it, 
     if (polyline_arc(f, p, it->count) < 0)
         return -ENOMEM;
     int dashed = it->dash_on > 0.0f && it->dash_off > 0.0f;
-    GeomStrokeVert style = {{0, 0}, {0, 0}, 0, 0, 0, 0, {0},
+    GeomStrokeVert style = {{0, 0},
+                            {0, 0},
+                            0,
+                            0,
+                            0,
+                            0,
+                            {0},
                             it->width >= 1.0f ? 0.5f * it->width : 0.5f,
                             it->width >= 1.0f ? 1.0f : it->width,
-                            dashed ? it->dash_on : 0.0f, dashed ? it->dash_off : 0.0f};
+                            dashed ? it->dash_on : 0.0f,
+                            dashed ? it->dash_off : 0.0f};
     color4(style.color, it->color);
     Rect box = {INFINITY, INFINITY, -INFINITY, -INFINITY};
     int q = polyline_quads(f, p, al, it->count, &style, &box);
@@ -261,12 +265,13 @@ static int polygon_points(GeomFrame *f, const Vec2 *p, int count)
     }
     int n = 0;
     for (int i = 0; i < count; i++) {
-        if (!finite2(p[i]) || (n > 0 && p[i].x == f->scratch[n - 1].x &&
-                               p[i].y == f->scratch[n - 1].y))
+        if (!finite2(p[i]) ||
+            (n > 0 && p[i].x == f->scratch[n - 1].x && p[i].y == f->scratch[n - 1].y))
             continue;
         f->scratch[n++] = p[i];
     }
-    while (n > 1 && f->scratch[n - 1].x == f->scratch[0].x && f->scratch[n - 1].y == f->scratch[0].y)
+    while (n > 1 && f->scratch[n - 1].x == f->scratch[0].x &&
+           f->scratch[n - 1].y == f->scratch[0].y)
         n--;
     return n;
 }
@@ -354,14 +359,19 @@ static int build_arrow(GeomFrame *f, const DrawList *dl, const DrawItem *it, int
     float hl = it->radius > 0.0f ? fminf(it->radius, len) : 0.0f;
     float hh = hl > 0.0f ? fmaxf(0.4f * hl, 1.5f * hw) : 0.0f;
     int dashed = it->dash_on > 0.0f && it->dash_off > 0.0f;
-    GeomShapeVert t = {{0, 0}, {0}, {dashed ? it->dash_on : 0, dashed ? it->dash_off : 0, 0, 0},
-                       {a.x, a.y, b.x, b.y}, {hw, hl, hh, fminf(w, 1.0f)}};
+    GeomShapeVert t = {{0, 0},
+                       {0},
+                       {dashed ? it->dash_on : 0, dashed ? it->dash_off : 0, 0, 0},
+                       {a.x, a.y, b.x, b.y},
+                       {hw, hl, hh, fminf(w, 1.0f)}};
     color4(t.color, it->color);
     Vec2 u = {(b.x - a.x) / len, (b.y - a.y) / len}, n = {-u.y, u.x};
     float back = hw + 1.0f, side = fmaxf(hw, hh) + 1.0f;
     Vec2 s0 = {a.x - u.x * back, a.y - u.y * back}, s1 = {b.x + u.x, b.y + u.y};
-    Vec2 c[4] = {{s0.x - n.x * side, s0.y - n.y * side}, {s1.x - n.x * side, s1.y - n.y * side},
-                 {s0.x + n.x * side, s0.y + n.y * side}, {s1.x + n.x * side, s1.y + n.y * side}};
+    Vec2 c[4] = {{s0.x - n.x * side, s0.y - n.y * side},
+                 {s1.x - n.x * side, s1.y - n.y * side},
+                 {s0.x + n.x * side, s0.y + n.y * side},
+                 {s1.x + n.x * side, s1.y + n.y * side}};
     if (push_shape_quad(f, c, &t) < 0 || !cmd_push(f, GEOM_ARROW, clip, 1, (Rect){0, 0, 0, 0}))
         return -ENOMEM;
     return 0;
@@ -394,7 +404,8 @@ static TextFrame text_frame(const DrawItem *it)
 
 static Vec2 frame_point(const TextFrame *fr, float lx, float ly)
 {
-    return (Vec2){fr->at.x + lx * fr->ex.x + ly * fr->ey.x, fr->at.y + lx * fr->ex.y + ly * fr->ey.y};
+    return (Vec2){fr->at.x + lx * fr->ex.x + ly * fr->ey.x,
+                  fr->at.y + lx * fr->ex.y + ly * fr->ey.y};
 }
 
 /* One glyph quad with its bitmap's top-left at label-frame point (lx, ly). */
@@ -451,8 +462,7 @@ static int text_glyphs(GeomFrame *f, const DrawItem *it, const TextLayout *lay, 
             return rc;
         if (g.w <= 0 || g.h <= 0)
             continue;
-        rc = push_glyph(f, &fr, &g, o.x + gp->x + (float)g.left, o.y + gp->y - (float)g.top,
-                        color);
+        rc = push_glyph(f, &fr, &g, o.x + gp->x + (float)g.left, o.y + gp->y - (float)g.top, color);
         if (rc < 0)
             return rc;
         (*n_quads)++;
@@ -493,22 +503,16 @@ static int build_item(GeomFrame *f, const DrawList *dl, const DrawItem *it, Font
     int clip = it->clip >= 0 && it->clip < dl->n_clips ? it->clip : -1;
     int pts_ok = it->first >= 0 && it->count >= 0 && it->first <= dl->n_pts - it->count;
     switch (it->kind) {
-    case DRAW_POLYLINE:
-        return pts_ok && it->count >= 2 ? build_polyline(f, dl, it, clip) : 0;
-    case DRAW_POLYGON:
-        return pts_ok && it->count >= 3 ? build_polygon(f, dl, it, clip) : 0;
-    case DRAW_ARROW:
-        return pts_ok && it->count >= 2 ? build_arrow(f, dl, it, clip) : 0;
-    case DRAW_DISC:
-        return build_disc(f, it, clip);
-    case DRAW_TEXT:
-        return build_text(f, dl, it, clip, font, atlas, err, errsz);
+    case DRAW_POLYLINE: return pts_ok && it->count >= 2 ? build_polyline(f, dl, it, clip) : 0;
+    case DRAW_POLYGON: return pts_ok && it->count >= 3 ? build_polygon(f, dl, it, clip) : 0;
+    case DRAW_ARROW: return pts_ok && it->count >= 2 ? build_arrow(f, dl, it, clip) : 0;
+    case DRAW_DISC: return build_disc(f, it, clip);
+    case DRAW_TEXT: return build_text(f, dl, it, clip, font, atlas, err, errsz);
     }
     return 0;
 }
 
-int geom_build(GeomFrame *f, const DrawList *dl, Font *font, Atlas *atlas, char *err,
-               size_t errsz)
+int geom_build(GeomFrame *f, const DrawList *dl, Font *font, Atlas *atlas, char *err, size_t errsz)
 {
     for (int s = 0; s < GEOM_NSTREAMS; s++)
         f->streams[s].size = 0;

@@ -28,12 +28,12 @@ typedef enum GeomStream { GEOM_S_STROKE, GEOM_S_SHAPE, GEOM_S_TEXT, GEOM_NSTREAM
 /* Stroke stream vertex: one segment, repeated for its 4 corners (the vertex shader tells them
  * apart by gl_VertexID & 3). */
 typedef struct GeomStrokeVert {
-    float p0[2], p1[2];   /* segment end points, px */
-    float alpha0, alpha1; /* per-point alpha multipliers at p0 and p1 */
-    float s0, s1;         /* arc length of the original polyline at p0 and p1, px */
-    float color[4];       /* straight alpha */
-    float half_width;     /* drawn half width, px, >= 0.5 */
-    float alpha_scale;    /* the width for lines under 1 px, else 1 */
+    float p0[2], p1[2];      /* segment end points, px */
+    float alpha0, alpha1;    /* per-point alpha multipliers at p0 and p1 */
+    float s0, s1;            /* arc length of the original polyline at p0 and p1, px */
+    float color[4];          /* straight alpha */
+    float half_width;        /* drawn half width, px, >= 0.5 */
+    float alpha_scale;       /* the width for lines under 1 px, else 1 */
     float dash_on, dash_off; /* px; 0 for solid lines */
 } GeomStrokeVert;
 
@@ -54,7 +54,7 @@ typedef struct GeomTextVert {
     float pos[2]; /* px */
     float uv[2];  /* atlas texels */
     float color[4];
-    float snap;   /* 1 when the quad is pixel-aligned */
+    float snap; /* 1 when the quad is pixel-aligned */
     float pad;
 } GeomTextVert;
 
@@ -63,9 +63,9 @@ typedef struct GeomTextVert {
  * go cannot change which polyline covers a pixel. */
 typedef struct GeomCmd {
     GeomProg prog;
-    int clip;         /* index into DrawList.clips, or -1 */
+    int clip; /* index into DrawList.clips, or -1 */
     int first_quad, n_quads;
-    Rect box;         /* polyline commands: union of their polylines' boxes, px */
+    Rect box; /* polyline commands: union of their polylines' boxes, px */
 } GeomCmd;
 
 /* A growable byte array. */
@@ -80,9 +80,9 @@ typedef struct GeomFrame {
     GeomBuf edges;                  /* polygon edges: 4 floats (nx, ny, c, 0) each */
     GeomCmd *cmds;
     int n_cmds, cap_cmds;
-    Vec2 *scratch;                  /* polygon points without repeats */
+    Vec2 *scratch; /* polygon points without repeats */
     int cap_scratch;
-    double *arc;                    /* polyline cumulative arc lengths */
+    double *arc; /* polyline cumulative arc lengths */
     int cap_arc;
 } GeomFrame;
 
@@ -100,8 +100,7 @@ GeomStream geom_stream_of(GeomProg p);
 /* Rebuild `f` for `dl`. Text uses `font` (NULL: text items are skipped) and packs glyphs into
  * `atlas`. Returns 0, or a negative code with a one-line message in err (-EINVAL bad label
  * markup, -ENOMEM, -ENOSPC atlas full). Buffers only grow, so steady frames do not allocate. */
-int geom_build(GeomFrame *f, const DrawList *dl, Font *font, Atlas *atlas, char *err,
-               size_t errsz);
+int geom_build(GeomFrame *f, const DrawList *dl, Font *font, Atlas *atlas, char *err, size_t errsz);
 
 /* Free all buffers and zero the struct. */
 void geom_free(GeomFrame *f);

@@ -35,8 +35,9 @@ static int egl_open_display(EGLDisplay *out, char *err, size_t errsz)
 {
     const char *cext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!has_word(cext, "EGL_MESA_platform_surfaceless")) {
-        snprintf(err, errsz, "egl: EGL_MESA_platform_surfaceless not supported (is Mesa's libEGL "
-                             "installed? libegl-mesa0)");
+        snprintf(err, errsz,
+                 "egl: EGL_MESA_platform_surfaceless not supported (is Mesa's libEGL "
+                 "installed? libegl-mesa0)");
         return -ENOTSUP;
     }
     PFNEGLGETPLATFORMDISPLAYEXTPROC get_display =
@@ -109,8 +110,13 @@ static EGLConfig egl_pick_config(EGLDisplay dpy)
 static int egl_create_context(GlCtx *c, char *err, size_t errsz)
 {
     static const EGLint attribs[] = {
-        EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE,
+        EGL_CONTEXT_MAJOR_VERSION,
+        3,
+        EGL_CONTEXT_MINOR_VERSION,
+        3,
+        EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+        EGL_NONE,
     };
     if (!eglBindAPI(EGL_OPENGL_API)) {
         snprintf(err, errsz, "egl: eglBindAPI(EGL_OPENGL_API) failed");

@@ -41,9 +41,21 @@ static int osm_create(GlCtx **out, char *err, size_t errsz)
 {
     /* a core 3.3 context; depth and stencil live in the renderer's FBO, not here */
     static const int attribs[] = {
-        OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-        OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-        OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0,
+        OSMESA_FORMAT,
+        OSMESA_RGBA,
+        OSMESA_DEPTH_BITS,
+        0,
+        OSMESA_STENCIL_BITS,
+        0,
+        OSMESA_ACCUM_BITS,
+        0,
+        OSMESA_PROFILE,
+        OSMESA_CORE_PROFILE,
+        OSMESA_CONTEXT_MAJOR_VERSION,
+        3,
+        OSMESA_CONTEXT_MINOR_VERSION,
+        3,
+        0,
     };
     *out = NULL;
     GlCtx *c = calloc(1, sizeof *c);

@@ -10,11 +10,11 @@ int glfuncs_load(GlFuncs *gl, const GlCtxBackend *backend, GlCtx *ctx, char *err
 {
     memset(gl, 0, sizeof *gl);
     /* one lookup per entry point; stop at the first the driver does not have */
-#define GLFUNCS_LOAD(T, fn)                                                                    \
-    gl->fn = (PFNGL##T##PROC)backend->get_proc_address(ctx, "gl" #fn);                         \
-    if (!gl->fn) {                                                                             \
-        snprintf(err, errsz, "%s: GL entry point gl%s not found", backend->name, #fn);         \
-        return -ENOSYS;                                                                        \
+#define GLFUNCS_LOAD(T, fn)                                                                        \
+    gl->fn = (PFNGL##T##PROC)backend->get_proc_address(ctx, "gl" #fn);                             \
+    if (!gl->fn) {                                                                                 \
+        snprintf(err, errsz, "%s: GL entry point gl%s not found", backend->name, #fn);             \
+        return -ENOSYS;                                                                            \
     }
     GLFUNCS_LIST(GLFUNCS_LOAD)
 #undef GLFUNCS_LOAD

@@ -48,21 +48,21 @@ struct Renderer {
     GLuint vao[GEOM_NSTREAMS], vbo[GEOM_NSTREAMS];
     size_t vbo_cap[GEOM_NSTREAMS]; /* bytes allocated in each VBO */
     GLuint ibo;
-    int ibo_quads;                 /* quads the index buffer covers */
+    int ibo_quads; /* quads the index buffer covers */
     uint32_t *indices;
     GLuint edge_buf, edge_tex;
     size_t edge_cap;
     GLuint atlas_tex;
     GLuint fbo, rb_color, rb_depth;
     int fb_w, fb_h;
-    uint8_t *readback;             /* bottom-up rows from glReadPixels */
-    uint8_t *unpremul;             /* [alpha][premultiplied value] -> straight value, 64 KiB */
+    uint8_t *readback; /* bottom-up rows from glReadPixels */
+    uint8_t *unpremul; /* [alpha][premultiplied value] -> straight value, 64 KiB */
     size_t readback_cap;
     GeomFrame frame;
     Atlas atlas;
-    int band, stencil_ref;         /* polyline pass counters since the last depth clear */
-    int clip;                      /* current scissor: clip index, -1 none, -2 unknown */
-    int alpha_path;                /* this frame's polylines use the alpha path (opaque bg) */
+    int band, stencil_ref; /* polyline pass counters since the last depth clear */
+    int clip;              /* current scissor: clip index, -1 none, -2 unknown */
+    int alpha_path;        /* this frame's polylines use the alpha path (opaque bg) */
 };
 
 /* The program variants: body file, name, #define block. */
@@ -85,30 +85,21 @@ static const AttribDesc k_attribs[GEOM_NSTREAMS][6] = {
     [GEOM_S_SHAPE] = {{0, 2, 0}, {1, 4, 8}, {2, 4, 24}, {3, 4, 40}, {4, 4, 56}, {-1, 0, 0}},
     [GEOM_S_TEXT] = {{0, 2, 0}, {1, 2, 8}, {2, 4, 16}, {3, 1, 32}, {-1, 0, 0}},
 };
-static const int k_strides[GEOM_NSTREAMS] = {
-    sizeof(GeomStrokeVert), sizeof(GeomShapeVert), sizeof(GeomTextVert)};
+static const int k_strides[GEOM_NSTREAMS] = {sizeof(GeomStrokeVert), sizeof(GeomShapeVert),
+                                             sizeof(GeomTextVert)};
 
 const char *renderer_strerror(int code)
 {
     switch (code) {
-    case 0:
-        return "success";
-    case -EINVAL:
-        return "invalid argument, draw list or shader";
-    case -ENOMEM:
-        return "out of memory";
-    case -ENOTSUP:
-        return "backend or GL version not supported";
-    case -ENOENT:
-        return "shader file not found";
-    case -ENOSPC:
-        return "glyph atlas full";
-    case -ENOSYS:
-        return "GL entry point missing";
-    case -EIO:
-        return "GL or context error";
-    default:
-        return "unknown renderer error";
+    case 0: return "success";
+    case -EINVAL: return "invalid argument, draw list or shader";
+    case -ENOMEM: return "out of memory";
+    case -ENOTSUP: return "backend or GL version not supported";
+    case -ENOENT: return "shader file not found";
+    case -ENOSPC: return "glyph atlas full";
+    case -ENOSYS: return "GL entry point missing";
+    case -EIO: return "GL or context error";
+    default: return "unknown renderer error";
     }
 }
 
@@ -310,8 +301,8 @@ static int ensure_fbo(Renderer *r, int w, int h)
     GLint max = 0;
     gl->GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max);
     if (w > max || h > max) {
-        snprintf(r->err, sizeof r->err, "render: %dx%d exceeds GL_MAX_RENDERBUFFER_SIZE %d", w,
-                 h, (int)max);
+        snprintf(r->err, sizeof r->err, "render: %dx%d exceeds GL_MAX_RENDERBUFFER_SIZE %d", w, h,
+                 (int)max);
         return -EINVAL;
     }
     if (!r->fbo) {
@@ -324,8 +315,7 @@ static int ensure_fbo(Renderer *r, int w, int h)
     gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
     gl->BindRenderbuffer(GL_RENDERBUFFER, r->rb_depth);
     gl->RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
-    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                r->rb_color);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color);
     gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                 r->rb_depth);
     GLenum st = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -450,8 +440,7 @@ static void set_clip(Renderer *r, const DrawList *dl, int clip)
     int y0 = pixel_edge(c->y0, dl->height), y1 = pixel_edge(c->y1, dl->height);
     gl->Enable(GL_SCISSOR_TEST);
     /* GL's y runs up from the bottom row */
-    gl->Scissor(x0, dl->height - (y1 > y0 ? y1 : y0), x1 > x0 ? x1 - x0 : 0,
-                y1 > y0 ? y1 - y0 : 0);
+    gl->Scissor(x0, dl->height - (y1 > y0 ? y1 : y0), x1 > x0 ? x1 - x0 : 0, y1 > y0 ? y1 - y0 : 0);
 }
 
 /* Clear depth and/or stencil over the whole framebuffer, whatever the scissor. */
@@ -650,10 +639,12 @@ static int read_back(Renderer *r, Image *out, int premultiplied)
 
 static int check_args(Renderer *r, const DrawList *dl, const Image *out)
 {
-    if (!dl || !out || !out->rgba || dl->width <= 0 || dl->height <= 0 ||
-        out->width != dl->width || out->height != dl->height || out->stride < 4 * out->width) {
-        snprintf(r->err, sizeof r->err, "render: image must be allocated at the draw list's "
-                                        "size (%dx%d)", dl ? dl->width : 0, dl ? dl->height : 0);
+    if (!dl || !out || !out->rgba || dl->width <= 0 || dl->height <= 0 || out->width != dl->width ||
+        out->height != dl->height || out->stride < 4 * out->width) {
+        snprintf(r->err, sizeof r->err,
+                 "render: image must be allocated at the draw list's "
+                 "size (%dx%d)",
+                 dl ? dl->width : 0, dl ? dl->height : 0);
         return -EINVAL;
     }
     if (dl->oom) {

@@ -63,8 +63,7 @@ static void log_to_err(const char *prefix, const char *log, char *err, size_t er
 
 /* Compile one stage from the header and the body with the stage's define block. */
 static int compile_stage(const GlFuncs *gl, GLenum stage, const ShaderDesc *desc,
-                         const char *header, const char *body, GLuint *out, char *err,
-                         size_t errsz)
+                         const char *header, const char *body, GLuint *out, char *err, size_t errsz)
 {
     const char *stage_name = stage == GL_VERTEX_SHADER ? "vertex" : "fragment";
     const char *srcs[6] = {
@@ -117,8 +116,7 @@ static int link_program(const GlFuncs *gl, const ShaderDesc *desc, GLuint vs, GL
     if (!ok) {
         char log[4096] = "", prefix[256];
         gl->GetProgramInfoLog(p, sizeof log, NULL, log);
-        snprintf(prefix, sizeof prefix, "shader %s (%s): link failed", desc->file,
-                 desc->variant);
+        snprintf(prefix, sizeof prefix, "shader %s (%s): link failed", desc->file, desc->variant);
         log_to_err(prefix, log, err, errsz);
         gl->DeleteProgram(p);
         return -EINVAL;

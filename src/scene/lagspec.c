@@ -5,7 +5,7 @@
 
 #include <errno.h>
 
-_Static_assert(VALUES_ITEM_MAX == sizeof ((LagSpecText *)0)->constraints[0],
+_Static_assert(VALUES_ITEM_MAX == sizeof((LagSpecText *)0)->constraints[0],
                "a constraint holds one list item");
 #include <stdio.h>
 #include <string.h>
@@ -26,8 +26,9 @@ static int read_coords(IniFile *f, IniEntry *e, LagrangeSpec *sp, LagSpecText *t
         return fail(f, e, "expected 1 to 8 comma-separated coordinate names", err, errsz);
     for (int i = 0; i < n; i++) {
         size_t len = strlen(items[i]);
-        if (len == 0 || len > 30 || strspn(items[i], "abcdefghijklmnopqrstuvwxyz"
-                                                     "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != len)
+        if (len == 0 || len > 30 ||
+            strspn(items[i], "abcdefghijklmnopqrstuvwxyz"
+                             "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") != len)
             return fail(f, e, "a coordinate name is letters, digits and _", err, errsz);
         snprintf(tx->coords[i], sizeof tx->coords[i], "%s", items[i]);
         sp->coords[i] = tx->coords[i];
@@ -36,8 +37,8 @@ static int read_coords(IniFile *f, IniEntry *e, LagrangeSpec *sp, LagSpecText *t
     return 0;
 }
 
-static int read_constraints(IniFile *f, IniEntry *e, LagrangeSpec *sp, LagSpecText *tx,
-                            char *err, size_t errsz)
+static int read_constraints(IniFile *f, IniEntry *e, LagrangeSpec *sp, LagSpecText *tx, char *err,
+                            size_t errsz)
 {
     char items[LAGRANGE_MAX_CONSTRAINTS + 1][VALUES_ITEM_MAX];
     int n = values_split(e->value, items, LAGRANGE_MAX_CONSTRAINTS);
@@ -80,12 +81,20 @@ int lagspec_from_ini(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, s
         if (e->section != sec || e == c)
             continue;
         e->used = 1;
-        if (!strcmp(e->key, "L")) sp->L = e->value;
-        else if (!strcmp(e->key, "T")) sp->T = e->value;
-        else if (!strcmp(e->key, "V")) sp->V = e->value;
-        else if (!strcmp(e->key, "constraints")) rc = read_constraints(f, e, sp, tx, err, errsz);
-        else if (!strncmp(e->key, "Q_", 2)) rc = read_force(f, e, sp, err, errsz);
-        else { e->used = 0; rc = fail(f, e, "unknown key (coords, L, T, V, Q_<coord>, constraints)", err, errsz); }
+        if (!strcmp(e->key, "L"))
+            sp->L = e->value;
+        else if (!strcmp(e->key, "T"))
+            sp->T = e->value;
+        else if (!strcmp(e->key, "V"))
+            sp->V = e->value;
+        else if (!strcmp(e->key, "constraints"))
+            rc = read_constraints(f, e, sp, tx, err, errsz);
+        else if (!strncmp(e->key, "Q_", 2))
+            rc = read_force(f, e, sp, err, errsz);
+        else {
+            e->used = 0;
+            rc = fail(f, e, "unknown key (coords, L, T, V, Q_<coord>, constraints)", err, errsz);
+        }
     }
     if (!rc && !sp->L && !sp->T) {
         snprintf(err, errsz, "%s:%d: [lagrangian] needs L, or T and V", f->path,

@@ -157,8 +157,10 @@ static int load_scene_section(Loader *L)
     s->background = (Color){1, 1, 1, 1};
     double fs = 16;
     int rc = opt_text(L, sec, "title", s->title, sizeof s->title);
-    if (!rc) rc = opt_color(L, sec, "background", &s->background);
-    if (!rc) rc = opt_num(L, sec, "font_size", &fs);
+    if (!rc)
+        rc = opt_color(L, sec, "background", &s->background);
+    if (!rc)
+        rc = opt_num(L, sec, "font_size", &fs);
     if (!rc && (e = take(L, sec, "font_size")) && (fs < 4 || fs > 200))
         return fail(L, e, "font size %g px is out of range [4, 200]", fs);
     s->font_size = (float)fs;
@@ -295,8 +297,10 @@ static int load_params(Loader *L)
             return fail(L, p, "'%s' is not a valid name", p->key);
         int lag_param = lagsys_model(L->s->sys) && system_param_index(L->s->sys, p->key) >= 0;
         if (!lag_param && reserved_name(L->s->sys, p->key))
-            return fail(L, p, "'%s' is a system parameter, a state or derived variable (or one "
-                              "with _0) or a built-in name: choose another name", p->key);
+            return fail(L, p,
+                        "'%s' is a system parameter, a state or derived variable (or one "
+                        "with _0) or a built-in name: choose another name",
+                        p->key);
         int rc = define_entry(L, p);
         if (rc < 0)
             return rc;
@@ -380,14 +384,21 @@ static int load_integrator(Loader *L)
     s->sim.method = s->method;
     double rtol = 0, atol = 0, dt = 0, max_step = 0;
     int rc = opt_num(L, sec, "rtol", &rtol);
-    if (!rc) rc = opt_num(L, sec, "atol", &atol);
-    if (!rc) rc = opt_num(L, sec, "dt", &dt);
-    if (!rc) rc = opt_num(L, sec, "max_step", &max_step);
+    if (!rc)
+        rc = opt_num(L, sec, "atol", &atol);
+    if (!rc)
+        rc = opt_num(L, sec, "dt", &dt);
+    if (!rc)
+        rc = opt_num(L, sec, "max_step", &max_step);
     if (rc)
         return rc;
     if (rtol < 0 || atol < 0 || dt < 0 || max_step < 0)
-        return fail(L, take(L, sec, rtol < 0 ? "rtol" : atol < 0 ? "atol" : dt < 0 ? "dt"
-                                                                                   : "max_step"),
+        return fail(L,
+                    take(L, sec,
+                         rtol < 0   ? "rtol"
+                         : atol < 0 ? "atol"
+                         : dt < 0   ? "dt"
+                                    : "max_step"),
                     "must not be negative");
     if (strcmp(s->method, "dp45") && dt == 0) {
         snprintf(L->err, L->errsz, "%s: [integrator] method %s needs a fixed step 'dt'",
@@ -402,8 +413,8 @@ static int load_time(Loader *L)
 {
     Scene *s = L->s;
     int sec = ini_find_section(&L->ini, "time");
-    IniEntry *e1 = take(L, sec, "t1"), *es = take(L, sec, "speed"),
-             *ed = take(L, sec, "duration"), *e;
+    IniEntry *e1 = take(L, sec, "t1"), *es = take(L, sec, "speed"), *ed = take(L, sec, "duration"),
+             *e;
     if (!e1) {
         snprintf(L->err, L->errsz, "%s: [time] needs 't1', the end of the simulated span",
                  L->ini.path);
@@ -412,9 +423,12 @@ static int load_time(Loader *L)
     double fps = 30, samples = 2000;
     s->t0 = 0;
     int rc = opt_num(L, sec, "t0", &s->t0);
-    if (!rc) rc = eval_entry(L, e1, &s->t1);
-    if (!rc) rc = opt_num(L, sec, "fps", &fps);
-    if (!rc) rc = opt_num(L, sec, "samples", &samples);
+    if (!rc)
+        rc = eval_entry(L, e1, &s->t1);
+    if (!rc)
+        rc = opt_num(L, sec, "fps", &fps);
+    if (!rc)
+        rc = opt_num(L, sec, "samples", &samples);
     if (rc)
         return rc;
     if (!(s->t1 > s->t0))
@@ -463,11 +477,16 @@ static int load_style(Loader *L, int sec, SceneStyle *st)
                     e->value);
     else if (e)
         st->cycle = 0;
-    if (!rc) rc = opt_num(L, sec, "width", &width);
-    if (!rc) rc = opt_num(L, sec, "opacity", &alpha);
-    if (!rc) rc = opt_numbers(L, sec, "dash", dash, 2, &has_dash);
-    if (!rc) rc = opt_bool(L, sec, "marker", &st->marker);
-    if (!rc) rc = opt_bool(L, sec, "mark_events", &st->mark_events);
+    if (!rc)
+        rc = opt_num(L, sec, "width", &width);
+    if (!rc)
+        rc = opt_num(L, sec, "opacity", &alpha);
+    if (!rc)
+        rc = opt_numbers(L, sec, "dash", dash, 2, &has_dash);
+    if (!rc)
+        rc = opt_bool(L, sec, "marker", &st->marker);
+    if (!rc)
+        rc = opt_bool(L, sec, "mark_events", &st->mark_events);
     if (rc)
         return rc;
     if ((e = take(L, sec, "width")) && (width <= 0 || width > 50))
@@ -481,8 +500,8 @@ static int load_style(Loader *L, int sec, SceneStyle *st)
     return 0;
 }
 
-static const char *const family_keys[] = {"color", "width", "opacity", "dash", "marker",
-                                          "mark_events", "label", "legend", NULL};
+static const char *const family_keys[] = {"color",       "width", "opacity", "dash", "marker",
+                                          "mark_events", "label", "legend",  NULL};
 
 static int is_family_key(const char *k)
 {
@@ -524,8 +543,10 @@ static int family_size(Loader *L, int sec)
             return fail(L, e, "unknown key '%s' (a family varies parameters or initial values)",
                         e->key);
         if (!scope_has(L->s->scope, e->key) && system_state_index(L->s->sys, e->key) < 0)
-            return fail(L, e, "unknown name '%s': not a parameter of '%s', a [params] name or "
-                              "a state variable", e->key, L->s->sys->name);
+            return fail(L, e,
+                        "unknown name '%s': not a parameter of '%s', a [params] name or "
+                        "a state variable",
+                        e->key, L->s->sys->name);
         char items[MAX_LIST][VALUES_ITEM_MAX];
         int k = values_split(e->value, items, MAX_LIST);
         if (k < 0)
@@ -604,13 +625,17 @@ static int add_member(Loader *L, int fam, int index, int sec, const char *label_
     if (!m->scope || !m->params || !m->y0)
         return -ENOMEM;
     int rc = sec >= 0 ? apply_family_values(L, sec, index, m->scope) : 0;
-    if (!rc) rc = member_params(L, m);
-    if (!rc) rc = member_state(L, m);
-    if (!rc) rc = scene_format(m->scope, label_tmpl, L->ini.path, m->label, sizeof m->label,
-                               L->err, L->errsz);
+    if (!rc)
+        rc = member_params(L, m);
+    if (!rc)
+        rc = member_state(L, m);
+    if (!rc)
+        rc = scene_format(m->scope, label_tmpl, L->ini.path, m->label, sizeof m->label, L->err,
+                          L->errsz);
     const SceneFamily *f = &s->families[fam];
-    m->color = f->n_colors ? f->colors[index]
-               : f->style.cycle ? values_palette(s->n_members - 1) : f->style.color;
+    m->color = f->n_colors      ? f->colors[index]
+               : f->style.cycle ? values_palette(s->n_members - 1)
+                                : f->style.color;
     return rc;
 }
 
@@ -626,8 +651,7 @@ static int load_family_colors(Loader *L, int sec, SceneFamily *f)
         return fail(L, e, "too many colours");
     for (int i = 0; i < n; i++)
         if (values_color(items[i], &f->colors[i]) < 0)
-            return fail(L, e, "unknown colour '%s' (a palette name, C0..C7 or #rrggbb)",
-                        items[i]);
+            return fail(L, e, "unknown colour '%s' (a palette name, C0..C7 or #rrggbb)", items[i]);
     f->n_colors = n;
     return 0;
 }
@@ -646,16 +670,20 @@ static int load_families(Loader *L)
         }
         SceneFamily *f = &s->families[s->n_families++];
         snprintf(f->name, sizeof f->name, "%s", sub_name(name));
-        f->style = (SceneStyle){.color = values_palette(s->n_families - 1), .width = 2,
-                                .alpha = 1};
+        f->style = (SceneStyle){.color = values_palette(s->n_families - 1), .width = 2, .alpha = 1};
         int rc = load_style(L, sec, &f->style);
-        if (!rc) rc = load_family_colors(L, sec, f);
-        if (!rc) rc = opt_text(L, sec, "label", f->label, sizeof f->label);
+        if (!rc)
+            rc = load_family_colors(L, sec, f);
+        if (!rc)
+            rc = opt_text(L, sec, "label", f->label, sizeof f->label);
         IniEntry *e = take(L, sec, "legend");
         if (!rc && e) {
-            if (!strcmp(e->value, "once")) f->legend_once = 1;
-            else if (!strcmp(e->value, "each")) f->legend_once = 0;
-            else return fail(L, e, "expected once or each, not '%s'", e->value);
+            if (!strcmp(e->value, "once"))
+                f->legend_once = 1;
+            else if (!strcmp(e->value, "each"))
+                f->legend_once = 0;
+            else
+                return fail(L, e, "expected once or each, not '%s'", e->value);
         }
         int n = rc ? rc : family_size(L, sec);
         if (n < 0)
@@ -670,8 +698,7 @@ static int load_families(Loader *L)
     if (s->n_families == 0) {
         SceneFamily *f = &s->families[s->n_families++];
         strcpy(f->name, "run");
-        f->style = (SceneStyle){.color = values_palette(0), .width = 2, .alpha = 1,
-                                .marker = 1};
+        f->style = (SceneStyle){.color = values_palette(0), .width = 2, .alpha = 1, .marker = 1};
         f->n_members = 1;
         return add_member(L, 0, 0, -1, "");
     }
@@ -770,8 +797,8 @@ static int var_name_of(const SystemClass *sys, int idx, char *buf, size_t n)
 {
     if (idx < 0)
         return -1;
-    const char *name = idx < sys->n_state ? sys->state[idx].name
-                                          : sys->derived_vars[idx - sys->n_state].name;
+    const char *name =
+        idx < sys->n_state ? sys->state[idx].name : sys->derived_vars[idx - sys->n_state].name;
     snprintf(buf, n, "%s", name);
     return 0;
 }
@@ -784,7 +811,8 @@ static int load_panel_axes(Loader *L, int sec, ScenePanel *p)
     var_name_of(sys, hx, p->x, sizeof p->x);
     var_name_of(sys, hy, p->y, sizeof p->y);
     int rc = opt_var_expr(L, sec, "x", p->x, sizeof p->x);
-    if (!rc) rc = opt_var_expr(L, sec, "y", p->y, sizeof p->y);
+    if (!rc)
+        rc = opt_var_expr(L, sec, "y", p->y, sizeof p->y);
     if (rc)
         return rc;
     if (!p->x[0] || !p->y[0]) {
@@ -793,9 +821,12 @@ static int load_panel_axes(Loader *L, int sec, ScenePanel *p)
         return -EINVAL;
     }
     rc = opt_numbers(L, sec, "xlim", p->xlim, 2, &p->has_xlim);
-    if (!rc) rc = opt_numbers(L, sec, "ylim", p->ylim, 2, &p->has_ylim);
-    if (!rc) rc = opt_numbers(L, sec, "xwrap", p->xwrap, 2, &p->has_xwrap);
-    if (!rc) rc = opt_numbers(L, sec, "ywrap", p->ywrap, 2, &p->has_ywrap);
+    if (!rc)
+        rc = opt_numbers(L, sec, "ylim", p->ylim, 2, &p->has_ylim);
+    if (!rc)
+        rc = opt_numbers(L, sec, "xwrap", p->xwrap, 2, &p->has_xwrap);
+    if (!rc)
+        rc = opt_numbers(L, sec, "ywrap", p->ywrap, 2, &p->has_ywrap);
     if (rc)
         return rc;
     if (p->has_ywrap && !(p->ywrap[1] > p->ywrap[0]))
@@ -825,36 +856,50 @@ static int load_panel(Loader *L, int sec)
     if (!e || (strcmp(e->value, "world") && strcmp(e->value, "plot"))) {
         if (e)
             return fail(L, e, "expected world or plot, not '%s'", e->value);
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'kind = world' or 'kind = plot'",
-                 L->ini.path, L->ini.sections[sec].line, L->ini.sections[sec].name);
+        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'kind = world' or 'kind = plot'", L->ini.path,
+                 L->ini.sections[sec].line, L->ini.sections[sec].name);
         return -EINVAL;
     }
     p->kind = strcmp(e->value, "world") ? PANEL_PLOT : PANEL_WORLD;
     double rect[4] = {0, 0, 1, 1}, trail = 0, body = 7;
     int has_rect, rc = opt_numbers(L, sec, "rect", rect, 4, &has_rect);
-    if (!rc && has_rect && !(rect[0] >= 0 && rect[1] >= 0 && rect[2] <= 1 && rect[3] <= 1 &&
-                             rect[2] > rect[0] && rect[3] > rect[1]))
-        return fail(L, take(L, sec, "rect"), "expected x0, y0, x1, y1 with 0 <= x0 < x1 <= 1 "
-                                             "and 0 <= y0 < y1 <= 1");
+    if (!rc && has_rect &&
+        !(rect[0] >= 0 && rect[1] >= 0 && rect[2] <= 1 && rect[3] <= 1 && rect[2] > rect[0] &&
+          rect[3] > rect[1]))
+        return fail(L, take(L, sec, "rect"),
+                    "expected x0, y0, x1, y1 with 0 <= x0 < x1 <= 1 "
+                    "and 0 <= y0 < y1 <= 1");
     for (int i = 0; i < 4; i++)
         p->rect[i] = (float)rect[i];
     p->legend = 0;
     p->show_path = 1;
     p->trace = 1;
-    if (!rc) rc = opt_text(L, sec, "title", p->title, sizeof p->title);
-    if (!rc) rc = opt_text(L, sec, "xlabel", p->xlabel, sizeof p->xlabel);
-    if (!rc) rc = opt_text(L, sec, "ylabel", p->ylabel, sizeof p->ylabel);
-    if (!rc) rc = opt_bool(L, sec, "grid", &p->grid);
-    if (!rc) rc = opt_bool(L, sec, "path", &p->show_path);
-    if (!rc) rc = opt_bool(L, sec, "trace", &p->trace);
-    if (!rc) rc = opt_num(L, sec, "trail", &trail);
-    if (!rc) rc = opt_num(L, sec, "body_radius", &body);
-    if (!rc) rc = opt_num(L, sec, "scalebar", &p->scalebar);
-    if (!rc) rc = opt_text(L, sec, "scalebar_label", p->scalebar_label, sizeof p->scalebar_label);
+    if (!rc)
+        rc = opt_text(L, sec, "title", p->title, sizeof p->title);
+    if (!rc)
+        rc = opt_text(L, sec, "xlabel", p->xlabel, sizeof p->xlabel);
+    if (!rc)
+        rc = opt_text(L, sec, "ylabel", p->ylabel, sizeof p->ylabel);
+    if (!rc)
+        rc = opt_bool(L, sec, "grid", &p->grid);
+    if (!rc)
+        rc = opt_bool(L, sec, "path", &p->show_path);
+    if (!rc)
+        rc = opt_bool(L, sec, "trace", &p->trace);
+    if (!rc)
+        rc = opt_num(L, sec, "trail", &trail);
+    if (!rc)
+        rc = opt_num(L, sec, "body_radius", &body);
+    if (!rc)
+        rc = opt_num(L, sec, "scalebar", &p->scalebar);
+    if (!rc)
+        rc = opt_text(L, sec, "scalebar_label", p->scalebar_label, sizeof p->scalebar_label);
     if (!rc && p->scalebar < 0)
         return fail(L, take(L, sec, "scalebar"), "scalebar must not be negative");
-    if (!rc) rc = load_panel_axes(L, sec, p);
-    if (!rc) rc = panel_families(L, sec, p);
+    if (!rc)
+        rc = load_panel_axes(L, sec, p);
+    if (!rc)
+        rc = panel_families(L, sec, p);
     if (rc)
         return rc;
     if ((e = take(L, sec, "trail")) && trail < 0)
@@ -919,17 +964,23 @@ static int load_overlay(Loader *L, int sec, SceneOverlay *o)
     strcpy(o->param, "s");
     double samples = o->samples;
     int has_range, rc = panel_ref(L, sec, &o->panel);
-    if (!rc) rc = opt_text(L, sec, "param", o->param, sizeof o->param);
-    if (!rc) rc = opt_numbers(L, sec, "range", o->range, 2, &has_range);
-    if (!rc) rc = opt_num(L, sec, "samples", &samples);
-    if (!rc) rc = opt_text(L, sec, "label", o->label, sizeof o->label);
-    if (!rc) rc = opt_bool(L, sec, "above", &o->above);
-    if (!rc) rc = load_style(L, sec, &o->style);
+    if (!rc)
+        rc = opt_text(L, sec, "param", o->param, sizeof o->param);
+    if (!rc)
+        rc = opt_numbers(L, sec, "range", o->range, 2, &has_range);
+    if (!rc)
+        rc = opt_num(L, sec, "samples", &samples);
+    if (!rc)
+        rc = opt_text(L, sec, "label", o->label, sizeof o->label);
+    if (!rc)
+        rc = opt_bool(L, sec, "above", &o->above);
+    if (!rc)
+        rc = load_style(L, sec, &o->style);
     if (rc)
         return rc;
     if (!has_range || !(o->range[1] > o->range[0])) {
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'range = lo, hi' with hi > lo",
-                 L->ini.path, L->ini.sections[sec].line, L->ini.sections[sec].name);
+        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'range = lo, hi' with hi > lo", L->ini.path,
+                 L->ini.sections[sec].line, L->ini.sections[sec].name);
         return -EINVAL;
     }
     if (samples < 2 || samples > 1e5)
@@ -940,12 +991,13 @@ static int load_overlay(Loader *L, int sec, SceneOverlay *o)
     scope_define_value(L->s->scope, o->param, zero, "overlay parameter");
     IniEntry *ex = take(L, sec, "x"), *ey = take(L, sec, "y");
     if (!ex || !ey) {
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'x' and 'y' expressions of '%s'",
-                 L->ini.path, L->ini.sections[sec].line, L->ini.sections[sec].name, o->param);
+        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'x' and 'y' expressions of '%s'", L->ini.path,
+                 L->ini.sections[sec].line, L->ini.sections[sec].name, o->param);
         return -EINVAL;
     }
     rc = var_expr(L, ex, o->x, sizeof o->x);
-    if (!rc) rc = var_expr(L, ey, o->y, sizeof o->y);
+    if (!rc)
+        rc = var_expr(L, ey, o->y, sizeof o->y);
     return rc;
 }
 
@@ -956,9 +1008,12 @@ static int load_label(Loader *L, int sec, SceneLabel *lb)
     lb->anchor = ANCHOR_LEFT | ANCHOR_TOP;
     lb->color = (Color){0.1f, 0.1f, 0.1f, 1};
     int has_at, rc = panel_ref(L, sec, &lb->panel);
-    if (!rc) rc = opt_numbers(L, sec, "at", at, 2, &has_at);
-    if (!rc) rc = opt_num(L, sec, "size", &size);
-    if (!rc) rc = opt_color(L, sec, "color", &lb->color);
+    if (!rc)
+        rc = opt_numbers(L, sec, "at", at, 2, &has_at);
+    if (!rc)
+        rc = opt_num(L, sec, "size", &size);
+    if (!rc)
+        rc = opt_color(L, sec, "color", &lb->color);
     if (rc)
         return rc;
     IniEntry *e = take(L, sec, "anchor");
@@ -977,8 +1032,8 @@ static int load_label(Loader *L, int sec, SceneLabel *lb)
                         L->errsz);
 }
 
-static const char *const shape_kinds[] = {"polygon", "line",  "rod",  "spring", "arrow",
-                                          "plane",   "disc",  "box",  "pivot",  NULL};
+static const char *const shape_kinds[] = {"polygon", "line", "rod", "spring", "arrow",
+                                          "plane",   "disc", "box", "pivot",  NULL};
 
 /* "x1, y1; x2, y2; ...": `want` points (0 = 2 to 8), each expression checked, into sh->expr. */
 static int shape_points(Loader *L, IniEntry *e, SceneShape *sh, int want)
@@ -1013,8 +1068,8 @@ static int shape_geometry(Loader *L, int sec, SceneShape *sh)
     const char *need = k == SHAPE_POLYGON ? "points" : k >= SHAPE_DISC ? "at" : "from";
     IniEntry *e = take(L, sec, need);
     if (!e) {
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs '%s'", L->ini.path,
-                 L->ini.sections[sec].line, L->ini.sections[sec].name, need);
+        snprintf(L->err, L->errsz, "%s:%d: [%s] needs '%s'", L->ini.path, L->ini.sections[sec].line,
+                 L->ini.sections[sec].name, need);
         return -EINVAL;
     }
     rc = shape_points(L, e, sh, k == SHAPE_POLYGON ? 0 : 1);
@@ -1030,13 +1085,16 @@ static int shape_geometry(Loader *L, int sec, SceneShape *sh)
         if (values_split(r->value, wh, 2) != 2)
             return fail(L, r, "expected width, height");
         rc = var_text(L, r, wh[0], sh->size[0], sizeof sh->size[0]);
-        if (!rc) rc = var_text(L, r, wh[1], sh->size[1], sizeof sh->size[1]);
+        if (!rc)
+            rc = var_text(L, r, wh[1], sh->size[1], sizeof sh->size[1]);
     } else if (!rc && r) {
         rc = var_text(L, r, r->value, sh->size[0], sizeof sh->size[0]);
     } else if (!rc && (k == SHAPE_DISC || k == SHAPE_BOX)) {
-        return fail(L, e, "a %s also needs '%s'", shape_kinds[k], k == SHAPE_BOX ? "size" : "radius");
+        return fail(L, e, "a %s also needs '%s'", shape_kinds[k],
+                    k == SHAPE_BOX ? "size" : "radius");
     }
-    if (!rc) rc = opt_var_expr(L, sec, "angle", sh->angle, sizeof sh->angle);
+    if (!rc)
+        rc = opt_var_expr(L, sec, "angle", sh->angle, sizeof sh->angle);
     return rc;
 }
 
@@ -1050,8 +1108,10 @@ static int load_shape(Loader *L, int sec, SceneShape *sh)
             sh->kind = i;
     if ((int)sh->kind < 0) {
         if (e)
-            return fail(L, e, "expected polygon, line, rod, spring, arrow, plane, disc, box or "
-                              "pivot, not '%s'", e->value);
+            return fail(L, e,
+                        "expected polygon, line, rod, spring, arrow, plane, disc, box or "
+                        "pivot, not '%s'",
+                        e->value);
         snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'kind'", L->ini.path,
                  L->ini.sections[sec].line, L->ini.sections[sec].name);
         return -EINVAL;
@@ -1061,11 +1121,16 @@ static int load_shape(Loader *L, int sec, SceneShape *sh)
     sh->fill = sh->kind == SHAPE_POLYGON ? (Color){0.88f, 0.88f, 0.88f, 1}
                                          : (Color){0.55f, 0.72f, 0.86f, 1};
     int rc = panel_ref(L, sec, &sh->panel);
-    if (!rc) rc = shape_geometry(L, sec, sh);
-    if (!rc) rc = opt_num(L, sec, "width", &width);
-    if (!rc) rc = opt_num(L, sec, "coils", &coils);
-    if (!rc) rc = opt_color(L, sec, "color", &sh->color);
-    if (!rc) rc = opt_color(L, sec, "fill", &sh->fill);
+    if (!rc)
+        rc = shape_geometry(L, sec, sh);
+    if (!rc)
+        rc = opt_num(L, sec, "width", &width);
+    if (!rc)
+        rc = opt_num(L, sec, "coils", &coils);
+    if (!rc)
+        rc = opt_color(L, sec, "color", &sh->color);
+    if (!rc)
+        rc = opt_color(L, sec, "fill", &sh->fill);
     if (rc)
         return rc;
     if (!(width > 0 && width <= 50))
@@ -1108,7 +1173,8 @@ static int load_decorations(Loader *L)
     return 0;
 }
 
-/* Titles, axis labels and overlay labels may hold {expr} fields: evaluate them with the first run's values. */
+/* Titles, axis labels and overlay labels may hold {expr} fields: evaluate them with the first run's
+ * values. */
 static int format_titles(Loader *L)
 {
     Scene *s = L->s;
@@ -1127,8 +1193,8 @@ static int format_titles(Loader *L)
     for (int i = 0; i < n; i++) {
         char out[256], tmpl[256];
         snprintf(tmpl, sizeof tmpl, "%s", texts[i]);
-        int rc = scene_format(s->members[0].scope, tmpl, L->ini.path, out, sizes[i], L->err,
-                              L->errsz);
+        int rc =
+            scene_format(s->members[0].scope, tmpl, L->ini.path, out, sizes[i], L->err, L->errsz);
         if (rc < 0)
             return rc;
         snprintf(texts[i], sizes[i], "%s", out);
@@ -1140,7 +1206,7 @@ static int format_titles(Loader *L)
 
 static int check_unknown(Loader *L)
 {
-    static const char *fixed[] = {"scene",      "system", "params", "initial",
+    static const char *fixed[] = {"scene",      "system", "params",    "initial",
                                   "integrator", "time",   "lagrangian"};
     static const char *prefixed[] = {"family.", "panel.", "overlay.", "label.", "shape."};
     for (int sec = 0; sec < L->ini.n_sections; sec++) {
@@ -1149,8 +1215,8 @@ static int check_unknown(Loader *L)
         for (int i = 0; i < 7; i++)
             ok |= !strcmp(name, fixed[i]);
         for (int i = 0; i < 5; i++)
-            ok |= !strncmp(name, prefixed[i], strlen(prefixed[i])) &&
-                  name[strlen(prefixed[i])] != 0;
+            ok |=
+                !strncmp(name, prefixed[i], strlen(prefixed[i])) && name[strlen(prefixed[i])] != 0;
         if (!ok) {
             snprintf(L->err, L->errsz, "%s:%d: unknown section [%s]", L->ini.path,
                      L->ini.sections[sec].line, name);
@@ -1234,20 +1300,34 @@ int scene_load(Scene **out, const char *path, const char *const *overrides, int 
     snprintf(L.s->path, sizeof L.s->path, "%s", path);
     scene_name_from_path(L.s, path);
     rc = apply_overrides(&L, overrides, n_overrides);
-    if (!rc) rc = load_scene_section(&L);
-    if (!rc) rc = load_lagrangian(&L);
-    if (!rc) rc = load_system(&L);
-    if (!rc) rc = load_params(&L);
-    if (!rc) rc = load_initial(&L);
-    if (!rc) rc = check_definitions(&L);
-    if (!rc) rc = load_integrator(&L);
-    if (!rc) rc = load_time(&L);
-    if (!rc) rc = load_families(&L);
-    if (!rc) rc = check_lagrangian_start(&L);
-    if (!rc) rc = load_panels(&L);
-    if (!rc) rc = load_decorations(&L);
-    if (!rc) rc = format_titles(&L);
-    if (!rc) rc = check_unknown(&L);
+    if (!rc)
+        rc = load_scene_section(&L);
+    if (!rc)
+        rc = load_lagrangian(&L);
+    if (!rc)
+        rc = load_system(&L);
+    if (!rc)
+        rc = load_params(&L);
+    if (!rc)
+        rc = load_initial(&L);
+    if (!rc)
+        rc = check_definitions(&L);
+    if (!rc)
+        rc = load_integrator(&L);
+    if (!rc)
+        rc = load_time(&L);
+    if (!rc)
+        rc = load_families(&L);
+    if (!rc)
+        rc = check_lagrangian_start(&L);
+    if (!rc)
+        rc = load_panels(&L);
+    if (!rc)
+        rc = load_decorations(&L);
+    if (!rc)
+        rc = format_titles(&L);
+    if (!rc)
+        rc = check_unknown(&L);
     ini_free(&L.ini);
     if (rc < 0) {
         scene_free(&L.s);
@@ -1275,8 +1355,8 @@ void scene_free(Scene **sp)
 }
 
 /* Format one {expr[:fmt]} field into out. */
-static int format_field(Scope *scope, const char *field, const char *where, char *out,
-                        size_t outsz, char *err, size_t errsz)
+static int format_field(Scope *scope, const char *field, const char *where, char *out, size_t outsz,
+                        char *err, size_t errsz)
 {
     char expr[256], fmt[16] = ".4g";
     const char *colon = strrchr(field, ':');
@@ -1289,9 +1369,10 @@ static int format_field(Scope *scope, const char *field, const char *where, char
     expr[n] = 0;
     if (colon) {
         snprintf(fmt, sizeof fmt, "%s", colon + 1);
-        if (strspn(fmt, "0123456789.") != strlen(fmt) - 1 || !strchr("fgeG", fmt[strlen(fmt) - 1])) {
-            snprintf(err, errsz, "%s: bad format ':%s' in {%s} (use e.g. .3g or .1f)", where,
-                     fmt, field);
+        if (strspn(fmt, "0123456789.") != strlen(fmt) - 1 ||
+            !strchr("fgeG", fmt[strlen(fmt) - 1])) {
+            snprintf(err, errsz, "%s: bad format ':%s' in {%s} (use e.g. .3g or .1f)", where, fmt,
+                     field);
             return -EINVAL;
         }
     }

@@ -23,22 +23,22 @@
 /* How a family's curves look. Sizes are in design pixels (scaled with the canvas). */
 typedef struct SceneStyle {
     Color color;
-    int cycle;        /* 1: each member takes the next palette colour instead of `color` */
-    float width;      /* stroke width, default 2 */
-    float dash_on;    /* 0 = solid */
+    int cycle;     /* 1: each member takes the next palette colour instead of `color` */
+    float width;   /* stroke width, default 2 */
+    float dash_on; /* 0 = solid */
     float dash_off;
-    float alpha;      /* curve opacity multiplier (key "opacity"), default 1 */
-    int marker;       /* 1: draw the current point (animation) and end point as a dot */
-    int mark_events;  /* 1: mark the points of terminal events (landing) */
+    float alpha;     /* curve opacity multiplier (key "opacity"), default 1 */
+    int marker;      /* 1: draw the current point (animation) and end point as a dot */
+    int mark_events; /* 1: mark the points of terminal events (landing) */
 } SceneStyle;
 
 /* A group of runs that differ in some values (e.g. the elevation of a projectile). */
 typedef struct SceneFamily {
     char name[32];
-    char label[160];  /* legend markup, may hold {expr:fmt} fields evaluated per member */
-    int legend_once;  /* 1: one legend entry for the family rather than one per member */
+    char label[160]; /* legend markup, may hold {expr:fmt} fields evaluated per member */
+    int legend_once; /* 1: one legend entry for the family rather than one per member */
     SceneStyle style;
-    int n_colors;     /* > 0: member j takes colors[j] ("color = blue, orange, ...") */
+    int n_colors; /* > 0: member j takes colors[j] ("color = blue, orange, ...") */
     Color colors[SCENE_MAX_MEMBERS];
     int n_members;
 } SceneFamily;
@@ -46,12 +46,12 @@ typedef struct SceneFamily {
 /* One run: a family member with its evaluated parameters and initial state. */
 typedef struct SceneMember {
     int family;
-    int index;        /* index within the family */
-    Scope *scope;     /* the scene scope with this member's overrides; owned */
-    double *params;   /* system parameters in the system's order; owned */
-    double *y0;       /* initial state; owned */
-    char label[160];  /* legend text after {expr} substitution */
-    Color color;      /* resolved colour */
+    int index;       /* index within the family */
+    Scope *scope;    /* the scene scope with this member's overrides; owned */
+    double *params;  /* system parameters in the system's order; owned */
+    double *y0;      /* initial state; owned */
+    char label[160]; /* legend text after {expr} substitution */
+    Color color;     /* resolved colour */
 } SceneMember;
 
 typedef enum PanelKind { PANEL_WORLD, PANEL_PLOT } PanelKind;
@@ -61,28 +61,28 @@ typedef enum PanelKind { PANEL_WORLD, PANEL_PLOT } PanelKind;
 typedef struct ScenePanel {
     char name[32];
     PanelKind kind;
-    float rect[4];      /* x0, y0, x1, y1 as fractions of the figure, origin top-left */
+    float rect[4]; /* x0, y0, x1, y1 as fractions of the figure, origin top-left */
     char title[160];
-    char x[256], y[256];            /* plot: axis expressions; world: position expressions */
+    char x[256], y[256]; /* plot: axis expressions; world: position expressions */
     char xlabel[160], ylabel[160];
     int has_xlim, has_ylim;
-    double xlim[2], ylim[2];        /* plot: fixed limits; world: view window */
-    int xpi, ypi;                   /* ticks in multiples of pi */
+    double xlim[2], ylim[2]; /* plot: fixed limits; world: view window */
+    int xpi, ypi;            /* ticks in multiples of pi */
     int has_xwrap;
-    double xwrap[2];                /* plot: wrap x into [lo, hi) (angles) */
+    double xwrap[2]; /* plot: wrap x into [lo, hi) (angles) */
     int has_ywrap;
-    double ywrap[2];                /* plot: wrap y into [lo, hi) */
-    int legend;                     /* 0 none, 1 upper right, 2 upper left, 3 lower right,
-                                       4 lower left */
+    double ywrap[2]; /* plot: wrap y into [lo, hi) */
+    int legend;      /* 0 none, 1 upper right, 2 upper left, 3 lower right,
+                        4 lower left */
     int grid;
-    double trail;                   /* world: trail length in simulated seconds, 0 = whole path */
-    int show_path;                  /* world: draw each member's whole path faintly */
-    int trace;                      /* world: draw the run's trail or path at all ("trace"),
-                                       default yes */
-    float body_radius;              /* world: body disc radius in design px, default 7 */
-    double scalebar;                /* world: length of a scale bar in data units, 0 = none */
-    char scalebar_label[64];        /* its label, e.g. "1 m" */
-    int families_mask;              /* bit f set: family f is drawn in this panel */
+    double trail;            /* world: trail length in simulated seconds, 0 = whole path */
+    int show_path;           /* world: draw each member's whole path faintly */
+    int trace;               /* world: draw the run's trail or path at all ("trace"),
+                                default yes */
+    float body_radius;       /* world: body disc radius in design px, default 7 */
+    double scalebar;         /* world: length of a scale bar in data units, 0 = none */
+    char scalebar_label[64]; /* its label, e.g. "1 m" */
+    int families_mask;       /* bit f set: family f is drawn in this panel */
 } ScenePanel;
 
 /* A parametric curve drawn in a panel: (x(s), y(s)) for s in range. */
@@ -95,7 +95,7 @@ typedef struct SceneOverlay {
     char x[256], y[256];
     char label[160];
     SceneStyle style;
-    int above;        /* 1: drawn over the runs ("above = yes"), else under them */
+    int above; /* 1: drawn over the runs ("above = yes"), else under them */
 } SceneOverlay;
 
 /* A text placed in a panel at fractional panel coordinates, with {expr:fmt} fields. */
@@ -103,8 +103,8 @@ typedef struct SceneLabel {
     char name[32];
     int panel;
     float at[2];
-    char text[256];   /* after substitution */
-    float size;       /* design px */
+    char text[256]; /* after substitution */
+    float size;     /* design px */
     int anchor;
     Color color;
 } SceneLabel;
@@ -127,35 +127,35 @@ typedef struct SceneShape {
     char name[32];
     int panel;
     ShapeKind kind;
-    int n_exprs;                             /* coordinate expressions, x and y alternating */
+    int n_exprs; /* coordinate expressions, x and y alternating */
     char expr[SCENE_SHAPE_EXPRS][160];
-    char size[2][160];                       /* radius, or box width and height (world) */
-    char angle[160];                         /* box angle (rad), "" = 0 */
-    double coils;                            /* spring coils, default 8 */
-    float width;                             /* stroke width in design px, default 2 */
+    char size[2][160]; /* radius, or box width and height (world) */
+    char angle[160];   /* box angle (rad), "" = 0 */
+    double coils;      /* spring coils, default 8 */
+    float width;       /* stroke width in design px, default 2 */
     Color color, fill;
-    int first_only;                          /* 1: only for the first run ("runs = first") */
+    int first_only; /* 1: only for the first run ("runs = first") */
 } SceneShape;
 
 /* The compiled scene: immutable after scene_load. */
 typedef struct Scene {
     char path[512];
-    char name[64];          /* file name without directory and extension */
+    char name[64]; /* file name without directory and extension */
     char title[160];
-    int width, height;      /* design size in px */
-    char output[16];        /* default output kind: png, mp4, webm, gif, frames */
+    int width, height; /* design size in px */
+    char output[16];   /* default output kind: png, mp4, webm, gif, frames */
     Color background;
-    float font_size;        /* design px, default 16 */
+    float font_size; /* design px, default 16 */
     const SystemClass *sys;
     const SystemClass *sys_owned; /* a system built from [lagrangian], freed with the scene */
     SimOptions sim;
     char method[16];
     double t0, t1;
-    double speed;           /* simulated seconds per video second */
-    double duration;        /* video seconds */
+    double speed;    /* simulated seconds per video second */
+    double duration; /* video seconds */
     int fps;
-    int samples;            /* curve resolution: samples per run over [t0, t1] */
-    Scope *scope;           /* base scope: params, system parameters, initial values */
+    int samples;  /* curve resolution: samples per run over [t0, t1] */
+    Scope *scope; /* base scope: params, system parameters, initial values */
     int n_families;
     SceneFamily families[SCENE_MAX_FAMILIES];
     int n_members;
@@ -171,8 +171,9 @@ typedef struct Scene {
     char params_text[1024]; /* "GM=1 a=1 e=0.6 ..." for the PNG text chunk */
 } Scene;
 
-/* Load and compile `path`, applying the overrides ("section.key=value" texts) in order. Returns 0, or a negative code with
- * a one-line message naming file, line, section and key. Free with scene_free. */
+/* Load and compile `path`, applying the overrides ("section.key=value" texts) in order. Returns 0,
+ * or a negative code with a one-line message naming file, line, section and key. Free with
+ * scene_free. */
 int scene_load(Scene **out, const char *path, const char *const *overrides, int n_overrides,
                char *err, size_t errsz);
 void scene_free(Scene **s);

@@ -13,9 +13,9 @@ enum { UNEVALUATED, EVALUATING, DONE };
 
 typedef struct Def {
     char *name;
-    char *src;   /* NULL for a fixed value */
+    char *src; /* NULL for a fixed value */
     char *where;
-    Expr *expr;  /* parsed src */
+    Expr *expr; /* parsed src */
     int state;
     double value;
 } Def;
@@ -220,8 +220,7 @@ int scope_get(Scope *s, const char *name, double *value, char *err, size_t errsz
     return rc;
 }
 
-int scope_eval(Scope *s, const char *src, const char *where, double *value, char *err,
-               size_t errsz)
+int scope_eval(Scope *s, const char *src, const char *where, double *value, char *err, size_t errsz)
 {
     const char *tmp = " expr";
     int rc = scope_define(s, tmp, src, where, err, errsz);

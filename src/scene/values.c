@@ -37,8 +37,7 @@ int values_split(const char *s, char items[][VALUES_ITEM_MAX], int max)
 int values_size(const char *s, int *w, int *h)
 {
     char extra;
-    if (sscanf(s, "%dx%d%c", w, h, &extra) != 2 || *w <= 0 || *h <= 0 || *w > 16384 ||
-        *h > 16384)
+    if (sscanf(s, "%dx%d%c", w, h, &extra) != 2 || *w <= 0 || *h <= 0 || *w > 16384 || *h > 16384)
         return -1;
     return 0;
 }
@@ -47,9 +46,9 @@ static const struct {
     const char *name;
     unsigned rgb;
 } named[] = {
-    {"blue", 0x0072B2},   {"orange", 0xE69F00}, {"green", 0x009E73}, {"vermillion", 0xD55E00},
-    {"purple", 0xCC79A7}, {"sky", 0x56B4E9},    {"yellow", 0xF0E442}, {"black", 0x000000},
-    {"grey", 0x808080},   {"gray", 0x808080},   {"white", 0xFFFFFF}, {"red", 0xD55E00},
+    {"blue", 0x0072B2},     {"orange", 0xE69F00},    {"green", 0x009E73},  {"vermillion", 0xD55E00},
+    {"purple", 0xCC79A7},   {"sky", 0x56B4E9},       {"yellow", 0xF0E442}, {"black", 0x000000},
+    {"grey", 0x808080},     {"gray", 0x808080},      {"white", 0xFFFFFF},  {"red", 0xD55E00},
     {"darkgrey", 0x404040}, {"lightgrey", 0xC8C8C8},
 };
 
@@ -109,13 +108,20 @@ int values_anchor(const char *s, int *anchor)
         return -1;
     int h = -1, v = -1, center = 0;
     for (int k = 0; k < n; k++) {
-        if (!strcmp(w[k], "left")) h = ANCHOR_LEFT;
-        else if (!strcmp(w[k], "right")) h = ANCHOR_RIGHT;
-        else if (!strcmp(w[k], "top")) v = ANCHOR_TOP;
-        else if (!strcmp(w[k], "bottom")) v = ANCHOR_BOTTOM;
-        else if (!strcmp(w[k], "baseline")) v = ANCHOR_BASELINE;
-        else if (!strcmp(w[k], "center")) center = 1;
-        else return -1;
+        if (!strcmp(w[k], "left"))
+            h = ANCHOR_LEFT;
+        else if (!strcmp(w[k], "right"))
+            h = ANCHOR_RIGHT;
+        else if (!strcmp(w[k], "top"))
+            v = ANCHOR_TOP;
+        else if (!strcmp(w[k], "bottom"))
+            v = ANCHOR_BOTTOM;
+        else if (!strcmp(w[k], "baseline"))
+            v = ANCHOR_BASELINE;
+        else if (!strcmp(w[k], "center"))
+            center = 1;
+        else
+            return -1;
     }
     /* an axis nobody named is centred when "center" was said, else left / top */
     if (h < 0)

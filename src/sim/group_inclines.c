@@ -1,5 +1,6 @@
-/* group_inclines.c - the table of the inclines group: inclined planes: projectiles, blocks, rolling, wedges, leaking boxes.
- * Each system lives in its own file src/sim/sys_<name>.c; list it here to make it known. */
+/* group_inclines.c - the table of the inclines group: inclined planes: projectiles, blocks,
+ * rolling, wedges, leaking boxes. Each system lives in its own file src/sim/sys_<name>.c; list it
+ * here to make it known. */
 #include <stddef.h>
 
 #include "sim/system.h"
@@ -11,10 +12,7 @@ extern const SystemClass sys_wedge;
 extern const SystemClass sys_leaking_box;
 
 const SystemClass *const system_group_inclines[] = {
-    &sys_incline_projectile,
-    &sys_incline_block,
-    &sys_rolling_incline,
-    &sys_wedge,
-    &sys_leaking_box,
-    NULL,
+    &sys_incline_projectile, &sys_incline_block,
+    &sys_rolling_incline,    &sys_wedge,
+    &sys_leaking_box,        NULL,
 };

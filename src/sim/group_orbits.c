@@ -1,5 +1,6 @@
-/* group_orbits.c - the table of the orbits group: central forces, Kepler orbits, scattering, two-body motion (catalog chapter 9, S-61).
- * Each system lives in its own file src/sim/sys_<name>.c; list it here to make it known. */
+/* group_orbits.c - the table of the orbits group: central forces, Kepler orbits, scattering,
+ * two-body motion (catalog chapter 9, S-61). Each system lives in its own file
+ * src/sim/sys_<name>.c; list it here to make it known. */
 #include <stddef.h>
 
 #include "sim/system.h"
@@ -13,12 +14,6 @@ extern const SystemClass sys_log_spiral;
 extern const SystemClass sys_circle_through_centre;
 
 const SystemClass *const system_group_orbits[] = {
-    &sys_kepler,
-    &sys_central_power,
-    &sys_central_h_k,
-    &sys_rutherford,
-    &sys_two_body,
-    &sys_log_spiral,
-    &sys_circle_through_centre,
-    NULL,
+    &sys_kepler,   &sys_central_power, &sys_central_h_k,           &sys_rutherford,
+    &sys_two_body, &sys_log_spiral,    &sys_circle_through_centre, NULL,
 };

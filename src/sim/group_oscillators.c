@@ -1,5 +1,6 @@
-/* group_oscillators.c - the table of the oscillators group: oscillators and resisting media: SHM, damped, forced, driven, drag.
- * Each system lives in its own file src/sim/sys_<name>.c; list it here to make it known. */
+/* group_oscillators.c - the table of the oscillators group: oscillators and resisting media: SHM,
+ * damped, forced, driven, drag. Each system lives in its own file src/sim/sys_<name>.c; list it
+ * here to make it known. */
 #include <stddef.h>
 
 #include "sim/system.h"
@@ -10,9 +11,5 @@ extern const SystemClass sys_rod_torque;
 extern const SystemClass sys_drag;
 
 const SystemClass *const system_group_oscillators[] = {
-    &sys_oscillator,
-    &sys_spring_input,
-    &sys_rod_torque,
-    &sys_drag,
-    NULL,
+    &sys_oscillator, &sys_spring_input, &sys_rod_torque, &sys_drag, NULL,
 };

@@ -40,8 +40,8 @@ static double rk4_step(const IntegratorProblem *pb, double t, double h, const do
 
 /* Dense output of every fixed-step method: the Hermite cubic through both ends. */
 static void hermite_dense(const IntegratorProblem *pb, double h, double theta, const double *y0,
-                          const double *f0, const double *y1, const double *f1,
-                          const double *work, double *y)
+                          const double *f0, const double *y1, const double *f1, const double *work,
+                          double *y)
 {
     (void)work;
     integrator_hermite(pb->sys->n_state, h, theta, y0, f0, y1, f1, y);
@@ -76,10 +76,10 @@ static const double DP_A[7][6] = {
     {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
     {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84},
 };
-static const double DP_E[7] = {71.0 / 57600,      0.0,          -71.0 / 16695, 71.0 / 1920,
-                               -17253.0 / 339200, 22.0 / 525,   -1.0 / 40};
-static const double DP_D[7] = {-12715105075.0 / 11282082432.0, 0.0,
-                               87487479700.0 / 32700410799.0,  -10690763975.0 / 1880347072.0,
+static const double DP_E[7] = {71.0 / 57600,      0.0,        -71.0 / 16695, 71.0 / 1920,
+                               -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
+static const double DP_D[7] = {-12715105075.0 / 11282082432.0,  0.0,
+                               87487479700.0 / 32700410799.0,   -10690763975.0 / 1880347072.0,
                                701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0,
                                69997945.0 / 29380423.0};
 
@@ -137,8 +137,8 @@ static double dp45_step(const IntegratorProblem *pb, double t, double h, const d
 
 /* Shampine's 4th-order continuous extension of the last dp45 step. */
 static void dp45_dense(const IntegratorProblem *pb, double h, double theta, const double *y0,
-                       const double *f0, const double *y1, const double *f1,
-                       const double *work, double *y)
+                       const double *f0, const double *y1, const double *f1, const double *work,
+                       double *y)
 {
     int n = pb->sys->n_state;
     const double *k[7];
@@ -165,8 +165,8 @@ static void dp45_dense(const IntegratorProblem *pb, double h, double theta, cons
 
 /* One kick-drift-kick of size h from (y0, f0) into (y1, f1); the velocity half of f is the
  * acceleration, so f0 + n/2 is a(q0) and only one accel call is made. */
-static void kdk(const IntegratorProblem *pb, double t, double h, const double *y0,
-                const double *f0, double *y1, double *f1)
+static void kdk(const IntegratorProblem *pb, double t, double h, const double *y0, const double *f0,
+                double *y1, double *f1)
 {
     int m = pb->sys->n_state / 2;
     for (int i = 0; i < m; i++) {
@@ -207,27 +207,51 @@ static double yoshida4_step(const IntegratorProblem *pb, double t, double h, con
 /* ----------------------------------------------------------------------------- tables ---- */
 
 const IntegratorClass integrator_rk4 = {
-    .name = "rk4", .doc = "classical 4th-order Runge-Kutta, fixed step, Hermite dense output",
-    .order = 4, .adaptive = 0, .needs_accel = 0, .work_per_var = 4, .evals_per_step = 4,
-    .step = rk4_step, .dense = hermite_dense,
+    .name = "rk4",
+    .doc = "classical 4th-order Runge-Kutta, fixed step, Hermite dense output",
+    .order = 4,
+    .adaptive = 0,
+    .needs_accel = 0,
+    .work_per_var = 4,
+    .evals_per_step = 4,
+    .step = rk4_step,
+    .dense = hermite_dense,
 };
 
 const IntegratorClass integrator_dp45 = {
-    .name = "dp45", .doc = "Dormand-Prince 5(4), adaptive PI step control, 4th-order dense output",
-    .order = 5, .adaptive = 1, .needs_accel = 0, .work_per_var = 6, .evals_per_step = 6,
-    .step = dp45_step, .dense = dp45_dense,
+    .name = "dp45",
+    .doc = "Dormand-Prince 5(4), adaptive PI step control, 4th-order dense output",
+    .order = 5,
+    .adaptive = 1,
+    .needs_accel = 0,
+    .work_per_var = 6,
+    .evals_per_step = 6,
+    .step = dp45_step,
+    .dense = dp45_dense,
 };
 
 const IntegratorClass integrator_leapfrog = {
-    .name = "leapfrog", .doc = "velocity Verlet (kick-drift-kick), 2nd order, symplectic",
-    .order = 2, .adaptive = 0, .needs_accel = 1, .work_per_var = 0, .evals_per_step = 1,
-    .step = leapfrog_step, .dense = hermite_dense,
+    .name = "leapfrog",
+    .doc = "velocity Verlet (kick-drift-kick), 2nd order, symplectic",
+    .order = 2,
+    .adaptive = 0,
+    .needs_accel = 1,
+    .work_per_var = 0,
+    .evals_per_step = 1,
+    .step = leapfrog_step,
+    .dense = hermite_dense,
 };
 
 const IntegratorClass integrator_yoshida4 = {
-    .name = "yoshida4", .doc = "Yoshida 4th-order composition of leapfrog, symplectic",
-    .order = 4, .adaptive = 0, .needs_accel = 1, .work_per_var = 4, .evals_per_step = 3,
-    .step = yoshida4_step, .dense = hermite_dense,
+    .name = "yoshida4",
+    .doc = "Yoshida 4th-order composition of leapfrog, symplectic",
+    .order = 4,
+    .adaptive = 0,
+    .needs_accel = 1,
+    .work_per_var = 4,
+    .evals_per_step = 3,
+    .step = yoshida4_step,
+    .dense = hermite_dense,
 };
 
 const IntegratorClass *const integrator_table[] = {

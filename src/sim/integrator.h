@@ -19,12 +19,12 @@ typedef struct IntegratorProblem {
  * samples and events never change the step sequence, which keeps the symplectic methods'
  * long-time behaviour independent of where output is requested. */
 typedef struct IntegratorClass {
-    const char *name;  /* "rk4", "dp45", "leapfrog", "yoshida4" */
-    const char *doc;   /* one-line description */
-    int order;         /* global order of the solution y1 */
-    int adaptive;      /* 1: step() returns an error estimate for integrator_control() */
-    int needs_accel;   /* 1: needs sys->accel (state = positions, then velocities; n even) */
-    int work_per_var;  /* step() and dense() need work_per_var * n doubles of scratch */
+    const char *name;   /* "rk4", "dp45", "leapfrog", "yoshida4" */
+    const char *doc;    /* one-line description */
+    int order;          /* global order of the solution y1 */
+    int adaptive;       /* 1: step() returns an error estimate for integrator_control() */
+    int needs_accel;    /* 1: needs sys->accel (state = positions, then velocities; n even) */
+    int work_per_var;   /* step() and dense() need work_per_var * n doubles of scratch */
     int evals_per_step; /* rhs or accel calls per accepted step (reusing f0) */
 
     /* One step of size h from (t, y0), with f0 = rhs(t, y0). Writes y1 = y(t + h) and
@@ -58,8 +58,8 @@ void integrator_hermite(int n, double h, double theta, const double *y0, const d
 
 /* State of the PI step-size controller between steps; zero-initialise before the first step. */
 typedef struct IntegratorControl {
-    double err_prev;  /* error norm of the last accepted step (0 = none yet) */
-    int rejected;     /* 1 when the previous attempt was rejected */
+    double err_prev; /* error norm of the last accepted step (0 = none yet) */
+    int rejected;    /* 1 when the previous attempt was rejected */
 } IntegratorControl;
 
 /* PI controller (Gustafsson): given the error norm err of an attempted step of size h of a method

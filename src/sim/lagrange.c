@@ -20,11 +20,11 @@ struct LagrangeModel {
     char coord[N_MAX][32], vel[N_MAX][34], acc[N_MAX][35], lam[C_MAX][24];
     char param[LAGRANGE_MAX_PARAMS][32];
     Expr *L, *h;
-    Expr *mom[N_MAX];       /* dL/dq_i' */
-    Expr *M[N_MAX][N_MAX];  /* d2L/dq_i'dq_j' */
-    Expr *F[N_MAX];         /* dL/dq_i + Q_i - (d2L/dq_i'dq) q' - d2L/dq_i'dt */
-    Expr *A[C_MAX][N_MAX];  /* df_k/dq_j */
-    Expr *c[C_MAX];         /* A q'' = c */
+    Expr *mom[N_MAX];      /* dL/dq_i' */
+    Expr *M[N_MAX][N_MAX]; /* d2L/dq_i'dq_j' */
+    Expr *F[N_MAX];        /* dL/dq_i + Q_i - (d2L/dq_i'dq) q' - d2L/dq_i'dt */
+    Expr *A[C_MAX][N_MAX]; /* df_k/dq_j */
+    Expr *c[C_MAX];        /* A q'' = c */
     Expr *lhs[N_MAX], *rhs[N_MAX];
     int conservative;
     int explicit_t, forced, moving; /* why h is not conserved */
@@ -40,9 +40,12 @@ static int slot_of(void *ctx, const char *name)
     if (!strcmp(name, "t"))
         return 0;
     for (int i = 0; i < n; i++) {
-        if (!strcmp(name, m->coord[i])) return 1 + i;
-        if (!strcmp(name, m->vel[i])) return 1 + n + i;
-        if (!strcmp(name, m->acc[i])) return 1 + 2 * n + i;
+        if (!strcmp(name, m->coord[i]))
+            return 1 + i;
+        if (!strcmp(name, m->vel[i]))
+            return 1 + n + i;
+        if (!strcmp(name, m->acc[i]))
+            return 1 + 2 * n + i;
     }
     for (int k = 0; k < m->nc; k++)
         if (!strcmp(name, m->lam[k]))
@@ -85,8 +88,8 @@ static int set_names(LagrangeModel *m, const LagrangeSpec *sp, char *err, size_t
 {
     if (sp->n_coords < 1 || sp->n_coords > N_MAX || sp->n_constraints < 0 ||
         sp->n_constraints > C_MAX || sp->n_params < 0 || sp->n_params > LAGRANGE_MAX_PARAMS) {
-        snprintf(err, errsz, "1 to %d coordinates, at most %d constraints and %d parameters",
-                 N_MAX, C_MAX, LAGRANGE_MAX_PARAMS);
+        snprintf(err, errsz, "1 to %d coordinates, at most %d constraints and %d parameters", N_MAX,
+                 C_MAX, LAGRANGE_MAX_PARAMS);
         return -EINVAL;
     }
     m->n = sp->n_coords, m->nc = sp->n_constraints, m->np = sp->n_params;
@@ -176,8 +179,8 @@ static int build_constraints(LagrangeModel *m, const LagrangeSpec *sp, char *err
             m->A[k][j] = sym_diff(f, m->coord[j]);
             g = sym_add(g, sym_mul(sym_clone(m->A[k][j]), sym_name(m->vel[j])));
             /* the multiplier's force on coordinate j appears on the equation's right side */
-            m->rhs[j] = sym_simplify(sym_add(m->rhs[j], sym_mul(sym_name(m->lam[k]),
-                                                                   sym_clone(m->A[k][j]))));
+            m->rhs[j] = sym_simplify(
+                sym_add(m->rhs[j], sym_mul(sym_name(m->lam[k]), sym_clone(m->A[k][j]))));
         }
         g = sym_simplify(g);
         m->c[k] = sym_simplify(sym_neg(convective(m, g)));
@@ -259,11 +262,16 @@ int lagrange_build(LagrangeModel **out, const LagrangeSpec *spec, char *err, siz
         return -ENOMEM;
     }
     int rc = set_names(m, spec, err, errsz);
-    if (!rc) rc = build_L(m, spec, err, errsz);
-    if (!rc) rc = build_dynamics(m, spec, err, errsz);
-    if (!rc) rc = build_constraints(m, spec, err, errsz);
-    if (!rc) rc = build_energy(m);
-    if (!rc) rc = bind_all(m, err, errsz);
+    if (!rc)
+        rc = build_L(m, spec, err, errsz);
+    if (!rc)
+        rc = build_dynamics(m, spec, err, errsz);
+    if (!rc)
+        rc = build_constraints(m, spec, err, errsz);
+    if (!rc)
+        rc = build_energy(m);
+    if (!rc)
+        rc = bind_all(m, err, errsz);
     if (rc < 0) {
         if (rc == -ENOMEM)
             snprintf(err, errsz, "out of memory");
@@ -364,8 +372,8 @@ static void singular_message(const LagrangeModel *m, const double *s, int col, c
     snprintf(err, errsz, "the mass matrix is singular in coordinate(s) %s", names);
 }
 
-int lagrange_accel(const LagrangeModel *m, const double *p, double t, const double *y,
-                   double *qdd, double *lambda, char *err, size_t errsz)
+int lagrange_accel(const LagrangeModel *m, const double *p, double t, const double *y, double *qdd,
+                   double *lambda, char *err, size_t errsz)
 {
     int n = m->n, k = n + m->nc;
     double s[1 + 3 * N_MAX + C_MAX + LAGRANGE_MAX_PARAMS], K[K_MAX * K_MAX], r[K_MAX], x[K_MAX];
@@ -393,8 +401,8 @@ int lagrange_accel(const LagrangeModel *m, const double *p, double t, const doub
         r[n + c] = exprprog_eval(m->pc[c], s);
         for (int j = 0; j < n; j++) {
             double a = exprprog_eval(m->pA[c][j], s);
-            K[(n + c) * k + j] = a;  /* A q'' = c */
-            K[j * k + n + c] = -a;   /* M q'' - A^T lambda = F */
+            K[(n + c) * k + j] = a; /* A q'' = c */
+            K[j * k + n + c] = -a;  /* M q'' - A^T lambda = F */
         }
     }
     int rc = solve(k, K, r, x);
@@ -427,9 +435,18 @@ double lagrange_energy(const LagrangeModel *m, const double *p, double t, const 
     return expr_eval(m->h, s);
 }
 
-int lagrange_coords(const LagrangeModel *m) { return m->n; }
-int lagrange_constraints(const LagrangeModel *m) { return m->nc; }
-int lagrange_conservative(const LagrangeModel *m) { return m->conservative; }
+int lagrange_coords(const LagrangeModel *m)
+{
+    return m->n;
+}
+int lagrange_constraints(const LagrangeModel *m)
+{
+    return m->nc;
+}
+int lagrange_conservative(const LagrangeModel *m)
+{
+    return m->conservative;
+}
 
 const char *lagrange_conservation_note(const LagrangeModel *m)
 {
@@ -441,9 +458,27 @@ const char *lagrange_conservation_note(const LagrangeModel *m)
         return "not conserved: a generalized force Q acts";
     return "not conserved: L depends on t explicitly";
 }
-const Expr *lagrange_eom_lhs(const LagrangeModel *m, int i) { return m->lhs[i]; }
-const Expr *lagrange_eom_rhs(const LagrangeModel *m, int i) { return m->rhs[i]; }
-const Expr *lagrange_momentum(const LagrangeModel *m, int i) { return m->mom[i]; }
-const Expr *lagrange_energy_expr(const LagrangeModel *m) { return m->h; }
-const Expr *lagrange_lagrangian(const LagrangeModel *m) { return m->L; }
-const char *lagrange_coord_name(const LagrangeModel *m, int i) { return m->coord[i]; }
+const Expr *lagrange_eom_lhs(const LagrangeModel *m, int i)
+{
+    return m->lhs[i];
+}
+const Expr *lagrange_eom_rhs(const LagrangeModel *m, int i)
+{
+    return m->rhs[i];
+}
+const Expr *lagrange_momentum(const LagrangeModel *m, int i)
+{
+    return m->mom[i];
+}
+const Expr *lagrange_energy_expr(const LagrangeModel *m)
+{
+    return m->h;
+}
+const Expr *lagrange_lagrangian(const LagrangeModel *m)
+{
+    return m->L;
+}
+const char *lagrange_coord_name(const LagrangeModel *m, int i)
+{
+    return m->coord[i];
+}

@@ -20,14 +20,14 @@
 /* What a scene declares. Strings are borrowed during lagrange_build only. */
 typedef struct LagrangeSpec {
     int n_coords;
-    const char *coords[LAGRANGE_MAX_COORDS];  /* e.g. "X", "s" */
-    const char *L;                            /* the Lagrangian, or NULL to use T - V */
-    const char *T, *V;                        /* kinetic and potential energy */
-    const char *Q[LAGRANGE_MAX_COORDS];       /* generalized force of each coordinate, NULL = 0 */
+    const char *coords[LAGRANGE_MAX_COORDS]; /* e.g. "X", "s" */
+    const char *L;                           /* the Lagrangian, or NULL to use T - V */
+    const char *T, *V;                       /* kinetic and potential energy */
+    const char *Q[LAGRANGE_MAX_COORDS];      /* generalized force of each coordinate, NULL = 0 */
     int n_constraints;
     const char *constraints[LAGRANGE_MAX_CONSTRAINTS]; /* f(q, t), meaning f = 0 */
     int n_params;
-    const char *params[LAGRANGE_MAX_PARAMS];  /* parameter names, in the order of p[] */
+    const char *params[LAGRANGE_MAX_PARAMS]; /* parameter names, in the order of p[] */
 } LagrangeSpec;
 
 typedef struct LagrangeModel LagrangeModel; /* opaque, immutable once built */
@@ -43,8 +43,8 @@ int lagrange_constraints(const LagrangeModel *m);
 /* The accelerations q'' (n_coords values) and constraint forces lambda (n_constraints values,
  * may be NULL) at state y = [q, q'] and time t with parameters p. Returns 0, or -EDOM with
  * "the mass matrix is singular in coordinate(s) X, x" in err. */
-int lagrange_accel(const LagrangeModel *m, const double *p, double t, const double *y,
-                   double *qdd, double *lambda, char *err, size_t errsz);
+int lagrange_accel(const LagrangeModel *m, const double *p, double t, const double *y, double *qdd,
+                   double *lambda, char *err, size_t errsz);
 
 /* Evaluate one of the model's expressions (the ones returned below) at (t, y) with
  * accelerations qdd and multipliers lambda (either may be NULL: taken as zero). */

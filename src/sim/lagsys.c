@@ -91,8 +91,8 @@ static void name_vars(LagSystem *ls, const LagrangeSpec *sp)
     ls->cls.n_derived = d;
 }
 
-int lagsys_create(const SystemClass **out, const LagrangeSpec *sp, const char *name,
-                  char *err, size_t errsz)
+int lagsys_create(const SystemClass **out, const LagrangeSpec *sp, const char *name, char *err,
+                  size_t errsz)
 {
     *out = NULL;
     LagSystem *ls = calloc(1, sizeof *ls);
@@ -108,8 +108,9 @@ int lagsys_create(const SystemClass **out, const LagrangeSpec *sp, const char *n
     snprintf(ls->name, sizeof ls->name, "%s", name);
     for (int i = 0; i < sp->n_params; i++) {
         snprintf(ls->param_names[i], sizeof ls->param_names[i], "%s", sp->params[i]);
-        ls->params[i] = (SysParam){ls->param_names[i], "", 0, -DBL_MAX, DBL_MAX,
-                                   "a parameter of the Lagrangian ([params])"};
+        ls->params[i] =
+            (SysParam){ls->param_names[i], "",      0,
+                       -DBL_MAX,           DBL_MAX, "a parameter of the Lagrangian ([params])"};
     }
     name_vars(ls, sp);
     SystemClass *c = &ls->cls;

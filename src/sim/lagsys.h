@@ -13,8 +13,8 @@
 
 /* Derive the equations of `spec` and wrap them as a system called `name`. Returns 0 or a
  * negative code with the derivation's message in err. Free with lagsys_destroy. */
-int lagsys_create(const SystemClass **out, const LagrangeSpec *spec, const char *name,
-                  char *err, size_t errsz);
+int lagsys_create(const SystemClass **out, const LagrangeSpec *spec, const char *name, char *err,
+                  size_t errsz);
 void lagsys_destroy(const SystemClass **sys);
 
 /* The model behind a system made by lagsys_create, or NULL for any other system. */

@@ -22,24 +22,24 @@ typedef struct Run {
     const SystemClass *sys;
     const IntegratorClass *ic;
     IntegratorProblem pb;
-    int n, ne;                /* state length, number of events */
-    double t0, t_last;        /* first time, last sample time */
-    double t, t_new;          /* the current step [t, t_new] */
-    double hs;                /* the size passed to the method for it */
-    double h;                 /* fixed step, or the controller's proposal for the next step */
-    double *y, *f, *y1, *f1;  /* state and derivative at t and t_new */
-    double *g0, *g1, *gd;     /* event functions at t, t_new and a trial point */
-    double *yd, *work;        /* dense-output scratch, the method's scratch */
-    double *yd_jump;          /* the state after an event's action */
+    int n, ne;               /* state length, number of events */
+    double t0, t_last;       /* first time, last sample time */
+    double t, t_new;         /* the current step [t, t_new] */
+    double hs;               /* the size passed to the method for it */
+    double h;                /* fixed step, or the controller's proposal for the next step */
+    double *y, *f, *y1, *f1; /* state and derivative at t and t_new */
+    double *g0, *g1, *gd;    /* event functions at t, t_new and a trial point */
+    double *yd, *work;       /* dense-output scratch, the method's scratch */
+    double *yd_jump;         /* the state after an event's action */
     double *buf;
-    Crossing *cross;          /* ne slots */
+    Crossing *cross; /* ne slots */
     IntegratorControl ctl;
-    long k;                   /* fixed-step methods: index of the current step from tb */
-    double tb;                /* fixed-step methods: start of the step grid (t0 or a restart) */
-    double t_restart;         /* the last (re)start time: crossings at it are not reported */
+    long k;           /* fixed-step methods: index of the current step from tb */
+    double tb;        /* fixed-step methods: start of the step grid (t0 or a restart) */
+    double t_restart; /* the last (re)start time: crossings at it are not reported */
     long max_steps, attempts;
     double max_step;
-    int next;                 /* index of the next sample to take */
+    int next; /* index of the next sample to take */
     int events_cap;
     const double *times;
     int n_times;
@@ -89,16 +89,20 @@ static int check_args(const SystemClass *sys, const double *p, double t0, const 
     }
     for (int i = 0; i < n_times; i++) {
         if (!isfinite(times[i]) || times[i] < (i ? times[i - 1] : t0)) {
-            snprintf(err, errsz, "%s: sample time %d (%.10g) is not finite, sorted and >= t0 = "
-                     "%.10g", sys->name, i, times[i], t0);
+            snprintf(err, errsz,
+                     "%s: sample time %d (%.10g) is not finite, sorted and >= t0 = "
+                     "%.10g",
+                     sys->name, i, times[i], t0);
             return SIM_EINVAL;
         }
     }
     if (system_check_params(sys, p, err, errsz) < 0)
         return SIM_EPARAM;
     if (ic->needs_accel && (!sys->accel || sys->n_state % 2)) {
-        snprintf(err, errsz, "%s: method %s needs a separable system (accel slot); use rk4 or "
-                 "dp45", sys->name, ic->name);
+        snprintf(err, errsz,
+                 "%s: method %s needs a separable system (accel slot); use rk4 or "
+                 "dp45",
+                 sys->name, ic->name);
         return SIM_EMETHOD;
     }
     return SIM_OK;
@@ -170,8 +174,8 @@ static int run_start(Run *R, const SimOptions *opt)
     }
     R->h = opt->dt;
     if (R->h == 0.0) {
-        R->h = integrator_initial_step(&R->pb, R->ic->order, R->t0, R->y, R->f, R->max_step,
-                                       R->work);
+        R->h =
+            integrator_initial_step(&R->pb, R->ic->order, R->t0, R->y, R->f, R->max_step, R->work);
         R->out->n_evals++;
     }
     if (R->max_step > 0.0)
@@ -205,8 +209,8 @@ static int count_attempt(Run *R)
 {
     if (++R->attempts <= R->max_steps)
         return SIM_OK;
-    snprintf(R->err, R->errsz, "%s: more than max_steps = %ld steps before t = %.10g",
-             R->sys->name, R->max_steps, R->t);
+    snprintf(R->err, R->errsz, "%s: more than max_steps = %ld steps before t = %.10g", R->sys->name,
+             R->max_steps, R->t);
     return SIM_EMAXSTEPS;
 }
 
@@ -360,8 +364,8 @@ nomem:
 static int find_crossings(Run *R)
 {
     const SystemClass *s = R->sys;
-    double t_min = R->t_restart +
-                   16.0 * DBL_EPSILON * fmax(fabs(R->t_restart), R->t_new - R->t_restart);
+    double t_min =
+        R->t_restart + 16.0 * DBL_EPSILON * fmax(fabs(R->t_restart), R->t_new - R->t_restart);
     int nc = 0;
     for (int i = 0; i < R->ne; i++) {
         if (!is_crossing(s->event_defs[i].direction, R->g0[i], R->g1[i]))
@@ -506,14 +510,26 @@ int sim_run(const SystemClass *sys, const double *p, double t0, const double *y0
         return rc;
 
     Run R = {
-        .sys = sys, .ic = ic, .n = sys->n_state, .ne = sys->events ? sys->n_event : 0,
-        .pb = {.sys = sys, .p = p, .rtol = opt->rtol > 0.0 ? opt->rtol : 1e-10,
+        .sys = sys,
+        .ic = ic,
+        .n = sys->n_state,
+        .ne = sys->events ? sys->n_event : 0,
+        .pb = {.sys = sys,
+               .p = p,
+               .rtol = opt->rtol > 0.0 ? opt->rtol : 1e-10,
                .atol = opt->atol > 0.0 ? opt->atol : 1e-12},
-        .t0 = t0, .t = t0, .tb = t0, .t_restart = t0,
+        .t0 = t0,
+        .t = t0,
+        .tb = t0,
+        .t_restart = t0,
         .t_last = n_times ? times[n_times - 1] : t0,
         .max_steps = opt->max_steps > 0 ? opt->max_steps : 10000000L,
-        .max_step = opt->max_step, .times = times, .n_times = n_times, .out = out,
-        .err = err, .errsz = errsz,
+        .max_step = opt->max_step,
+        .times = times,
+        .n_times = n_times,
+        .out = out,
+        .err = err,
+        .errsz = errsz,
     };
     out->n_state = R.n;
     rc = run_alloc(&R, y0);

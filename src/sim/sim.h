@@ -33,23 +33,23 @@ typedef struct SimOptions {
 
 /* One located event. */
 typedef struct SimEvent {
-    int which;  /* index into sys->event_defs */
-    double t;   /* time of the crossing (s) */
-    double *y;  /* n_state values at t, owned by the result */
+    int which; /* index into sys->event_defs */
+    double t;  /* time of the crossing (s) */
+    double *y; /* n_state values at t, owned by the result */
 } SimEvent;
 
 /* The output of sim_run; release with sim_result_free. */
 typedef struct SimResult {
-    int n_state;       /* state length */
-    int n;             /* samples taken (n_times unless stopped early or failed) */
-    double *t;         /* n sample times, equal to the requested times */
-    double *y;         /* row-major n x n_state states */
-    int n_events;      /* events located, in time order */
-    SimEvent *events;  /* n_events entries */
-    int stopped;       /* 1 when a terminal event ended the run (the last event holds its state) */
-    long n_steps;      /* accepted steps */
-    long n_rejected;   /* rejected step attempts (dp45) */
-    long n_evals;      /* rhs or accel calls by the integrator (event location calls events) */
+    int n_state;      /* state length */
+    int n;            /* samples taken (n_times unless stopped early or failed) */
+    double *t;        /* n sample times, equal to the requested times */
+    double *y;        /* row-major n x n_state states */
+    int n_events;     /* events located, in time order */
+    SimEvent *events; /* n_events entries */
+    int stopped;      /* 1 when a terminal event ended the run (the last event holds its state) */
+    long n_steps;     /* accepted steps */
+    long n_rejected;  /* rejected step attempts (dp45) */
+    long n_evals;     /* rhs or accel calls by the integrator (event location calls events) */
 } SimResult;
 
 /* Integrate `sys` with parameters p (checked with system_check_params) from (t0, y0) and sample

@@ -44,8 +44,8 @@ static void accretion_rhs(const SystemClass *sys, const double *p, double t, con
     dydt[S_M] = p[P_K];
 }
 
-static void accretion_derived_fn(const SystemClass *sys, const double *p, double t,
-                                 const double *y, double *out)
+static void accretion_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                                 double *out)
 {
     (void)sys;
     (void)t;
@@ -70,10 +70,14 @@ const SystemClass sys_accretion = {
     .name = "accretion",
     .doc = "body sweeping up matter at rest at a constant rate, d(m v)/dt = F + m g",
     .catalog_id = "S-64",
-    .n_param = 3, .params = accretion_params,
-    .n_state = 3, .state = accretion_state,
-    .n_derived = 4, .derived_vars = accretion_derived,
-    .n_event = 0, .event_defs = NULL,
+    .n_param = 3,
+    .params = accretion_params,
+    .n_state = 3,
+    .state = accretion_state,
+    .n_derived = 4,
+    .derived_vars = accretion_derived,
+    .n_event = 0,
+    .event_defs = NULL,
     .rhs = accretion_rhs,
     .accel = NULL, /* the acceleration depends on v and m */
     .derived = accretion_derived_fn,
@@ -81,6 +85,8 @@ const SystemClass sys_accretion = {
     .validate = NULL,
     .init = accretion_init,
     .apply = NULL,
-    .view_x = -1, .view_y = S_X,
-    .phase_q = S_X, .phase_p = S_V,
+    .view_x = -1,
+    .view_y = S_X,
+    .phase_q = S_X,
+    .phase_p = S_V,
 };

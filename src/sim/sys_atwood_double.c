@@ -111,7 +111,8 @@ static int atwood_validate(const SystemClass *sys, const double *p, char *err, s
 {
     (void)sys;
     if (!(atwood_det(p) > 0.0)) {
-        snprintf(err, errsz, "(M1 + M2)(m1 + m2) + 4 m1 m2 must be positive: give the movable "
+        snprintf(err, errsz,
+                 "(M1 + M2)(m1 + m2) + 4 m1 m2 must be positive: give the movable "
                  "pulley or its masses some mass");
         return -1;
     }
@@ -132,10 +133,14 @@ const SystemClass sys_atwood_double = {
     .name = "atwood_double",
     .doc = "double Atwood machine: a movable pulley with two masses against a third mass",
     .catalog_id = "S-89",
-    .n_param = 7, .params = atwood_params,
-    .n_state = 4, .state = atwood_state,
-    .n_derived = 9, .derived_vars = atwood_derived,
-    .n_event = 4, .event_defs = atwood_events,
+    .n_param = 7,
+    .params = atwood_params,
+    .n_state = 4,
+    .state = atwood_state,
+    .n_derived = 9,
+    .derived_vars = atwood_derived,
+    .n_event = 4,
+    .event_defs = atwood_events,
     .rhs = atwood_rhs,
     .accel = atwood_accel,
     .derived = atwood_derived_fn,
@@ -143,6 +148,8 @@ const SystemClass sys_atwood_double = {
     .validate = atwood_validate,
     .init = atwood_init,
     .apply = NULL,
-    .view_x = -1, .view_y = 4 + 4, /* m1's height */
-    .phase_q = S_XS1, .phase_p = S_VS1,
+    .view_x = -1,
+    .view_y = 4 + 4, /* m1's height */
+    .phase_q = S_XS1,
+    .phase_p = S_VS1,
 };

@@ -85,8 +85,8 @@ static int ctc_validate(const SystemClass *sys, const double *p, char *err, size
 {
     (void)sys;
     if (!(p[P_RSTOP] < 2.0 * p[P_A])) {
-        snprintf(err, errsz, "r_stop = %.6g m must be below the diameter 2a = %.6g m",
-                 p[P_RSTOP], 2.0 * p[P_A]);
+        snprintf(err, errsz, "r_stop = %.6g m must be below the diameter 2a = %.6g m", p[P_RSTOP],
+                 2.0 * p[P_A]);
         return -1;
     }
     return 0;
@@ -106,16 +106,22 @@ const SystemClass sys_circle_through_centre = {
     .name = "circle_through_centre",
     .doc = "circular orbit through the force centre under an inverse-fifth attraction",
     .catalog_id = "S-82",
-    .n_param = 3, .params = ctc_params,
-    .n_state = 4, .state = ctc_state,
-    .n_derived = 6, .derived_vars = ctc_derived,
-    .n_event = 1, .event_defs = ctc_events,
+    .n_param = 3,
+    .params = ctc_params,
+    .n_state = 4,
+    .state = ctc_state,
+    .n_derived = 6,
+    .derived_vars = ctc_derived,
+    .n_event = 1,
+    .event_defs = ctc_events,
     .rhs = ctc_rhs,
     .accel = ctc_accel,
     .derived = ctc_derived_fn,
     .events = ctc_events_fn,
     .validate = ctc_validate,
     .init = ctc_init,
-    .view_x = S_X, .view_y = S_Y,
-    .phase_q = 4 + D_R, .phase_p = 4 + D_RDOT, /* (r, r') */
+    .view_x = S_X,
+    .view_y = S_Y,
+    .phase_q = 4 + D_R,
+    .phase_p = 4 + D_RDOT, /* (r, r') */
 };

@@ -1,6 +1,7 @@
 /* sys_collision_2d.c - S-63 (with S-62's rule): an oblique collision of two smooth discs in a
  * plane. Disc 1 comes in along +x with speed u at impact parameter b; disc 2 is at rest. At the
- * event "contact" the apply slot gives both the impulse along the line of centres (restitution e). */
+ * event "contact" the apply slot gives both the impulse along the line of centres (restitution e).
+ */
 #include <math.h>
 #include <stddef.h>
 
@@ -20,14 +21,10 @@ static const SysParam c2d_params[] = {
 };
 
 static const SysVar c2d_state[] = {
-    {"x1", "m", "centre of disc 1, x"},
-    {"y1", "m", "centre of disc 1, y"},
-    {"x2", "m", "centre of disc 2, x"},
-    {"y2", "m", "centre of disc 2, y"},
-    {"vx1", "m/s", "velocity of disc 1, x"},
-    {"vy1", "m/s", "velocity of disc 1, y"},
-    {"vx2", "m/s", "velocity of disc 2, x"},
-    {"vy2", "m/s", "velocity of disc 2, y"},
+    {"x1", "m", "centre of disc 1, x"},      {"y1", "m", "centre of disc 1, y"},
+    {"x2", "m", "centre of disc 2, x"},      {"y2", "m", "centre of disc 2, y"},
+    {"vx1", "m/s", "velocity of disc 1, x"}, {"vy1", "m/s", "velocity of disc 1, y"},
+    {"vx2", "m/s", "velocity of disc 2, x"}, {"vy2", "m/s", "velocity of disc 2, y"},
 };
 
 static const SysVar c2d_derived[] = {
@@ -143,10 +140,14 @@ const SystemClass sys_collision_2d = {
     .name = "collision_2d",
     .doc = "oblique collision of two smooth discs, the target at rest, impulse along the centres",
     .catalog_id = "S-63",
-    .n_param = 7, .params = c2d_params,
-    .n_state = 8, .state = c2d_state,
-    .n_derived = 8, .derived_vars = c2d_derived,
-    .n_event = 1, .event_defs = c2d_events,
+    .n_param = 7,
+    .params = c2d_params,
+    .n_state = 8,
+    .state = c2d_state,
+    .n_derived = 8,
+    .derived_vars = c2d_derived,
+    .n_event = 1,
+    .event_defs = c2d_events,
     .rhs = c2d_rhs,
     .accel = c2d_accel,
     .derived = c2d_derived_fn,
@@ -154,6 +155,8 @@ const SystemClass sys_collision_2d = {
     .validate = NULL,
     .init = c2d_init,
     .apply = c2d_apply,
-    .view_x = S_X1, .view_y = S_Y1,
-    .phase_q = -1, .phase_p = -1, /* no phase portrait */
+    .view_x = S_X1,
+    .view_y = S_Y1,
+    .phase_q = -1,
+    .phase_p = -1, /* no phase portrait */
 };

@@ -51,8 +51,8 @@ static void coriolis_rhs(const SystemClass *sys, const double *p, double t, cons
     dydt[S_VZ] = -p[P_G] + 2.0 * om * cl * vx;
 }
 
-static void coriolis_derived_fn(const SystemClass *sys, const double *p, double t,
-                                const double *y, double *out)
+static void coriolis_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                                double *out)
 {
     (void)sys;
     (void)t;
@@ -88,10 +88,14 @@ const SystemClass sys_coriolis = {
     .name = "coriolis",
     .doc = "free body near the rotating Earth's surface: Coriolis deflection of drops and shots",
     .catalog_id = "S-20",
-    .n_param = 4, .params = coriolis_params,
-    .n_state = 6, .state = coriolis_state,
-    .n_derived = 3, .derived_vars = coriolis_derived,
-    .n_event = 1, .event_defs = coriolis_events,
+    .n_param = 4,
+    .params = coriolis_params,
+    .n_state = 6,
+    .state = coriolis_state,
+    .n_derived = 3,
+    .derived_vars = coriolis_derived,
+    .n_event = 1,
+    .event_defs = coriolis_events,
     .rhs = coriolis_rhs,
     .accel = NULL, /* the Coriolis force depends on velocity: not separable */
     .derived = coriolis_derived_fn,
@@ -99,6 +103,8 @@ const SystemClass sys_coriolis = {
     .validate = NULL,
     .init = coriolis_init,
     .apply = NULL,
-    .view_x = S_X, .view_y = S_Z, /* side view from the south: east to the right, up */
-    .phase_q = S_Z, .phase_p = S_VZ,
+    .view_x = S_X,
+    .view_y = S_Z, /* side view from the south: east to the right, up */
+    .phase_q = S_Z,
+    .phase_p = S_VZ,
 };

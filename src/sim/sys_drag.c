@@ -97,16 +97,22 @@ const SystemClass sys_drag = {
     .name = "drag",
     .doc = "motion under gravity in a resisting medium, linear or quadratic drag",
     .catalog_id = "S-57",
-    .n_param = 5, .params = drag_params,
-    .n_state = 4, .state = drag_state,
-    .n_derived = 4, .derived_vars = drag_derived,
-    .n_event = 2, .event_defs = drag_events,
+    .n_param = 5,
+    .params = drag_params,
+    .n_state = 4,
+    .state = drag_state,
+    .n_derived = 4,
+    .derived_vars = drag_derived,
+    .n_event = 2,
+    .event_defs = drag_events,
     .rhs = drag_rhs,
     .accel = NULL, /* the drag force depends on v */
     .derived = drag_derived_fn,
     .events = drag_events_fn,
     .validate = NULL,
     .init = drag_init,
-    .view_x = S_X, .view_y = S_Y,
-    .phase_q = -1, .phase_p = -1, /* a 2-D path; plot v against t or x instead */
+    .view_x = S_X,
+    .view_y = S_Y,
+    .phase_q = -1,
+    .phase_p = -1, /* a 2-D path; plot v against t or x instead */
 };

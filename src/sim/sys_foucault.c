@@ -80,8 +80,8 @@ static double foucault_azimuth(const double *p, const double *y)
     return psi <= -0.5 * pi ? psi + pi : psi;
 }
 
-static void foucault_derived_fn(const SystemClass *sys, const double *p, double t,
-                                const double *y, double *out)
+static void foucault_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                                double *out)
 {
     (void)sys;
     (void)t;
@@ -118,16 +118,22 @@ const SystemClass sys_foucault = {
     .name = "foucault",
     .doc = "Foucault pendulum in the rotating Earth frame (full constrained equations)",
     .catalog_id = "S-29",
-    .n_param = 4, .params = foucault_params,
-    .n_state = 4, .state = foucault_state,
-    .n_derived = 5, .derived_vars = foucault_derived,
-    .n_event = 1, .event_defs = foucault_events,
+    .n_param = 4,
+    .params = foucault_params,
+    .n_state = 4,
+    .state = foucault_state,
+    .n_derived = 5,
+    .derived_vars = foucault_derived,
+    .n_event = 1,
+    .event_defs = foucault_events,
     .rhs = foucault_rhs,
     .accel = NULL, /* Coriolis depends on velocity: not separable */
     .derived = foucault_derived_fn,
     .events = foucault_events_fn,
     .validate = NULL,
     .init = foucault_init,
-    .view_x = S_X, .view_y = S_Y, /* the top view */
-    .phase_q = S_X, .phase_p = S_VX,
+    .view_x = S_X,
+    .view_y = S_Y, /* the top view */
+    .phase_q = S_X,
+    .phase_p = S_VX,
 };

@@ -21,8 +21,9 @@ static const SysVar block_state[] = {
     {"x", "m", "position up the slope from the launch point"},
     {"v", "m/s", "velocity up the slope"},
     {"d", "m", "path length travelled (the integral of |v|)"},
-    {"mode", "1", "regime: +1 sliding up, -1 sliding down, 0 at rest (set it to the sign of v "
-                  "when [initial] gives v <= 0)"},
+    {"mode", "1",
+     "regime: +1 sliding up, -1 sliding down, 0 at rest (set it to the sign of v "
+     "when [initial] gives v <= 0)"},
 };
 
 static const SysVar block_derived[] = {
@@ -143,10 +144,14 @@ const SystemClass sys_incline_block = {
     .name = "incline_block",
     .doc = "block projected up a rough incline, stopping or sliding back (static/kinetic mu)",
     .catalog_id = "S-17",
-    .n_param = 4, .params = block_params,
-    .n_state = 4, .state = block_state,
-    .n_derived = 6, .derived_vars = block_derived,
-    .n_event = 3, .event_defs = block_events,
+    .n_param = 4,
+    .params = block_params,
+    .n_state = 4,
+    .state = block_state,
+    .n_derived = 6,
+    .derived_vars = block_derived,
+    .n_event = 3,
+    .event_defs = block_events,
     .rhs = block_rhs,
     .accel = NULL, /* the acceleration depends on the regime, i.e. on the direction of v */
     .derived = block_derived_fn,
@@ -155,6 +160,8 @@ const SystemClass sys_incline_block = {
     .init = block_init,
     .settle = block_settle,
     .apply = block_apply,
-    .view_x = 4 + 4, .view_y = 4 + 5, /* derived xw, yw */
-    .phase_q = S_X, .phase_p = S_V,
+    .view_x = 4 + 4,
+    .view_y = 4 + 5, /* derived xw, yw */
+    .phase_q = S_X,
+    .phase_p = S_V,
 };

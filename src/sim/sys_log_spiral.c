@@ -1,6 +1,7 @@
 /* sys_log_spiral.c - S-81: the logarithmic-spiral orbit r = r0 e^(k theta) under the inverse-cube
  * attraction f = -h^2 (1 + k^2)/r^3 per unit mass, h the angular momentum per unit mass. The
- * default state starts on the spiral at theta = 0; its energy is exactly zero, r^2 = r0^2 + 2 k h t. */
+ * default state starts on the spiral at theta = 0; its energy is exactly zero, r^2 = r0^2 + 2 k h
+ * t. */
 #include <math.h>
 #include <stdio.h>
 
@@ -104,16 +105,22 @@ const SystemClass sys_log_spiral = {
     .name = "log_spiral",
     .doc = "logarithmic-spiral orbit under an inverse-cube central attraction",
     .catalog_id = "S-81",
-    .n_param = 4, .params = spiral_params,
-    .n_state = 4, .state = spiral_state,
-    .n_derived = 5, .derived_vars = spiral_derived,
-    .n_event = 1, .event_defs = spiral_events,
+    .n_param = 4,
+    .params = spiral_params,
+    .n_state = 4,
+    .state = spiral_state,
+    .n_derived = 5,
+    .derived_vars = spiral_derived,
+    .n_event = 1,
+    .event_defs = spiral_events,
     .rhs = spiral_rhs,
     .accel = spiral_accel,
     .derived = spiral_derived_fn,
     .events = spiral_events_fn,
     .validate = spiral_validate,
     .init = spiral_init,
-    .view_x = S_X, .view_y = S_Y,
-    .phase_q = 4 + D_R, .phase_p = 4 + D_RDOT, /* (r, r') */
+    .view_x = S_X,
+    .view_y = S_Y,
+    .phase_q = 4 + D_R,
+    .phase_p = 4 + D_RDOT, /* (r, r') */
 };

@@ -25,8 +25,9 @@ static const SysVar osc_state[] = {
 
 static const SysVar osc_derived[] = {
     {"E", "J/kg", "energy per unit mass v^2/2 + w0^2 x^2/2"},
-    {"A", "m", "steady-state amplitude f0/sqrt((w0^2-p^2)^2 + p^2 c^2) (f0 t/(2 w0) at "
-               "undamped resonance)"},
+    {"A", "m",
+     "steady-state amplitude f0/sqrt((w0^2-p^2)^2 + p^2 c^2) (f0 t/(2 w0) at "
+     "undamped resonance)"},
     {"phi", "rad", "steady-state phase lag in [0, pi]: tan phi = p c/(w0^2 - p^2)"},
     {"x_ss", "m", "steady-state motion A cos(p t - phi)"},
     {"v_ss", "m/s", "steady-state velocity"},
@@ -34,8 +35,8 @@ static const SysVar osc_derived[] = {
 };
 
 static const SysEvent osc_events[] = {
-    {"xmax", -1, 0},   /* v falls through 0: a maximum of x */
-    {"xmin", +1, 0},   /* v rises through 0: a minimum of x */
+    {"xmax", -1, 0},    /* v falls through 0: a maximum of x */
+    {"xmin", +1, 0},    /* v rises through 0: a minimum of x */
     {"upcross", +1, 0}, /* x rises through 0 */
 };
 
@@ -105,16 +106,22 @@ const SystemClass sys_oscillator = {
     .name = "oscillator",
     .doc = "linear oscillator: SHM (S-37), damped (S-58) or driven (S-59)",
     .catalog_id = "S-58",
-    .n_param = 4, .params = osc_params,
-    .n_state = 2, .state = osc_state,
-    .n_derived = 6, .derived_vars = osc_derived,
-    .n_event = 3, .event_defs = osc_events,
+    .n_param = 4,
+    .params = osc_params,
+    .n_state = 2,
+    .state = osc_state,
+    .n_derived = 6,
+    .derived_vars = osc_derived,
+    .n_event = 3,
+    .event_defs = osc_events,
     .rhs = osc_rhs,
     .accel = NULL, /* the damping force depends on v */
     .derived = osc_derived_fn,
     .events = osc_events_fn,
     .validate = NULL,
     .init = osc_init,
-    .view_x = S_X, .view_y = -1,
-    .phase_q = S_X, .phase_p = S_V,
+    .view_x = S_X,
+    .view_y = -1,
+    .phase_q = S_X,
+    .phase_p = S_V,
 };

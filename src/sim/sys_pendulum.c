@@ -46,8 +46,8 @@ static void pendulum_rhs(const SystemClass *sys, const double *p, double t, cons
     pendulum_accel(sys, p, t, y, dydt + S_OMEGA);
 }
 
-static void pendulum_derived_fn(const SystemClass *sys, const double *p, double t,
-                                const double *y, double *out)
+static void pendulum_derived_fn(const SystemClass *sys, const double *p, double t, const double *y,
+                                double *out)
 {
     (void)sys;
     (void)t;
@@ -81,16 +81,22 @@ const SystemClass sys_pendulum = {
     .name = "pendulum",
     .doc = "simple pendulum at any amplitude",
     .catalog_id = "S-40",
-    .n_param = 2, .params = pendulum_params,
-    .n_state = 2, .state = pendulum_state,
-    .n_derived = 4, .derived_vars = pendulum_derived,
-    .n_event = 1, .event_defs = pendulum_events,
+    .n_param = 2,
+    .params = pendulum_params,
+    .n_state = 2,
+    .state = pendulum_state,
+    .n_derived = 4,
+    .derived_vars = pendulum_derived,
+    .n_event = 1,
+    .event_defs = pendulum_events,
     .rhs = pendulum_rhs,
     .accel = pendulum_accel,
     .derived = pendulum_derived_fn,
     .events = pendulum_events_fn,
     .validate = NULL,
     .init = pendulum_init,
-    .view_x = 2 + 2, .view_y = 2 + 3, /* derived x, y */
-    .phase_q = S_THETA, .phase_p = S_OMEGA,
+    .view_x = 2 + 2,
+    .view_y = 2 + 3, /* derived x, y */
+    .phase_q = S_THETA,
+    .phase_p = S_OMEGA,
 };

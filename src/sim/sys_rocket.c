@@ -102,8 +102,10 @@ static int rocket_validate(const SystemClass *sys, const double *p, char *err, s
     (void)sys;
     double w = (p[P_MR] + p[P_MF]) * p[P_G], thrust = p[P_C] * p[P_VE];
     if (p[P_G] > 0.0 && p[P_U0] <= 0.0 && p[P_MF] > 0.0 && !(thrust > w)) {
-        snprintf(err, errsz, "thrust c v_e = %.6g N does not exceed the initial weight "
-                 "(m_R + m_f) g = %.6g N: the rocket cannot lift off", thrust, w);
+        snprintf(err, errsz,
+                 "thrust c v_e = %.6g N does not exceed the initial weight "
+                 "(m_R + m_f) g = %.6g N: the rocket cannot lift off",
+                 thrust, w);
         return -1;
     }
     return 0;
@@ -123,10 +125,14 @@ const SystemClass sys_rocket = {
     .name = "rocket",
     .doc = "rocket with constant burn rate and exhaust speed, optionally against gravity",
     .catalog_id = "S-65",
-    .n_param = 6, .params = rocket_params,
-    .n_state = 4, .state = rocket_state,
-    .n_derived = 5, .derived_vars = rocket_derived,
-    .n_event = 3, .event_defs = rocket_events,
+    .n_param = 6,
+    .params = rocket_params,
+    .n_state = 4,
+    .state = rocket_state,
+    .n_derived = 5,
+    .derived_vars = rocket_derived,
+    .n_event = 3,
+    .event_defs = rocket_events,
     .rhs = rocket_rhs,
     .accel = NULL, /* the acceleration depends on the mass, a state variable */
     .derived = rocket_derived_fn,
@@ -134,6 +140,8 @@ const SystemClass sys_rocket = {
     .validate = rocket_validate,
     .init = rocket_init,
     .apply = rocket_apply,
-    .view_x = -1, .view_y = S_Y,
-    .phase_q = S_Y, .phase_p = S_V,
+    .view_x = -1,
+    .view_y = S_Y,
+    .phase_q = S_Y,
+    .phase_p = S_V,
 };

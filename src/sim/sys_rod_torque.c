@@ -32,8 +32,8 @@ static const SysVar rod_derived[] = {
 };
 
 static const SysEvent rod_events[] = {
-    {"hanging", 0, 0},  /* theta passes -pi/2 (mod 2 pi): the rod hangs straight down */
-    {"turning", 0, 0},  /* omega = 0 */
+    {"hanging", 0, 0}, /* theta passes -pi/2 (mod 2 pi): the rod hangs straight down */
+    {"turning", 0, 0}, /* omega = 0 */
 };
 
 static void rod_accel(const SystemClass *sys, const double *p, double t, const double *q, double *a)
@@ -90,16 +90,22 @@ const SystemClass sys_rod_torque = {
     .name = "rod_torque",
     .doc = "rod pivoted at one end with a constant torque at the pivot, under gravity",
     .catalog_id = "S-95",
-    .n_param = 4, .params = rod_params,
-    .n_state = 2, .state = rod_state,
-    .n_derived = 6, .derived_vars = rod_derived,
-    .n_event = 2, .event_defs = rod_events,
+    .n_param = 4,
+    .params = rod_params,
+    .n_state = 2,
+    .state = rod_state,
+    .n_derived = 6,
+    .derived_vars = rod_derived,
+    .n_event = 2,
+    .event_defs = rod_events,
     .rhs = rod_rhs,
     .accel = rod_accel,
     .derived = rod_derived_fn,
     .events = rod_events_fn,
     .validate = NULL,
     .init = rod_init,
-    .view_x = 2 + 4, .view_y = 2 + 5, /* derived x_tip, y_tip */
-    .phase_q = S_THETA, .phase_p = S_OMEGA,
+    .view_x = 2 + 4,
+    .view_y = 2 + 5, /* derived x_tip, y_tip */
+    .phase_q = S_THETA,
+    .phase_p = S_OMEGA,
 };

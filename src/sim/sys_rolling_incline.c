@@ -23,8 +23,9 @@ static const SysVar roll_state[] = {
     {"v", "m/s", "centre's velocity down the slope"},
     {"phi", "rad", "rotation angle, positive in the sense of rolling down"},
     {"omega", "rad/s", "angular velocity, positive in the sense of rolling down"},
-    {"mode", "1", "regime: 0 rolling, +1 slipping with v > a omega, -1 with v < a omega "
-                  "(default from mu and mu_crit; set it when [initial] gives v != a omega)"},
+    {"mode", "1",
+     "regime: 0 rolling, +1 slipping with v > a omega, -1 with v < a omega "
+     "(default from mu and mu_crit; set it when [initial] gives v != a omega)"},
 };
 
 static const SysVar roll_derived[] = {
@@ -135,10 +136,14 @@ const SystemClass sys_rolling_incline = {
     .name = "rolling_incline",
     .doc = "sphere, cylinder or hoop rolling or slipping down a rough incline",
     .catalog_id = "S-69",
-    .n_param = 5, .params = roll_params,
-    .n_state = 5, .state = roll_state,
-    .n_derived = 6, .derived_vars = roll_derived,
-    .n_event = 1, .event_defs = roll_events,
+    .n_param = 5,
+    .params = roll_params,
+    .n_state = 5,
+    .state = roll_state,
+    .n_derived = 6,
+    .derived_vars = roll_derived,
+    .n_event = 1,
+    .event_defs = roll_events,
     .rhs = roll_rhs,
     .accel = NULL, /* the friction depends on the regime, i.e. on the sign of the slip */
     .derived = roll_derived_fn,
@@ -147,6 +152,8 @@ const SystemClass sys_rolling_incline = {
     .init = roll_init,
     .settle = roll_settle,
     .apply = roll_apply,
-    .view_x = 5 + D_XW, .view_y = 5 + D_YW,
-    .phase_q = S_X, .phase_p = S_V,
+    .view_x = 5 + D_XW,
+    .view_y = 5 + D_YW,
+    .phase_q = S_X,
+    .phase_p = S_V,
 };

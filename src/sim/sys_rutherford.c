@@ -102,8 +102,7 @@ static int ruth_validate(const SystemClass *sys, const double *p, char *err, siz
     (void)sys;
     double rmin = ruth_rmin(p);
     if (!(p[P_D0] > rmin)) {
-        snprintf(err, errsz, "d0 = %.6g m must exceed the closest approach %.6g m", p[P_D0],
-                 rmin);
+        snprintf(err, errsz, "d0 = %.6g m must exceed the closest approach %.6g m", p[P_D0], rmin);
         return -1;
     }
     return 0;
@@ -132,16 +131,22 @@ const SystemClass sys_rutherford = {
     .name = "rutherford",
     .doc = "Rutherford scattering: a repulsive inverse square from a fixed centre",
     .catalog_id = "S-79",
-    .n_param = 5, .params = ruth_params,
-    .n_state = 4, .state = ruth_state,
-    .n_derived = 6, .derived_vars = ruth_derived,
-    .n_event = 2, .event_defs = ruth_events,
+    .n_param = 5,
+    .params = ruth_params,
+    .n_state = 4,
+    .state = ruth_state,
+    .n_derived = 6,
+    .derived_vars = ruth_derived,
+    .n_event = 2,
+    .event_defs = ruth_events,
     .rhs = ruth_rhs,
     .accel = ruth_accel,
     .derived = ruth_derived_fn,
     .events = ruth_events_fn,
     .validate = ruth_validate,
     .init = ruth_init,
-    .view_x = S_X, .view_y = S_Y,
-    .phase_q = 4 + D_R, .phase_p = 4 + D_RDOT, /* (r, r') */
+    .view_x = S_X,
+    .view_y = S_Y,
+    .phase_q = 4 + D_R,
+    .phase_p = 4 + D_RDOT, /* (r, r') */
 };

@@ -91,10 +91,14 @@ const SystemClass sys_spherical_pendulum = {
     .name = "spherical_pendulum",
     .doc = "spherical pendulum, or a particle inside a smooth sphere: steady circles and rosettes",
     .catalog_id = "S-50",
-    .n_param = 2, .params = sph_params,
-    .n_state = 4, .state = sph_state,
-    .n_derived = 5, .derived_vars = sph_derived,
-    .n_event = 2, .event_defs = sph_events,
+    .n_param = 2,
+    .params = sph_params,
+    .n_state = 4,
+    .state = sph_state,
+    .n_derived = 5,
+    .derived_vars = sph_derived,
+    .n_event = 2,
+    .event_defs = sph_events,
     .rhs = sph_rhs,
     .accel = NULL, /* theta'' depends on phi' and phi'' on both rates: not separable */
     .derived = sph_derived_fn,
@@ -102,6 +106,8 @@ const SystemClass sys_spherical_pendulum = {
     .validate = NULL,
     .init = sph_init,
     .apply = NULL,
-    .view_x = 4 + 2, .view_y = 4 + 3, /* derived x, y: the top view */
-    .phase_q = S_THETA, .phase_p = S_WTH,
+    .view_x = 4 + 2,
+    .view_y = 4 + 3, /* derived x, y: the top view */
+    .phase_q = S_THETA,
+    .phase_p = S_WTH,
 };

@@ -25,8 +25,9 @@ static const SysVar spring_derived[] = {
     {"E", "J", "energy m v^2/2 + k x^2/2 (changes by the input's work)"},
     {"u", "N", "input force u(t)"},
     {"x_eq", "m", "instantaneous equilibrium u(t)/k"},
-    {"E_eq", "J", "energy about the shifted equilibrium, m v^2/2 + k (x - u/k)^2/2 "
-                  "(conserved for a step)"},
+    {"E_eq", "J",
+     "energy about the shifted equilibrium, m v^2/2 + k (x - u/k)^2/2 "
+     "(conserved for a step)"},
 };
 
 static const SysEvent spring_events[] = {
@@ -88,16 +89,22 @@ const SystemClass sys_spring_input = {
     .name = "spring_input",
     .doc = "mass-spring m x'' + k x = u(t) with a step or sinusoidal input force (S-93: u0 = 0)",
     .catalog_id = "S-94",
-    .n_param = 4, .params = spring_params,
-    .n_state = 2, .state = spring_state,
-    .n_derived = 4, .derived_vars = spring_derived,
-    .n_event = 1, .event_defs = spring_events,
+    .n_param = 4,
+    .params = spring_params,
+    .n_state = 2,
+    .state = spring_state,
+    .n_derived = 4,
+    .derived_vars = spring_derived,
+    .n_event = 1,
+    .event_defs = spring_events,
     .rhs = spring_rhs,
     .accel = spring_accel,
     .derived = spring_derived_fn,
     .events = spring_events_fn,
     .validate = NULL,
     .init = spring_init,
-    .view_x = S_X, .view_y = -1,
-    .phase_q = S_X, .phase_p = S_V,
+    .view_x = S_X,
+    .view_y = -1,
+    .phase_q = S_X,
+    .phase_p = S_V,
 };

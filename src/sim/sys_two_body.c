@@ -1,6 +1,7 @@
 /* sys_two_body.c - S-61: two point masses m1, m2 attracting each other with G m1 m2 / r^2, both
  * free. State: both positions, then both velocities (separable); derived: the centre of mass,
- * the relative distance, the total energy and angular momentum; apsis events of the relative orbit. */
+ * the relative distance, the total energy and angular momentum; apsis events of the relative orbit.
+ */
 #include <math.h>
 #include <stddef.h>
 
@@ -17,14 +18,10 @@ static const SysParam tb_params[] = {
 };
 
 static const SysVar tb_state[] = {
-    {"x1", "m", "body 1 position, x"},
-    {"y1", "m", "body 1 position, y"},
-    {"x2", "m", "body 2 position, x"},
-    {"y2", "m", "body 2 position, y"},
-    {"vx1", "m/s", "body 1 velocity, x"},
-    {"vy1", "m/s", "body 1 velocity, y"},
-    {"vx2", "m/s", "body 2 velocity, x"},
-    {"vy2", "m/s", "body 2 velocity, y"},
+    {"x1", "m", "body 1 position, x"},    {"y1", "m", "body 1 position, y"},
+    {"x2", "m", "body 2 position, x"},    {"y2", "m", "body 2 position, y"},
+    {"vx1", "m/s", "body 1 velocity, x"}, {"vy1", "m/s", "body 1 velocity, y"},
+    {"vx2", "m/s", "body 2 velocity, x"}, {"vy2", "m/s", "body 2 velocity, y"},
 };
 
 static const SysVar tb_derived[] = {
@@ -121,16 +118,22 @@ const SystemClass sys_two_body = {
     .name = "two_body",
     .doc = "two masses orbiting their common centre of mass under mutual gravity",
     .catalog_id = "S-61",
-    .n_param = 3, .params = tb_params,
-    .n_state = 8, .state = tb_state,
-    .n_derived = 8, .derived_vars = tb_derived,
-    .n_event = 2, .event_defs = tb_events,
+    .n_param = 3,
+    .params = tb_params,
+    .n_state = 8,
+    .state = tb_state,
+    .n_derived = 8,
+    .derived_vars = tb_derived,
+    .n_event = 2,
+    .event_defs = tb_events,
     .rhs = tb_rhs,
     .accel = tb_accel,
     .derived = tb_derived_fn,
     .events = tb_events_fn,
     .validate = NULL,
     .init = tb_init,
-    .view_x = S_X2, .view_y = S_Y2, /* the lighter body by default: the larger orbit */
-    .phase_q = 8 + D_R, .phase_p = 8 + D_RDOT, /* (r, r') of the relative orbit */
+    .view_x = S_X2,
+    .view_y = S_Y2, /* the lighter body by default: the larger orbit */
+    .phase_q = 8 + D_R,
+    .phase_p = 8 + D_RDOT, /* (r, r') of the relative orbit */
 };

@@ -9,7 +9,7 @@
 
 /* The groups in catalog order; each is a NULL-terminated list in src/sim/group_<name>.c. */
 static const SystemClass *const *const groups[] = {
-    system_group_orbits, system_group_inclines, system_group_pendulums,
+    system_group_orbits,      system_group_inclines,  system_group_pendulums,
     system_group_oscillators, system_group_particles,
 };
 
@@ -69,8 +69,8 @@ int system_check_params(const SystemClass *sys, const double *p, char *err, size
     for (int i = 0; i < sys->n_param; i++) {
         const SysParam *sp = &sys->params[i];
         if (!(p[i] >= sp->min && p[i] <= sp->max)) {
-            snprintf(err, errsz, "%s: parameter %s = %.10g is outside [%.10g, %.10g] %s",
-                     sys->name, sp->name, p[i], sp->min, sp->max, sp->unit);
+            snprintf(err, errsz, "%s: parameter %s = %.10g is outside [%.10g, %.10g] %s", sys->name,
+                     sp->name, p[i], sp->min, sp->max, sp->unit);
             return -1;
         }
     }

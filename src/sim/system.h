@@ -37,29 +37,29 @@ typedef struct SystemClass {
     const char *doc;        /* one-line description */
     const char *catalog_id; /* entry in physics-catalog.md, e.g. "S-78" */
 
-    int n_param;             /* number of parameters */
-    const SysParam *params;  /* n_param entries */
-    int n_state;             /* number of state variables */
-    const SysVar *state;     /* n_state entries */
-    int n_derived;           /* number of derived quantities (0 when derived is NULL) */
+    int n_param;                /* number of parameters */
+    const SysParam *params;     /* n_param entries */
+    int n_state;                /* number of state variables */
+    const SysVar *state;        /* n_state entries */
+    int n_derived;              /* number of derived quantities (0 when derived is NULL) */
     const SysVar *derived_vars; /* n_derived entries */
-    int n_event;             /* number of event functions (0 when events is NULL) */
+    int n_event;                /* number of event functions (0 when events is NULL) */
     const SysEvent *event_defs; /* n_event entries */
 
     /* Required. dydt = f(t, y): n_state values in, n_state values out. */
     void (*rhs)(const struct SystemClass *sys, const double *p, double t, const double *y,
-          double *dydt);
+                double *dydt);
     /* Optional (NULL): for separable systems whose state is n_state/2 positions q then the same
      * number of velocities, a = d2q/dt2 as a function of t and q only; must agree with rhs.
      * Symplectic integrators (leapfrog, yoshida4) need it. */
     void (*accel)(const struct SystemClass *sys, const double *p, double t, const double *q,
-          double *a);
+                  double *a);
     /* Optional (NULL): the n_derived quantities at (t, y) into out. */
     void (*derived)(const struct SystemClass *sys, const double *p, double t, const double *y,
-          double *out);
+                    double *out);
     /* Optional (NULL): the n_event event functions at (t, y) into g; must be continuous in y. */
     void (*events)(const struct SystemClass *sys, const double *p, double t, const double *y,
-          double *g);
+                   double *g);
     /* Optional (NULL): constraints between parameters beyond each one's [min, max]; returns 0 or
      * -1 with a one-line message in err (caller-owned, errsz bytes). */
     int (*validate)(const struct SystemClass *sys, const double *p, char *err, size_t errsz);
@@ -80,7 +80,6 @@ typedef struct SystemClass {
     int view_x, view_y;   /* the (x, y) position in a world view */
     int phase_q, phase_p; /* the horizontal and vertical axes of a phase portrait */
 } SystemClass;
-
 
 /* The groups of systems, each a NULL-terminated list in src/sim/group_<name>.c. */
 extern const SystemClass *const system_group_orbits[];      /* central forces, Kepler, two-body */

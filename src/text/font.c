@@ -41,8 +41,8 @@ struct Font {
     FT_Face face[2];
     unsigned char *data[2]; /* font file bytes, must outlive the faces */
     size_t data_size[2];
-    int cur_px[2];          /* pixel size currently set on each face, 0 = none */
-    CacheEntry *slots;      /* open-addressing hash table, cap a power of two */
+    int cur_px[2];     /* pixel size currently set on each face, 0 = none */
+    CacheEntry *slots; /* open-addressing hash table, cap a power of two */
     size_t cap, count;
     char fingerprint[256];
 };
@@ -104,8 +104,7 @@ static int open_face(Font *f, int i, const char *dir, char *err, size_t errsz)
         snprintf(err, errsz, "font: cannot read %s: %s", path, strerror(-rc));
         return rc;
     }
-    FT_Error fe = FT_New_Memory_Face(f->lib, f->data[i], (FT_Long)f->data_size[i], 0,
-                                     &f->face[i]);
+    FT_Error fe = FT_New_Memory_Face(f->lib, f->data[i], (FT_Long)f->data_size[i], 0, &f->face[i]);
     if (fe || !FT_IS_SCALABLE(f->face[i])) {
         snprintf(err, errsz, "font: %s is not a scalable font (FreeType error %d)", path, fe);
         return -EINVAL;
@@ -118,9 +117,8 @@ static void make_fingerprint(Font *f)
 {
     FT_Int major = 0, minor = 0, patch = 0;
     FT_Library_Version(f->lib, &major, &minor, &patch);
-    snprintf(f->fingerprint, sizeof f->fingerprint,
-             "freetype %d.%d.%d %s; %s %016llx; %s %016llx", (int)major, (int)minor, (int)patch,
-             FONT_LOAD_FLAGS_NAME, font_file_names[0],
+    snprintf(f->fingerprint, sizeof f->fingerprint, "freetype %d.%d.%d %s; %s %016llx; %s %016llx",
+             (int)major, (int)minor, (int)patch, FONT_LOAD_FLAGS_NAME, font_file_names[0],
              (unsigned long long)fnv1a64(f->data[0], f->data_size[0]), font_file_names[1],
              (unsigned long long)fnv1a64(f->data[1], f->data_size[1]));
 }
@@ -254,9 +252,9 @@ static int copy_bitmap(const FT_GlyphSlot slot, CacheEntry *e)
         return -ENOMEM;
     /* a negative pitch means FreeType stored the rows bottom-up */
     for (unsigned r = 0; r < b->rows; r++) {
-        const unsigned char *src = b->pitch >= 0 ? b->buffer + (size_t)r * (unsigned)b->pitch
-                                                 : b->buffer + (size_t)(b->rows - 1 - r) *
-                                                                   (unsigned)(-b->pitch);
+        const unsigned char *src =
+            b->pitch >= 0 ? b->buffer + (size_t)r * (unsigned)b->pitch
+                          : b->buffer + (size_t)(b->rows - 1 - r) * (unsigned)(-b->pitch);
         memcpy(e->pixels + (size_t)r * b->width, src, b->width);
     }
     e->bm.buffer = e->pixels;
@@ -324,31 +322,35 @@ typedef struct Escape {
 
 /* TeX control words and their code points (TeX's shapes: \phi is U+03D5, \varphi U+03C6). */
 static const Escape escapes[] = {
-    {"alpha", 0x3B1},   {"beta", 0x3B2},    {"gamma", 0x3B3},      {"delta", 0x3B4},
-    {"epsilon", 0x3F5}, {"varepsilon", 0x3B5}, {"zeta", 0x3B6},    {"eta", 0x3B7},
-    {"theta", 0x3B8},   {"vartheta", 0x3D1}, {"iota", 0x3B9},      {"kappa", 0x3BA},
-    {"lambda", 0x3BB},  {"mu", 0x3BC},      {"nu", 0x3BD},         {"xi", 0x3BE},
-    {"omicron", 0x3BF}, {"pi", 0x3C0},      {"varpi", 0x3D6},      {"rho", 0x3C1},
-    {"varrho", 0x3F1},  {"sigma", 0x3C3},   {"varsigma", 0x3C2},   {"tau", 0x3C4},
-    {"upsilon", 0x3C5}, {"phi", 0x3D5},     {"varphi", 0x3C6},     {"chi", 0x3C7},
-    {"psi", 0x3C8},     {"omega", 0x3C9},   {"Gamma", 0x393},      {"Delta", 0x394},
-    {"Theta", 0x398},   {"Lambda", 0x39B},  {"Xi", 0x39E},         {"Pi", 0x3A0},
-    {"Sigma", 0x3A3},   {"Upsilon", 0x3A5}, {"Phi", 0x3A6},        {"Psi", 0x3A8},
-    {"Omega", 0x3A9},   {"cdot", 0x22C5},   {"times", 0xD7},       {"deg", 0xB0},
-    {"pm", 0xB1},       {"mp", 0x2213},     {"approx", 0x2248},    {"infty", 0x221E},
-    {"partial", 0x2202}, {"sqrt", 0x221A},  {"nabla", 0x2207},     {"hbar", 0x210F},
-    {"leq", 0x2264},    {"le", 0x2264},     {"geq", 0x2265},       {"ge", 0x2265},
-    {"neq", 0x2260},    {"ne", 0x2260},     {"to", 0x2192},        {"rightarrow", 0x2192},
-    {"leftarrow", 0x2190}, {"propto", 0x221D}, {"sim", 0x223C},    {"ldots", 0x2026},
-    {"prime", 0x2032},  {"minus", 0x2212},
+    {"alpha", 0x3B1},      {"beta", 0x3B2},       {"gamma", 0x3B3},    {"delta", 0x3B4},
+    {"epsilon", 0x3F5},    {"varepsilon", 0x3B5}, {"zeta", 0x3B6},     {"eta", 0x3B7},
+    {"theta", 0x3B8},      {"vartheta", 0x3D1},   {"iota", 0x3B9},     {"kappa", 0x3BA},
+    {"lambda", 0x3BB},     {"mu", 0x3BC},         {"nu", 0x3BD},       {"xi", 0x3BE},
+    {"omicron", 0x3BF},    {"pi", 0x3C0},         {"varpi", 0x3D6},    {"rho", 0x3C1},
+    {"varrho", 0x3F1},     {"sigma", 0x3C3},      {"varsigma", 0x3C2}, {"tau", 0x3C4},
+    {"upsilon", 0x3C5},    {"phi", 0x3D5},        {"varphi", 0x3C6},   {"chi", 0x3C7},
+    {"psi", 0x3C8},        {"omega", 0x3C9},      {"Gamma", 0x393},    {"Delta", 0x394},
+    {"Theta", 0x398},      {"Lambda", 0x39B},     {"Xi", 0x39E},       {"Pi", 0x3A0},
+    {"Sigma", 0x3A3},      {"Upsilon", 0x3A5},    {"Phi", 0x3A6},      {"Psi", 0x3A8},
+    {"Omega", 0x3A9},      {"cdot", 0x22C5},      {"times", 0xD7},     {"deg", 0xB0},
+    {"pm", 0xB1},          {"mp", 0x2213},        {"approx", 0x2248},  {"infty", 0x221E},
+    {"partial", 0x2202},   {"sqrt", 0x221A},      {"nabla", 0x2207},   {"hbar", 0x210F},
+    {"leq", 0x2264},       {"le", 0x2264},        {"geq", 0x2265},     {"ge", 0x2265},
+    {"neq", 0x2260},       {"ne", 0x2260},        {"to", 0x2192},      {"rightarrow", 0x2192},
+    {"leftarrow", 0x2190}, {"propto", 0x221D},    {"sim", 0x223C},     {"ldots", 0x2026},
+    {"prime", 0x2032},     {"minus", 0x2212},
 };
 
 /* Decode one UTF-8 sequence (strict: no overlongs, surrogates or values past U+10FFFF). */
 static int utf8_next(const char **s, uint32_t *cp)
 {
     const unsigned char *p = (const unsigned char *)*s;
-    int n = p[0] < 0x80 ? 0 : p[0] < 0xC2 ? -1 : p[0] < 0xE0 ? 1 : p[0] < 0xF0 ? 2
-          : p[0] < 0xF5 ? 3 : -1;
+    int n = p[0] < 0x80   ? 0
+            : p[0] < 0xC2 ? -1
+            : p[0] < 0xE0 ? 1
+            : p[0] < 0xF0 ? 2
+            : p[0] < 0xF5 ? 3
+                          : -1;
     if (n < 0)
         return -EINVAL;
     uint32_t c = n == 0 ? p[0] : (uint32_t)(p[0] & (0x3F >> n));
@@ -411,11 +413,11 @@ static int is_true_minus(uint32_t prev, const char *s)
 /* The state of one font_layout call. */
 typedef struct Lay {
     Font *f;
-    int face;            /* requested face */
+    int face; /* requested face */
     GlyphPlacement *g;
     int n, cap;
-    long pen;            /* pen x, 26.6 px */
-    int khave;           /* a previous glyph is there to kern against */
+    long pen;  /* pen x, 26.6 px */
+    int khave; /* a previous glyph is there to kern against */
     int kface, kpx;
     unsigned kglyph;
     int ink;             /* some glyph had ink */
@@ -455,8 +457,7 @@ static long kern26(Lay *L, int face, unsigned glyph, int px)
     if (!L->khave || L->kface != face || L->kpx != px || !FT_HAS_KERNING(fc))
         return 0;
     FT_Vector k = {0, 0};
-    if (set_px(L->f, face, px) < 0 ||
-        FT_Get_Kerning(fc, L->kglyph, glyph, FT_KERNING_UNFITTED, &k))
+    if (set_px(L->f, face, px) < 0 || FT_Get_Kerning(fc, L->kglyph, glyph, FT_KERNING_UNFITTED, &k))
         return 0;
     return (long)k.x;
 }
@@ -507,8 +508,7 @@ static int place(Lay *L, uint32_t cp, int px, int y)
     return 0;
 }
 
-static int parse_seq(Lay *L, const char **s, int depth, int px, int y, int braced,
-                     uint32_t prev);
+static int parse_seq(Lay *L, const char **s, int depth, int px, int y, int braced, uint32_t prev);
 
 /* Read one atom (escape, '-' or UTF-8 character) at *s into a code point. */
 static int read_atom(const char **s, uint32_t prev, int lone_script, uint32_t *cp)
@@ -571,8 +571,7 @@ static int parse_scripts(Lay *L, const char **s, int depth, int px, int y)
 
 /* Lay out a sequence up to the end of the string, or up to its '}' when braced. `prev` is the
  * previous source character as the minus rule sees it, PREV_* at the start of a group. */
-static int parse_seq(Lay *L, const char **s, int depth, int px, int y, int braced,
-                     uint32_t prev)
+static int parse_seq(Lay *L, const char **s, int depth, int px, int y, int braced, uint32_t prev)
 {
     for (;;) {
         char c = **s;

@@ -30,11 +30,11 @@ const char *font_fingerprint(const Font *f);
 
 /* One glyph of a laid-out label. */
 typedef struct GlyphPlacement {
-    int face;            /* 0 regular, 1 bold */
-    unsigned glyph;      /* FreeType glyph index in that face */
-    int pixel_size;      /* the integer em size the glyph is rasterised at */
-    float x, y;          /* pen position (baseline origin) relative to the label origin, in px,
-                            y down; sub/superscripts are shifted in y */
+    int face;       /* 0 regular, 1 bold */
+    unsigned glyph; /* FreeType glyph index in that face */
+    int pixel_size; /* the integer em size the glyph is rasterised at */
+    float x, y;     /* pen position (baseline origin) relative to the label origin, in px,
+                       y down; sub/superscripts are shifted in y */
 } GlyphPlacement;
 
 /* A laid-out label. The label origin is the left end of the main baseline. */

@@ -59,7 +59,8 @@ static void kepler_draw(const Figure *f, const PanelState *p, double t, int laye
     const double *y = f->s->members[0].y0;
     double GM = param(f, 0, "GM"), r = hypot(y[0], y[1]), v2 = y[2] * y[2] + y[3] * y[3];
     double rv = y[0] * y[2] + y[1] * y[3];
-    double ex = ((v2 - GM / r) * y[0] - rv * y[2]) / GM, ey = ((v2 - GM / r) * y[1] - rv * y[3]) / GM;
+    double ex = ((v2 - GM / r) * y[0] - rv * y[2]) / GM,
+           ey = ((v2 - GM / r) * y[1] - rv * y[3]) / GM;
     double e = hypot(ex, ey), a = 1.0 / (2.0 / r - v2 / GM);
     float u = f->u, fs = 0.85f * f->fs;
     Vec2 sun = panel_map(p, 0, 0);
@@ -72,8 +73,10 @@ static void kepler_draw(const Figure *f, const PanelState *p, double t, int laye
         axis.dash_on = 6 * u, axis.dash_off = 4 * u;
         segment(dl, peri, apo, axis);
         float c = 5 * u;
-        segment(dl, (Vec2){f2.x - c, f2.y - c}, (Vec2){f2.x + c, f2.y + c}, stroke(INK, 1.5f * u, -1));
-        segment(dl, (Vec2){f2.x - c, f2.y + c}, (Vec2){f2.x + c, f2.y - c}, stroke(INK, 1.5f * u, -1));
+        segment(dl, (Vec2){f2.x - c, f2.y - c}, (Vec2){f2.x + c, f2.y + c},
+                stroke(INK, 1.5f * u, -1));
+        segment(dl, (Vec2){f2.x - c, f2.y + c}, (Vec2){f2.x + c, f2.y - c},
+                stroke(INK, 1.5f * u, -1));
         drawlist_text(dl, "empty focus", (Vec2){f2.x, f2.y + 1.2f * c}, fs,
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, MUTED, -1);
         drawlist_disc(dl, peri, 2.5f * u, MUTED, MUTED, 0, -1);
@@ -83,14 +86,14 @@ static void kepler_draw(const Figure *f, const PanelState *p, double t, int laye
         drawlist_text(dl, "periapsis", (Vec2){peri.x + (right ? -1 : 1) * 6 * u, peri.y - 5 * u},
                       fs, (right ? ANCHOR_RIGHT : ANCHOR_LEFT) | ANCHOR_BOTTOM, FONT_REGULAR, 0,
                       MUTED, -1);
-        drawlist_text(dl, "apoapsis", (Vec2){apo.x + (right ? 1 : -1) * 6 * u, apo.y - 5 * u},
-                      fs, (right ? ANCHOR_LEFT : ANCHOR_RIGHT) | ANCHOR_BOTTOM, FONT_REGULAR, 0,
-                      MUTED, -1);
+        drawlist_text(dl, "apoapsis", (Vec2){apo.x + (right ? 1 : -1) * 6 * u, apo.y - 5 * u}, fs,
+                      (right ? ANCHOR_LEFT : ANCHOR_RIGHT) | ANCHOR_BOTTOM, FONT_REGULAR, 0, MUTED,
+                      -1);
     }
     drawlist_disc(dl, sun, 10 * u, (Color){0.95f, 0.68f, 0.05f, 1}, (Color){0.75f, 0.45f, 0, 1},
                   1.5f * u, -1);
-    drawlist_text(dl, "Sun (focus)", (Vec2){sun.x, sun.y + 13 * u}, fs,
-                  ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
+    drawlist_text(dl, "Sun (focus)", (Vec2){sun.x, sun.y + 13 * u}, fs, ANCHOR_HCENTER | ANCHOR_TOP,
+                  FONT_REGULAR, 0, INK, -1);
 }
 
 /* --- inclined plane: the wedge, the ground with hatching, the angle beta --------------------- */
@@ -116,8 +119,7 @@ static void incline_extent(const Figure *f, double *b)
     b[2] = fmin(b[2], fmin(0, L * sin(beta))), b[3] = fmax(b[3], fmax(0, L * sin(beta)));
 }
 
-static void incline_draw(const Figure *f, const PanelState *p, double t, int layer,
-                         DrawList *dl)
+static void incline_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl)
 {
     (void)t;
     if (layer != 0)
@@ -137,9 +139,10 @@ static void incline_draw(const Figure *f, const PanelState *p, double t, int lay
     if (fabs(beta) > 1e-3) {
         float r = 46 * u;
         arc(dl, o, r, 0, beta, stroke(INK, 1.2f * u, -1));
-        Vec2 at = {o.x + (r + 10 * u) * (float)cos(beta / 2), o.y - (r + 10 * u) * (float)sin(beta / 2)};
-        drawlist_text(dl, "\\beta", at, f->fs, ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0,
-                      INK, -1);
+        Vec2 at = {o.x + (r + 10 * u) * (float)cos(beta / 2),
+                   o.y - (r + 10 * u) * (float)sin(beta / 2)};
+        drawlist_text(dl, "\\beta", at, f->fs, ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK,
+                      -1);
     }
     drawlist_disc(dl, o, 4 * u, INK, INK, 0, -1);
 }
@@ -155,12 +158,11 @@ static void compass(const Figure *f, const PanelState *p, DrawList *dl)
     drawlist_arrow(dl, c, (Vec2){c.x + len * 0.8f, c.y}, 7 * u, s);
     drawlist_text(dl, "N", (Vec2){c.x, c.y - len - 3 * u}, fs, ANCHOR_HCENTER | ANCHOR_BOTTOM,
                   FONT_BOLD, 0, INK, -1);
-    drawlist_text(dl, "E", (Vec2){c.x + len * 0.8f + 4 * u, c.y}, fs,
-                  ANCHOR_LEFT | ANCHOR_VCENTER, FONT_BOLD, 0, INK, -1);
+    drawlist_text(dl, "E", (Vec2){c.x + len * 0.8f + 4 * u, c.y}, fs, ANCHOR_LEFT | ANCHOR_VCENTER,
+                  FONT_BOLD, 0, INK, -1);
 }
 
-static void foucault_draw(const Figure *f, const PanelState *p, double t, int layer,
-                          DrawList *dl)
+static void foucault_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl)
 {
     float u = f->u;
     Vec2 o = panel_map(p, 0, 0);
@@ -196,8 +198,7 @@ static void pendulum_extent(const Figure *f, double *b)
     b[0] = fmin(b[0], -l), b[1] = fmax(b[1], l), b[2] = fmin(b[2], -l), b[3] = fmax(b[3], 0.2 * l);
 }
 
-static void pendulum_draw(const Figure *f, const PanelState *p, double t, int layer,
-                          DrawList *dl)
+static void pendulum_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl)
 {
     float u = f->u;
     Vec2 o = panel_map(p, 0, 0);

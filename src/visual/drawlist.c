@@ -154,8 +154,8 @@ int drawlist_arrow(DrawList *dl, Vec2 a, Vec2 b, float head_px, Stroke s)
     return dl->n_items - 1;
 }
 
-int drawlist_text(DrawList *dl, const char *markup, Vec2 at, float size_px, int anchor,
-                  int font, float angle_deg, Color color, int clip)
+int drawlist_text(DrawList *dl, const char *markup, Vec2 at, float size_px, int anchor, int font,
+                  float angle_deg, Color color, int clip)
 {
     int len = (int)strlen(markup) + 1;
     if (dl->oom || grow((void **)&dl->text, &dl->cap_text, dl->n_text + len, 1)) {

@@ -33,8 +33,13 @@ typedef enum DrawKind {
 
 /* Where `center` sits on the text's box: horizontal part | vertical part. */
 enum {
-    ANCHOR_LEFT = 0, ANCHOR_HCENTER = 1, ANCHOR_RIGHT = 2,
-    ANCHOR_BASELINE = 0, ANCHOR_TOP = 4, ANCHOR_VCENTER = 8, ANCHOR_BOTTOM = 12,
+    ANCHOR_LEFT = 0,
+    ANCHOR_HCENTER = 1,
+    ANCHOR_RIGHT = 2,
+    ANCHOR_BASELINE = 0,
+    ANCHOR_TOP = 4,
+    ANCHOR_VCENTER = 8,
+    ANCHOR_BOTTOM = 12,
 };
 
 enum { FONT_REGULAR = 0, FONT_BOLD = 1 };
@@ -108,8 +113,8 @@ int drawlist_disc(DrawList *dl, Vec2 c, float radius, Color fill, Color outline,
 /* Append an arrow from a to b with a head of length head_px. */
 int drawlist_arrow(DrawList *dl, Vec2 a, Vec2 b, float head_px, Stroke s);
 /* Append a label (markup copied, see text/font.h). */
-int drawlist_text(DrawList *dl, const char *markup, Vec2 at, float size_px, int anchor,
-                  int font, float angle_deg, Color color, int clip);
+int drawlist_text(DrawList *dl, const char *markup, Vec2 at, float size_px, int anchor, int font,
+                  float angle_deg, Color color, int clip);
 
 /* Write a readable dump of the list (one item a line) to a caller-owned FILE*. */
 void drawlist_dump(const DrawList *dl, FILE *out);

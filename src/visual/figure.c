@@ -50,10 +50,13 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
     char what[600];
     snprintf(what, sizeof what, "%s: [panel.%s]", s->path, sp->name);
     int rc = varenv_init(&v, s->sys, mem->scope, NULL);
-    if (!rc) rc = varenv_compile(&v, sp->x, what, &ex, err, errsz);
-    if (!rc) rc = varenv_compile(&v, sp->y, what, &ey, err, errsz);
+    if (!rc)
+        rc = varenv_compile(&v, sp->x, what, &ex, err, errsz);
+    if (!rc)
+        rc = varenv_compile(&v, sp->y, what, &ey, err, errsz);
     int stop = r->stopped && r->n_events > 0;
-    if (!rc) rc = series_alloc(out, r->n + stop, r->n_events);
+    if (!rc)
+        rc = series_alloc(out, r->n + stop, r->n_events);
     if (!rc) {
         varenv_set_state(&v, mem->params, s->t0, mem->y0, 1);
         for (int i = 0; i < r->n + stop; i++) {
@@ -89,8 +92,7 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
 }
 
 /* Evaluate an overlay's parametric curve (member 0's scope). */
-static int overlay_series(Figure *f, const SceneOverlay *o, Series *out, char *err,
-                          size_t errsz)
+static int overlay_series(Figure *f, const SceneOverlay *o, Series *out, char *err, size_t errsz)
 {
     const Scene *s = f->s;
     VarEnv v;
@@ -98,9 +100,12 @@ static int overlay_series(Figure *f, const SceneOverlay *o, Series *out, char *e
     char what[600];
     snprintf(what, sizeof what, "%s: [overlay.%s]", s->path, o->name);
     int rc = varenv_init(&v, s->sys, s->members[0].scope, o->param);
-    if (!rc) rc = varenv_compile(&v, o->x, what, &ex, err, errsz);
-    if (!rc) rc = varenv_compile(&v, o->y, what, &ey, err, errsz);
-    if (!rc) rc = series_alloc(out, o->samples, 0);
+    if (!rc)
+        rc = varenv_compile(&v, o->x, what, &ex, err, errsz);
+    if (!rc)
+        rc = varenv_compile(&v, o->y, what, &ey, err, errsz);
+    if (!rc)
+        rc = series_alloc(out, o->samples, 0);
     if (!rc) {
         varenv_set_state(&v, s->members[0].params, s->t0, s->members[0].y0, 1);
         varenv_set_state(&v, s->members[0].params, s->t0, s->members[0].y0, 0);
@@ -225,8 +230,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
     }
     if (s->title[0])
         drawlist_text(dl, s->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1.2f * f->fs,
-                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD, 0, (Color){0.1f, 0.1f, 0.1f, 1},
-                      -1);
+                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD, 0, (Color){0.1f, 0.1f, 0.1f, 1}, -1);
     return dl->oom ? -ENOMEM : 0;
 }
 
@@ -326,7 +330,9 @@ void overlays_draw(const Figure *f, const PanelState *p, int above, int clip, Dr
         if (p->overlay[k].n && s->overlays[k].above == above)
             series_draw(dl, p, &p->overlay[k], NAN, 0,
                         (Stroke){.color = color_alpha(st->color, st->alpha),
-                                 .width = st->width * f->u, .dash_on = st->dash_on * f->u,
-                                 .dash_off = st->dash_off * f->u, .clip = clip});
+                                 .width = st->width * f->u,
+                                 .dash_on = st->dash_on * f->u,
+                                 .dash_off = st->dash_off * f->u,
+                                 .clip = clip});
     }
 }

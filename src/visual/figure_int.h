@@ -9,8 +9,8 @@
 typedef struct Series {
     int n;
     double *t, *x, *y;
-    int stopped;     /* the run ended at a terminal event: the last point is that event */
-    int n_events;    /* events of the run, as points in this panel's coordinates */
+    int stopped;  /* the run ended at a terminal event: the last point is that event */
+    int n_events; /* events of the run, as points in this panel's coordinates */
     double *ev_x, *ev_y, *ev_t;
     int *ev_which;
 } Series;
@@ -19,8 +19,8 @@ typedef struct Series {
 typedef struct PanelState {
     const ScenePanel *spec;
     int index;
-    Rect box;        /* the panel's share of the figure */
-    Rect axes;       /* the data area */
+    Rect box;  /* the panel's share of the figure */
+    Rect axes; /* the data area */
     double xlo, xhi, ylo, yhi;
     TickSet xt, yt;
     Series *series;  /* one per scene member (n = 0 when its family is not drawn here) */
@@ -34,8 +34,8 @@ struct Figure {
     const SimResult *runs;
     Font *font;
     int width, height;
-    float u;          /* design px -> output px */
-    float fs;         /* base font size in output px */
+    float u;  /* design px -> output px */
+    float fs; /* base font size in output px */
     int n_panels;
     PanelState panels[SCENE_MAX_PANELS];
     ShapeRun *shape_runs;

@@ -57,15 +57,17 @@ void legend_draw(const Figure *f, const PanelState *p, DrawList *dl)
         Vec2 box[4] = {{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}};
         drawlist_polygon(dl, box, 4, (Color){1, 1, 1, 0.88f}, -1);
         Vec2 frame[5] = {box[0], box[1], box[2], box[3], box[0]};
-        drawlist_polyline(dl, frame, NULL, 5,
-                          (Stroke){.color = {0.8f, 0.8f, 0.8f, 1}, .width = fmaxf(1, f->u),
-                                   .clip = -1});
+        drawlist_polyline(
+            dl, frame, NULL, 5,
+            (Stroke){.color = {0.8f, 0.8f, 0.8f, 1}, .width = fmaxf(1, f->u), .clip = -1});
         for (int i = 0; i < n; i++) {
             float y = y0 + pad + (i + 0.5f) * row - 0.1f * tfs;
             Vec2 seg[2] = {{x0 + pad, y}, {x0 + pad + swatch, y}};
             drawlist_polyline(dl, seg, NULL, 2,
-                              (Stroke){.color = e[i].color, .width = e[i].width,
-                                       .dash_on = e[i].dash_on, .dash_off = e[i].dash_off,
+                              (Stroke){.color = e[i].color,
+                                       .width = e[i].width,
+                                       .dash_on = e[i].dash_on,
+                                       .dash_off = e[i].dash_off,
                                        .clip = -1});
             drawlist_text(dl, e[i].label, (Vec2){x0 + pad + swatch + 0.5f * f->fs, y}, tfs,
                           ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK, -1);

@@ -13,8 +13,7 @@ static void data_range(const Figure *f, const PanelState *p, int ycoord, double 
 {
     *lo = INFINITY, *hi = -INFINITY;
     for (int m = 0; m < f->s->n_members + f->s->n_overlays; m++) {
-        const Series *s = m < f->s->n_members ? &p->series[m]
-                                               : &p->overlay[m - f->s->n_members];
+        const Series *s = m < f->s->n_members ? &p->series[m] : &p->overlay[m - f->s->n_members];
         const double *v = ycoord ? s->y : s->x;
         for (int i = 0; i < s->n; i++)
             if (isfinite(v[i]))
@@ -39,8 +38,11 @@ static void choose(const Figure *f, double lo, double hi, float px, int vertical
                    TickSet *out)
 {
     Measure m = {f, 0.85f * f->fs, vertical};
-    TickOptions o = {.axis_px = px, .min_gap_px = vertical ? 0.6f * f->fs : 0.9f * f->fs,
-                     .measure = measure, .measure_ctx = &m, .pi_units = pi};
+    TickOptions o = {.axis_px = px,
+                     .min_gap_px = vertical ? 0.6f * f->fs : 0.9f * f->fs,
+                     .measure = measure,
+                     .measure_ctx = &m,
+                     .pi_units = pi};
     if (ticks_choose(lo, hi, &o, out) < 0)
         memset(out, 0, sizeof *out);
 }
@@ -153,9 +155,10 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
         drawlist_text(dl, sp->ylabel, (Vec2){a.x0 - tick - 0.65f * fs - yw, 0.5f * (a.y0 + a.y1)},
                       fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 90, INK, -1);
     if (sp->title[0])
-        drawlist_text(dl, sp->title, (Vec2){0.5f * (a.x0 + a.x1),
-                                            a.y0 - (p->yt.offset_label[0] ? 1.6f * tfs : 0.5f * fs)},
-                      1.05f * fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
+        drawlist_text(
+            dl, sp->title,
+            (Vec2){0.5f * (a.x0 + a.x1), a.y0 - (p->yt.offset_label[0] ? 1.6f * tfs : 0.5f * fs)},
+            1.05f * fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
 }
 
 /* Curves, event marks and moving markers of every member, clipped to the axes. */
@@ -169,8 +172,10 @@ static void draw_members(const Figure *f, const PanelState *p, double t, int sti
         if (se->n == 0)
             continue;
         Stroke k = {.color = color_alpha(s->members[m].color, st->alpha),
-                    .width = st->width * f->u, .dash_on = st->dash_on * f->u,
-                    .dash_off = st->dash_off * f->u, .clip = clip};
+                    .width = st->width * f->u,
+                    .dash_on = st->dash_on * f->u,
+                    .dash_off = st->dash_off * f->u,
+                    .clip = clip};
         series_draw(dl, p, se, t, 0, k);
         float r = fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
         for (int e = 0; st->mark_events && e < se->n_events; e++)

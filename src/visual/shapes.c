@@ -85,7 +85,8 @@ static void state_at(const Figure *f, ShapeRun *r, double t)
     const SimResult *run = &f->runs[r->member];
     const double *p = f->s->members[r->member].params;
     int lo = 0, hi = run->n - 1;
-    if (run->stopped && run->n_events > 0 && (run->n == 0 || t >= run->events[run->n_events - 1].t)) {
+    if (run->stopped && run->n_events > 0 &&
+        (run->n == 0 || t >= run->events[run->n_events - 1].t)) {
         const SimEvent *ev = &run->events[run->n_events - 1];
         varenv_set_state(&r->env, p, ev->t, ev->y, 0);
         return;
@@ -120,8 +121,7 @@ static void segment(DrawList *dl, Vec2 a, Vec2 b, Color c, float w, int clip)
 }
 
 /* A zig-zag coil between a and b: straight leads, then 2 coils + 1 corners. */
-static void spring(DrawList *dl, Vec2 a, Vec2 b, int coils, float amp, Color c, float w,
-                   int clip)
+static void spring(DrawList *dl, Vec2 a, Vec2 b, int coils, float amp, Color c, float w, int clip)
 {
     Vec2 pts[2 * 100 + 5];
     float dx = b.x - a.x, dy = b.y - a.y, len = hypotf(dx, dy);
@@ -154,7 +154,8 @@ static void plane(DrawList *dl, Vec2 a, Vec2 b, float u, Color c, float w, int c
         nx = -nx, ny = -ny;
     for (float s = 4 * u; s < len; s += step) {
         Vec2 p = {a.x + ux * s, a.y + uy * s};
-        segment(dl, p, (Vec2){p.x + nx * h - ux * h, p.y + ny * h - uy * h}, MUTED, fmaxf(1, u), clip);
+        segment(dl, p, (Vec2){p.x + nx * h - ux * h, p.y + ny * h - uy * h}, MUTED, fmaxf(1, u),
+                clip);
     }
     segment(dl, a, b, c, w, clip);
 }
@@ -193,7 +194,8 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         memcpy(loop, pt, (size_t)n * sizeof *pt);
         loop[n] = pt[0];
         drawlist_polygon(dl, pt, n, sh->fill, clip);
-        drawlist_polyline(dl, loop, NULL, n + 1, (Stroke){.color = sh->color, .width = w, .clip = clip});
+        drawlist_polyline(dl, loop, NULL, n + 1,
+                          (Stroke){.color = sh->color, .width = w, .clip = clip});
         break;
     }
     case SHAPE_LINE: segment(dl, pt[0], pt[1], sh->color, w, clip); break;
@@ -204,7 +206,8 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         break;
     }
     case SHAPE_ARROW:
-        drawlist_arrow(dl, pt[0], pt[1], 8 * u, (Stroke){.color = sh->color, .width = w, .clip = clip});
+        drawlist_arrow(dl, pt[0], pt[1], 8 * u,
+                       (Stroke){.color = sh->color, .width = w, .clip = clip});
         break;
     case SHAPE_PLANE: plane(dl, pt[0], pt[1], u, sh->color, w, clip); break;
     case SHAPE_DISC:
@@ -223,7 +226,9 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         drawlist_polyline(dl, box, NULL, 5, (Stroke){.color = sh->color, .width = w, .clip = clip});
         break;
     }
-    case SHAPE_PIVOT: pivot(dl, pt[0], value(r, r->angle, -1.5707963267948966), u, sh->color, clip); break;
+    case SHAPE_PIVOT:
+        pivot(dl, pt[0], value(r, r->angle, -1.5707963267948966), u, sh->color, clip);
+        break;
     }
 }
 

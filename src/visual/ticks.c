@@ -8,11 +8,11 @@
 #include <stdio.h>
 #include <string.h>
 
-#define MINUS_UTF8 "\xe2\x88\x92" /* U+2212 MINUS SIGN */
-#define PI_UTF8 "\xcf\x80"        /* U+03C0 GREEK SMALL LETTER PI */
-#define TIMES_UTF8 "\xc3\x97"     /* U+00D7 MULTIPLICATION SIGN */
-#define MIN_MINOR_PX 4.0          /* closest minor ticks drawn, px */
-#define MAX_REL_NARROW 1e12       /* max(|lo|, |hi|) / span beyond which labels fail */
+#define MINUS_UTF8 "\xe2\x88\x92"       /* U+2212 MINUS SIGN */
+#define PI_UTF8 "\xcf\x80"              /* U+03C0 GREEK SMALL LETTER PI */
+#define TIMES_UTF8 "\xc3\x97"           /* U+00D7 MULTIPLICATION SIGN */
+#define MIN_MINOR_PX 4.0                /* closest minor ticks drawn, px */
+#define MAX_REL_NARROW 1e12             /* max(|lo|, |hi|) / span beyond which labels fail */
 #define TICKS_PI 3.14159265358979323846 /* M_PI is not in strict C11 */
 
 /* Options with the defaults filled in. */
@@ -283,8 +283,10 @@ static int resolve_opts(const TickOptions *opt, Opts *o)
     o->gap = opt->min_gap_px > 0.0f ? opt->min_gap_px : 8.0;
     o->measure = opt->measure ? opt->measure : default_measure;
     o->ctx = opt->measure ? opt->measure_ctx : NULL;
-    o->max_ticks = opt->max_ticks == 0 ? 10 : opt->max_ticks < 2 ? 2
-                 : opt->max_ticks > TICKS_MAX ? TICKS_MAX : opt->max_ticks;
+    o->max_ticks = opt->max_ticks == 0          ? 10
+                   : opt->max_ticks < 2         ? 2
+                   : opt->max_ticks > TICKS_MAX ? TICKS_MAX
+                                                : opt->max_ticks;
     return 0;
 }
 

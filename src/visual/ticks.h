@@ -26,16 +26,16 @@ typedef struct TickOptions {
 
 /* A chosen set of ticks. Labels are UTF-8 markup for font_layout. */
 typedef struct TickSet {
-    int n;                                      /* major ticks, ascending, inside [lo, hi] */
-    double value[TICKS_MAX];                    /* data values */
-    char label[TICKS_MAX][TICKS_LABEL_SIZE];    /* labels of value / 10^k (see offset_label) */
-    int n_minor;                                /* minor ticks, 0 when they would not fit */
-    double minor[TICKS_MAX_MINOR];              /* data values, ascending, none on a major */
-    double step;                                /* spacing of the major ticks, data units */
-    char offset_label[TICKS_LABEL_SIZE];        /* "" or "×10^{k}" (U+2212 for a negative k):
-                                                   the labels show value / 10^k; draw this at
-                                                   the end of the axis like matplotlib's
-                                                   offset text */
+    int n;                                   /* major ticks, ascending, inside [lo, hi] */
+    double value[TICKS_MAX];                 /* data values */
+    char label[TICKS_MAX][TICKS_LABEL_SIZE]; /* labels of value / 10^k (see offset_label) */
+    int n_minor;                             /* minor ticks, 0 when they would not fit */
+    double minor[TICKS_MAX_MINOR];           /* data values, ascending, none on a major */
+    double step;                             /* spacing of the major ticks, data units */
+    char offset_label[TICKS_LABEL_SIZE];     /* "" or "×10^{k}" (U+2212 for a negative k):
+                                                the labels show value / 10^k; draw this at
+                                                the end of the axis like matplotlib's
+                                                offset text */
 } TickSet;
 
 /* Choose ticks for the axis range [lo, hi]. opt may be NULL (all defaults).

@@ -11,8 +11,6 @@ enum { SLOT_T = 0 };
 /* The variables an axis expression of member m sees: t, the state, the derived quantities, the
  * same at t0 with a "_0" suffix, then any scope name (evaluated once). */
 
-
-
 static int resolve(void *ctx, const char *name)
 {
     VarEnv *v = ctx;

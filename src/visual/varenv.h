@@ -14,9 +14,9 @@
 typedef struct VarEnv {
     const SystemClass *sys;
     Scope *scope;
-    const char *param;  /* overlay parameter name, or NULL */
-    double *slots;      /* [t, state, derived, state_0, derived_0, param, extras...] */
-    int n_fixed;        /* slots before the extras */
+    const char *param; /* overlay parameter name, or NULL */
+    double *slots;     /* [t, state, derived, state_0, derived_0, param, extras...] */
+    int n_fixed;       /* slots before the extras */
     int n_extra;
     char extra[32][64]; /* names of the extras */
     int failed;

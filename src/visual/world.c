@@ -38,8 +38,8 @@ void world_layout(Figure *f, PanelState *p)
     if (sp->has_ylim)
         b[2] = sp->ylim[0], b[3] = sp->ylim[1];
     float fs = f->fs, pad = 0.6f * fs;
-    Rect a = {p->box.x0 + pad, p->box.y0 + pad + (sp->title[0] ? 1.6f * fs : 0),
-              p->box.x1 - pad, p->box.y1 - pad};
+    Rect a = {p->box.x0 + pad, p->box.y0 + pad + (sp->title[0] ? 1.6f * fs : 0), p->box.x1 - pad,
+              p->box.y1 - pad};
     if (f->s->title[0] && p->box.y0 < 1)
         a.y0 += 2.0f * fs;
     /* equal aspect: one data unit is k px in both directions; centre the window */
@@ -61,8 +61,11 @@ static void draw_members(const Figure *f, const PanelState *p, double t, int cli
         if (se->n == 0)
             continue;
         Color c = color_alpha(s->members[m].color, st->alpha);
-        Stroke k = {.color = c, .width = st->width * f->u, .dash_on = st->dash_on * f->u,
-                    .dash_off = st->dash_off * f->u, .clip = clip};
+        Stroke k = {.color = c,
+                    .width = st->width * f->u,
+                    .dash_on = st->dash_on * f->u,
+                    .dash_off = st->dash_off * f->u,
+                    .clip = clip};
         if (sp->trace && sp->show_path && sp->trail > 0) {
             Stroke faint = k;
             faint.color = color_alpha(c, 0.22f);
@@ -74,8 +77,8 @@ static void draw_members(const Figure *f, const PanelState *p, double t, int cli
         float r = fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
         for (int e = 0; st->mark_events && e < se->n_events; e++)
             if (se->ev_t[e] <= t && s->sys->event_defs[se->ev_which[e]].terminal)
-                drawlist_disc(dl, panel_map(p, se->ev_x[e], se->ev_y[e]), r, c,
-                              (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u), clip);
+                drawlist_disc(dl, panel_map(p, se->ev_x[e], se->ev_y[e]), r, c, (Color){1, 1, 1, 1},
+                              fmaxf(1.0f, f->u), clip);
         int i = series_index_at(se, t);
         if (i >= 0 && sp->body_radius > 0)
             drawlist_disc(dl, panel_map(p, se->x[i], se->y[i]), sp->body_radius * f->u, c,
@@ -108,7 +111,7 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
     if (p->spec->scalebar > 0)
         scale_bar(f, p, dl);
     if (p->spec->title[0])
-        drawlist_text(dl, p->spec->title, (Vec2){0.5f * (p->axes.x0 + p->axes.x1),
-                                                 p->axes.y0 - 0.5f * f->fs},
+        drawlist_text(dl, p->spec->title,
+                      (Vec2){0.5f * (p->axes.x0 + p->axes.x1), p->axes.y0 - 0.5f * f->fs},
                       1.05f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
 }

@@ -46,8 +46,8 @@ static int bench_one(const SystemClass *s, const double *p, const double *y0, do
         reps++;
         elapsed = now_s() - t_start;
     }
-    printf("  %-10s %-9s %10.3g steps/s  %10.3g evals/s  (%ld steps per run, %d runs)\n",
-           s->name, method, steps / elapsed, evals / elapsed, steps / reps, reps);
+    printf("  %-10s %-9s %10.3g steps/s  %10.3g evals/s  (%ld steps per run, %d runs)\n", s->name,
+           method, steps / elapsed, evals / elapsed, steps / reps, reps);
     return 0;
 }
 

@@ -30,8 +30,12 @@ static double rate(const SystemClass *s, const double *p, long n, double *sink)
 
 int main(void)
 {
-    LagrangeSpec sp = {.n_coords = 1, .coords = {"theta"}, .T = "m*l^2*theta'^2/2",
-                       .V = "-m*g*l*cos(theta)", .n_params = 3, .params = {"m", "l", "g"}};
+    LagrangeSpec sp = {.n_coords = 1,
+                       .coords = {"theta"},
+                       .T = "m*l^2*theta'^2/2",
+                       .V = "-m*g*l*cos(theta)",
+                       .n_params = 3,
+                       .params = {"m", "l", "g"}};
     const SystemClass *lag;
     char err[256];
     if (lagsys_create(&lag, &sp, "pendulum_L", err, sizeof err) < 0) {
@@ -41,8 +45,8 @@ int main(void)
     double pl[3] = {1, 1, 9.8}, pc[2] = {9.8, 1}, sink = 0;
     long n = 2000000;
     double rc = rate(&sys_pendulum, pc, n, &sink), rl = rate(lag, pl, n, &sink);
-    printf("pendulum rhs: hand-written %.3g /s, from the Lagrangian %.3g /s: %.1fx slower%s\n",
-           rc, rl, rc / rl, sink == 0.5 ? " " : "");
+    printf("pendulum rhs: hand-written %.3g /s, from the Lagrangian %.3g /s: %.1fx slower%s\n", rc,
+           rl, rc / rl, sink == 0.5 ? " " : "");
     lagsys_destroy(&lag);
     return 0;
 }

@@ -27,8 +27,8 @@ static void build_reference(DrawList *dl)
     Vec2 tri[3] = {{10, 10}, {40, 10}, {25, 35}};
     drawlist_polygon(dl, tri, 3, BLUE, 1);
     drawlist_disc(dl, (Vec2){80, 90}, 7, RED, BLUE, 1.5f, -1);
-    drawlist_arrow(dl, (Vec2){5, 5}, (Vec2){60, 70}, 9, (Stroke){.color = BLUE, .width = 1.5f,
-                                                                   .clip = -1});
+    drawlist_arrow(dl, (Vec2){5, 5}, (Vec2){60, 70}, 9,
+                   (Stroke){.color = BLUE, .width = 1.5f, .clip = -1});
     drawlist_text(dl, "x_{max} = 3", (Vec2){150, 40}, 14, ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD,
                   90, RED, 0);
     Vec2 plain[2] = {{0, 0}, {319, 199}};
@@ -40,19 +40,19 @@ static void test_adds(void)
     DrawList dl;
     drawlist_init(&dl, 64, 48, BLUE);
     CHECK("init: size, background, empty", dl.width == 64 && dl.height == 48 &&
-                                               same_color(dl.background, BLUE) &&
-                                               dl.n_items == 0 && dl.n_pts == 0);
+                                               same_color(dl.background, BLUE) && dl.n_items == 0 &&
+                                               dl.n_pts == 0);
     int c0 = drawlist_add_clip(&dl, (Rect){1, 2, 30, 40});
     int c1 = drawlist_add_clip(&dl, (Rect){5, 6, 7, 8});
     CHECK("clip: indices 0, 1 in order", c0 == 0 && c1 == 1 && dl.n_clips == 2);
-    CHECK("clip: rectangle stored", dl.clips[1].x0 == 5 && dl.clips[1].y0 == 6 &&
-                                        dl.clips[1].x1 == 7 && dl.clips[1].y1 == 8);
+    CHECK("clip: rectangle stored",
+          dl.clips[1].x0 == 5 && dl.clips[1].y0 == 6 && dl.clips[1].x1 == 7 && dl.clips[1].y1 == 8);
 
     /* polyline without alphas */
     Vec2 p[4] = {{1, 2}, {3, 4}, {5, 6}, {7, 8}};
-    int i0 = drawlist_polyline(&dl, p, NULL, 4,
-                               (Stroke){.color = RED, .width = 2.5f, .dash_on = 4,
-                                        .dash_off = 2, .clip = c1});
+    int i0 = drawlist_polyline(
+        &dl, p, NULL, 4,
+        (Stroke){.color = RED, .width = 2.5f, .dash_on = 4, .dash_off = 2, .clip = c1});
     p[0].x = 99; /* the list holds a copy */
     const DrawItem *it = &dl.items[0];
     CHECK("polyline: index 0", i0 == 0 && dl.n_items == 1);
@@ -61,8 +61,8 @@ static void test_adds(void)
               it->dash_on == 4 && it->dash_off == 2);
     CHECK("polyline: clip index stored", it->clip == c1);
     CHECK("polyline: points copied", it->count == 4 && it->first == 0 && dl.n_pts == 4 &&
-                                         dl.pts[0].x == 1 && dl.pts[0].y == 2 &&
-                                         dl.pts[3].x == 7 && dl.pts[3].y == 8);
+                                         dl.pts[0].x == 1 && dl.pts[0].y == 2 && dl.pts[3].x == 7 &&
+                                         dl.pts[3].y == 8);
     CHECK("polyline: no alphas -> alpha_first -1", it->alpha_first == -1 && dl.n_alphas == 0);
 
     /* polyline with alphas */
@@ -71,30 +71,30 @@ static void test_adds(void)
     int i1 = drawlist_polyline(&dl, q, a, 3, (Stroke){.color = BLUE, .width = 1, .clip = -1});
     a[0] = 7;
     it = &dl.items[1];
-    CHECK("polyline+alpha: index 1, appended points", i1 == 1 && it->first == 4 &&
-                                                          it->count == 3 && dl.n_pts == 7 &&
-                                                          dl.pts[4].x == 10 && dl.pts[6].y == 15);
-    CHECK("polyline+alpha: alphas copied", it->alpha_first == 0 && dl.n_alphas == 3 &&
-                                               dl.alphas[0] == 0.25f && dl.alphas[2] == 1);
+    CHECK("polyline+alpha: index 1, appended points", i1 == 1 && it->first == 4 && it->count == 3 &&
+                                                          dl.n_pts == 7 && dl.pts[4].x == 10 &&
+                                                          dl.pts[6].y == 15);
+    CHECK("polyline+alpha: alphas copied",
+          it->alpha_first == 0 && dl.n_alphas == 3 && dl.alphas[0] == 0.25f && dl.alphas[2] == 1);
     CHECK("polyline+alpha: clip -1 stored", it->clip == -1);
 
     /* degenerate shapes */
     int n_items = dl.n_items, n_pts = dl.n_pts;
-    CHECK("polyline: 1 point refused", drawlist_polyline(&dl, q, NULL, 1,
-                                                         (Stroke){.width = 1, .clip = -1}) == -1);
-    CHECK("polyline: 0 points refused", drawlist_polyline(&dl, q, NULL, 0,
-                                                          (Stroke){.width = 1, .clip = -1}) == -1);
+    CHECK("polyline: 1 point refused",
+          drawlist_polyline(&dl, q, NULL, 1, (Stroke){.width = 1, .clip = -1}) == -1);
+    CHECK("polyline: 0 points refused",
+          drawlist_polyline(&dl, q, NULL, 0, (Stroke){.width = 1, .clip = -1}) == -1);
     CHECK("polygon: 2 points refused", drawlist_polygon(&dl, q, 2, RED, -1) == -1);
-    CHECK("refused shapes add nothing", dl.n_items == n_items && dl.n_pts == n_pts &&
-                                            dl.n_alphas == 3 && !dl.oom);
+    CHECK("refused shapes add nothing",
+          dl.n_items == n_items && dl.n_pts == n_pts && dl.n_alphas == 3 && !dl.oom);
 
     /* polygon */
     Vec2 tri[3] = {{0, 0}, {10, 0}, {0, 10}};
     int i2 = drawlist_polygon(&dl, tri, 3, BLUE, c0);
     tri[1].x = -5;
     it = &dl.items[2];
-    CHECK("polygon: kind, fill, clip", i2 == 2 && it->kind == DRAW_POLYGON &&
-                                           same_color(it->color, BLUE) && it->clip == c0);
+    CHECK("polygon: kind, fill, clip",
+          i2 == 2 && it->kind == DRAW_POLYGON && same_color(it->color, BLUE) && it->clip == c0);
     CHECK("polygon: points copied", it->first == 7 && it->count == 3 && dl.pts[8].x == 10 &&
                                         dl.pts[9].y == 10 && it->alpha_first == -1);
 
@@ -108,9 +108,9 @@ static void test_adds(void)
     CHECK("disc: uses no points", it->count == 0 && dl.n_pts == 10);
 
     /* arrow */
-    int i4 = drawlist_arrow(&dl, (Vec2){1, 1}, (Vec2){9, 5}, 6,
-                            (Stroke){.color = BLUE, .width = 2, .dash_on = 3, .dash_off = 1,
-                                     .clip = -1});
+    int i4 = drawlist_arrow(
+        &dl, (Vec2){1, 1}, (Vec2){9, 5}, 6,
+        (Stroke){.color = BLUE, .width = 2, .dash_on = 3, .dash_off = 1, .clip = -1});
     it = &dl.items[4];
     CHECK("arrow: two points a, b", i4 == 4 && it->kind == DRAW_ARROW && it->count == 2 &&
                                         dl.pts[it->first].x == 1 && dl.pts[it->first + 1].x == 9 &&
@@ -120,8 +120,8 @@ static void test_adds(void)
 
     /* text */
     char label[] = "\\theta_0 = 1";
-    int i5 = drawlist_text(&dl, label, (Vec2){32, 24}, 13, ANCHOR_RIGHT | ANCHOR_BOTTOM,
-                           FONT_BOLD, 90, RED, c0);
+    int i5 = drawlist_text(&dl, label, (Vec2){32, 24}, 13, ANCHOR_RIGHT | ANCHOR_BOTTOM, FONT_BOLD,
+                           90, RED, c0);
     label[0] = 'X';
     int i6 = drawlist_text(&dl, "second", (Vec2){1, 2}, 10, 0, FONT_REGULAR, 0, BLUE, -1);
     it = &dl.items[5];
@@ -162,16 +162,15 @@ static void test_clear(void)
     int cap_items = dl.cap_items, cap_pts = dl.cap_pts, cap_text = dl.cap_text;
     int cap_clips = dl.cap_clips, cap_alphas = dl.cap_alphas;
     drawlist_clear(&dl);
-    CHECK("clear: no items, points, alphas, text or clips",
-          dl.n_items == 0 && dl.n_pts == 0 && dl.n_alphas == 0 && dl.n_text == 0 &&
-              dl.n_clips == 0);
-    CHECK("clear: keeps the allocations", dl.items == items && dl.pts == pts &&
-                                              dl.cap_items == cap_items && dl.cap_pts == cap_pts &&
-                                              dl.cap_text == cap_text &&
-                                              dl.cap_clips == cap_clips &&
-                                              dl.cap_alphas == cap_alphas);
-    CHECK("clear: keeps size and background", dl.width == 320 && dl.height == 200 &&
-                                                  same_color(dl.background, WHITE));
+    CHECK("clear: no items, points, alphas, text or clips", dl.n_items == 0 && dl.n_pts == 0 &&
+                                                                dl.n_alphas == 0 &&
+                                                                dl.n_text == 0 && dl.n_clips == 0);
+    CHECK("clear: keeps the allocations",
+          dl.items == items && dl.pts == pts && dl.cap_items == cap_items &&
+              dl.cap_pts == cap_pts && dl.cap_text == cap_text && dl.cap_clips == cap_clips &&
+              dl.cap_alphas == cap_alphas);
+    CHECK("clear: keeps size and background",
+          dl.width == 320 && dl.height == 200 && same_color(dl.background, WHITE));
     uint64_t empty = drawlist_digest(&dl);
     CHECK("clear: an empty list digests differently", empty != before);
     drawlist_free(&dl);
@@ -196,8 +195,8 @@ static void test_clear(void)
     Vec2 tri[3] = {{10, 10}, {40, 10}, {25, 35}};
     drawlist_polygon(&a, tri, 3, BLUE, 1);
     drawlist_disc(&a, (Vec2){80, 90}, 7, RED, BLUE, 1.5f, -1);
-    drawlist_arrow(&a, (Vec2){5, 5}, (Vec2){60, 70}, 9, (Stroke){.color = BLUE, .width = 1.5f,
-                                                                   .clip = -1});
+    drawlist_arrow(&a, (Vec2){5, 5}, (Vec2){60, 70}, 9,
+                   (Stroke){.color = BLUE, .width = 1.5f, .clip = -1});
     drawlist_text(&a, "x_{max} = 3", (Vec2){150, 40}, 14, ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD,
                   90, RED, 0);
     Vec2 plain[2] = {{0, 0}, {319, 199}};
@@ -230,27 +229,90 @@ static void copy_list(DrawList *dst, const DrawList *src)
 
 /* Change one field of item i. */
 typedef void (*Mutate)(DrawItem *it);
-static void m_kind(DrawItem *it) { it->kind = it->kind == DRAW_TEXT ? DRAW_DISC : DRAW_TEXT; }
-static void m_clip(DrawItem *it) { it->clip += 1; }
-static void m_r(DrawItem *it) { it->color.r += 0.125f; }
-static void m_g(DrawItem *it) { it->color.g += 0.125f; }
-static void m_b(DrawItem *it) { it->color.b += 0.125f; }
-static void m_a(DrawItem *it) { it->color.a -= 0.125f; }
-static void m_color2(DrawItem *it) { it->color2.g += 0.125f; }
-static void m_width(DrawItem *it) { it->width += 0.5f; }
-static void m_dash_on(DrawItem *it) { it->dash_on += 1; }
-static void m_dash_off(DrawItem *it) { it->dash_off += 1; }
-static void m_first(DrawItem *it) { it->first += 1; }
-static void m_count(DrawItem *it) { it->count += 1; }
-static void m_alpha_first(DrawItem *it) { it->alpha_first += 1; }
-static void m_cx(DrawItem *it) { it->center.x += 0.25f; }
-static void m_cy(DrawItem *it) { it->center.y += 0.25f; }
-static void m_radius(DrawItem *it) { it->radius += 0.25f; }
-static void m_text_off(DrawItem *it) { it->text_off += 1; }
-static void m_size(DrawItem *it) { it->size += 1; }
-static void m_anchor(DrawItem *it) { it->anchor ^= ANCHOR_RIGHT; }
-static void m_font(DrawItem *it) { it->font ^= 1; }
-static void m_angle(DrawItem *it) { it->angle += 1; }
+static void m_kind(DrawItem *it)
+{
+    it->kind = it->kind == DRAW_TEXT ? DRAW_DISC : DRAW_TEXT;
+}
+static void m_clip(DrawItem *it)
+{
+    it->clip += 1;
+}
+static void m_r(DrawItem *it)
+{
+    it->color.r += 0.125f;
+}
+static void m_g(DrawItem *it)
+{
+    it->color.g += 0.125f;
+}
+static void m_b(DrawItem *it)
+{
+    it->color.b += 0.125f;
+}
+static void m_a(DrawItem *it)
+{
+    it->color.a -= 0.125f;
+}
+static void m_color2(DrawItem *it)
+{
+    it->color2.g += 0.125f;
+}
+static void m_width(DrawItem *it)
+{
+    it->width += 0.5f;
+}
+static void m_dash_on(DrawItem *it)
+{
+    it->dash_on += 1;
+}
+static void m_dash_off(DrawItem *it)
+{
+    it->dash_off += 1;
+}
+static void m_first(DrawItem *it)
+{
+    it->first += 1;
+}
+static void m_count(DrawItem *it)
+{
+    it->count += 1;
+}
+static void m_alpha_first(DrawItem *it)
+{
+    it->alpha_first += 1;
+}
+static void m_cx(DrawItem *it)
+{
+    it->center.x += 0.25f;
+}
+static void m_cy(DrawItem *it)
+{
+    it->center.y += 0.25f;
+}
+static void m_radius(DrawItem *it)
+{
+    it->radius += 0.25f;
+}
+static void m_text_off(DrawItem *it)
+{
+    it->text_off += 1;
+}
+static void m_size(DrawItem *it)
+{
+    it->size += 1;
+}
+static void m_anchor(DrawItem *it)
+{
+    it->anchor ^= ANCHOR_RIGHT;
+}
+static void m_font(DrawItem *it)
+{
+    it->font ^= 1;
+}
+static void m_angle(DrawItem *it)
+{
+    it->angle += 1;
+}
 
 static void test_digest(void)
 {
@@ -258,17 +320,27 @@ static void test_digest(void)
         const char *name;
         Mutate fn;
     } fields[] = {
-        {"digest: item kind", m_kind},         {"digest: item clip", m_clip},
-        {"digest: item color.r", m_r},         {"digest: item color.g", m_g},
-        {"digest: item color.b", m_b},         {"digest: item color.a", m_a},
-        {"digest: item color2", m_color2},     {"digest: item width", m_width},
-        {"digest: item dash_on", m_dash_on},   {"digest: item dash_off", m_dash_off},
-        {"digest: item first", m_first},       {"digest: item count", m_count},
+        {"digest: item kind", m_kind},
+        {"digest: item clip", m_clip},
+        {"digest: item color.r", m_r},
+        {"digest: item color.g", m_g},
+        {"digest: item color.b", m_b},
+        {"digest: item color.a", m_a},
+        {"digest: item color2", m_color2},
+        {"digest: item width", m_width},
+        {"digest: item dash_on", m_dash_on},
+        {"digest: item dash_off", m_dash_off},
+        {"digest: item first", m_first},
+        {"digest: item count", m_count},
         {"digest: item alpha_first", m_alpha_first},
-        {"digest: item center.x", m_cx},       {"digest: item center.y", m_cy},
-        {"digest: item radius", m_radius},     {"digest: item text_off", m_text_off},
-        {"digest: item size", m_size},         {"digest: item anchor", m_anchor},
-        {"digest: item font", m_font},         {"digest: item angle", m_angle},
+        {"digest: item center.x", m_cx},
+        {"digest: item center.y", m_cy},
+        {"digest: item radius", m_radius},
+        {"digest: item text_off", m_text_off},
+        {"digest: item size", m_size},
+        {"digest: item anchor", m_anchor},
+        {"digest: item font", m_font},
+        {"digest: item angle", m_angle},
     };
     DrawList ref, again;
     build_reference(&ref);

@@ -51,11 +51,23 @@ static const SysVar ball_state[] = {{"y", "m", "height"}, {"v", "m/s", "velocity
 static const SysEvent ball_event_defs[] = {{"bounce", -1, 0}};
 
 static const SystemClass ball = {
-    .name = "ball", .doc = "bouncing ball", .catalog_id = "test",
-    .n_param = 3, .params = ball_params, .n_state = 2, .state = ball_state,
-    .n_event = 1, .event_defs = ball_event_defs,
-    .rhs = ball_rhs, .accel = ball_accel, .events = ball_events, .apply = ball_apply,
-    .view_x = -1, .view_y = 0, .phase_q = 0, .phase_p = 1,
+    .name = "ball",
+    .doc = "bouncing ball",
+    .catalog_id = "test",
+    .n_param = 3,
+    .params = ball_params,
+    .n_state = 2,
+    .state = ball_state,
+    .n_event = 1,
+    .event_defs = ball_event_defs,
+    .rhs = ball_rhs,
+    .accel = ball_accel,
+    .events = ball_events,
+    .apply = ball_apply,
+    .view_x = -1,
+    .view_y = 0,
+    .phase_q = 0,
+    .phase_p = 1,
 };
 
 /* Bounce k (0-based) happens at t1 (1 + 2 e (1 - e^k) / (1 - e)), t1 = sqrt(2h/g). */

@@ -63,11 +63,11 @@ static void test_functions(void)
     CHECK_NEAR("hypot(3, 4) = 5", eval("hypot(3, 4)"), 5, 0);
     CHECK_NEAR("min(2, -1) = -1", eval("min(2, -1)"), -1, 0);
     CHECK_NEAR("max(2, -1) = 2", eval("max(2, -1)"), 2, 0);
-    CHECK("sign: -1, 0, +1", eval("sign(-3)") == -1 && eval("sign(0)") == 0 &&
-                                 eval("sign(2.5)") == 1);
+    CHECK("sign: -1, 0, +1",
+          eval("sign(-3)") == -1 && eval("sign(0)") == 0 && eval("sign(2.5)") == 1);
     CHECK_NEAR("pow(2, 10) = 1024", eval("pow(2, 10)"), 1024, 0);
-    CHECK("floor(-1.5) = -2, ceil(-1.5) = -1", eval("floor(-1.5)") == -2 &&
-                                                  eval("ceil(-1.5)") == -1);
+    CHECK("floor(-1.5) = -2, ceil(-1.5) = -1",
+          eval("floor(-1.5)") == -2 && eval("ceil(-1.5)") == -1);
     CHECK_NEAR("abs(-2.5) = 2.5", eval("abs(-2.5)"), 2.5, 0);
     CHECK_NEAR("log10(1000) = 3", eval("log10(1000)"), 3, 1e-15);
     CHECK_NEAR("log(exp(2)) = 2", eval("log(exp(2))"), 2, 1e-15);
@@ -148,14 +148,18 @@ static void test_binding(void)
 static void test_parse_errors(void)
 {
     CHECK("error: '2*(' ends early at column 4", parse_fails("2*(", "column 4: unexpected end"));
-    CHECK("error: 'sin(1,2)' wrong argument count", parse_fails("sin(1,2)", "sin() takes 1 argument"));
+    CHECK("error: 'sin(1,2)' wrong argument count",
+          parse_fails("sin(1,2)", "sin() takes 1 argument"));
     CHECK("error: 'sin(1,2)' names a column", parse_fails("sin(1,2)", "column "));
-    CHECK("error: 'atan2(1)' wants 2 arguments", parse_fails("atan2(1)", "atan2() takes 2 arguments"));
-    CHECK("error: 'atan2(1,2,3)' too many arguments", parse_fails("atan2(1,2,3)", "too many arguments"));
+    CHECK("error: 'atan2(1)' wants 2 arguments",
+          parse_fails("atan2(1)", "atan2() takes 2 arguments"));
+    CHECK("error: 'atan2(1,2,3)' too many arguments",
+          parse_fails("atan2(1,2,3)", "too many arguments"));
     CHECK("error: 'sin()' needs its argument", parse_fails("sin()", "takes 1 argument"));
     CHECK("error: 'foo(1)' unknown function at column 4",
           parse_fails("foo(1)", "column 4: unknown function 'foo'"));
-    CHECK("error: '1 2' trailing text at column 3", parse_fails("1 2", "column 3: unexpected text"));
+    CHECK("error: '1 2' trailing text at column 3",
+          parse_fails("1 2", "column 3: unexpected text"));
     CHECK("error: ')' at column 1", parse_fails(")", "column 1: "));
     CHECK("error: '1)' unbalanced at column 2", parse_fails("1)", "column 2: unbalanced ')'"));
     CHECK("error: '(1' expects ')' at column 3", parse_fails("(1", "column 3: expected ')'"));
@@ -192,8 +196,8 @@ static int parse_stays_in_bounds(const char *src)
         _exit(rc == -EINVAL ? 0 : 3);
     }
     int status = 0;
-    int ok = pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status) &&
-             WEXITSTATUS(status) == 0;
+    int ok =
+        pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (!ok && pid > 0 && WIFSIGNALED(status))
         printf("      '%s': the parser died of signal %d (read past the NUL)\n", src,
                WTERMSIG(status));
@@ -245,18 +249,18 @@ static void test_eval_constant(void)
 {
     double v = 0;
     char err[128] = "";
-    CHECK("eval_constant: 2*pi/3", expr_eval_constant("2*pi/3", &v, err, sizeof err) == 0 &&
-                                       fabs(v - 2 * pi / 3) < 1e-15);
+    CHECK("eval_constant: 2*pi/3",
+          expr_eval_constant("2*pi/3", &v, err, sizeof err) == 0 && fabs(v - 2 * pi / 3) < 1e-15);
     v = 42;
     int rc = expr_eval_constant("2*x", &v, err, sizeof err);
     CHECK("eval_constant: names are refused with -EINVAL", rc == -EINVAL && v == 42);
     CHECK("eval_constant: ... and a message", strstr(err, "constant") != NULL);
     rc = expr_eval_constant("2*(", &v, err, sizeof err);
     CHECK("eval_constant: parse error passes through", rc == -EINVAL && strstr(err, "column"));
-    CHECK("eval_constant: sqrt(-1) is NaN", expr_eval_constant("sqrt(-1)", &v, err, sizeof err) == 0 &&
-                                                isnan(v));
-    CHECK("eval: log(0) is -inf, 1/0 is +inf", isinf(eval("log(0)")) && eval("log(0)") < 0 &&
-                                                   isinf(eval("1/0")) && eval("1/0") > 0);
+    CHECK("eval_constant: sqrt(-1) is NaN",
+          expr_eval_constant("sqrt(-1)", &v, err, sizeof err) == 0 && isnan(v));
+    CHECK("eval: log(0) is -inf, 1/0 is +inf",
+          isinf(eval("log(0)")) && eval("log(0)") < 0 && isinf(eval("1/0")) && eval("1/0") > 0);
     CHECK("eval: acos(2) is NaN", isnan(eval("acos(2)")));
 }
 

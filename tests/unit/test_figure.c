@@ -33,8 +33,10 @@ static int fixture_open(Fixture *fx, const char *path, const double *times, int 
     char err[512] = "";
     memset(fx, 0, sizeof *fx);
     int rc = scene_load(&fx->s, path, NULL, 0, err, sizeof err);
-    if (!rc) rc = runs_simulate(fx->s, times, n_times, &fx->runs, err, sizeof err);
-    if (!rc) rc = figure_prepare(&fx->fig, fx->s, fx->runs.r, font, W, H, err, sizeof err);
+    if (!rc)
+        rc = runs_simulate(fx->s, times, n_times, &fx->runs, err, sizeof err);
+    if (!rc)
+        rc = figure_prepare(&fx->fig, fx->s, fx->runs.r, font, W, H, err, sizeof err);
     if (rc)
         printf("      %s: %s\n", path, err);
     return rc;
@@ -61,8 +63,7 @@ static const char *text_of(const DrawList *dl, const DrawItem *it)
 }
 
 /* Items a and b are the same picture element (points and text compared by content). */
-static int item_equal(const DrawList *da, const DrawItem *a, const DrawList *db,
-                      const DrawItem *b)
+static int item_equal(const DrawList *da, const DrawItem *a, const DrawList *db, const DrawItem *b)
 {
     if (a->kind != b->kind || a->clip != b->clip || a->count != b->count ||
         memcmp(&a->color, &b->color, sizeof a->color) || a->width != b->width ||
@@ -78,9 +79,18 @@ static int item_equal(const DrawList *da, const DrawItem *a, const DrawList *db,
 }
 
 typedef int (*ItemFilter)(const DrawItem *it);
-static int is_text(const DrawItem *it) { return it->kind == DRAW_TEXT; }
-static int is_unclipped(const DrawItem *it) { return it->clip < 0; }
-static int is_not_disc(const DrawItem *it) { return it->kind != DRAW_DISC; }
+static int is_text(const DrawItem *it)
+{
+    return it->kind == DRAW_TEXT;
+}
+static int is_unclipped(const DrawItem *it)
+{
+    return it->clip < 0;
+}
+static int is_not_disc(const DrawItem *it)
+{
+    return it->kind != DRAW_DISC;
+}
 
 /* The items of a and b that pass `keep` are equal, in order; the count kept goes to *n. */
 static int filtered_equal(const DrawList *a, const DrawList *b, ItemFilter keep, int *n)
@@ -146,8 +156,8 @@ static int geometry_inside(const DrawList *dl)
             Vec2 p = dl->pts[it->first + k];
             if (!inside(p, r, tol) || !isfinite(p.x) || !isfinite(p.y)) {
                 if (bad++ < 3)
-                    printf("      item %d point %d (%.1f, %.1f) outside clip %d\n", i, k, p.x,
-                           p.y, it->clip);
+                    printf("      item %d point %d (%.1f, %.1f) outside clip %d\n", i, k, p.x, p.y,
+                           it->clip);
                 break;
             }
         }
@@ -199,8 +209,7 @@ static void common_checks(const char *tag, const char *path, const Fixture *fx, 
     int n_rest = 0;
     snprintf(name, sizeof name, "%s: still and frame differ only in discs", tag);
     CHECK(name, filtered_equal(&b, &still, is_not_disc, &n_rest) && n_rest > 0);
-    snprintf(name, sizeof name, "%s: the frame has %d more disc(s) (moving markers)", tag,
-             markers);
+    snprintf(name, sizeof name, "%s: the frame has %d more disc(s) (moving markers)", tag, markers);
     CHECK(name, count_kind(&b, DRAW_DISC) - count_kind(&still, DRAW_DISC) == markers);
     if (count_kind(&b, DRAW_DISC) - count_kind(&still, DRAW_DISC) != markers)
         printf("      discs: frame %d, still %d\n", count_kind(&b, DRAW_DISC),
@@ -301,11 +310,10 @@ static void test_pendulum(void)
         n_data++;
         const Rect r = dl.clips[it->clip];
         for (int k = 1; k < it->count; k++)
-            long_segments += fabsf(dl.pts[it->first + k].x - dl.pts[it->first + k - 1].x) >
-                             0.5f * (r.x1 - r.x0);
+            long_segments +=
+                fabsf(dl.pts[it->first + k].x - dl.pts[it->first + k - 1].x) > 0.5f * (r.x1 - r.x0);
     }
-    CHECK("pendulum: no segment longer than half the plot width (wrap breaks)",
-          long_segments == 0);
+    CHECK("pendulum: no segment longer than half the plot width (wrap breaks)", long_segments == 0);
     /* not vacuous: the rotations pass the wrap, so there are more pieces than curves */
     CHECK("pendulum: rotations are broken into pieces at the wrap",
           n_data > fx.s->n_members + fx.s->n_overlays);

@@ -45,8 +45,8 @@ static void test_open(Font **f)
     CHECK("open: missing dir NULLs the handle", bad == NULL);
     CHECK("open: missing dir writes a message", strstr(err, "DejaVuSans.ttf") != NULL);
     setenv("MECHANIM_FONT_DIR", "/nonexistent/env", 1);
-    CHECK("open: $MECHANIM_FONT_DIR is used", font_open(&bad, NULL, err, sizeof err) < 0 &&
-                                                  strstr(err, "/nonexistent/env") != NULL);
+    CHECK("open: $MECHANIM_FONT_DIR is used",
+          font_open(&bad, NULL, err, sizeof err) < 0 && strstr(err, "/nonexistent/env") != NULL);
     unsetenv("MECHANIM_FONT_DIR");
     CHECK("open: default dir", font_open(f, NULL, err, sizeof err) == 0 && *f);
     const char *fp = font_fingerprint(*f);
@@ -63,29 +63,30 @@ static void test_widths(Font *f)
     CHECK("width: grows with text", 0 < a && a < ab && ab < abc);
     CHECK("width: grows with size", width_of(f, "abc", 24, 0) > abc);
     CHECK("width: empty label is 0", width_of(f, "", 16, 0) == 0.0f);
-    CHECK("width: bold is wider", width_of(f, "Hello world", 16, 1) >
-                                      width_of(f, "Hello world", 16, 0));
+    CHECK("width: bold is wider",
+          width_of(f, "Hello world", 16, 1) > width_of(f, "Hello world", 16, 0));
     /* DejaVu Sans has a kern table with an A-V pair: the pair is narrower than its parts */
-    CHECK("kerning: AV < A + V", width_of(f, "AV", 20, 0) <
-                                     width_of(f, "A", 20, 0) + width_of(f, "V", 20, 0) - 0.5f);
-    CHECK("kerning: none across a space", width_of(f, "A V", 20, 0) >
-                                              width_of(f, "A", 20, 0) + width_of(f, "V", 20, 0));
+    CHECK("kerning: AV < A + V",
+          width_of(f, "AV", 20, 0) < width_of(f, "A", 20, 0) + width_of(f, "V", 20, 0) - 0.5f);
+    CHECK("kerning: none across a space",
+          width_of(f, "A V", 20, 0) > width_of(f, "A", 20, 0) + width_of(f, "V", 20, 0));
 }
 
 static void test_escapes(Font *f)
 {
     TextLayout l = lay(f, "\\theta"), u = lay(f, "\xce\xb8");
     CHECK("\\theta: one glyph", l.n == 1);
-    CHECK("\\theta: the glyph of U+03B8", l.n == 1 && l.glyphs[0].glyph == oracle_glyph(0x3B8) &&
-                                              l.glyphs[0].face == 0);
-    CHECK("\\theta: same as literal UTF-8", u.n == 1 && l.n == 1 &&
-                                                u.glyphs[0].glyph == l.glyphs[0].glyph);
+    CHECK("\\theta: the glyph of U+03B8",
+          l.n == 1 && l.glyphs[0].glyph == oracle_glyph(0x3B8) && l.glyphs[0].face == 0);
+    CHECK("\\theta: same as literal UTF-8",
+          u.n == 1 && l.n == 1 && u.glyphs[0].glyph == l.glyphs[0].glyph);
     font_layout_free(&l);
     font_layout_free(&u);
     l = lay(f, "\\varphi\\vartheta\\Omega\\cdot\\\\");
     CHECK("escapes: varphi vartheta Omega cdot backslash",
           l.n == 5 && l.glyphs[0].glyph == oracle_glyph(0x3C6) &&
-              l.glyphs[1].glyph == oracle_glyph(0x3D1) && l.glyphs[2].glyph == oracle_glyph(0x3A9) &&
+              l.glyphs[1].glyph == oracle_glyph(0x3D1) &&
+              l.glyphs[2].glyph == oracle_glyph(0x3A9) &&
               l.glyphs[3].glyph == oracle_glyph(0x22C5) && l.glyphs[4].glyph == oracle_glyph('\\'));
     font_layout_free(&l);
     l = lay(f, "\\{x\\}");
@@ -102,7 +103,8 @@ static void test_scripts(Font *f)
     CHECK("x^2: two glyphs", l.n == 2);
     if (l.n == 2) {
         /* 16 px em: script at round(0.7 * 16) = 11 px, raised round(0.4 * 16) = 6 px */
-        CHECK("x^2: script is smaller", l.glyphs[1].pixel_size == 11 && l.glyphs[0].pixel_size == 16);
+        CHECK("x^2: script is smaller",
+              l.glyphs[1].pixel_size == 11 && l.glyphs[0].pixel_size == 16);
         CHECK("x^2: script is raised", l.glyphs[1].y == -6.0f && l.glyphs[0].y == 0.0f);
         CHECK("x^2: script follows the base", l.glyphs[1].x > l.glyphs[0].x);
     }
@@ -114,7 +116,8 @@ static void test_scripts(Font *f)
     l = lay(f, "v_{max}");
     int ok = l.n == 4;
     for (int i = 1; ok && i < 4; i++)
-        ok = l.glyphs[i].y == 3.0f && l.glyphs[i].pixel_size == 11 && l.glyphs[i].x > l.glyphs[i - 1].x;
+        ok = l.glyphs[i].y == 3.0f && l.glyphs[i].pixel_size == 11 &&
+             l.glyphs[i].x > l.glyphs[i - 1].x;
     /* lowered round(0.2 * 16) = 3 px */
     CHECK("v_{max}: three lowered smaller glyphs", ok && l.glyphs[0].y == 0.0f);
     CHECK("v_{max}: descent from the subscript", l.descent > 0);
@@ -124,15 +127,15 @@ static void test_scripts(Font *f)
     CHECK("x_0^2: scripts stacked at the same x",
           l.n == 3 && l.glyphs[1].x == l.glyphs[2].x && l.glyphs[1].y > 0 && l.glyphs[2].y < 0);
     font_layout_free(&l);
-    CHECK("x_0^2: advance is the wider script", width_of(f, "x_0^2", 16, 0) ==
-                                                    width_of(f, "x_0", 16, 0));
+    CHECK("x_0^2: advance is the wider script",
+          width_of(f, "x_0^2", 16, 0) == width_of(f, "x_0", 16, 0));
     CHECK("x^{22}_0: wider superscript sets the advance",
           width_of(f, "x^{22}_0", 16, 0) == width_of(f, "x^{22}", 16, 0));
 
     l = lay(f, "e^{x_0}");
     /* nested: 16 -> 11 -> 8 px; the inner subscript is 0.2 * 11 = 2 px below the superscript */
-    CHECK("e^{x_0}: nested script", l.n == 3 && l.glyphs[2].pixel_size == 8 &&
-                                        l.glyphs[2].y == l.glyphs[1].y + 2.0f);
+    CHECK("e^{x_0}: nested script",
+          l.n == 3 && l.glyphs[2].pixel_size == 8 && l.glyphs[2].y == l.glyphs[1].y + 2.0f);
     font_layout_free(&l);
 }
 
@@ -150,19 +153,22 @@ static void test_minus(Font *f)
     CHECK("minus: \"-1\" starts with U+2212", glyph_is(f, "-1", 0, 0x2212));
     CHECK("minus: \"a-b\" keeps the hyphen", glyph_is(f, "a-b", 1, '-'));
     CHECK("minus: \"E - E_0\"", glyph_is(f, "E - E_0", 2, 0x2212));
-    CHECK("minus: \"(-2\" and \"x=-.5\"", glyph_is(f, "(-2", 1, 0x2212) &&
-                                             glyph_is(f, "x=-.5", 2, 0x2212));
+    CHECK("minus: \"(-2\" and \"x=-.5\"",
+          glyph_is(f, "(-2", 1, 0x2212) && glyph_is(f, "x=-.5", 2, 0x2212));
     CHECK("minus: \"10^{-3}\"", glyph_is(f, "10^{-3}", 2, 0x2212));
     CHECK("minus: \"e^{-x}\" opens a script group", glyph_is(f, "e^{-x}", 1, 0x2212));
     CHECK("minus: \"x-1\" keeps the hyphen", glyph_is(f, "x-1", 1, '-'));
     CHECK("minus: \"-x\" keeps the hyphen", glyph_is(f, "-x", 0, '-'));
-    CHECK("minus: literal U+2212 accepted", glyph_is(f, "\xe2\x88\x92" "1", 0, 0x2212));
+    CHECK("minus: literal U+2212 accepted", glyph_is(f,
+                                                     "\xe2\x88\x92"
+                                                     "1",
+                                                     0, 0x2212));
 }
 
 static void test_errors(Font *f)
 {
-    const char *bad[] = {"\\foo", "x_", "x^", "{ab", "ab}", "x_1_2", "\xff", "\xc0\xaf",
-                         "a\nb", "e^{x^{y^z}}", "\\"};
+    const char *bad[] = {"\\foo", "x_",       "x^",   "{ab",         "ab}", "x_1_2",
+                         "\xff",  "\xc0\xaf", "a\nb", "e^{x^{y^z}}", "\\"};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         TextLayout l;
         int rc = font_layout(f, bad[i], 16, 0, &l);
@@ -189,9 +195,8 @@ static void test_glyphs(Font *f)
         for (int c = 0; c < a.width; c++)
             ink += a.buffer[r * a.pitch + c];
     CHECK("glyph: 'A' has ink", a.width > 4 && a.rows > 8 && a.top > 8 && ink > 255 * 10);
-    CHECK("glyph: space is empty but valid",
-          font_glyph(f, 0, oracle_glyph(' '), 16, &sp) == 0 && sp.width * sp.rows == 0 &&
-              sp.buffer != NULL);
+    CHECK("glyph: space is empty but valid", font_glyph(f, 0, oracle_glyph(' '), 16, &sp) == 0 &&
+                                                 sp.width * sp.rows == 0 && sp.buffer != NULL);
     /* fill the cache past several rehashes; the first buffer must stay put and unchanged */
     unsigned char copy[4096];
     size_t n = (size_t)a.rows * (size_t)a.pitch;

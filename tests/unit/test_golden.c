@@ -31,7 +31,7 @@ typedef struct Look {
     int drop_frame;  /* 1: leave out the left side of the frame, a 1 px line */
     double glyph_dx; /* shift of the glyphs only (px), as a hinting change would */
     double glyph_dy;
-    int drop_glyph;  /* 1 + index of a glyph to leave out; 0 = none */
+    int drop_glyph; /* 1 + index of a glyph to leave out; 0 = none */
     int swap_rb, flip_v, flip_h;
 } Look;
 
@@ -43,8 +43,8 @@ typedef struct Canvas {
 
 /* Coverage of pixel (x, y) by a shape; shapes answer point queries and analytic coverage. */
 typedef struct Shape {
-    int kind; /* 0 rect, 1 elliptic ring, 2 disc */
-    double x0, y0, x1, y1; /* rect */
+    int kind;                /* 0 rect, 1 elliptic ring, 2 disc */
+    double x0, y0, x1, y1;   /* rect */
     double cx, cy, a, b, hw; /* ring: centre, semi-axes, half line width; disc: cx, cy, a=r */
 } Shape;
 
@@ -134,8 +134,11 @@ static void paint(Canvas *cv, const Shape *s, double r, double g, double b)
 static void paint_rect(Canvas *cv, double x0, double y0, double x1, double y1, double r, double g,
                        double b)
 {
-    Shape s = {.kind = 0, .x0 = x0 + cv->look.dx, .y0 = y0 + cv->look.dy,
-               .x1 = x1 + cv->look.dx, .y1 = y1 + cv->look.dy};
+    Shape s = {.kind = 0,
+               .x0 = x0 + cv->look.dx,
+               .y0 = y0 + cv->look.dy,
+               .x1 = x1 + cv->look.dx,
+               .y1 = y1 + cv->look.dy};
     paint(cv, &s, r, g, b);
 }
 
@@ -192,13 +195,11 @@ static void paint_orbit(Canvas *cv)
     const Look *lk = &cv->look;
     double a = 130 * (lk->a_scale > 0 ? lk->a_scale : 1), e = lk->e > 0 ? lk->e : 0.6;
     double fx = 200 + lk->dx + lk->orbit_dx, fy = 126 + lk->dy + lk->orbit_dy;
-    Shape ring = {.kind = 1, .cx = fx + a * e, .cy = fy, .a = a, .b = a * sqrt(1 - e * e),
-                  .hw = 1};
+    Shape ring = {.kind = 1, .cx = fx + a * e, .cy = fy, .a = a, .b = a * sqrt(1 - e * e), .hw = 1};
     paint(cv, &ring, 20, 60, 200);
     Shape sun = {.kind = 2, .cx = fx, .cy = fy, .a = 6};
     paint(cv, &sun, 240, 160, 0);
-    Shape planet = {.kind = 2, .cx = ring.cx + a * cos(2.2), .cy = fy + ring.b * sin(2.2),
-                    .a = 4};
+    Shape planet = {.kind = 2, .cx = ring.cx + a * cos(2.2), .cy = fy + ring.b * sin(2.2), .a = 4};
     paint(cv, &planet, 200, 30, 30);
     paint_rect(cv, 400, 190, 440, 225, 40, 160, 60);
 }
@@ -425,8 +426,8 @@ static void sweep_add(Sweep *sw, const GoldenVerdict *v, double ratio, int want_
 
 static void sweep_report(const char *name, const Sweep *sw, int want_pass)
 {
-    printf("      sweep %-34s %3d cases, %s cell %3.0f block %3.0f mean %4.2f ratio %4.2f\n",
-           name, sw->n, want_pass ? "max" : "min", sw->cell, sw->block, sw->mean, sw->ratio);
+    printf("      sweep %-34s %3d cases, %s cell %3.0f block %3.0f mean %4.2f ratio %4.2f\n", name,
+           sw->n, want_pass ? "max" : "min", sw->cell, sw->block, sw->mean, sw->ratio);
     char label[96];
     snprintf(label, sizeof label, "golden sweep %s: all %s", name, want_pass ? "pass" : "fail");
     CHECK(label, sw->n > 0 && sw->wrong == 0);
@@ -537,8 +538,8 @@ static void test_update(const Image *ref)
     golden_update(&b, "u", "renderer A", ref);
     golden_update(&b, "u", "renderer B", &alt);
     CHECK("golden update: two renderers kept", b.n_exact == 2);
-    CHECK("golden update: sorted by hash", b.n_exact == 2 &&
-          strcmp(b.exact[0].fp_hash, b.exact[1].fp_hash) < 0);
+    CHECK("golden update: sorted by hash",
+          b.n_exact == 2 && strcmp(b.exact[0].fp_hash, b.exact[1].fp_hash) < 0);
     golden_compare(&b, "renderer B", &alt, NULL, &v);
     CHECK("golden update: B's pixels match exactly", v.exact);
     golden_update(&b, "u", "renderer B", &alt);
@@ -603,8 +604,8 @@ static int baselines_equal(const GoldenBaseline *a, const GoldenBaseline *b)
             strcmp(a->exact[i].digest, b->exact[i].digest) ||
             strcmp(a->exact[i].fingerprint, b->exact[i].fingerprint))
             return 0;
-    return memcmp(a->sig.data, b->sig.data,
-                  (size_t)a->sig.cols * a->sig.rows * GOLDEN_CHANNELS) == 0;
+    return memcmp(a->sig.data, b->sig.data, (size_t)a->sig.cols * a->sig.rows * GOLDEN_CHANNELS) ==
+           0;
 }
 
 /* Corrupt the text of a saved baseline at line `line` with `with` and check the loader names
@@ -644,9 +645,11 @@ static void test_save_load(const Image *ref)
     GoldenBaseline b = {0}, c = {0};
     Image alt;
     draw_figure(&(Look){.ss = 3}, &alt);
-    golden_update(&b, "orbit_test", "Mesa 22.3.6 llvmpipe (LLVM 15.0.6, 256 bits); freetype "
+    golden_update(&b, "orbit_test",
+                  "Mesa 22.3.6 llvmpipe (LLVM 15.0.6, 256 bits); freetype "
                   "2.12.1 light; DejaVuSans.ttf 9f3a77c2d1e0b4a6; DejaVuSans-Bold.ttf "
-                  "3a0c55e19b7d2f48; and more text so that it wraps twice over the limit", ref);
+                  "3a0c55e19b7d2f48; and more text so that it wraps twice over the limit",
+                  ref);
     golden_update(&b, "orbit_test", "softpipe", &alt);
     golden_update(&b, "orbit_test", NULL, &alt);
     int rc = golden_save(path, &b, err, sizeof err);
@@ -661,8 +664,8 @@ static void test_save_load(const Image *ref)
     char *t1 = read_all(path, &n1), *t2 = read_all(path2, &n2);
     CHECK("golden save is stable (load + save gives the same bytes)",
           t1 && t2 && n1 == n2 && memcmp(t1, t2, (size_t)n1) == 0);
-    printf("      baseline file for %dx%d with 3 renderers: %ld bytes, longest line %zu\n", W,
-           H, n1, t1 ? longest_line(t1) : 0);
+    printf("      baseline file for %dx%d with 3 renderers: %ld bytes, longest line %zu\n", W, H,
+           n1, t1 ? longest_line(t1) : 0);
     CHECK("golden file lines stay under 100 chars", t1 && longest_line(t1) < 100);
     CHECK("golden file has no trailing spaces", t1 && !strstr(t1, " \n"));
     CHECK("golden file is a few tens of KB", n1 > 10000 && n1 < 50000);

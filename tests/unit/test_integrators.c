@@ -27,7 +27,8 @@ static void osc_rhs(const SystemClass *sys, const double *p, double t, const dou
     f[0] = y[1];
     osc_accel(sys, p, t, y, f + 1);
 }
-static void osc_events(const SystemClass *sys, const double *p, double t, const double *y, double *g)
+static void osc_events(const SystemClass *sys, const double *p, double t, const double *y,
+                       double *g)
 {
     (void)sys;
     (void)p, (void)t;
@@ -38,9 +39,20 @@ static const SysVar osc_state[] = {{"x", "m", "position"}, {"v", "m/s", "velocit
 static const SysEvent osc_ev[] = {{"down", -1, 0}, {"any", 0, 0}};
 static const SysEvent osc_ev_terminal[] = {{"down", -1, 1}, {"any", 0, 0}};
 static const SystemClass osc = {
-    .name = "osc", .doc = "x'' = -x", .catalog_id = "test", .n_state = 2, .state = osc_state,
-    .n_event = 2, .event_defs = osc_ev, .rhs = osc_rhs, .accel = osc_accel,
-    .events = osc_events, .view_x = -1, .view_y = -1, .phase_q = 0, .phase_p = 1,
+    .name = "osc",
+    .doc = "x'' = -x",
+    .catalog_id = "test",
+    .n_state = 2,
+    .state = osc_state,
+    .n_event = 2,
+    .event_defs = osc_ev,
+    .rhs = osc_rhs,
+    .accel = osc_accel,
+    .events = osc_events,
+    .view_x = -1,
+    .view_y = -1,
+    .phase_q = 0,
+    .phase_p = 1,
 };
 
 /* y' = sqrt(1 - t): the derivative is NaN after t = 1. */
@@ -52,8 +64,15 @@ static void sqrt_rhs(const SystemClass *sys, const double *p, double t, const do
 }
 static const SysVar sqrt_state[] = {{"y", "1", "value"}};
 static const SystemClass sqrtsys = {
-    .name = "sqrtsys", .doc = "y' = sqrt(1 - t)", .n_state = 1, .state = sqrt_state,
-    .rhs = sqrt_rhs, .view_x = -1, .view_y = -1, .phase_q = -1, .phase_p = -1,
+    .name = "sqrtsys",
+    .doc = "y' = sqrt(1 - t)",
+    .n_state = 1,
+    .state = sqrt_state,
+    .rhs = sqrt_rhs,
+    .view_x = -1,
+    .view_y = -1,
+    .phase_q = -1,
+    .phase_p = -1,
 };
 
 /* y' = y^2 from y(0) = 1: y = 1 / (1 - t) blows up at t = 1. */
@@ -64,8 +83,15 @@ static void blow_rhs(const SystemClass *sys, const double *p, double t, const do
     f[0] = y[0] * y[0];
 }
 static const SystemClass blowsys = {
-    .name = "blowup", .doc = "y' = y^2", .n_state = 1, .state = sqrt_state, .rhs = blow_rhs,
-    .view_x = -1, .view_y = -1, .phase_q = -1, .phase_p = -1,
+    .name = "blowup",
+    .doc = "y' = y^2",
+    .n_state = 1,
+    .state = sqrt_state,
+    .rhs = blow_rhs,
+    .view_x = -1,
+    .view_y = -1,
+    .phase_q = -1,
+    .phase_p = -1,
 };
 
 /* ------------------------------------------------------------------------- helpers ---- */
@@ -195,8 +221,8 @@ static void test_samples(void)
             emax = fmax(emax, fabs(r.y[2 * i] - cos(times[i])));
         snprintf(name, sizeof name, "%s: sample times equal the requested times", methods[m]);
         CHECK(name, same);
-        snprintf(name, sizeof name, "%s: sampling does not change the step count (%ld)",
-                 methods[m], r.n_steps);
+        snprintf(name, sizeof name, "%s: sampling does not change the step count (%ld)", methods[m],
+                 r.n_steps);
         CHECK(name, rc1 == 0 && r1.n_steps == r.n_steps && r.n_steps > 100);
         /* dp45 at rtol 1e-10 over ~3 periods: the global error stays within 1e2 rtol; rk4 and
          * yoshida4 at h = 0.01: global error ~ T h^4 = 2e-7 times a constant below 1. */
@@ -233,8 +259,8 @@ static void test_events(void)
         snprintf(name, sizeof name, "%s: 3 falling and 6 total crossings of x in [0, 20]",
                  methods[m]);
         CHECK(name, rc == 0 && n_down == 3 && n_any == 6 && r.n_events == 9 && order_ok);
-        snprintf(name, sizeof name, "%s: event times match (k+1/2) pi (worst rel %.2g)",
-                 methods[m], worst);
+        snprintf(name, sizeof name, "%s: event times match (k+1/2) pi (worst rel %.2g)", methods[m],
+                 worst);
         CHECK(name, rc == 0 && worst <= (m ? 1e-8 : 1e-9));
         sim_result_free(&r);
     }
@@ -250,8 +276,7 @@ static void test_event_at_t0(void)
         SimResult r;
         char err[256], name[96];
         int rc = sim_run(&osc, NULL, t0, starts[s] + 1, &tend, 1, NULL, &r, err, sizeof err);
-        snprintf(name, sizeof name, "event at t0 = %g (x0 = %g) is not reported", t0,
-                 starts[s][1]);
+        snprintf(name, sizeof name, "event at t0 = %g (x0 = %g) is not reported", t0, starts[s][1]);
         int n_any = 0;
         double first_any = -1;
         for (int i = 0; rc == 0 && i < r.n_events; i++) {

@@ -28,9 +28,12 @@ static LagrangeModel *build(const LagrangeSpec *sp)
 
 static void wedge(void)
 {
-    LagrangeSpec sp = {.n_coords = 2, .coords = {"X", "s"},
+    LagrangeSpec sp = {.n_coords = 2,
+                       .coords = {"X", "s"},
                        .T = "m/2*(X'^2 + s'^2 - 2*X'*s'*cos(th)) + M/2*X'^2",
-                       .V = "-m*g*s*sin(th)", .n_params = 4, .params = {"m", "M", "g", "th"}};
+                       .V = "-m*g*s*sin(th)",
+                       .n_params = 4,
+                       .params = {"m", "M", "g", "th"}};
     LagrangeModel *L = build(&sp);
     if (!CHECK("wedge (S-86) builds", L != NULL))
         return;
@@ -39,7 +42,8 @@ static void wedge(void)
     char err[256];
     CHECK("wedge accelerations solve", lagrange_accel(L, p, 0, y, qdd, NULL, err, sizeof err) == 0);
     double D = M + m * sin(th) * sin(th);
-    CHECK_REL("wedge X'' = m g sin cos / (M + m sin^2)", qdd[0], m * g * sin(th) * cos(th) / D, TOL);
+    CHECK_REL("wedge X'' = m g sin cos / (M + m sin^2)", qdd[0], m * g * sin(th) * cos(th) / D,
+              TOL);
     CHECK_REL("block s'' = (M + m) g sin / (M + m sin^2)", qdd[1], (M + m) * g * sin(th) / D, TOL);
     CHECK("the wedge conserves h", lagrange_conservative(L));
     lagrange_free(&L);
@@ -47,11 +51,12 @@ static void wedge(void)
 
 static void atwood(void)
 {
-    LagrangeSpec sp = {
-        .n_coords = 2, .coords = {"X1", "x1"},
-        .T = "M1/2*X1'^2 + M2/2*X1'^2 + m1/2*(X1' + x1')^2 + m2/2*(X1' - x1')^2",
-        .V = "-M1*g*X1 - M2*g*(k1 - X1) - m1*g*(X1 + x1) - m2*g*(X1 + k2 - x1)",
-        .n_params = 7, .params = {"M1", "M2", "m1", "m2", "g", "k1", "k2"}};
+    LagrangeSpec sp = {.n_coords = 2,
+                       .coords = {"X1", "x1"},
+                       .T = "M1/2*X1'^2 + M2/2*X1'^2 + m1/2*(X1' + x1')^2 + m2/2*(X1' - x1')^2",
+                       .V = "-M1*g*X1 - M2*g*(k1 - X1) - m1*g*(X1 + x1) - m2*g*(X1 + k2 - x1)",
+                       .n_params = 7,
+                       .params = {"M1", "M2", "m1", "m2", "g", "k1", "k2"}};
     LagrangeModel *L = build(&sp);
     if (!CHECK("double Atwood (S-89) builds", L != NULL))
         return;
@@ -71,10 +76,13 @@ static void atwood(void)
 
 static void paraboloid(void)
 {
-    LagrangeSpec sp = {.n_coords = 3, .coords = {"rho", "phi", "z"},
+    LagrangeSpec sp = {.n_coords = 3,
+                       .coords = {"rho", "phi", "z"},
                        .L = "m/2*(rho'^2 + rho^2*phi'^2 + z'^2) - m*g*z",
-                       .n_constraints = 1, .constraints = {"rho^2 - a*z"},
-                       .n_params = 3, .params = {"m", "g", "a"}};
+                       .n_constraints = 1,
+                       .constraints = {"rho^2 - a*z"},
+                       .n_params = 3,
+                       .params = {"m", "g", "a"}};
     LagrangeModel *L = build(&sp);
     if (!CHECK("paraboloid (S-91) builds with its constraint", L != NULL))
         return;
@@ -82,7 +90,8 @@ static void paraboloid(void)
     /* a circular orbit needs phi'^2 = 2 g / a at any radius */
     double y[6] = {rho, 0, rho * rho / a, 0, sqrt(2 * g / a), 0}, qdd[3], lam[1];
     char err[256];
-    CHECK("paraboloid accelerations solve", lagrange_accel(L, p, 0, y, qdd, lam, err, sizeof err) == 0);
+    CHECK("paraboloid accelerations solve",
+          lagrange_accel(L, p, 0, y, qdd, lam, err, sizeof err) == 0);
     CHECK_NEAR("circular orbit: rho'' = 0", qdd[0], 0, 1e-12);
     CHECK_NEAR("circular orbit: z'' = 0", qdd[2], 0, 1e-12);
     /* m z'' = -m g - lambda a with z'' = 0 gives the multiplier -m g / a */
@@ -98,8 +107,11 @@ static void paraboloid(void)
 
 static void spring_and_rod(void)
 {
-    LagrangeSpec sp = {.n_coords = 1, .coords = {"x"}, .L = "m*x'^2/2 - k*x^2/2",
-                       .n_params = 2, .params = {"m", "k"}};
+    LagrangeSpec sp = {.n_coords = 1,
+                       .coords = {"x"},
+                       .L = "m*x'^2/2 - k*x^2/2",
+                       .n_params = 2,
+                       .params = {"m", "k"}};
     LagrangeModel *L = build(&sp);
     char text[256], err[256];
     exprfmt_text(lagrange_eom_lhs(L, 0), text, sizeof text);
@@ -112,9 +124,13 @@ static void spring_and_rod(void)
     CHECK("mass-spring conserves h", lagrange_conservative(L));
     lagrange_free(&L);
 
-    LagrangeSpec rod = {.n_coords = 1, .coords = {"theta"}, .T = "m*l^2*theta'^2/6",
-                        .V = "m*g*l/2*sin(theta)", .Q = {"tau"},
-                        .n_params = 4, .params = {"m", "l", "g", "tau"}};
+    LagrangeSpec rod = {.n_coords = 1,
+                        .coords = {"theta"},
+                        .T = "m*l^2*theta'^2/6",
+                        .V = "m*g*l/2*sin(theta)",
+                        .Q = {"tau"},
+                        .n_params = 4,
+                        .params = {"m", "l", "g", "tau"}};
     L = build(&rod);
     double pr[4] = {1.5, 0.8, 9.8, 2.0}, yr[2] = {0.4, 0.1}, qdd[1];
     lagrange_accel(L, pr, 0, yr, qdd, NULL, err, sizeof err);
@@ -128,10 +144,12 @@ static void spring_and_rod(void)
 static void ring_and_errors(void)
 {
     /* S-87 with the wire driven at a constant rate w: a theta'' = d w^2 sin theta */
-    LagrangeSpec sp = {.n_coords = 1, .coords = {"theta"},
+    LagrangeSpec sp = {.n_coords = 1,
+                       .coords = {"theta"},
                        .T = "m/2*(a^2*theta'^2 + (a^2 + d^2 - 2*a*d*cos(theta))*w^2"
                             " + 2*a*theta'*w*(a - d*cos(theta)))",
-                       .n_params = 4, .params = {"m", "a", "d", "w"}};
+                       .n_params = 4,
+                       .params = {"m", "a", "d", "w"}};
     LagrangeModel *L = build(&sp);
     double p[4] = {1, 0.5, 0.3, 2.0}, y[2] = {1.1, 0.7}, qdd[1];
     char err[256];
@@ -140,8 +158,7 @@ static void ring_and_errors(void)
               0.3 * 4 * sin(1.1) / 0.5, TOL);
     lagrange_free(&L);
 
-    LagrangeSpec bad = {.n_coords = 2, .coords = {"x", "y"}, .L = "x'^2/2 - y",
-                        .n_params = 0};
+    LagrangeSpec bad = {.n_coords = 2, .coords = {"x", "y"}, .L = "x'^2/2 - y", .n_params = 0};
     L = build(&bad);
     double yb[4] = {0, 0, 1, 1}, qb[2];
     int rc = lagrange_accel(L, NULL, 0, yb, qb, NULL, err, sizeof err);
@@ -167,24 +184,33 @@ static void catalog_equations(void)
 {
     unsigned long long seed = 12345;
     char err[256];
-    LagrangeSpec s88 = {.n_coords = 2, .coords = {"x", "th"},
+    LagrangeSpec s88 = {.n_coords = 2,
+                        .coords = {"x", "th"},
                         .T = "((M + m)*x'^2 - 2*m*l*x'*th'*sin(th) + 4/3*m*l^2*th'^2)/2",
                         .V = "-(M + m)*g*x*cos(al) - m*g*l*cos(th - al)",
-                        .n_params = 5, .params = {"M", "m", "l", "g", "al"}};
-    LagrangeSpec s90 = {.n_coords = 2, .coords = {"r", "th"},
-                        .L = "m/2*(r'^2 + r^2*th'^2) - k*r^2/2", .Q = {NULL, "lam"},
-                        .n_params = 3, .params = {"m", "k", "lam"}};
-    LagrangeSpec s91 = {.n_coords = 3, .coords = {"rho", "phi", "z"},
+                        .n_params = 5,
+                        .params = {"M", "m", "l", "g", "al"}};
+    LagrangeSpec s90 = {.n_coords = 2,
+                        .coords = {"r", "th"},
+                        .L = "m/2*(r'^2 + r^2*th'^2) - k*r^2/2",
+                        .Q = {NULL, "lam"},
+                        .n_params = 3,
+                        .params = {"m", "k", "lam"}};
+    LagrangeSpec s91 = {.n_coords = 3,
+                        .coords = {"rho", "phi", "z"},
                         .L = "m/2*(rho'^2 + rho^2*phi'^2 + z'^2) - m*g*z",
-                        .n_constraints = 1, .constraints = {"rho^2 - a*z"},
-                        .n_params = 3, .params = {"m", "g", "a"}};
+                        .n_constraints = 1,
+                        .constraints = {"rho^2 - a*z"},
+                        .n_params = 3,
+                        .params = {"m", "g", "a"}};
     LagrangeModel *a = build(&s88), *b = build(&s90), *c = build(&s91);
     double w88 = 0, w90 = 0, w91 = 0;
     for (int k = 0; k < 20 && a && b && c; k++) {
         double M = rnd(&seed, 1, 3), m = rnd(&seed, 0.5, 2), l = rnd(&seed, 0.2, 1), g = 9.8;
         double al = rnd(&seed, 0.2, 1.2), p88[5] = {M, m, l, g, al};
         double y[6] = {rnd(&seed, -1, 1), rnd(&seed, -2, 2), rnd(&seed, -1, 1),
-                       rnd(&seed, -2, 2), rnd(&seed, -1, 1), rnd(&seed, -1, 1)}, q[3], lam[1];
+                       rnd(&seed, -2, 2), rnd(&seed, -1, 1), rnd(&seed, -1, 1)},
+               q[3], lam[1];
         lagrange_accel(a, p88, 0, y, q, NULL, err, sizeof err);
         double th = y[1], w = y[3];
         /* (M + m) x'' - m l (sin th th'' + cos th th'^2) = (M + m) g cos al */
@@ -209,8 +235,10 @@ static void catalog_equations(void)
         w91 = fmax(w91, fabs(m * q[2] + m * g + lam[0] * aa));
     }
     /* residuals of O(10) terms in double precision: a few 1e-15, allow 1e-11 */
-    CHECK_NEAR("S-88 (corrected): the catalog's two equations hold at 20 random states", w88, 0, 1e-11);
-    CHECK_NEAR("S-90: m(r'' - r th'^2) = -k r and d(m r^2 th')/dt = lambda at 20 states", w90, 0, 1e-11);
+    CHECK_NEAR("S-88 (corrected): the catalog's two equations hold at 20 random states", w88, 0,
+               1e-11);
+    CHECK_NEAR("S-90: m(r'' - r th'^2) = -k r and d(m r^2 th')/dt = lambda at 20 states", w90, 0,
+               1e-11);
     CHECK_NEAR("S-91: the three constrained equations hold at 20 states", w91, 0, 1e-11);
     lagrange_free(&a), lagrange_free(&b), lagrange_free(&c);
 }

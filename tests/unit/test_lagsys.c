@@ -28,8 +28,7 @@ static const SystemClass *make(const LagrangeSpec *sp)
     return s;
 }
 
-static int run(const SystemClass *s, const double *p, const double *y0, double t1,
-               SimResult *r)
+static int run(const SystemClass *s, const double *p, const double *y0, double t1, SimResult *r)
 {
     double times[NS];
     for (int i = 0; i < NS; i++)
@@ -46,8 +45,12 @@ static int run(const SystemClass *s, const double *p, const double *y0, double t
 
 static void pendulum(void)
 {
-    LagrangeSpec sp = {.n_coords = 1, .coords = {"theta"}, .T = "m*l^2*theta'^2/2",
-                       .V = "-m*g*l*cos(theta)", .n_params = 3, .params = {"m", "l", "g"}};
+    LagrangeSpec sp = {.n_coords = 1,
+                       .coords = {"theta"},
+                       .T = "m*l^2*theta'^2/2",
+                       .V = "-m*g*l*cos(theta)",
+                       .n_params = 3,
+                       .params = {"m", "l", "g"}};
     const SystemClass *s = make(&sp);
     double pl[3] = {0.7, 1.3, 9.8}, pc[2] = {9.8, 1.3}, y0[2] = {2.5, 0.3};
     SimResult a, b;
@@ -69,8 +72,11 @@ static void pendulum(void)
 
 static void kepler_polar(void)
 {
-    LagrangeSpec sp = {.n_coords = 2, .coords = {"r", "phi"},
-                       .L = "(r'^2 + r^2*phi'^2)/2 + GM/r", .n_params = 1, .params = {"GM"}};
+    LagrangeSpec sp = {.n_coords = 2,
+                       .coords = {"r", "phi"},
+                       .L = "(r'^2 + r^2*phi'^2)/2 + GM/r",
+                       .n_params = 1,
+                       .params = {"GM"}};
     const SystemClass *s = make(&sp);
     double GM = 1, a = 1, e = 0.5, yk[4], yl[4];
     sys_kepler_periapsis_state(GM, a, e, yk);
@@ -84,17 +90,19 @@ static void kepler_polar(void)
         double r = L.y[4 * i], ph = L.y[4 * i + 1];
         worst = fmax(worst, hypot(r * cos(ph) - K.y[4 * i], r * sin(ph) - K.y[4 * i + 1]));
     }
-    CHECK_NEAR("Kepler: polar Lagrangian and Cartesian core agree to 1e-9 over 5 orbits", worst,
-               0, 1e-9);
+    CHECK_NEAR("Kepler: polar Lagrangian and Cartesian core agree to 1e-9 over 5 orbits", worst, 0,
+               1e-9);
     sim_result_free(&L), sim_result_free(&K);
     lagsys_destroy(&s);
 }
 
 static void wedge(void)
 {
-    LagrangeSpec sp = {.n_coords = 2, .coords = {"X", "s"},
+    LagrangeSpec sp = {.n_coords = 2,
+                       .coords = {"X", "s"},
                        .T = "m/2*(X'^2 + s'^2 - 2*X'*s'*cos(theta)) + M/2*X'^2",
-                       .V = "-m*g*s*sin(theta)", .n_params = 4,
+                       .V = "-m*g*s*sin(theta)",
+                       .n_params = 4,
                        .params = {"g", "theta", "m", "M"}};
     const SystemClass *s = make(&sp);
     double p[5] = {9.8, 0.5, 1.0, 3.0, 100.0}, y0[4] = {0, 0, 0, 0};
@@ -112,8 +120,12 @@ static void wedge(void)
 
 static void damped(void)
 {
-    LagrangeSpec sp = {.n_coords = 1, .coords = {"x"}, .L = "m*x'^2/2 - k*x^2/2",
-                       .Q = {"-c*x'"}, .n_params = 3, .params = {"m", "k", "c"}};
+    LagrangeSpec sp = {.n_coords = 1,
+                       .coords = {"x"},
+                       .L = "m*x'^2/2 - k*x^2/2",
+                       .Q = {"-c*x'"},
+                       .n_params = 3,
+                       .params = {"m", "k", "c"}};
     const SystemClass *s = make(&sp);
     double p[3] = {1, 4, 0.3}, y0[2] = {1, 0};
     SimResult r;
@@ -136,7 +148,8 @@ static void singular_scene(void)
     FILE *f = fopen(path, "w");
     fputs("[params]\nm = 1\n[lagrangian]\ncoords = x, y\nL = m*x'^2/2 - y\n"
           "[initial]\nx = 0\ny = 0\nx' = 0\ny' = 0\n[time]\nt1 = 1\n"
-          "[panel.p]\nkind = plot\nx = t\ny = x\n", f);
+          "[panel.p]\nkind = plot\nx = t\ny = x\n",
+          f);
     fclose(f);
     Scene *s = NULL;
     int rc = scene_load(&s, path, NULL, 0, err, sizeof err);
@@ -147,8 +160,8 @@ static void singular_scene(void)
 }
 
 /* Samples of one run of a Lagrangian spec at n times over [0, t1] (rtol 1e-12). */
-static int run_spec(const LagrangeSpec *sp, const double *p, const double *y0, double t1,
-                    int n, const SystemClass **sys, SimResult *r)
+static int run_spec(const LagrangeSpec *sp, const double *p, const double *y0, double t1, int n,
+                    const SystemClass **sys, SimResult *r)
 {
     double times[4000];
     char err[256];
@@ -166,10 +179,12 @@ static int run_spec(const LagrangeSpec *sp, const double *p, const double *y0, d
  * 6 (M + m) g sin(alpha) (sin(theta) - sin(alpha)) holds along the motion from rest. */
 static void bead_rod(void)
 {
-    LagrangeSpec sp = {.n_coords = 2, .coords = {"x", "th"},
+    LagrangeSpec sp = {.n_coords = 2,
+                       .coords = {"x", "th"},
                        .T = "((M + m)*x'^2 - 2*m*l*x'*th'*sin(th) + 4/3*m*l^2*th'^2)/2",
                        .V = "-(M + m)*g*x*cos(al) - m*g*l*cos(th - al)",
-                       .n_params = 5, .params = {"M", "m", "l", "g", "al"}};
+                       .n_params = 5,
+                       .params = {"M", "m", "l", "g", "al"}};
     double M = 2, m = 1, l = 0.5, g = 9.8, al = 40 * 3.14159265358979323846 / 180;
     double p[5] = {M, m, l, g, al}, y0[4] = {0, al, 0, 0}, worst = 0, scale = 0;
     const SystemClass *s;
@@ -191,9 +206,12 @@ static void bead_rod(void)
 /* S-90: with the transverse force lambda/r, m r^2 theta' = J0 + lambda t. */
 static void transverse(void)
 {
-    LagrangeSpec sp = {.n_coords = 2, .coords = {"r", "th"},
-                       .L = "m/2*(r'^2 + r^2*th'^2) - k*r^2/2", .Q = {NULL, "lam"},
-                       .n_params = 3, .params = {"m", "k", "lam"}};
+    LagrangeSpec sp = {.n_coords = 2,
+                       .coords = {"r", "th"},
+                       .L = "m/2*(r'^2 + r^2*th'^2) - k*r^2/2",
+                       .Q = {NULL, "lam"},
+                       .n_params = 3,
+                       .params = {"m", "k", "lam"}};
     double p[3] = {2, 3, 0.4}, y0[4] = {1, 0, 0, 1.1};
     const SystemClass *s;
     SimResult r;
@@ -212,8 +230,12 @@ static void transverse(void)
 /* S-94: a step input u0 from rest: x = (u0/k)(1 - cos(wn t)). */
 static void spring_step(void)
 {
-    LagrangeSpec sp = {.n_coords = 1, .coords = {"x"}, .L = "m*x'^2/2 - k*x^2/2",
-                       .Q = {"u0"}, .n_params = 3, .params = {"m", "k", "u0"}};
+    LagrangeSpec sp = {.n_coords = 1,
+                       .coords = {"x"},
+                       .L = "m*x'^2/2 - k*x^2/2",
+                       .Q = {"u0"},
+                       .n_params = 3,
+                       .params = {"m", "k", "u0"}};
     double p[3] = {1.5, 6, 2}, y0[2] = {0, 0}, wn = sqrt(6 / 1.5), worst = 0;
     const SystemClass *s;
     SimResult r;
@@ -229,8 +251,12 @@ static void spring_step(void)
  * w^2 = 3 g / l - 3 pi tau / (m l^2) (the corrected energy relation). */
 static void rod_hanging(void)
 {
-    LagrangeSpec sp = {.n_coords = 1, .coords = {"th"}, .T = "m*l^2*th'^2/6",
-                       .V = "m*g*l/2*sin(th)", .Q = {"tau"}, .n_params = 4,
+    LagrangeSpec sp = {.n_coords = 1,
+                       .coords = {"th"},
+                       .T = "m*l^2*th'^2/6",
+                       .V = "m*g*l/2*sin(th)",
+                       .Q = {"tau"},
+                       .n_params = 4,
                        .params = {"m", "l", "g", "tau"}};
     double m = 1.2, l = 0.9, g = 9.8, tau = 0.8, p[4] = {m, l, g, tau}, y0[2] = {0, 0};
     const SystemClass *s;
@@ -258,10 +284,13 @@ static void rod_hanging(void)
  * its multiplier gives the normal force N = M m g cos(th) / (M + m sin^2 th). */
 static void wedge_normal_force(void)
 {
-    LagrangeSpec sp = {.n_coords = 3, .coords = {"x", "y", "W"},
+    LagrangeSpec sp = {.n_coords = 3,
+                       .coords = {"x", "y", "W"},
                        .L = "m/2*(x'^2 + y'^2) + M/2*W'^2 - m*g*y",
-                       .n_constraints = 1, .constraints = {"y + (x - W)*tan(th)"},
-                       .n_params = 4, .params = {"m", "M", "g", "th"}};
+                       .n_constraints = 1,
+                       .constraints = {"y + (x - W)*tan(th)"},
+                       .n_params = 4,
+                       .params = {"m", "M", "g", "th"}};
     double m = 1, M = 3, g = 9.8, th = 0.6, p[4] = {m, M, g, th};
     double y0[6] = {0.2, -0.2 * tan(th), 0, 0, 0, 0}, qdd[3], lam[1];
     const SystemClass *s = make(&sp);
@@ -281,9 +310,11 @@ static void wedge_normal_force(void)
  * period 2 pi / (omega sin alpha), cos alpha = g / (omega^2 a). */
 static void hoop_period(void)
 {
-    LagrangeSpec sp = {.n_coords = 1, .coords = {"th"},
+    LagrangeSpec sp = {.n_coords = 1,
+                       .coords = {"th"},
                        .L = "m/2*a^2*(th'^2 + w^2*sin(th)^2) + m*g*a*cos(th)",
-                       .n_params = 4, .params = {"m", "a", "g", "w"}};
+                       .n_params = 4,
+                       .params = {"m", "a", "g", "w"}};
     double a = 0.5, g = 9.8, w = 7, al = acos(g / (w * w * a)), p[4] = {1, a, g, w};
     double y0[2] = {al + 1e-4, 0}, T = 2 * 3.14159265358979323846 / (w * sin(al));
     const SystemClass *s;

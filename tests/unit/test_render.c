@@ -111,17 +111,16 @@ static void test_dash(Renderer *r)
     CHECK("dash: draw", draw(r, &dl, &im) == 0);
     int ok_on = 1, ok_off = 1;
     for (int k = 0; k < 4; k++) {
-        ok_on &= is_rgb(&im, 20 + 20 * k + 5, 30, 0, 0, 0, 0);  /* s = 20k + 5.5 */
-        ok_off &= is_white(&im, 20 + 20 * k + 14, 30);          /* s = 20k + 14.5 */
+        ok_on &= is_rgb(&im, 20 + 20 * k + 5, 30, 0, 0, 0, 0); /* s = 20k + 5.5 */
+        ok_off &= is_white(&im, 20 + 20 * k + 14, 30);         /* s = 20k + 14.5 */
     }
     CHECK("dash: on at s = 20k + 5", ok_on);
     CHECK("dash: gap at s = 20k + 14", ok_off);
-    CHECK("dash: first dash ends exactly at s = 10", is_rgb(&im, 29, 30, 0, 0, 0, 0) &&
-                                                         is_white(&im, 30, 30));
+    CHECK("dash: first dash ends exactly at s = 10",
+          is_rgb(&im, 29, 30, 0, 0, 0, 0) && is_white(&im, 30, 30));
     /* second segment: s = 80 + (y - 30) */
     CHECK("dash: phase continues after the corner (gap at s=95)", is_white(&im, 100, 45));
-    CHECK("dash: phase continues after the corner (on at s=105)",
-          is_rgb(&im, 100, 55, 0, 0, 0, 0));
+    CHECK("dash: phase continues after the corner (on at s=105)", is_rgb(&im, 100, 55, 0, 0, 0, 0));
     image_free(&im);
     drawlist_free(&dl);
 }
@@ -194,8 +193,8 @@ static void test_transparent(Renderer *r)
             }
     CHECK("transparent: dense ring alpha uniform", hi - lo <= 1 && lo >= 127);
     /* 300 polylines of alpha 0.02 overlap at x = 100: 1 - 0.98^n with n about 1 / 0.3 * 2 */
-    CHECK("transparent: 300 polylines (stencil wraps) all drawn", px(&im, 100, 95)[3] > 10 &&
-                                                                      px(&im, 145, 95)[3] > 0);
+    CHECK("transparent: 300 polylines (stencil wraps) all drawn",
+          px(&im, 100, 95)[3] > 10 && px(&im, 145, 95)[3] > 0);
     image_free(&im);
     drawlist_free(&dl);
 }
@@ -232,14 +231,14 @@ static void test_shapes(Renderer *r)
     Image im;
     CHECK("shapes: draw", draw(r, &dl, &im) == 0);
     CHECK("disc: centre is the fill", is_rgb(&im, 50, 50, 255, 255, 0, 0));
-    CHECK("disc: outline ring at r", is_rgb(&im, 79, 50, 0, 0, 0, 0) &&
-                                         is_rgb(&im, 50, 20, 0, 0, 0, 0));
+    CHECK("disc: outline ring at r",
+          is_rgb(&im, 79, 50, 0, 0, 0, 0) && is_rgb(&im, 50, 20, 0, 0, 0, 0));
     CHECK("disc: fill inside ring", is_rgb(&im, 75, 50, 255, 255, 0, 0));
     CHECK("disc: outside", is_white(&im, 83, 50) && is_white(&im, 50, 16));
     CHECK("arrow: shaft red", is_rgb(&im, 140, 49, 255, 0, 0, 0));
     CHECK("arrow: shaft thin", is_white(&im, 140, 52));
-    CHECK("arrow: head wide at 10 px from tip", is_rgb(&im, 180, 52, 255, 0, 0, 0) &&
-                                                    is_rgb(&im, 180, 47, 255, 0, 0, 0));
+    CHECK("arrow: head wide at 10 px from tip",
+          is_rgb(&im, 180, 52, 255, 0, 0, 0) && is_rgb(&im, 180, 47, 255, 0, 0, 0));
     CHECK("arrow: tip reaches the end point", !is_white(&im, 188, 49));
     CHECK("arrow: nothing past the tip", is_white(&im, 191, 49) && is_white(&im, 191, 50));
     CHECK("polygon: inside", is_rgb(&im, 115, 15, 0, 128, 0, 1));
@@ -285,13 +284,13 @@ static void test_text(Renderer *r, Font *font)
     CHECK("text: ink inside the layout box", b[0] >= 39 && b[2] <= 40 + lay.width + 1 &&
                                                  b[1] >= 50 - lay.ascent - 1 &&
                                                  b[3] <= 50 + lay.descent + 1);
-    CHECK("text: ink reaches the box top and bottom", b[1] <= 50 - lay.ascent + 1 &&
-                                                          b[3] >= 50 + lay.descent - 1);
+    CHECK("text: ink reaches the box top and bottom",
+          b[1] <= 50 - lay.ascent + 1 && b[3] >= 50 + lay.descent - 1);
     image_free(&im);
     /* centred both ways: the ink box's middle sits on the anchor */
     drawlist_clear(&dl);
-    drawlist_text(&dl, "Fy", (Vec2){100, 50}, 20, ANCHOR_HCENTER | ANCHOR_VCENTER, FONT_REGULAR,
-                  0, BLACK, -1);
+    drawlist_text(&dl, "Fy", (Vec2){100, 50}, 20, ANCHOR_HCENTER | ANCHOR_VCENTER, FONT_REGULAR, 0,
+                  BLACK, -1);
     CHECK("text centred: draw", draw(r, &dl, &im) == 0);
     ink_box(&im, b);
     /* ink vs advance box: side bearings of 'F' and 'y' are about 1-2 px at 20 px */
@@ -300,8 +299,8 @@ static void test_text(Renderer *r, Font *font)
     image_free(&im);
     /* the same label rotated 90 degrees about a TOP|RIGHT anchor: reads upward */
     drawlist_clear(&dl);
-    drawlist_text(&dl, "Fy", (Vec2){100, 60}, 20, ANCHOR_RIGHT | ANCHOR_TOP, FONT_BOLD, 90,
-                  BLACK, -1);
+    drawlist_text(&dl, "Fy", (Vec2){100, 60}, 20, ANCHOR_RIGHT | ANCHOR_TOP, FONT_BOLD, 90, BLACK,
+                  -1);
     CHECK("text90: draw", draw(r, &dl, &im) == 0);
     ink_box(&im, b);
     TextLayout lb;
@@ -350,7 +349,8 @@ static void sample_figure(DrawList *dl, int w, int h, int n_curves, int pts_per_
     for (int i = 0; i < 10; i++)
         drawlist_disc(dl, (Vec2){(100 + 50 * i) * sx, (60 + 8 * i) * sy}, 4 + i, RED, BLACK, 1.5f,
                       -1);
-    Vec2 tri[4] = {{500 * sx, 250 * sy}, {600 * sx, 250 * sy}, {600 * sx, 300 * sy}, {500 * sx, 300 * sy}};
+    Vec2 tri[4] = {
+        {500 * sx, 250 * sy}, {600 * sx, 250 * sy}, {600 * sx, 300 * sy}, {500 * sx, 300 * sy}};
     drawlist_polygon(dl, tri, 4, (Color){0.2f, 0.7f, 0.3f, 0.6f}, -1);
     drawlist_arrow(dl, (Vec2){300 * sx, 100 * sy}, (Vec2){380 * sx, 60 * sy}, 14,
                    stroke((Color){0.8f, 0.1f, 0.1f, 1}, 2));
@@ -383,8 +383,8 @@ static void test_determinism_and_resize(Renderer *r)
     CHECK("determinism: byte-identical", !memcmp(a.rgba, b.rgba, (size_t)a.stride * a.height));
     Image bad;
     image_alloc(&bad, 10, 10);
-    CHECK("draw: wrong image size is -EINVAL", renderer_draw(r, &dl, &bad) == -EINVAL &&
-                                                   renderer_last_error(r)[0]);
+    CHECK("draw: wrong image size is -EINVAL",
+          renderer_draw(r, &dl, &bad) == -EINVAL && renderer_last_error(r)[0]);
     image_free(&bad);
     image_free(&a);
     image_free(&b);
@@ -409,7 +409,8 @@ static void test_two_renderers(Renderer *r, const char *backend, Font *font)
     Image a, b, c;
     int ok = draw(r, &dl, &a) == 0 && draw(r2, &dl, &b) == 0 && draw(r, &dl, &c) == 0;
     CHECK("two renderers: both draw", ok);
-    CHECK("two renderers: same pixels", ok && !memcmp(a.rgba, b.rgba, (size_t)a.stride * a.height) &&
+    CHECK("two renderers: same pixels", ok &&
+                                            !memcmp(a.rgba, b.rgba, (size_t)a.stride * a.height) &&
                                             !memcmp(a.rgba, c.rgba, (size_t)a.stride * a.height));
     renderer_destroy(&r2);
     image_free(&a);
@@ -450,7 +451,8 @@ static void bench(Renderer *r)
     }
     CHECK("bench: 1280x720 frames draw", ok);
     printf("      1280x720, %d items, %d points: min %.2f ms, median %.2f ms per frame "
-           "(draw + readback)\n", dl.n_items, dl.n_pts, ms[0], ms[n / 2]);
+           "(draw + readback)\n",
+           dl.n_items, dl.n_pts, ms[0], ms[n / 2]);
     image_free(&im);
     drawlist_free(&dl);
 }
@@ -482,9 +484,9 @@ int main(int argc, char **argv)
     const char *backend = argc > 1 ? argv[1] : "auto";
     char err[512] = "";
     Renderer *bad = NULL;
-    CHECK("create: unknown backend fails", renderer_create(&bad, &(RendererConfig){.backend = "x"},
-                                                           err, sizeof err) == -EINVAL &&
-                                               !bad && err[0]);
+    CHECK("create: unknown backend fails",
+          renderer_create(&bad, &(RendererConfig){.backend = "x"}, err, sizeof err) == -EINVAL &&
+              !bad && err[0]);
     Font *font = NULL;
     int frc = font_open(&font, NULL, err, sizeof err);
     CHECK("font: open", frc == 0);

@@ -84,7 +84,8 @@ static void test_ini(void)
     CHECK("ini: 'a#b # c' keeps a#b", !strcmp(ini_value(&f, "a", "tight"), "a#b"));
     CHECK("ini: an indented first key of a section is a key",
           !strcmp(ini_value(&f, "b.c", "indented"), "1") && ini_line(&f, "b.c", "indented") == 14);
-    CHECK("ini: an empty value", ini_find(&f, 1, "empty") && !strcmp(ini_value(&f, "b.c", "empty"), ""));
+    CHECK("ini: an empty value",
+          ini_find(&f, 1, "empty") && !strcmp(ini_value(&f, "b.c", "empty"), ""));
     CHECK("ini: entry count (comments are no entries)", f.n_entries == 8);
     CHECK("ini: entries start unused", f.entries[0].used == 0);
     CHECK("ini: find misses unknown keys and sections",
@@ -171,8 +172,8 @@ static void test_scope(void)
     int rc = scope_define(s, "a", "2*b + c", "f:1: a", err, sizeof err);
     rc |= scope_define(s, "b", "sqrt(c)", "f:2: b", err, sizeof err);
     rc |= scope_define(s, "c", "16", "f:3: c", err, sizeof err);
-    CHECK("scope: define", rc == 0 && scope_count(s) == 3 && scope_has(s, "b") &&
-                               !scope_has(s, "d"));
+    CHECK("scope: define",
+          rc == 0 && scope_count(s) == 3 && scope_has(s, "b") && !scope_has(s, "d"));
     CHECK_NEAR("scope: a = 2 sqrt(c) + c = 24", get(s, "a", err, sizeof err), 24, 0);
     CHECK_NEAR("scope: b = 4", get(s, "b", err, sizeof err), 4, 0);
     CHECK("scope: names and where", !strcmp(scope_name(s, 1), "b") &&
@@ -181,10 +182,12 @@ static void test_scope(void)
 
     /* redefinition invalidates cached dependants */
     scope_define(s, "c", "64", "f:4: c", err, sizeof err);
-    CHECK_NEAR("scope: redefining c re-evaluates a (2*8 + 64)", get(s, "a", err, sizeof err), 80, 0);
+    CHECK_NEAR("scope: redefining c re-evaluates a (2*8 + 64)", get(s, "a", err, sizeof err), 80,
+               0);
     CHECK("scope: redefinition keeps the count", scope_count(s) == 3);
     scope_define_value(s, "c", 9, "fixed c");
-    CHECK_NEAR("scope: a fixed value invalidates too (2*3 + 9)", get(s, "a", err, sizeof err), 15, 0);
+    CHECK_NEAR("scope: a fixed value invalidates too (2*3 + 9)", get(s, "a", err, sizeof err), 15,
+               0);
 
     /* scope_eval: a temporary that leaves no trace */
     double v = 0;
@@ -210,16 +213,17 @@ static void test_scope(void)
     scope_define(s, "z", "x - 1", "f:12: z", err, sizeof err);
     rc = scope_get(s, "x", &v, err, sizeof err);
     CHECK("scope: circular definition is -ELOOP", rc == -ELOOP);
-    CHECK("scope: the message shows the cycle", has(err, "circular definition x -> y -> z -> x") &&
-                                                    has(err, "f:10: x"));
+    CHECK("scope: the message shows the cycle",
+          has(err, "circular definition x -> y -> z -> x") && has(err, "f:10: x"));
     rc = scope_get(s, "y", &v, err, sizeof err);
-    CHECK("scope: the cycle from another entry point", rc == -ELOOP &&
-                                                           has(err, "y -> z -> x -> y"));
+    CHECK("scope: the cycle from another entry point",
+          rc == -ELOOP && has(err, "y -> z -> x -> y"));
     scope_define(s, "z", "5", "f:13: z", err, sizeof err);
-    CHECK_NEAR("scope: fixing the cycle recovers (x = 2*5 + 1)", get(s, "x", err, sizeof err), 11, 0);
+    CHECK_NEAR("scope: fixing the cycle recovers (x = 2*5 + 1)", get(s, "x", err, sizeof err), 11,
+               0);
     scope_define(s, "self", "self + 1", "f:14: self", err, sizeof err);
-    CHECK("scope: self reference", scope_get(s, "self", &v, err, sizeof err) == -ELOOP &&
-                                       has(err, "self -> self"));
+    CHECK("scope: self reference",
+          scope_get(s, "self", &v, err, sizeof err) == -ELOOP && has(err, "self -> self"));
 
     /* non-finite values */
     scope_define(s, "bad", "sqrt(-1)", "f:15: bad", err, sizeof err);
@@ -236,7 +240,8 @@ static void test_scope(void)
     if (c) {
         scope_define(c, "z", "100", "clone", err, sizeof err);
         CHECK_NEAR("scope_clone: a change in the clone", get(c, "x", err, sizeof err), 201, 0);
-        CHECK_NEAR("scope_clone: ... leaves the original alone", get(s, "x", err, sizeof err), 11, 0);
+        CHECK_NEAR("scope_clone: ... leaves the original alone", get(s, "x", err, sizeof err), 11,
+                   0);
         CHECK_NEAR("scope_clone: fixed values are copied", get(c, "c", err, sizeof err), 9, 0);
     }
     scope_free(&c);
@@ -260,13 +265,12 @@ static void test_values(void)
     char items[8][VALUES_ITEM_MAX];
     int n = values_split(" 1, atan2(1, 2) ,max(min(1,2), 3), x ", items, 8);
     CHECK("split: commas inside parentheses do not split", n == 4);
-    CHECK("split: items trimmed", n == 4 && !strcmp(items[0], "1") &&
-                                      !strcmp(items[1], "atan2(1, 2)") &&
-                                      !strcmp(items[2], "max(min(1,2), 3)") &&
-                                      !strcmp(items[3], "x"));
+    CHECK("split: items trimmed",
+          n == 4 && !strcmp(items[0], "1") && !strcmp(items[1], "atan2(1, 2)") &&
+              !strcmp(items[2], "max(min(1,2), 3)") && !strcmp(items[3], "x"));
     n = values_split("a,,b", items, 8);
-    CHECK("split: an empty item in the middle", n == 3 && items[1][0] == 0 &&
-                                                    !strcmp(items[2], "b"));
+    CHECK("split: an empty item in the middle",
+          n == 3 && items[1][0] == 0 && !strcmp(items[2], "b"));
     CHECK("split: one item", values_split("30*deg", items, 8) == 1 && !strcmp(items[0], "30*deg"));
     CHECK("split: more than max is -1", values_split("1,2,3", items, 2) == -1);
     char longv[VALUES_ITEM_MAX + 10];
@@ -282,51 +286,51 @@ static void test_values(void)
               values_size("-5x5", &w, &h) < 0);
 
     Color c;
-    CHECK("colour: blue is Okabe-Ito #0072B2", values_color("blue", &c) == 0 &&
-                                                   color_is(c, 0x0072B2, 1));
-    CHECK("colour: names are case-blind", values_color("Vermillion", &c) == 0 &&
-                                              color_is(c, 0xD55E00, 1));
+    CHECK("colour: blue is Okabe-Ito #0072B2",
+          values_color("blue", &c) == 0 && color_is(c, 0x0072B2, 1));
+    CHECK("colour: names are case-blind",
+          values_color("Vermillion", &c) == 0 && color_is(c, 0xD55E00, 1));
     CHECK("colour: #rrggbb", values_color("#0072B2", &c) == 0 && color_is(c, 0x0072B2, 1));
-    CHECK("colour: #rrggbbaa", values_color("#ff000080", &c) == 0 &&
-                                   color_is(c, 0xFF0000, 128.0f / 255));
+    CHECK("colour: #rrggbbaa",
+          values_color("#ff000080", &c) == 0 && color_is(c, 0xFF0000, 128.0f / 255));
     CHECK("colour: C1 is palette orange", values_color("C1", &c) == 0 && color_is(c, 0xE69F00, 1));
     CHECK("colour: C7 is palette black", values_color("C7", &c) == 0 && color_is(c, 0, 1));
     CHECK("colour: bad forms refused",
           values_color("#12345", &c) < 0 && values_color("#gg0000", &c) < 0 &&
               values_color("nope", &c) < 0 && values_color("", &c) < 0 &&
               values_color("C10", &c) < 0 && values_color("0072B2", &c) < 0);
-    CHECK("palette: wraps modulo 8 both ways", color_is(values_palette(8), 0x0072B2, 1) &&
-                                                   color_is(values_palette(-1), 0, 1));
+    CHECK("palette: wraps modulo 8 both ways",
+          color_is(values_palette(8), 0x0072B2, 1) && color_is(values_palette(-1), 0, 1));
 
     CHECK("bool: yes on true 1", values_bool("yes") == 1 && values_bool("ON") == 1 &&
                                      values_bool("True") == 1 && values_bool("1") == 1);
     CHECK("bool: no off false 0", values_bool("no") == 0 && values_bool("Off") == 0 &&
                                       values_bool("FALSE") == 0 && values_bool("0") == 0);
-    CHECK("bool: others -1", values_bool("maybe") == -1 && values_bool("") == -1 &&
-                                 values_bool("2") == -1);
+    CHECK("bool: others -1",
+          values_bool("maybe") == -1 && values_bool("") == -1 && values_bool("2") == -1);
 
     int a = -1;
-    CHECK("anchor: left top", values_anchor("left top", &a) == 0 &&
-                                  a == (ANCHOR_LEFT | ANCHOR_TOP));
-    CHECK("anchor: center alone centres both ways", values_anchor("center", &a) == 0 &&
-                                                        a == (ANCHOR_HCENTER | ANCHOR_VCENTER));
-    CHECK("anchor: right bottom", values_anchor("right bottom", &a) == 0 &&
-                                      a == (ANCHOR_RIGHT | ANCHOR_BOTTOM));
-    CHECK("anchor: center bottom", values_anchor("center bottom", &a) == 0 &&
-                                       a == (ANCHOR_HCENTER | ANCHOR_BOTTOM));
-    CHECK("anchor: left center", values_anchor("left center", &a) == 0 &&
-                                     a == (ANCHOR_LEFT | ANCHOR_VCENTER));
-    CHECK("anchor: either order (top right)", values_anchor("top right", &a) == 0 &&
-                                                  a == (ANCHOR_RIGHT | ANCHOR_TOP));
+    CHECK("anchor: left top",
+          values_anchor("left top", &a) == 0 && a == (ANCHOR_LEFT | ANCHOR_TOP));
+    CHECK("anchor: center alone centres both ways",
+          values_anchor("center", &a) == 0 && a == (ANCHOR_HCENTER | ANCHOR_VCENTER));
+    CHECK("anchor: right bottom",
+          values_anchor("right bottom", &a) == 0 && a == (ANCHOR_RIGHT | ANCHOR_BOTTOM));
+    CHECK("anchor: center bottom",
+          values_anchor("center bottom", &a) == 0 && a == (ANCHOR_HCENTER | ANCHOR_BOTTOM));
+    CHECK("anchor: left center",
+          values_anchor("left center", &a) == 0 && a == (ANCHOR_LEFT | ANCHOR_VCENTER));
+    CHECK("anchor: either order (top right)",
+          values_anchor("top right", &a) == 0 && a == (ANCHOR_RIGHT | ANCHOR_TOP));
     /* a vertical word first, then center: the centre is horizontal */
-    CHECK("anchor: top center (vertical word first)", values_anchor("top center", &a) == 0 &&
-                                                          a == (ANCHOR_HCENTER | ANCHOR_TOP));
+    CHECK("anchor: top center (vertical word first)",
+          values_anchor("top center", &a) == 0 && a == (ANCHOR_HCENTER | ANCHOR_TOP));
     CHECK("anchor: bottom center (vertical word first)",
           values_anchor("bottom center", &a) == 0 && a == (ANCHOR_HCENTER | ANCHOR_BOTTOM));
     CHECK("anchor: center left (horizontal word second)",
           values_anchor("center left", &a) == 0 && a == (ANCHOR_LEFT | ANCHOR_VCENTER));
-    CHECK("anchor: right baseline", values_anchor("right baseline", &a) == 0 &&
-                                        a == (ANCHOR_RIGHT | ANCHOR_BASELINE));
+    CHECK("anchor: right baseline",
+          values_anchor("right baseline", &a) == 0 && a == (ANCHOR_RIGHT | ANCHOR_BASELINE));
     a = 77;
     CHECK("anchor: bad words refused, anchor untouched",
           values_anchor("middle", &a) < 0 && values_anchor("", &a) < 0 &&
@@ -391,9 +395,9 @@ static void test_shipped(void)
 
     Scene *s = load_shipped("incline_projectile", NULL, 0, err, sizeof err);
     if (s) {
-        CHECK("incline: 5 members in 2 families",
-              s->n_members == 5 && s->n_families == 2 && s->families[0].n_members == 4 &&
-                  s->families[1].n_members == 1);
+        CHECK("incline: 5 members in 2 families", s->n_members == 5 && s->n_families == 2 &&
+                                                      s->families[0].n_members == 4 &&
+                                                      s->families[1].n_members == 1);
         double a0 = 0, a3 = 0, a4 = 0, beta = 0;
         param_of(s, 0, "alpha", &a0), param_of(s, 3, "alpha", &a3);
         param_of(s, 4, "alpha", &a4), param_of(s, 4, "beta", &beta);
@@ -404,10 +408,12 @@ static void test_shipped(void)
               !strcmp(s->members[0].label, "α = 30°") && !strcmp(s->members[2].label, "α = 70°"));
         CHECK("incline: r_{max} left as markup, {r_max:.1f} formatted",
               has(s->members[4].label, "α* = 55°, range r_{max} = 30.4 m"));
-        CHECK("incline: colours listed per member", color_is(s->members[0].color, 0x0072B2, 1) &&
-                                                        color_is(s->members[1].color, 0xE69F00, 1) &&
-                                                        color_is(s->members[4].color, 0xD55E00, 1));
-        CHECK("incline: overlay and style", s->n_overlays == 1 && s->families[1].style.width == 3.5f &&
+        CHECK("incline: colours listed per member",
+              color_is(s->members[0].color, 0x0072B2, 1) &&
+                  color_is(s->members[1].color, 0xE69F00, 1) &&
+                  color_is(s->members[4].color, 0xD55E00, 1));
+        CHECK("incline: overlay and style", s->n_overlays == 1 &&
+                                                s->families[1].style.width == 3.5f &&
                                                 s->families[0].style.mark_events == 1);
         scene_free(&s);
     }
@@ -418,13 +424,13 @@ static void test_shipped(void)
                                                  s->families[0].n_members == 6 &&
                                                  s->families[1].n_members == 6);
         CHECK("pendulum: legend once", s->families[0].legend_once && s->families[1].legend_once);
-        CHECK_NEAR("pendulum: libration 5 starts at 165 deg", s->members[5].y0[0],
-                   165 * pi / 180, 1e-15);
+        CHECK_NEAR("pendulum: libration 5 starts at 165 deg", s->members[5].y0[0], 165 * pi / 180,
+                   1e-15);
         CHECK_NEAR("pendulum: rotation 3 starts at -2.25 w0", s->members[9].y0[1],
                    -2.25 * sqrt(9.8), 1e-14);
         const ScenePanel *p = &s->panels[0];
-        CHECK("pendulum: phase panel wraps x into [-pi, pi)", p->has_xwrap && p->xwrap[0] == -pi &&
-                                                                  p->xwrap[1] == pi && p->xpi);
+        CHECK("pendulum: phase panel wraps x into [-pi, pi)",
+              p->has_xwrap && p->xwrap[0] == -pi && p->xwrap[1] == pi && p->xpi);
         CHECK("pendulum: ylim -12, 12", p->has_ylim && p->ylim[0] == -12 && p->ylim[1] == 12);
         scene_free(&s);
     }
@@ -458,9 +464,10 @@ static void test_overrides(void)
     if (s)
         param_of(s, 0, "GM", &GM);
     CHECK("--set system.GM=2 changes the parameter", s && GM == 2);
-    CHECK_NEAR("--set system.GM=2 flows into vy0 = sqrt(GM (1+e)/(1-e))", s ? s->members[0].y0[3] : 0,
-               sqrt(8.0), 1e-13);
-    CHECK_NEAR("--set system.GM=2 flows into t1 = 3 T", s ? s->t1 : 0, 3 * 2 * pi * sqrt(0.5), 1e-12);
+    CHECK_NEAR("--set system.GM=2 flows into vy0 = sqrt(GM (1+e)/(1-e))",
+               s ? s->members[0].y0[3] : 0, sqrt(8.0), 1e-13);
+    CHECK_NEAR("--set system.GM=2 flows into t1 = 3 T", s ? s->t1 : 0, 3 * 2 * pi * sqrt(0.5),
+               1e-12);
     scene_free(&s);
 
     const char *dur[] = {"time.duration=4"};
@@ -474,35 +481,33 @@ static void test_overrides(void)
     const char *grid[] = {"panel.energy.grid = no", "scene.font_size=20"};
     s = load_shipped("kepler_orbit", grid, 2, err, sizeof err);
     int pe = s ? find_panel(s, "energy") : -1;
-    CHECK("--set on a dotted section (panel.energy.grid)", pe >= 0 && s->panels[pe].grid == 0 &&
-                                                               s->font_size == 20);
+    CHECK("--set on a dotted section (panel.energy.grid)",
+          pe >= 0 && s->panels[pe].grid == 0 && s->font_size == 20);
     scene_free(&s);
 
     const char *fan[] = {"family.fan.alpha=40*deg, 50*deg", "family.fan.color=C0, C1"};
     s = load_shipped("incline_projectile", fan, 2, err, sizeof err);
-    CHECK("--set a family list: 2 + 1 members", s && s->n_members == 3 &&
-                                                    s->families[0].n_members == 2);
+    CHECK("--set a family list: 2 + 1 members",
+          s && s->n_members == 3 && s->families[0].n_members == 2);
     if (!s)
         printf("      %s\n", err);
     scene_free(&s);
 
     const char *unk[] = {"system.foo=1"};
     int rc = scene_load(&s, MECHANIM_ROOT "/scenes/kepler_orbit.scene", unk, 1, err, sizeof err);
-    CHECK("--set an unknown system key names --set", rc < 0 && s == NULL &&
-                                                         has(err, "--set system.foo") &&
-                                                         has(err, "no parameter 'foo'"));
+    CHECK("--set an unknown system key names --set",
+          rc < 0 && s == NULL && has(err, "--set system.foo") && has(err, "no parameter 'foo'"));
     const char *unk2[] = {"scene.bogus=1"};
     rc = scene_load(&s, MECHANIM_ROOT "/scenes/kepler_orbit.scene", unk2, 1, err, sizeof err);
-    CHECK("--set an unknown key elsewhere names --set", rc < 0 &&
-                                                            has(err, "--set scene.bogus") &&
-                                                            has(err, "unknown key"));
+    CHECK("--set an unknown key elsewhere names --set",
+          rc < 0 && has(err, "--set scene.bogus") && has(err, "unknown key"));
     const char *bad[] = {"nodot=1"};
     rc = scene_load(&s, MECHANIM_ROOT "/scenes/kepler_orbit.scene", bad, 1, err, sizeof err);
     CHECK("--set without SECTION.KEY", rc < 0 && has(err, "expected SECTION.KEY=VALUE"));
     const char *range[] = {"system.GM=1e40"};
     rc = scene_load(&s, MECHANIM_ROOT "/scenes/kepler_orbit.scene", range, 1, err, sizeof err);
-    CHECK("--set out of range names --set", rc < 0 && has(err, "--set system.GM") &&
-                                                has(err, "out of range"));
+    CHECK("--set out of range names --set",
+          rc < 0 && has(err, "--set system.GM") && has(err, "out of range"));
 }
 
 /* ---- scene_load errors on texts written to a temp directory -------------------------------- */
@@ -560,11 +565,10 @@ static void test_errors(void)
 {
     char err[600];
     Scene *s = load_ok(PEND_HEAD "[time]\nt1 = 1\n[panel.p]\nkind = plot\n", err, sizeof err);
-    CHECK("minimal scene loads with defaults", s && s->n_members == 1 && s->n_families == 1 &&
-                                                   s->width == 1280 && s->height == 720 &&
-                                                   s->fps == 30 && s->duration == 10 &&
-                                                   !strcmp(s->panels[0].x, "theta") &&
-                                                   !strcmp(s->panels[0].y, "omega"));
+    CHECK("minimal scene loads with defaults",
+          s && s->n_members == 1 && s->n_families == 1 && s->width == 1280 && s->height == 720 &&
+              s->fps == 30 && s->duration == 10 && !strcmp(s->panels[0].x, "theta") &&
+              !strcmp(s->panels[0].y, "omega"));
     scene_free(&s);
 
     CHECK("error: unknown key, with file:line and section",
@@ -597,11 +601,11 @@ static void test_errors(void)
                                "[family.f]\ntheta = 1, 2, 3\ncolor = blue, orange\n",
                      11, "2 colours for 3 runs"));
     CHECK("error: speed and duration both in the file",
-          load_fails(PEND_HEAD "[time]\nt1 = 1\nspeed = 0.5\nduration = 3\n[panel.p]\nkind = plot\n",
+          load_fails(PEND_HEAD
+                     "[time]\nt1 = 1\nspeed = 0.5\nduration = 3\n[panel.p]\nkind = plot\n",
                      8, "give either speed or duration, not both"));
-    CHECK("error: missing t1",
-          load_fails(PEND_HEAD "[time]\nspeed = 1\n[panel.p]\nkind = plot\n", 0,
-                     "[time] needs 't1'"));
+    CHECK("error: missing t1", load_fails(PEND_HEAD "[time]\nspeed = 1\n[panel.p]\nkind = plot\n",
+                                          0, "[time] needs 't1'"));
     CHECK("error: t1 before t0",
           load_fails(PEND_HEAD "[time]\nt0 = 2\nt1 = 1\n[panel.p]\nkind = plot\n", 7,
                      "must be after t0"));
@@ -648,10 +652,10 @@ static void test_format(void)
     CHECK("format: {alpha/deg:.0f} is an expression", rc == 0 && !strcmp(out, "α = 30°"));
     rc = scene_format(s, "{a}", "w", out, sizeof out, err, sizeof err);
     CHECK("format: default .4g", rc == 0 && !strcmp(out, "3.142"));
-    rc = scene_format(s, "x_{max} = {2*a:.3g}, v^{2}, E_{0} = {E_0:.1f}", "w", out, sizeof out,
-                      err, sizeof err);
-    CHECK("format: braces after _ or ^ are markup", rc == 0 &&
-                                                        !strcmp(out, "x_{max} = 6.28, v^{2}, E_{0} = -0.5"));
+    rc = scene_format(s, "x_{max} = {2*a:.3g}, v^{2}, E_{0} = {E_0:.1f}", "w", out, sizeof out, err,
+                      sizeof err);
+    CHECK("format: braces after _ or ^ are markup",
+          rc == 0 && !strcmp(out, "x_{max} = 6.28, v^{2}, E_{0} = -0.5"));
     rc = scene_format(s, "{a:.3e} {a:g} {a:5.1f}", "w", out, sizeof out, err, sizeof err);
     CHECK("format: e, g and width forms", rc == 0 && !strcmp(out, "3.142e+00 3.14159   3.1"));
     rc = scene_format(s, "plain text", "w", out, sizeof out, err, sizeof err);
@@ -667,8 +671,8 @@ static void test_format(void)
     rc = scene_format(s, "value {a", "w", out, sizeof out, err, sizeof err);
     CHECK("format: unclosed brace", rc < 0 && has(err, "unclosed '{'"));
     rc = scene_format(s, "{b + 1}", "label.x", out, sizeof out, err, sizeof err);
-    CHECK("format: unknown name names where", rc < 0 && has(err, "label.x") &&
-                                                  has(err, "unknown name 'b'"));
+    CHECK("format: unknown name names where",
+          rc < 0 && has(err, "label.x") && has(err, "unknown name 'b'"));
     char tiny[8];
     rc = scene_format(s, "abc {a:.6f}", "w", tiny, sizeof tiny, err, sizeof err);
     CHECK("format: output too long", rc < 0 && has(err, "too long"));

@@ -80,10 +80,23 @@ static void check_latex(const char *src, const char *want)
 int main(void)
 {
     static const char *const derivs[] = {
-        "x^3 - 2*x + 1", "sin(x)*cos(y*x)", "x/(1 + x^2)", "exp(-x^2/2)", "log(x)*sqrt(x)",
-        "tan(x)", "atan(x) + asin(x/3) + acos(x/4)", "atan2(y, x) + hypot(x, y)", "x^y",
-        "sinh(x)*cosh(x) + tanh(x)", "log10(x)", "pow(x, 2.5)", "m*x'^2/2 + m*x*x'*y",
-        "-(x - y)^2", "max(x, y) + min(x, 2*y)", "abs(x - 1)", "1/x^3 + x^-2",
+        "x^3 - 2*x + 1",
+        "sin(x)*cos(y*x)",
+        "x/(1 + x^2)",
+        "exp(-x^2/2)",
+        "log(x)*sqrt(x)",
+        "tan(x)",
+        "atan(x) + asin(x/3) + acos(x/4)",
+        "atan2(y, x) + hypot(x, y)",
+        "x^y",
+        "sinh(x)*cosh(x) + tanh(x)",
+        "log10(x)",
+        "pow(x, 2.5)",
+        "m*x'^2/2 + m*x*x'*y",
+        "-(x - y)^2",
+        "max(x, y) + min(x, 2*y)",
+        "abs(x - 1)",
+        "1/x^3 + x^-2",
     };
     for (size_t i = 0; i < sizeof derivs / sizeof derivs[0]; i++)
         check_derivative(derivs[i]);

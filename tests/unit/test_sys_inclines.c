@@ -17,8 +17,8 @@ static const double DEG = 3.14159265358979323846 / 180.0;
 
 /* Run s from (0, y0) to the sample times with `method` (NULL = dp45) and step dt, default
  * tolerances (rtol 1e-10, atol 1e-12); prints failures. */
-static int run(const SystemClass *s, const double *p, const double *y0, const double *times,
-               int nt, const char *method, double dt, SimResult *r)
+static int run(const SystemClass *s, const double *p, const double *y0, const double *times, int nt,
+               const char *method, double dt, SimResult *r)
 {
     SimOptions opt = {.method = method, .dt = dt};
     char err[256] = "";
@@ -29,11 +29,11 @@ static int run(const SystemClass *s, const double *p, const double *y0, const do
 }
 
 /* CHECK_REL that also prints the measured relative error (the numbers of the report). */
-#define CHECK_REL_SHOW(name, got, want, rtol)                                              \
-    do {                                                                                   \
-        double gs_ = (got), ws_ = (want);                                                  \
-        printf("      rel err %.3g\n", fabs(gs_ - ws_) / (ws_ != 0 ? fabs(ws_) : 1.0));    \
-        CHECK_REL(name, gs_, ws_, rtol);                                                   \
+#define CHECK_REL_SHOW(name, got, want, rtol)                                                      \
+    do {                                                                                           \
+        double gs_ = (got), ws_ = (want);                                                          \
+        printf("      rel err %.3g\n", fabs(gs_ - ws_) / (ws_ != 0 ? fabs(ws_) : 1.0));            \
+        CHECK_REL(name, gs_, ws_, rtol);                                                           \
     } while (0)
 
 /* The first event `which` of r, or NULL. */
@@ -115,18 +115,19 @@ static void test_block_slides_back(void)
     }
     /* 1e-12: event location on an exact (linear in t) v */
     CHECK_REL_SHOW("incline_block: up time t1 = v0/(g (sin + mu cos))", top->t, t1, 1e-12);
-    CHECK_REL_SHOW("incline_block: stopping distance v0^2/(2 g (sin + mu cos))", top->y[0], x1, 1e-12);
+    CHECK_REL_SHOW("incline_block: stopping distance v0^2/(2 g (sin + mu cos))", top->y[0], x1,
+                   1e-12);
     CHECK_REL_SHOW("incline_block: return time t1 + t2", back->t, t1 + t2, 1e-12);
     CHECK_REL_SHOW("incline_block: down time t2 = sqrt(2 x1/(g (sin - mu cos)))", back->t - top->t,
-              t2, 1e-11);
+                   t2, 1e-11);
     /* the document's numbers: three decimals, 1.704 and 2.032 (exact 1.70473, 2.03069): its
      * rounding is up to 1.3e-3; the catalog's exact total 3.735424 has 7 digits */
     CHECK_NEAR("incline_block: document t1 = 1.704 v0/g", top->t * g / v0, 1.704, 1e-3);
     CHECK_NEAR("incline_block: document t2 = 2.032 v0/g", (back->t - top->t) * g / v0, 2.032,
                1.5e-3);
     CHECK_NEAR("incline_block: total 3.735424 v0/g", back->t * g / v0, 3.735424, 5e-7);
-    CHECK_REL_SHOW("incline_block: return speed v0 sqrt((sin - mu cos)/(sin + mu cos))", -back->y[1],
-              v0 * sqrt(dn / up), 1e-12);
+    CHECK_REL_SHOW("incline_block: return speed v0 sqrt((sin - mu cos)/(sin + mu cos))",
+                   -back->y[1], v0 * sqrt(dn / up), 1e-12);
     CHECK("incline_block: slides back (mode -1 after the top)", back->y[3] == -1.0);
     /* energy lost = mu_k m g cos(theta) x path (2 x1 at the return), per unit mass */
     double d0[6], d1[6];
@@ -135,7 +136,7 @@ static void test_block_slides_back(void)
     double lost = d0[0] - d1[0];
     CHECK("incline_block: friction loses energy (nonzero)", lost > 0.1 * d0[0]);
     CHECK_REL_SHOW("incline_block: energy lost = mu_k g cos(theta) x 2 x1", lost,
-              mu * g * cos(th) * 2 * x1, 1e-11);
+                   mu * g * cos(th) * 2 * x1, 1e-11);
     CHECK_REL_SHOW("incline_block: E + W conserved", d1[2], d0[2], 1e-12);
     sim_result_free(&r);
 }
@@ -155,8 +156,8 @@ static void test_block_sticks(void)
         const SimEvent *top = first_event(&r, 0);
         snprintf(name, sizeof name, "incline_block %s: sticks at the top (one top, no return)",
                  methods[k]);
-        CHECK(name, rc == 0 && r.n == 3 && top && count_events(&r, 0) == 1 &&
-                        count_events(&r, 2) == 0);
+        CHECK(name,
+              rc == 0 && r.n == 3 && top && count_events(&r, 0) == 1 && count_events(&r, 2) == 0);
         if (rc || r.n != 3 || !top) {
             sim_result_free(&r);
             continue;
@@ -173,8 +174,8 @@ static void test_block_sticks(void)
     double p[4] = {9.8, 30 * DEG, 0.5, 0.57}, y0[4] = {0, 4, 0, 1}, tend = 5;
     SimResult r;
     int rc = run(&sys_incline_block, p, y0, &tend, 1, NULL, 0, &r);
-    CHECK("incline_block: mu_s = 0.57 < tan 30 deg slides back", rc == 0 &&
-          count_events(&r, 0) == 1 && count_events(&r, 2) == 1 && r.y[3] == -1.0);
+    CHECK("incline_block: mu_s = 0.57 < tan 30 deg slides back",
+          rc == 0 && count_events(&r, 0) == 1 && count_events(&r, 2) == 1 && r.y[3] == -1.0);
     sim_result_free(&r);
     char err[128];
     double bad[4] = {9.8, 0.5, 0.3, 0.2};
@@ -196,9 +197,9 @@ static void test_block_stops_downhill(void)
     if (stop) {
         /* 1e-12: event location on a linear v(t) */
         CHECK_REL_SHOW("incline_block: stop time |v0| / (g (mu cos - sin))", stop->t, -v0 / dec,
-                  1e-12);
+                       1e-12);
         CHECK_REL_SHOW("incline_block: stop distance v0^2 / (2 g (mu cos - sin))", -stop->y[0],
-                  v0 * v0 / (2 * dec), 1e-12);
+                       v0 * v0 / (2 * dec), 1e-12);
         CHECK_REL_SHOW("incline_block: stays where it stopped", r.y[0], stop->y[0], 1e-15);
     }
     sim_result_free(&r);
@@ -241,11 +242,12 @@ static void test_rolling(void)
     }
     double p[5] = {9.8, 25 * DEG, 1.0, 0.4, 0.1}, d[6], y[5] = {0};
     sys_rolling_incline.derived(&sys_rolling_incline, p, 0, y, d);
-    CHECK_REL_SHOW("rolling_incline: sphere mu_crit = (2/7) tan(theta)", d[3], 2.0 / 7.0 * tan(p[1]),
-              1e-15);
+    CHECK_REL_SHOW("rolling_incline: sphere mu_crit = (2/7) tan(theta)", d[3],
+                   2.0 / 7.0 * tan(p[1]), 1e-15);
     p[3] = 0.5;
     sys_rolling_incline.derived(&sys_rolling_incline, p, 0, y, d);
-    CHECK_REL_SHOW("rolling_incline: cylinder mu_crit = tan(theta)/3", d[3], tan(p[1]) / 3.0, 1e-15);
+    CHECK_REL_SHOW("rolling_incline: cylinder mu_crit = tan(theta)/3", d[3], tan(p[1]) / 3.0,
+                   1e-15);
 }
 
 /* mu below mu_crit: slipping from rest, x'' = g (sin - mu cos), omega' = mu g cos/(q a), and
@@ -258,16 +260,16 @@ static void test_slipping(void)
     sys_rolling_incline.init(&sys_rolling_incline, p, y0);
     SimResult r;
     int rc = run(&sys_rolling_incline, p, y0, &T, 1, NULL, 0, &r);
-    CHECK("rolling_incline: mu = mu_crit/2 slips from rest, no grip", rc == 0 && y0[4] == 1.0 &&
-          r.n_events == 0 && r.n == 1);
+    CHECK("rolling_incline: mu = mu_crit/2 slips from rest, no grip",
+          rc == 0 && y0[4] == 1.0 && r.n_events == 0 && r.n == 1);
     if (r.n == 1) {
         CHECK_REL_SHOW("rolling_incline: slipping x'' = g (sin - mu cos)", r.y[1] / T,
-                  g * (sin(th) - mu * cos(th)), 1e-12);
+                       g * (sin(th) - mu * cos(th)), 1e-12);
         CHECK_REL_SHOW("rolling_incline: slipping omega' = mu g cos / (q a)", r.y[3] / T,
-                  mu * g * cos(th) / (q * a), 1e-12);
+                       mu * g * cos(th) / (q * a), 1e-12);
         sys_rolling_incline.derived(&sys_rolling_incline, p, T, r.y, d);
         CHECK_REL_SHOW("rolling_incline: slip u = g (sin - mu cos (1 + 1/q)) t", d[0],
-                  g * (sin(th) - mu * cos(th) * (1 + 1 / q)) * T, 1e-12);
+                       g * (sin(th) - mu * cos(th) * (1 + 1 / q)) * T, 1e-12);
     }
     sim_result_free(&r);
     p[2] = muc * (1 + 1e-9);
@@ -293,7 +295,7 @@ static void test_grip(void)
     CHECK("rolling_incline: sliding sphere grips once", rc == 0 && gr && r.n_events == 1);
     if (gr) {
         CHECK_REL_SHOW("rolling_incline: grip at v0 / (mu g (1 + 1/q))", gr->t,
-                  v0 / (mu * g * (1 + 1 / q)), 1e-12);
+                       v0 / (mu * g * (1 + 1 / q)), 1e-12);
         CHECK_REL_SHOW("rolling_incline: then rolls at 5 v0 / 7", r.y[1], v0 / (1 + q), 1e-12);
         CHECK("rolling_incline: rolling after the grip", r.y[4] == 0.0);
     }
@@ -304,11 +306,11 @@ static void test_grip(void)
     gr = first_event(&r, 0);
     CHECK("rolling_incline: on a slope the slip decays and grips", rc == 0 && gr);
     if (gr) {
-        CHECK_REL_SHOW("rolling_incline: slope grip time u0 / (mu g cos (1+1/q) - g sin)", gr->t, ts,
-                  1e-12);
+        CHECK_REL_SHOW("rolling_incline: slope grip time u0 / (mu g cos (1+1/q) - g sin)", gr->t,
+                       ts, 1e-12);
         double vs = v0 + g * (sin(th) - 0.4 * cos(th)) * ts;
         CHECK_REL_SHOW("rolling_incline: then accelerates at 5/7 g sin(theta)", r.y[1],
-                  vs + 5.0 / 7.0 * g * sin(th) * (T - ts), 1e-12);
+                       vs + 5.0 / 7.0 * g * sin(th) * (T - ts), 1e-12);
     }
     sim_result_free(&r);
 }
@@ -395,8 +397,8 @@ static void test_leaking(void)
             const double *y = i < 3 ? r.y + 3 * i : e->y;
             double v = model == 1 ? gs * t : gs * (m0 * t - 0.5 * c * t * t) / tau;
             double x = model == 1 ? 0.5 * gs * t * t
-                                  : gs / (2 * c * c) * (m0 * m0 * log(m0 / tau) -
-                                                        0.5 * (m0 * m0 - tau * tau));
+                                  : gs / (2 * c * c) *
+                                        (m0 * m0 * log(m0 / tau) - 0.5 * (m0 * m0 - tau * tau));
             ev = fmax(ev, fabs(y[1] - v) / v);
             ex = fmax(ex, fabs(y[0] - x) / x);
             (model == 1 ? v1 : v2)[i] = y[1];
@@ -411,7 +413,7 @@ static void test_leaking(void)
     /* at emptying, model 2 is faster than the solid block by the factor (m0 - c t/2)/m_box */
     CHECK("leaking_box: sand left at rest speeds the box up (v2 > 1.5 v1)", v2[3] > 1.5 * v1[3]);
     CHECK_REL_SHOW("leaking_box: v2/v1 = (m0 - c t/2)/(m0 - c t) at emptying", v2[3] / v1[3],
-              (m0 - 0.5 * c * te) / mb, 1e-9);
+                   (m0 - 0.5 * c * te) / mb, 1e-9);
     char err[128];
     double bad[6] = {g, th, 2, 3, c, 1}, bad2[6] = {g, th, m0, mb, c, 1.5};
     CHECK("leaking_box: m0 <= m_box and model 1.5 are refused",

@@ -1,7 +1,8 @@
 /* test_sys_orbits.c - physics oracles of the orbits group (catalog chapter 9, S-61): power-law
  * central forces (S-80 apsidal angle, circular orbits, radial period, instability for n < -3),
  * f = -(h/r^2 + k/r^4) (S-83), Kepler hyperbola and parabola (S-78), Rutherford scattering (S-79),
- * the two-body problem (S-61), the logarithmic spiral (S-81) and the circle through the centre (S-82). */
+ * the two-body problem (S-61), the logarithmic spiral (S-81) and the circle through the centre
+ * (S-82). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,8 +24,8 @@ static const double PI = 3.14159265358979323846;
 /* ------------------------------------------------------------------------- helpers ---- */
 
 /* sim_run from t = 0 with dp45 at rtol (0 = the default 1e-10); prints a failure. */
-static int run(const SystemClass *s, const double *p, const double *y0, const double *times,
-               int nt, double rtol, SimResult *r)
+static int run(const SystemClass *s, const double *p, const double *y0, const double *times, int nt,
+               double rtol, SimResult *r)
 {
     SimOptions opt = {.rtol = rtol, .atol = rtol > 0 ? 1e-2 * rtol : 0};
     char err[256] = "";
@@ -90,8 +91,8 @@ static void test_power_circular(void)
         const double *ye = r.y + 4 * (size_t)(r.n - 1);
         double back = hypot(ye[0] - a, ye[1]) / a;
         char name[128];
-        printf("      n = %4.1f circular: max |r - a|/a %.2g, return after 3 T %.2g\n", n,
-               worst, back);
+        printf("      n = %4.1f circular: max |r - a|/a %.2g, return after 3 T %.2g\n", n, worst,
+               back);
         snprintf(name, sizeof name, "central_power n=%.1f: circular orbit at h^2 = k a^(n+3)", n);
         CHECK(name, rc == 0 && r.n == 300 && worst <= 1e-9);
         snprintf(name, sizeof name, "central_power n=%.1f: period 2 pi a / sqrt(k a^(n+1))", n);
@@ -143,7 +144,8 @@ static void test_power_apsides(void)
         char name[128];
         int ok = power_apsides(n, 2e-3, &ep1, &et1) == 0 && power_apsides(n, 4e-3, &ep2, &et2) == 0;
         printf("      n = %4.1f: psi %.2f deg; rel err psi %.2g / %.2g, T_r %.2g / %.2g "
-               "(dv 2e-3 / 4e-3)\n", n, 180.0 / sqrt(n + 3), ep1, ep2, et1, et2);
+               "(dv 2e-3 / 4e-3)\n",
+               n, 180.0 / sqrt(n + 3), ep1, ep2, et1, et2);
         snprintf(name, sizeof name, "central_power n=%.1f: apsidal angle pi/sqrt(n+3) = %.2f deg",
                  n, 180.0 / sqrt(n + 3));
         if (n == 1.0 || n == -2.0) {
@@ -200,7 +202,8 @@ static void test_power_stability(void)
     double eu = power_perturbed(-4.0, 1e-6, log(200.0), &grow_u);
     double es = power_perturbed(-2.5, 1e-6, 2 * PI / sqrt(0.5) * 3, &grow_s);
     printf("      n = -4: growth %.1f, rel dev from cosh %.2g; n = -2.5: max |x|/(a d) %.3f, "
-           "rel dev from cos %.2g\n", grow_u, eu, grow_s, es);
+           "rel dev from cos %.2g\n",
+           grow_u, eu, grow_s, es);
     CHECK("central_power n=-4: circular orbit unstable, x = a d cosh(l t)",
           grow_u > 90 && eu > 0 && eu < 1e-3);
     CHECK("central_power n=-2.5: stable, x = a d cos(w t)", grow_s < 1.001 && es < 1e-3);
@@ -220,13 +223,15 @@ static void test_power_energy(void)
     printf("      default rosette: |dE/E| %.2g, |dL/L| %.2g after t = 40\n",
            fabs(d1[0] - d0[0]) / fabs(d0[0]), fabs(d1[1] - d0[1]) / d0[1]);
     CHECK("central_power: energy and angular momentum conserved (1e-8)",
-          rc == 0 && fabs(d1[0] - d0[0]) <= 1e-8 * fabs(d0[0]) && fabs(d1[1] - d0[1]) <= 1e-8 * d0[1]);
+          rc == 0 && fabs(d1[0] - d0[0]) <= 1e-8 * fabs(d0[0]) &&
+              fabs(d1[1] - d0[1]) <= 1e-8 * d0[1]);
     sim_result_free(&r);
     /* n = -4 with too little L (half the circular speed) falls in: terminal at r_stop. */
     double pp[3] = {1.0, -4.0, 0.05}, yy[4] = {1, 0, 0, 0.5}, te = 100.0;
     rc = run(&sys_central_power, pp, yy, &te, 1, 0.0, &r);
-    double rs = rc == 0 && r.stopped ? hypot(r.events[r.n_events - 1].y[0],
-                                             r.events[r.n_events - 1].y[1]) : 0;
+    double rs = rc == 0 && r.stopped
+                    ? hypot(r.events[r.n_events - 1].y[0], r.events[r.n_events - 1].y[1])
+                    : 0;
     CHECK("central_power: plunge ends at the centre event r = r_stop (rel 1e-9)",
           r.stopped && r.events[r.n_events - 1].which == 2 && fabs(rs - 0.05) <= 1e-9 * 0.05);
     sim_result_free(&r);
@@ -381,8 +386,8 @@ static void test_conic(double e, double th0)
 static void test_kepler_conics(void)
 {
     test_conic(1.0, 120 * PI / 180);
-    test_conic(1.5, 110 * PI / 180);  /* asymptote at 131.8 deg */
-    test_conic(3.0, 100 * PI / 180);  /* asymptote at 109.5 deg */
+    test_conic(1.5, 110 * PI / 180); /* asymptote at 131.8 deg */
+    test_conic(3.0, 100 * PI / 180); /* asymptote at 109.5 deg */
 }
 
 /* ---------------------------------------------------------------------- rutherford ---- */
@@ -411,17 +416,15 @@ static void test_ruth_case(double k, double v0, double b, double *rmin_out)
     sys_rutherford.init(&sys_rutherford, p, y0);
     sys_rutherford.derived(&sys_rutherford, p, 0, y0, dd);
     char name[160];
-    snprintf(name, sizeof name, "rutherford b=%g: init on the hyperbola, E = v0^2/2, L = -b v0",
-             b);
+    snprintf(name, sizeof name, "rutherford b=%g: init on the hyperbola, E = v0^2/2, L = -b v0", b);
     CHECK(name, fabs(hypot(y0[0], y0[1]) - d0) <= 1e-13 * d0 &&
                     fabs(dd[0] - 0.5 * v0 * v0) <= 1e-13 * v0 * v0 &&
-                    fabs(dd[1] + b * v0) <= 1e-12 * (b * v0 + k / v0) &&
-                    fabs(dd[5] - Th) <= 1e-12);
+                    fabs(dd[1] + b * v0) <= 1e-12 * (b * v0 + k / v0) && fabs(dd[5] - Th) <= 1e-12);
     double tend = 1e3 * d0 / v0;
     SimResult r;
     int rc = run(&sys_rutherford, p, y0, &tend, 1, 0.0, &r);
-    int ok = rc == 0 && r.stopped && r.n_events == 2 && r.events[0].which == 0 &&
-             r.events[1].which == 1;
+    int ok =
+        rc == 0 && r.stopped && r.n_events == 2 && r.events[0].which == 0 && r.events[1].which == 1;
     snprintf(name, sizeof name, "rutherford b=%g: closest approach, then escaped (terminal)", b);
     CHECK(name, ok);
     if (!ok) {
@@ -432,8 +435,8 @@ static void test_ruth_case(double k, double v0, double b, double *rmin_out)
     *rmin_out = hypot(yc[0], yc[1]);
     double defl = atan2(ye[3], ye[2]), corr = Th - ruth_dir_at(k, v0, b, d0);
     printf("      b = %g: Theta %.6f deg, r_min err %.2g, deflection err %.2g (finite-R "
-           "correction %.3g rad), t_closest/t_esc - 1/2 = %.2g\n", b, Th * 180 / PI,
-           fabs(*rmin_out - rmin) / rmin, fabs(defl + corr - Th) / Th, corr,
+           "correction %.3g rad), t_closest/t_esc - 1/2 = %.2g\n",
+           b, Th * 180 / PI, fabs(*rmin_out - rmin) / rmin, fabs(defl + corr - Th) / Th, corr,
            r.events[0].t / r.events[1].t - 0.5);
     snprintf(name, sizeof name, "rutherford b=%g: r_min = (k/v0^2)(1 + 1/sin(Theta/2))", b);
     CHECK_REL(name, *rmin_out, rmin, 1e-9);
@@ -463,8 +466,9 @@ static void test_rutherford(void)
     sys_rutherford.init(&sys_rutherford, p, y0);
     SimResult r;
     int rc = run(&sys_rutherford, p, y0, &tend, 1, 0.0, &r);
-    double defl = rc == 0 && r.stopped ? atan2(r.events[r.n_events - 1].y[3],
-                                               r.events[r.n_events - 1].y[2]) : 0;
+    double defl = rc == 0 && r.stopped
+                      ? atan2(r.events[r.n_events - 1].y[3], r.events[r.n_events - 1].y[2])
+                      : 0;
     printf("      R = 1e6 b: uncorrected deflection error %.2g rad\n", fabs(defl - PI / 2));
     CHECK("rutherford: far escape (R = 1e6 b) sees Theta = 90 deg to 1e-9 uncorrected",
           r.stopped && fabs(defl - PI / 2) < 1e-9 * PI / 2);
@@ -510,7 +514,8 @@ static void two_body_devs(const double *p, const double *y0, const SimResult *r,
         double R[2] = {y[2] - y[0], y[3] - y[1]};
         dev[1] = fmax(dev[1], hypot(m1 * r1[0] + m2 * r2[0], m1 * r1[1] + m2 * r2[1]) / (M * a));
         dev[2] = fmax(dev[2], fmax(hypot(R[0] - M / m1 * r2[0], R[1] - M / m1 * r2[1]),
-                                   hypot(R[0] + M / m2 * r1[0], R[1] + M / m2 * r1[1])) / a);
+                                   hypot(R[0] + M / m2 * r1[0], R[1] + M / m2 * r1[1])) /
+                                  a);
         dev[3] = fmax(dev[3], hypot(R[0] - yk[0], R[1] - yk[1]) / a);
         dev[4] = fmax(dev[4], fabs(d[6] - E) / fabs(E));
     }
@@ -532,8 +537,8 @@ static void test_two_body(void)
     int rc = run(&sys_two_body, p, y0, ts, 300, 0.0, &r);
     rc |= run(&sys_kepler, &GM, yk, ts, 300, 0.0, &rk);
     two_body_devs(p, y0, &r, &rk, a, dev);
-    printf("      CM %.2g, m1 r1' + m2 r2' %.2g, (8.16) %.2g, R vs kepler %.2g, E %.2g\n",
-           dev[0], dev[1], dev[2], dev[3], dev[4]);
+    printf("      CM %.2g, m1 r1' + m2 r2' %.2g, (8.16) %.2g, R vs kepler %.2g, E %.2g\n", dev[0],
+           dev[1], dev[2], dev[3], dev[4]);
     CHECK("two_body: the centre of mass moves uniformly", rc == 0 && r.n == 300 && dev[0] <= 1e-12);
     CHECK("two_body: m1 r1' + m2 r2' = 0 in the CM frame (8.14)", rc == 0 && dev[1] <= 1e-12);
     CHECK("two_body: R = (M/m1) r2' = -(M/m2) r1' (8.16)", rc == 0 && dev[2] <= 1e-12);
@@ -554,8 +559,8 @@ static void test_two_body(void)
     }
     CHECK("two_body: three periapsis events in 3.1 T", np == 3);
     CHECK_REL("two_body: period 2 pi sqrt(a^3 / (G (m1 + m2)))", tp[2] / 3, T, 1e-9);
-    CHECK_REL("two_body: body 2 at apoapsis (m1/M) a (1 + e) from the CM", ra,
-              0.75 * a * (1 + e), 1e-9);
+    CHECK_REL("two_body: body 2 at apoapsis (m1/M) a (1 + e) from the CM", ra, 0.75 * a * (1 + e),
+              1e-9);
     free(ts);
     sim_result_free(&r);
     sim_result_free(&rk);
@@ -590,8 +595,8 @@ static void test_spiral_case(double k, double tend, int inward)
         w_E = fmax(w_E, fabs(d[0]) / (p[2] * p[2] / (d[2] * d[2])));
     }
     char name[128];
-    printf("      k = %g: %d samples, turns %.2f, r(theta) %.2g, theta(t) %.2g, E %.2g\n", k,
-           r.n, acc / (2 * PI), w_th, w_t, w_E);
+    printf("      k = %g: %d samples, turns %.2f, r(theta) %.2g, theta(t) %.2g, E %.2g\n", k, r.n,
+           acc / (2 * PI), w_th, w_t, w_E);
     snprintf(name, sizeof name, "log_spiral k=%g: r = r0 e^(k theta)", k);
     CHECK(name, rc == 0 && r.n > 100 && w_th <= 1e-8 && fabs(acc) > 2 * PI);
     snprintf(name, sizeof name, "log_spiral k=%g: e^(2 k theta) = 2 k h t / r0^2 + 1", k);

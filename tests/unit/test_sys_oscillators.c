@@ -30,8 +30,8 @@ static int run_opt(const SystemClass *s, const double *p, const double *y0, cons
 }
 
 /* dp45 at its default tolerances (rtol 1e-10, atol 1e-12). */
-static int run(const SystemClass *s, const double *p, const double *y0, const double *times,
-               int nt, SimResult *r)
+static int run(const SystemClass *s, const double *p, const double *y0, const double *times, int nt,
+               SimResult *r)
 {
     return run_opt(s, p, y0, times, nt, NULL, 0.0, 0.0, r);
 }
@@ -125,8 +125,8 @@ static void test_damped(void)
     int n = rc ? 0 : event_times(&r, 0, tm, xm, 8);
     CHECK("damped: 6 maxima in 6 periods", n == 6);
     if (n == 6) {
-        CHECK_REL("damped: period 2 pi / sqrt(w0^2 - c^2/4) from maxima", (tm[4] - tm[0]) / 4,
-                  T, 1e-9);
+        CHECK_REL("damped: period 2 pi / sqrt(w0^2 - c^2/4) from maxima", (tm[4] - tm[0]) / 4, T,
+                  1e-9);
         CHECK_REL("damped: log decrement ln(x_k / x_k+1) = c T / 2", log(xm[0] / xm[1]),
                   0.5 * p[1] * T, 1e-9);
         CHECK_REL("damped: first maximum where tan(w1 t) = 2 w1 / c", tm[0],
@@ -166,8 +166,8 @@ static void test_nodes(void)
         }
         int rc = run(&sys_oscillator, p, y0, t, 300, &r);
         double dx = worst_dev(&r, 0, node_x, q, 1.0);
-        printf("      %s: |x - closed form| = %.2g, %d events\n", k ? "overdamped" : "critical",
-               dx, r.n_events);
+        printf("      %s: |x - closed form| = %.2g, %d events\n", k ? "overdamped" : "critical", dx,
+               r.n_events);
         snprintf(name, sizeof name, "%s: x = (7.%d) (1e-9)", k ? "overdamped" : "critical",
                  k ? 31 : 30);
         CHECK(name, rc == 0 && r.n == 300 && dx < 1e-9 && dx > 0);
@@ -214,8 +214,7 @@ static void test_forced(void)
         double got = forced_amplitude(p, &ph);
         printf("      forced p = %.2f: A = %.12g (want %.12g), phase error %.2g rad\n", ps[k], got,
                A, ph);
-        snprintf(name, sizeof name, "forced p = %.2f: steady amplitude after the transient",
-                 ps[k]);
+        snprintf(name, sizeof name, "forced p = %.2f: steady amplitude after the transient", ps[k]);
         CHECK_REL(name, got, A, 1e-9);
         snprintf(name, sizeof name, "forced p = %.2f: maxima at p t = phi (mod 2 pi)", ps[k]);
         CHECK(name, ph < 1e-8);
@@ -442,8 +441,8 @@ static void test_rod_swing(void)
     double the = 0.6, pe[4] = {1.0, 1.0, 9.8, 9.8 * 0.5 * cos(0.6)}, ye[2] = {the, 0};
     tt[0] = 1.0, tt[1] = 10.0;
     rc = run(&sys_rod_torque, pe, ye, tt, 2, &r);
-    CHECK("rod: rests at tau = m g (l/2) cos theta_e", rc == 0 && r.n == 2 &&
-                                                           fabs(r.y[2] - the) < 1e-12);
+    CHECK("rod: rests at tau = m g (l/2) cos theta_e",
+          rc == 0 && r.n == 2 && fabs(r.y[2] - the) < 1e-12);
     sim_result_free(&r);
 }
 
@@ -532,15 +531,16 @@ static void test_drag_fall(void)
                        : "drag S-55: v = v_t tanh(g t/v_t), fallen (v_t^2/g) ln cosh (1e-9)",
               rc == 0 && r.n == 300 && !r.stopped && dv < 1e-9 && dv > 0 && dy < 1e-9);
         CHECK_REL(law == 1 ? "drag: terminal speed g/c (derived vt)"
-                           : "drag: terminal speed sqrt(g/c) (derived vt)", d[2], vt, 1e-15);
+                           : "drag: terminal speed sqrt(g/c) (derived vt)",
+                  d[2], vt, 1e-15);
         /* The approach: the gap to vt after 20 s is vt e^{-ct} (linear: tol 1e-5, the state
          * error 3e-11 vt over a 4.5e-5 vt gap) or ~2 vt e^{-2gt/vt} (quadratic: tol 2e-3, the
          * state error over a 4e-8 vt gap, plus the expansion's e^{-2gt/vt} ~ 2e-8). */
         double gap = vt + r.y[4 * 299 + 3];
         double want = law == 1 ? vt * exp(-c * 20) : 2 * vt * exp(-2 * g * 20 / vt);
         CHECK_REL(law == 1 ? "drag: the gap to g/c closes as e^{-ct}"
-                           : "drag: the gap to sqrt(g/c) closes as 2 e^{-2gt/v_t}", gap, want,
-                  law == 1 ? 1e-5 : 2e-3);
+                           : "drag: the gap to sqrt(g/c) closes as 2 e^{-2gt/v_t}",
+                  gap, want, law == 1 ? 1e-5 : 2e-3);
         sim_result_free(&r);
     }
     free(t);
@@ -567,7 +567,8 @@ static void test_drag_rise(void)
         int rc = run(&sys_drag, p, y0, &tend, 1, &r);
         int ok = rc == 0 && r.n_events == 2 && r.events[0].which == 0 && r.stopped;
         CHECK(law == 1 ? "drag S-54: apex then landing (terminal)"
-                       : "drag S-56: apex then landing (terminal)", ok);
+                       : "drag S-56: apex then landing (terminal)",
+              ok);
         if (!ok) {
             sim_result_free(&r);
             continue;
@@ -575,10 +576,11 @@ static void test_drag_rise(void)
         printf("      rise n=%d: t_top %.12g (want %.12g), y_max %.12g (want %.12g)\n", law,
                r.events[0].t, ttop, r.events[0].y[1], ymax);
         CHECK_REL(law == 1 ? "drag S-54: t_top = ln(1 + c v0/g)/c"
-                           : "drag S-56: t_top = (v_t/g) atan(v0/v_t)", r.events[0].t, ttop, 1e-9);
+                           : "drag S-56: t_top = (v_t/g) atan(v0/v_t)",
+                  r.events[0].t, ttop, 1e-9);
         CHECK_REL(law == 1 ? "drag S-54: y_max from (7.16) at t_top"
-                           : "drag S-56: y_max = ln(1 + v0^2/v_t^2)/(2c)", r.events[0].y[1], ymax,
-                  1e-9);
+                           : "drag S-56: y_max = ln(1 + v0^2/v_t^2)/(2c)",
+                  r.events[0].y[1], ymax, 1e-9);
         /* The fall is longer than the rise and the return speed below v0 (energy lost). */
         double tfall = r.events[1].t - ttop, vret = -r.events[1].y[3];
         CHECK("drag: the fall takes longer than the rise, lands slower than v0",

@@ -32,8 +32,8 @@ static int run_tol(const SystemClass *s, const double *p, const double *y0, cons
 }
 
 /* run_tol at the default tolerances. */
-static int run(const SystemClass *s, const double *p, const double *y0, const double *times,
-               int nt, const char *method, double dt, SimResult *r)
+static int run(const SystemClass *s, const double *p, const double *y0, const double *times, int nt,
+               const char *method, double dt, SimResult *r)
 {
     return run_tol(s, p, y0, times, nt, method, dt, 0.0, r);
 }
@@ -106,8 +106,8 @@ static void test_rocket_free(void)
     CHECK_REL("rocket: burnout at t = m_f / c", ev->t, tb, 1e-9);
     double vmax = p[R_U0] + p[R_VE] * log((p[R_MR] + p[R_MF]) / p[R_MR]);
     double vapprox = p[R_U0] + p[R_VE] * log(p[R_MF] / p[R_MR]);
-    CHECK_REL("rocket: v_max = u0 + v_e ln((m_R + m_f)/m_R) at burnout (exact log)", ev->y[1],
-              vmax, 1e-9);
+    CHECK_REL("rocket: v_max = u0 + v_e ln((m_R + m_f)/m_R) at burnout (exact log)", ev->y[1], vmax,
+              1e-9);
     /* the notes' u0 + v_e ln(m_f/m_R) is 21 % low here (m_f = 3 m_R): far outside 1e-9 */
     printf("      rocket: v_max %.6f, the approximation ln(m_f/m_R) gives %.6f\n", ev->y[1],
            vapprox);
@@ -168,8 +168,8 @@ static void accretion_exact(const double *p, double m0, double v0, double t, dou
 
 /* Worst relative errors of x, v and the derived a over a run of 200 samples to t1; a's error is
  * relative to the largest of its terms (F + m g - k v)/m, which cancel as v nears F/k. */
-static int accretion_case(const double *p, double m0, double v0, double t1, double *ex,
-                          double *ev, double *ea, double *v_end)
+static int accretion_case(const double *p, double m0, double v0, double t1, double *ex, double *ev,
+                          double *ea, double *v_end)
 {
     double y0[3] = {0, v0, m0}, times[200], d[4];
     grid(times, 200, t1);
@@ -207,8 +207,7 @@ static void test_accretion(void)
     /* the acceleration falls from g to g/2; at t = 80 s it is g/2 (1 + 1/41^2) */
     double d[4], y[3] = {0, vend, 1 + 0.5 * 80};
     sys_accretion.derived(&sys_accretion, rain, 80, y, d);
-    CHECK("accretion rain: the acceleration tends to g/2",
-          fabs(d[1] - 4.9) < 0.01 && d[1] > 4.9);
+    CHECK("accretion rain: the acceleration tends to g/2", fabs(d[1] - 4.9) < 0.01 && d[1] > 4.9);
     /* a craft pushed through dust by F = 2 N, v0 = 1 m/s: v -> F/k = 8 m/s */
     double dust[3] = {0, 2, 0.25};
     rc = accretion_case(dust, 1.0, 1.0, 400.0, &ex, &ev, &ea, &vend);
@@ -229,8 +228,7 @@ static void c1d_case(double m1, double m2, double e, const char *method)
     SimResult r;
     char name[160];
     int rc = run(&sys_collision_1d, p, y0, times, 40, method, 0.01, &r);
-    snprintf(name, sizeof name, "collision_1d %s m1=%g m2=%g e=%g: one contact", method, m1, m2,
-             e);
+    snprintf(name, sizeof name, "collision_1d %s m1=%g m2=%g e=%g: one contact", method, m1, m2, e);
     CHECK(name, rc == 0 && r.n == 40 && r.n_events == 1);
     if (rc || r.n_events != 1) {
         sim_result_free(&r);
@@ -250,8 +248,7 @@ static void c1d_case(double m1, double m2, double e, const char *method)
     CHECK(name, fabs(yf[2] - v1f) <= 1e-12 && fabs(yf[3] - v2f) <= 1e-12);
     snprintf(name, sizeof name, "collision_1d %s e=%g: momentum and v_cm unchanged", method, e);
     CHECK(name, fabs(d1[0] - d0[0]) <= 1e-12 * fabs(d0[0]) && fabs(d1[3] - d0[3]) <= 1e-12);
-    snprintf(name, sizeof name, "collision_1d %s e=%g: x_cm moves uniformly through it", method,
-             e);
+    snprintf(name, sizeof name, "collision_1d %s e=%g: x_cm moves uniformly through it", method, e);
     CHECK_NEAR(name, d1[2], d0[2] + 2.0 * d0[3], 1e-12);
     double loss = 0.5 * (1 - e * e) * mu * (v1 - v2) * (v1 - v2);
     snprintf(name, sizeof name, "collision_1d %s e=%g: T loss (1 - e^2) mu (v1 - v2)^2/2", method,
@@ -418,8 +415,8 @@ static void test_atwood_defaults(void)
     double E0 = atwood_energy(p, y0[0], y0[1], 0, 0);
     CHECK_NEAR("atwood_double: energy conserved", d[6], E0, 1e-12 * fabs(E0));
     /* with the printed x1'' the energy would not be conserved */
-    double t = ev->t, Ed = atwood_energy(p, y0[0] + A * t * t / 2, y0[1] + a_doc * t * t / 2,
-                                         A * t, a_doc * t);
+    double t = ev->t, Ed = atwood_energy(p, y0[0] + A * t * t / 2, y0[1] + a_doc * t * t / 2, A * t,
+                                         a_doc * t);
     CHECK("atwood_double: the printed 2 M1 would violate energy conservation",
           fabs(Ed - E0) > 1e-3 * fabs(E0));
     /* Newton for the movable pulley and for m2, with the derived tensions */
@@ -524,8 +521,7 @@ static void test_gravity_height(void)
     grid(times, 50, 1e7);
     SimResult r;
     int rc = run(&sys_gravity_height, p, y0, times, 50, NULL, 0, &r);
-    CHECK("gravity_height escape: no apex and no return", rc == 0 && r.n == 50 &&
-                                                               r.n_events == 0);
+    CHECK("gravity_height escape: no apex and no return", rc == 0 && r.n == 50 && r.n_events == 0);
     double vinf2 = v0 * v0 - vesc * vesc, werr = 0, vmin = INFINITY;
     for (int i = 0; i < r.n; i++) {
         sys_gravity_height.derived(&sys_gravity_height, p, r.t[i], r.y + 2 * (size_t)i, d);

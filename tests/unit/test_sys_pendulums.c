@@ -17,8 +17,8 @@ extern const SystemClass sys_bead_hoop;
 static const double PI = 3.14159265358979323846;
 
 /* Run sys from (0, y0) to the sample times with dp45 at rtol (0 = default); prints failures. */
-static int run(const SystemClass *s, const double *p, const double *y0, const double *times,
-               int nt, double rtol, SimResult *r)
+static int run(const SystemClass *s, const double *p, const double *y0, const double *times, int nt,
+               double rtol, SimResult *r)
 {
     SimOptions opt = {.rtol = rtol};
     char err[256] = "";
@@ -222,12 +222,12 @@ static void test_coriolis_drop(void)
     int rc = coriolis_land(p, y0, &tl, yl);
     double t1 = sqrt(2 * p[3] / p[0]), om_t = p[2] * t1;
     double x1 = p[2] * cos(p[1]) / 3.0 * sqrt(8 * pow(p[3], 3) / p[0]);
-    printf("      drop: x %.10g m (first order %.10g, rel diff %.2g; (Om t1)^2 = %.2g)\n",
-           yl[0], x1, fabs(yl[0] - x1) / x1, om_t * om_t);
+    printf("      drop: x %.10g m (first order %.10g, rel diff %.2g; (Om t1)^2 = %.2g)\n", yl[0],
+           x1, fabs(yl[0] - x1) / x1, om_t * om_t);
     CHECK("coriolis drop: lands (terminal event)", rc == 0);
     CHECK_REL("coriolis drop: landing time sqrt(2h/g) to (Om t1)^2", tl, t1, om_t * om_t);
-    CHECK_REL("coriolis drop: east deflection (Om cos lat/3) sqrt(8h^3/g) to (Om t1)^2", yl[0],
-              x1, om_t * om_t);
+    CHECK_REL("coriolis drop: east deflection (Om cos lat/3) sqrt(8h^3/g) to (Om t1)^2", yl[0], x1,
+              om_t * om_t);
     CHECK_NEAR("coriolis drop: the document's 1.55e-2 m (3 figures)", yl[0], 1.55e-2, 5e-5);
     /* y is second order (southward drift of the eastward velocity): |y| << x */
     CHECK("coriolis drop: no first-order north-south deflection", fabs(yl[1]) < om_t * yl[0]);
@@ -314,16 +314,15 @@ static void test_coriolis_first_order(void)
     double e1 = coriolis_fo_error(2e-3, 0), e2 = coriolis_fo_error(1e-3, 0);
     double s1 = coriolis_fo_error(2e-3, 1), s2 = coriolis_fo_error(1e-3, 1);
     printf("      (4.29) error: Om 2e-3 %.3g m, 1e-3 %.3g m (ratio %.3f); printed term: %.3g, "
-           "%.3g (ratio %.3f)\n", e1, e2, e1 / e2, s1, s2, s1 / s2);
+           "%.3g (ratio %.3f)\n",
+           e1, e2, e1 / e2, s1, s2, s1 / s2);
     CHECK("coriolis (4.29): remainder nonzero", e2 > 1e-7);
-    CHECK_REL("coriolis (4.29): remainder is O(Om^2) (halving Om quarters it)", e1 / e2, 4.0,
-              0.1);
+    CHECK_REL("coriolis (4.29): remainder is O(Om^2) (halving Om quarters it)", e1 / e2, 4.0, 0.1);
     CHECK_REL("coriolis (4.29) with the printed 2 Om x0 t cos lat: O(Om), ratio 2", s1 / s2, 2.0,
               0.1);
     /* (Om t)^2 g t^2 at t = 4 s, Om = 1e-3: the scale of the neglected terms */
     CHECK("coriolis (4.29): remainder below (Om t)^2 g t^2", e2 < pow(1e-3 * 4, 2) * 9.8 * 16);
 }
-
 
 /* ----------------------------------------------------------------- physical pendulum ---- */
 
@@ -349,7 +348,8 @@ static void test_physical_pendulum(void)
     double T = phys_period(g, L, kc, th), T0 = phys_t0(g, L, kc);
     double rel = (T - T0) / T0;
     printf("      small amplitude: T %.12g, 2 pi sqrt((kc^2+L^2)/(gL)) %.12g, rel %.3g "
-           "(th0^2/16 = %.3g)\n", T, T0, rel, th * th / 16);
+           "(th0^2/16 = %.3g)\n",
+           T, T0, rel, th * th / 16);
     CHECK_NEAR("physical pendulum: small-amplitude period, excess th0^2/16 (to 1e-9)", rel,
                th * th / 16, 1e-9);
     /* Large amplitude: T = 4 sqrt(leq/g) K(sin(th0/2)), leq = (kc^2 + L^2)/L; 1e-9 as for the
@@ -446,8 +446,10 @@ static void test_spherical_oscillation(void)
         double Te = 2 * PI * sqrt(0.8 * ca / (9.8 * (1 + 3 * ca * ca)));
         double T = sph_osc_period(al, 1e-4);
         char name[128];
-        snprintf(name, sizeof name, "spherical pendulum alpha=%.1f: period 2 pi sqrt(a cos a / "
-                 "(g (1 + 3 cos^2 a))) (rel 1e-8)", al);
+        snprintf(name, sizeof name,
+                 "spherical pendulum alpha=%.1f: period 2 pi sqrt(a cos a / "
+                 "(g (1 + 3 cos^2 a))) (rel 1e-8)",
+                 al);
         printf("      alpha %.1f: T %.13g, closed form %.13g\n", al, T, Te);
         /* eps = 1e-4 makes the amplitude's O(eps^2) shift ~1e-9 (measured 2e-10 to 1.5e-9,
          * growing with alpha); event times carry ~1e-10 */

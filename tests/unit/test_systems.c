@@ -31,8 +31,8 @@ static int run_tol(const SystemClass *s, const double *p, const double *y0, cons
 }
 
 /* run_tol at the default rtol. */
-static int run(const SystemClass *s, const double *p, const double *y0, const double *times,
-               int nt, const char *method, double dt, SimResult *r)
+static int run(const SystemClass *s, const double *p, const double *y0, const double *times, int nt,
+               const char *method, double dt, SimResult *r)
 {
     return run_tol(s, p, y0, times, nt, method, dt, 0.0, r);
 }
@@ -133,8 +133,7 @@ static void test_kepler_events(void)
             else
                 ta[na++] = ev->t;
         }
-        snprintf(name, sizeof name, "kepler e=%.1f: 3 periapsis (not t0) and 3 apoapsis events",
-                 e);
+        snprintf(name, sizeof name, "kepler e=%.1f: 3 periapsis (not t0) and 3 apoapsis events", e);
         CHECK(name, rc == 0 && np == 3 && na == 3 && r.n_events == 6);
         if (np != 3 || na != 3) {
             sim_result_free(&r);
@@ -256,8 +255,8 @@ static void test_incline(void)
      * shorter by ~0.5 %, far above the 1e-9 accuracy. */
     double b = 0.4, as = 0.25 * PI + 0.5 * b, tl;
     double rmax = incline_range(b, as, &tl);
-    CHECK_REL("incline: maximum range at alpha* = pi/4 + beta/2", rmax,
-              u * u / (g * (1 + sin(b))), 1e-9);
+    CHECK_REL("incline: maximum range at alpha* = pi/4 + beta/2", rmax, u * u / (g * (1 + sin(b))),
+              1e-9);
     CHECK("incline: alpha* +- 0.05 gives a shorter range",
           incline_range(b, as - 0.05, &tl) < rmax * (1 - 1e-4) &&
               incline_range(b, as + 0.05, &tl) < rmax * (1 - 1e-4));
@@ -318,16 +317,16 @@ static void test_foucault(void)
     double lat = PI / 4, hp, ed;
     double wz = 0.05 * sin(lat);
     double rate = foucault_rate(lat, &hp, &ed);
-    printf("      lat 45: rate %.9g (want %.9g), half period %.9g, energy drift %.2g\n", rate,
-           -wz, hp, ed);
+    printf("      lat 45: rate %.9g (want %.9g), half period %.9g, energy drift %.2g\n", rate, -wz,
+           hp, ed);
     /* 0.1 % is the brief's; the amplitude 0.01 L keeps the spherical-pendulum correction
      * (3/8)(x0/L)^2 ~ 4e-5 relative well inside it. Negative: clockwise seen from above. */
     CHECK_REL("foucault 45N: precession rate = Om sin(lat) within 0.1 %", -rate, wz, 1e-3);
     CHECK("foucault 45N: clockwise seen from above", rate < 0);
     /* Swing frequency sqrt(w0^2 + wz^2) exactly in the linear model; the finite-amplitude
      * correction (x0/L)^2 / 16 ~ 6e-6 sets the 1e-4. */
-    CHECK_REL("foucault 45N: extremes every pi / sqrt(w0^2 + wz^2)", hp,
-              PI / sqrt(1 + wz * wz), 1e-4);
+    CHECK_REL("foucault 45N: extremes every pi / sqrt(w0^2 + wz^2)", hp, PI / sqrt(1 + wz * wz),
+              1e-4);
     /* dp45 at rtol 1e-10: the energy (conserved: Coriolis does no work) to 1e-7 relative of the
      * small E0 = g (L - sqrt(L^2 - x0^2)) ~ 5e-5. */
     CHECK("foucault: energy conserved (rel 1e-7)", ed < 1e-7);
@@ -370,8 +369,8 @@ static void test_foucault(void)
     if (rc == 0 && r.n_events == 4) {
         CHECK_REL("foucault Om=0, 60 deg: large-amplitude period from the constraint force",
                   r.events[3].t, 2 * T, 1e-9);
-        CHECK_REL("foucault Om=0, 60 deg: first extreme at -x0 after T/2", r.events[0].y[0],
-                  -y0[0], 1e-9);
+        CHECK_REL("foucault Om=0, 60 deg: first extreme at -x0 after T/2", r.events[0].y[0], -y0[0],
+                  1e-9);
     }
     sim_result_free(&r);
 }
@@ -426,7 +425,8 @@ static void test_pendulum(void)
     }
     /* The small-angle limit is the harmonic period, and the amplitude lengthens it. */
     CHECK("pendulum: period grows with amplitude",
-          4 * ellip_k(sin(PI / 12)) < 4 * ellip_k(sin(PI / 4)) && 4 * ellip_k(sin(PI / 12)) > 2 * PI);
+          4 * ellip_k(sin(PI / 12)) < 4 * ellip_k(sin(PI / 4)) &&
+              4 * ellip_k(sin(PI / 12)) > 2 * PI);
 }
 
 int main(void)

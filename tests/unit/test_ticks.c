@@ -52,27 +52,31 @@ static void test_named_ranges(void)
     CHECK("[0,7.3]: integers up to 7", labels_are(&t, c, 8) && t.value[7] == 7.0);
 
     t = choose(0.0001, 0.0005, 400, 0);
-    CHECK("[1e-4,5e-4]: scaled by 10^-4", strcmp(t.offset_label, "\xc3\x97" "10^{" MINUS "4}") == 0);
-    CHECK("[1e-4,5e-4]: plain labels 1 .. 5", t.n >= 5 && strcmp(t.label[0], "1.0") == 0 &&
-                                                  strcmp(t.label[t.n - 1], "5.0") == 0);
+    CHECK("[1e-4,5e-4]: scaled by 10^-4", strcmp(t.offset_label, "\xc3\x97"
+                                                                 "10^{" MINUS "4}") == 0);
+    CHECK("[1e-4,5e-4]: plain labels 1 .. 5",
+          t.n >= 5 && strcmp(t.label[0], "1.0") == 0 && strcmp(t.label[t.n - 1], "5.0") == 0);
 
     t = choose(-3e-12, 2e-12, 400, 0);
     const char *d[] = {MINUS "3", MINUS "2", MINUS "1", "0", "1", "2"};
     CHECK("[-3e-12,2e-12]: labels", labels_are(&t, d, 6));
-    CHECK("[-3e-12,2e-12]: offset x10^{-12}", strcmp(t.offset_label, "\xc3\x97" "10^{" MINUS "12}") == 0);
+    CHECK("[-3e-12,2e-12]: offset x10^{-12}", strcmp(t.offset_label, "\xc3\x97"
+                                                                     "10^{" MINUS "12}") == 0);
 
     t = choose(1e5, 3e5, 400, 0);
     const char *e[] = {"1.0", "1.5", "2.0", "2.5", "3.0"};
     CHECK("[1e5,3e5]: labels", labels_are(&t, e, 5));
-    CHECK("[1e5,3e5]: offset x10^{5}", strcmp(t.offset_label, "\xc3\x97" "10^{5}") == 0);
+    CHECK("[1e5,3e5]: offset x10^{5}", strcmp(t.offset_label, "\xc3\x97"
+                                                              "10^{5}") == 0);
     CHECK("[1e5,3e5]: values in data units", t.value[0] == 1e5 && t.value[4] == 3e5);
 }
 
 static void test_pi(void)
 {
     TickSet t = choose(-pi, pi, 400, 1);
-    const char *a[] = {MINUS PI, MINUS "3" PI "/4", MINUS PI "/2", MINUS PI "/4", "0",
-                       PI "/4", PI "/2", "3" PI "/4", PI};
+    const char *a[] = {MINUS PI, MINUS "3" PI "/4", MINUS PI "/2", MINUS PI "/4",
+                       "0",      PI "/4",           PI "/2",       "3" PI "/4",
+                       PI};
     CHECK("[-pi,pi]: quarter-pi ticks", labels_are(&t, a, 9));
     CHECK("[-pi,pi]: values are multiples of pi/4",
           t.n == 9 && t.value[0] == -pi && t.value[8] == pi && t.value[4] == 0.0);
@@ -84,7 +88,8 @@ static void test_pi(void)
     const char *b[] = {MINUS PI, "0", PI};
     CHECK("[-pi,pi] on 60 px: -π 0 π", labels_are(&t, b, 3));
     t = choose(0, 0.1, 400, 1);
-    CHECK("pi units on a tiny range fall back to decimals", t.n >= 2 && strcmp(t.label[0], "0.00") == 0);
+    CHECK("pi units on a tiny range fall back to decimals",
+          t.n >= 2 && strcmp(t.label[0], "0.00") == 0);
 }
 
 static void test_short_axis(void)
@@ -96,8 +101,8 @@ static void test_short_axis(void)
     TickOptions o = {.max_ticks = 5};
     TickSet t;
     const char *q[] = {"0", "25", "50", "75", "100"};
-    CHECK("max_ticks 5 on [0,100]: step 25", ticks_choose(0, 100, &o, &t) == 0 &&
-                                                 labels_are(&t, q, 5));
+    CHECK("max_ticks 5 on [0,100]: step 25",
+          ticks_choose(0, 100, &o, &t) == 0 && labels_are(&t, q, 5));
 }
 
 /* A measure with very wide labels: 30 px per byte. */
@@ -125,8 +130,10 @@ static void test_overlap(void)
     int calls = 0, ok = 1, dense = 0;
     for (int i = 0; i < 40; i++) {
         double lo = -3.0 * i, hi = 1.0 + 7.7 * i * i;
-        TickOptions o = {.axis_px = 200.0f + 20.0f * (float)i, .min_gap_px = 5.0f,
-                         .measure = wide_measure, .measure_ctx = &calls};
+        TickOptions o = {.axis_px = 200.0f + 20.0f * (float)i,
+                         .min_gap_px = 5.0f,
+                         .measure = wide_measure,
+                         .measure_ctx = &calls};
         TickSet t;
         ok &= ticks_choose(lo, hi, &o, &t) == 0 && no_overlap(&t, lo, hi, o.axis_px, 5.0f);
         dense += t.n >= 2;
@@ -151,8 +158,8 @@ static int broken_rules(const TickSet *t, double lo, double hi)
     for (int i = 0; i < t->n; i++) {
         if (strncmp(t->label[i], MINUS "0", 4) == 0 && t->label[i][4] == '\0')
             bad |= 1; /* "−0" */
-        if (strncmp(t->label[i], MINUS "0.", 5) == 0 && strspn(t->label[i] + 5, "0") ==
-                                                           strlen(t->label[i] + 5))
+        if (strncmp(t->label[i], MINUS "0.", 5) == 0 &&
+            strspn(t->label[i] + 5, "0") == strlen(t->label[i] + 5))
             bad |= 1; /* "−0.00" */
         if (decimals_of(t->label[i]) != decimals_of(t->label[0]))
             bad |= 2;
@@ -225,13 +232,13 @@ static void test_degenerate(void)
     const double nan = NAN;
     CHECK("degenerate: lo == hi", ticks_choose(1, 1, NULL, &t) == -EINVAL && t.n == 0);
     CHECK("degenerate: lo > hi", ticks_choose(2, 1, NULL, &t) == -EINVAL);
-    CHECK("degenerate: NaN", ticks_choose(nan, 1, NULL, &t) == -EINVAL &&
-                                 ticks_choose(0, nan, NULL, &t) == -EINVAL);
+    CHECK("degenerate: NaN",
+          ticks_choose(nan, 1, NULL, &t) == -EINVAL && ticks_choose(0, nan, NULL, &t) == -EINVAL);
     CHECK("degenerate: infinity", ticks_choose(0, INFINITY, NULL, &t) == -EINVAL);
     TickOptions o = {.axis_px = -5};
     CHECK("degenerate: negative axis length", ticks_choose(0, 1, &o, &t) == -EINVAL);
-    CHECK("degenerate: too narrow for its magnitude", ticks_choose(1e10, 1e10 + 1e-5, NULL, &t) ==
-                                                          -ERANGE);
+    CHECK("degenerate: too narrow for its magnitude",
+          ticks_choose(1e10, 1e10 + 1e-5, NULL, &t) == -ERANGE);
     CHECK("NULL options: defaults", ticks_choose(0, 1, NULL, &t) == 0 && t.n == 6);
 }
 
