@@ -63,6 +63,14 @@ static void lag_derived(const SystemClass *sys, const double *p, double t, const
         out[1 + 2 * n + k] = lam[k];
 }
 
+/* Why the derivative is not finite: a singular mass matrix, named by its coordinates. */
+static int lag_explain(const SystemClass *sys, const double *p, double t, const double *y,
+                       char *err, size_t errsz)
+{
+    double qdd[N_MAX], lam[C_MAX];
+    return lagrange_accel(self(sys)->model, p, t, y, qdd, lam, err, errsz) < 0;
+}
+
 static void name_vars(LagSystem *ls, const LagrangeSpec *sp)
 {
     int n = sp->n_coords, nc = sp->n_constraints, d = 0;
@@ -119,7 +127,7 @@ int lagsys_create(const SystemClass **out, const LagrangeSpec *sp, const char *n
     c->n_param = sp->n_params, c->params = ls->params;
     c->n_state = 2 * sp->n_coords, c->state = ls->state;
     c->derived_vars = ls->derived;
-    c->rhs = lag_rhs, c->derived = lag_derived;
+    c->rhs = lag_rhs, c->derived = lag_derived, c->explain = lag_explain;
     c->view_x = -1, c->view_y = -1, c->phase_q = 0, c->phase_p = sp->n_coords;
     *out = c;
     return 0;

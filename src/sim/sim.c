@@ -199,8 +199,12 @@ static int check_finite(Run *R)
     }
     if (bad < 0)
         return SIM_OK;
-    snprintf(R->err, R->errsz, "%s: %s %s became %s at t = %.10g", s->name, what,
-             s->state[bad].name, isnan(v) ? "NaN" : "inf", R->t_new);
+    char why[256];
+    if (what[0] == 'd' && s->explain && s->explain(s, R->pb.p, R->t_new, R->y1, why, sizeof why))
+        snprintf(R->err, R->errsz, "%s: %s at t = %.10g", s->name, why, R->t_new);
+    else
+        snprintf(R->err, R->errsz, "%s: %s %s became %s at t = %.10g", s->name, what,
+                 s->state[bad].name, isnan(v) ? "NaN" : "inf", R->t_new);
     return SIM_ENONFINITE;
 }
 

@@ -74,6 +74,10 @@ typedef struct SystemClass {
      * the variables it set; derive the others that depend on them (a regime flag from the
      * velocity) in place. Called after init and the scene's values. */
     void (*settle)(const struct SystemClass *sys, const double *p, double *y0, const int *given);
+    /* Optional (NULL): when the derivative at (t, y) is not finite, say why in a few words
+     * ("the mass matrix is singular in coordinate(s) y") into err; return 1 if it did. */
+    int (*explain)(const struct SystemClass *sys, const double *p, double t, const double *y,
+                   char *err, size_t errsz);
 
     /* Hints for the visual stage. Each is an index into the combined vector
      * [state[0..n_state), derived[0..n_derived)] (so n_state + j names derived j), or -1. */

@@ -139,6 +139,22 @@ static void damped(void)
     lagsys_destroy(&s);
 }
 
+/* Mid-run, the driver asks the system why a derivative is not finite: a Lagrangian system
+ * names the coordinates of its singular mass matrix. */
+static void singular_explained(void)
+{
+    LagrangeSpec sp = {.n_coords = 2, .coords = {"x", "y"}, .L = "x'^2/2 - y", .n_params = 0};
+    const SystemClass *s = make(&sp);
+    double y[4] = {0, 0, 1, 1}, dy[4];
+    char why[256] = "";
+    s->rhs(s, NULL, 0, y, dy);
+    CHECK("a singular mass matrix gives a non-finite derivative", isnan(dy[3]));
+    CHECK("the system explains it", s->explain && s->explain(s, NULL, 0, y, why, sizeof why));
+    if (!CHECK("the explanation names coordinate y", strstr(why, "coordinate(s) y") != NULL))
+        printf("      %s\n", why);
+    lagsys_destroy(&s);
+}
+
 static void singular_scene(void)
 {
     char dir[] = "/tmp/mechanim-lagsys.XXXXXX", path[64], err[512];
@@ -350,6 +366,7 @@ int main(void)
     kepler_polar();
     wedge();
     damped();
+    singular_explained();
     singular_scene();
     return check_exit();
 }
