@@ -1001,6 +1001,65 @@ static int load_overlay(Loader *L, int sec, SceneOverlay *o)
     return rc;
 }
 
+/* 1 when `name` is one of the run's time-varying variables: t, a state or derived variable,
+ * or one of those with _0. */
+static int is_run_var(const SystemClass *sys, const char *name)
+{
+    char base[64];
+    snprintf(base, sizeof base, "%s", name);
+    size_t n = strlen(base);
+    if (n > 2 && !strcmp(base + n - 2, "_0"))
+        return 0; /* initial values are constants of the run */
+    if (!strcmp(name, "t") || system_state_index(sys, base) >= 0)
+        return 1;
+    for (int j = 0; j < sys->n_derived; j++)
+        if (!strcmp(sys->derived_vars[j].name, base))
+            return 1;
+    return 0;
+}
+
+typedef struct FieldScan {
+    const SystemClass *sys;
+    int dynamic;
+} FieldScan;
+
+static void scan_name(void *ctx, const char *name)
+{
+    FieldScan *fs = ctx;
+    fs->dynamic |= is_run_var(fs->sys, name);
+}
+
+/* Check the {expr[:fmt]} fields of a label's text; *dynamic = 1 when one uses a run
+ * variable. The fields follow scene_format's rule (braces after _ or ^ are markup). */
+static int label_fields(Loader *L, IniEntry *e, int *dynamic)
+{
+    FieldScan fs = {L->s->sys, 0};
+    for (const char *p = e->value; *p; p++) {
+        if (*p != '{' || (p > e->value && (p[-1] == '_' || p[-1] == '^')))
+            continue;
+        const char *close = strchr(p, '}');
+        if (!close)
+            return fail(L, e, "unclosed '{'");
+        char field[300], buf[300];
+        snprintf(field, sizeof field, "%.*s", (int)(close - p - 1), p + 1);
+        char *colon = strrchr(field, ':');
+        if (colon)
+            *colon = 0;
+        int rc = var_text(L, e, field, buf, sizeof buf);
+        if (rc < 0)
+            return rc;
+        Expr *x;
+        char msg[128];
+        if (expr_parse(field, &x, msg, sizeof msg) == 0) {
+            expr_names(x, scan_name, &fs);
+            expr_free(&x);
+        }
+        p = close;
+    }
+    *dynamic = fs.dynamic;
+    return 0;
+}
+
 static int load_label(Loader *L, int sec, SceneLabel *lb)
 {
     snprintf(lb->name, sizeof lb->name, "%s", sub_name(L->ini.sections[sec].name));
@@ -1025,6 +1084,15 @@ static int load_label(Loader *L, int sec, SceneLabel *lb)
         snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'text'", L->ini.path,
                  L->ini.sections[sec].line, L->ini.sections[sec].name);
         return -EINVAL;
+    }
+    int rc2 = label_fields(L, e, &lb->dynamic);
+    if (rc2 < 0)
+        return rc2;
+    if (lb->dynamic) { /* filled in per frame by the visual stage */
+        if (strlen(e->value) >= sizeof lb->text)
+            return fail(L, e, "text too long");
+        strcpy(lb->text, e->value);
+        return 0;
     }
     char w[320];
     where(L, e, w, sizeof w);

@@ -103,7 +103,9 @@ typedef struct SceneLabel {
     char name[32];
     int panel;
     float at[2];
-    char text[256]; /* after substitution */
+    char text[256]; /* after substitution; a template when dynamic */
+    int dynamic;    /* 1: its {expr} fields use the run's variables (t, the state...): the
+                       visual stage fills them in for each frame from the first run */
     float size;     /* design px */
     int anchor;
     Color color;

@@ -175,6 +175,8 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
     f->fs = s->font_size * f->u;
     f->n_panels = s->n_panels;
     int rc0 = shapes_prepare(f, err, errsz);
+    if (rc0 == 0)
+        rc0 = labels_prepare(f, err, errsz);
     if (rc0 < 0) {
         if (rc0 == -ENOMEM)
             snprintf(err, errsz, "out of memory");
@@ -209,6 +211,7 @@ void figure_free(Figure **fp)
         free(p->overlay);
     }
     shapes_free(f);
+    labels_free(f);
     free(f);
     *fp = NULL;
 }
@@ -226,7 +229,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
             plot_draw(f, p, t, still, dl);
         else
             world_draw(f, p, t, still, dl);
-        legend_draw(f, p, dl);
+        legend_draw(f, p, t, dl);
     }
     if (s->title[0])
         drawlist_text(dl, s->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1.2f * f->fs,
@@ -336,3 +339,27 @@ void overlays_draw(const Figure *f, const PanelState *p, int above, int clip, Dr
                                  .clip = clip});
     }
 }
+
+void figure_env_at(const Figure *f, int member, double t, VarEnv *env)
+{
+    const SimResult *run = &f->runs[member];
+    const double *p = f->s->members[member].params;
+    int lo = 0, hi = run->n - 1;
+    if (run->stopped && run->n_events > 0 &&
+        (run->n == 0 || t >= run->events[run->n_events - 1].t)) {
+        const SimEvent *ev = &run->events[run->n_events - 1];
+        varenv_set_state(env, p, ev->t, ev->y, 0);
+        return;
+    }
+    if (run->n == 0)
+        return;
+    while (lo < hi) {
+        int mid = (lo + hi + 1) / 2;
+        if (run->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    varenv_set_state(env, p, run->t[lo], run->y + (size_t)lo * run->n_state, 0);
+}
+

@@ -4,6 +4,7 @@
 
 #include "visual/figure.h"
 #include "visual/ticks.h"
+#include "visual/varenv.h"
 
 /* One curve in data coordinates, sampled at times t (NULL for overlays). */
 typedef struct Series {
@@ -40,6 +41,7 @@ struct Figure {
     PanelState panels[SCENE_MAX_PANELS];
     ShapeRun *shape_runs;
     int n_shape_runs;
+    struct LabelRun *label_runs; /* one per scene label (labels.c) */
 };
 
 /* Data -> pixel mapping of a panel (y up in data, down in px). */
@@ -72,13 +74,24 @@ void plot_layout(Figure *f, PanelState *p);
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 void world_layout(Figure *f, PanelState *p);
 void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
-void legend_draw(const Figure *f, const PanelState *p, DrawList *dl);
+/* The legend of panel p and its labels at time t. */
+void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
 
 /* System-specific decorations of a world panel (the Sun, an inclined plane, a pivot): drawn
  * under (layer 0) or over (layer 1) the trajectories. Unknown systems draw nothing. */
 void decor_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl);
 /* Extra world-space points a system's decorations need to stay in view (bounding box). */
 void decor_extent(const Figure *f, double *xmin, double *xmax, double *ymin, double *ymax);
+
+/* Put run `member`'s state at time t (the last sample at or before t, or the state where a
+ * terminal event stopped it) into env's slots. */
+void figure_env_at(const Figure *f, int member, double t, VarEnv *env);
+
+/* Dynamic labels (their fields use the run's variables): compile; write label i's text at
+ * time t into buf; free. */
+int labels_prepare(Figure *f, char *err, size_t errsz);
+void labels_text(const Figure *f, int i, double t, char *buf, size_t n);
+void labels_free(Figure *f);
 
 /* Shapes: compile every [shape.*] for its runs; draw those of panel p at time t; widen a
  * bounding box b = {xmin, xmax, ymin, ymax} by where they go over the runs; free. */

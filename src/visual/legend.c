@@ -40,7 +40,7 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
     return n;
 }
 
-void legend_draw(const Figure *f, const PanelState *p, DrawList *dl)
+void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
 {
     Entry e[MAX_ENTRIES];
     int n = p->spec->legend ? collect(f, p, e) : 0;
@@ -77,9 +77,10 @@ void legend_draw(const Figure *f, const PanelState *p, DrawList *dl)
         const SceneLabel *lb = &f->s->labels[i];
         if (lb->panel != p->index)
             continue;
+        char text[512];
+        labels_text(f, i, t, text, sizeof text);
         Vec2 at = {p->axes.x0 + lb->at[0] * (p->axes.x1 - p->axes.x0),
                    p->axes.y0 + lb->at[1] * (p->axes.y1 - p->axes.y0)};
-        drawlist_text(dl, lb->text, at, lb->size * f->u, lb->anchor, FONT_REGULAR, 0, lb->color,
-                      -1);
+        drawlist_text(dl, text, at, lb->size * f->u, lb->anchor, FONT_REGULAR, 0, lb->color, -1);
     }
 }

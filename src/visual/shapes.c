@@ -78,31 +78,6 @@ void shapes_free(Figure *f)
     f->shape_runs = NULL, f->n_shape_runs = 0;
 }
 
-/* Put run r's state at time t (the last sample at or before t, or the stop state) into its
- * slots. */
-static void state_at(const Figure *f, ShapeRun *r, double t)
-{
-    const SimResult *run = &f->runs[r->member];
-    const double *p = f->s->members[r->member].params;
-    int lo = 0, hi = run->n - 1;
-    if (run->stopped && run->n_events > 0 &&
-        (run->n == 0 || t >= run->events[run->n_events - 1].t)) {
-        const SimEvent *ev = &run->events[run->n_events - 1];
-        varenv_set_state(&r->env, p, ev->t, ev->y, 0);
-        return;
-    }
-    if (run->n == 0)
-        return;
-    while (lo < hi) {
-        int mid = (lo + hi + 1) / 2;
-        if (run->t[mid] <= t)
-            lo = mid;
-        else
-            hi = mid - 1;
-    }
-    varenv_set_state(&r->env, p, run->t[lo], run->y + (size_t)lo * run->n_state, 0);
-}
-
 static double value(const ShapeRun *r, const Expr *e, double def)
 {
     return e ? expr_eval(e, r->env.slots) : def;
@@ -238,7 +213,7 @@ void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, DrawL
         ShapeRun *r = &f->shape_runs[i];
         if (r->shape->panel != p->index)
             continue;
-        state_at(f, r, t);
+        figure_env_at(f, r->member, t, &r->env);
         draw_one(f, p, r, clip, dl);
     }
 }
@@ -253,7 +228,7 @@ void shapes_extent(const Figure *f, int panel, double *b)
         /* the shape's points over the run, every 16th sample and the last */
         for (int k = 0;; k += 16) {
             int last = k >= run->n;
-            state_at(f, r, last ? INFINITY : run->t[k]);
+            figure_env_at(f, r->member, last ? INFINITY : run->t[k], &r->env);
             double rad = r->size[0] && r->shape->kind == SHAPE_DISC ? value(r, r->size[0], 0) : 0;
             for (int j = 0; j + 1 < r->shape->n_exprs; j += 2) {
                 double x = value(r, r->e[j], 0), y = value(r, r->e[j + 1], 0);

@@ -138,3 +138,15 @@ m=$(sed -n 2p "$TMP/stdout" | cut -d, -f5)
 [ "$m" = "-1" ] && ok "the regime follows the launch direction (mode -1)" || bad "the regime follows the launch direction" "mode $m: $(sed -n 1,2p "$TMP/stdout")"
 v=$(sed -n 4p "$TMP/stdout" | cut -d, -f3)
 python3 -c "import sys; v=float(sys.argv[1]); sys.exit(0 if abs(v - (-2 - 9.8*(0.5 - 0.1*0.8660254037844386)*0.5)) < 1e-9 else 1)" "$v" && ok "it accelerates down at g (sin - mu_k cos)" || bad "it accelerates down at g (sin - mu_k cos)" "v(0.5) = $v"
+
+# labels with the run's variables are filled in per frame
+printf '[system]\nname = pendulum\n[initial]\ntheta = 1\nomega = 0\n[time]\nt1 = 2\n[panel.p]\nkind = plot\nx = t\ny = theta\n[label.clock]\npanel = p\ntext = t = {t:.2f} s\n' > "$TMP/clock.scene"
+expect_exit 0 "a label with {t} renders at t = 0.5" $M render "$TMP/clock.scene" --size 320x180 --at 0.5 -o "$TMP/c1.png"
+expect_exit 0 "a label with {t} renders at t = 0.5 again" $M render "$TMP/clock.scene" --size 320x180 --at 0.5 -o "$TMP/c2.png"
+printf '[system]\nname = pendulum\n[initial]\ntheta = 1\nomega = 0\n[time]\nt1 = 2\n[panel.p]\nkind = plot\nx = t\ny = theta\n[label.clock]\npanel = p\ntext = t = 0.50 s\n' > "$TMP/fixed.scene"
+expect_exit 0 "the same label written out renders" $M render "$TMP/fixed.scene" --size 320x180 --at 0.5 -o "$TMP/c3.png"
+h1=$($M hash "$TMP/c1.png" | cut -d' ' -f1); h3=$($M hash "$TMP/c3.png" | cut -d' ' -f1)
+[ "$h1" = "$h3" ] && ok "{t:.2f} at t = 0.5 draws exactly 't = 0.50 s'" || bad "{t:.2f} at t = 0.5 draws exactly 't = 0.50 s'"
+printf '[system]\nname = pendulum\n[time]\nt1 = 2\n[panel.p]\nkind = plot\nx = t\ny = theta\n[label.bad]\npanel = p\ntext = {nothere}\n' > "$TMP/bad.scene"
+expect_exit 2 "a label field with an unknown name: exit 2" $M render "$TMP/bad.scene" -o "$TMP/out.png"
+stderr_has "the label field's name is named" "unknown name 'nothere'"
