@@ -33,6 +33,11 @@ static int fixture_open(Fixture *fx, const char *path, const double *times, int 
     char err[512] = "";
     memset(fx, 0, sizeof *fx);
     int rc = scene_load(&fx->s, path, NULL, 0, err, sizeof err);
+    /* labels that show the run's variables (a clock) change by design from frame to frame;
+     * freeze them so the checks below see what must not change: limits, ticks, titles */
+    for (int i = 0; !rc && i < fx->s->n_labels; i++)
+        if (fx->s->labels[i].dynamic)
+            fx->s->labels[i].dynamic = 0, strcpy(fx->s->labels[i].text, "clock");
     if (!rc)
         rc = runs_simulate(fx->s, times, n_times, &fx->runs, err, sizeof err);
     if (!rc)
