@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "simtest.h"
 #include "sim/sim.h"
 
 extern const SystemClass sys_incline_block;
@@ -21,11 +22,7 @@ static int run(const SystemClass *s, const double *p, const double *y0, const do
                const char *method, double dt, SimResult *r)
 {
     SimOptions opt = {.method = method, .dt = dt};
-    char err[256] = "";
-    int rc = sim_run(s, p, 0.0, y0, times, nt, &opt, r, err, sizeof err);
-    if (rc)
-        printf("      sim_run failed: %s\n", err);
-    return rc;
+    return simtest_run(s, p, y0, times, nt, &opt, r);
 }
 
 /* CHECK_REL that also prints the measured relative error (the numbers of the report). */

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "simtest.h"
 #include "sim/sim.h"
 
 extern const SystemClass sys_kepler;
@@ -28,11 +29,7 @@ static int run(const SystemClass *s, const double *p, const double *y0, const do
                double rtol, SimResult *r)
 {
     SimOptions opt = {.rtol = rtol, .atol = rtol > 0 ? 1e-2 * rtol : 0};
-    char err[256] = "";
-    int rc = sim_run(s, p, 0.0, y0, times, nt, &opt, r, err, sizeof err);
-    if (rc)
-        printf("      sim_run failed: %s\n", err);
-    return rc;
+    return simtest_run(s, p, y0, times, nt, &opt, r);
 }
 
 /* n sample times evenly spaced on (0, tend]; caller frees. */

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "simtest.h"
 #include "sim/sim.h"
 
 extern const SystemClass sys_coriolis;
@@ -21,11 +22,7 @@ static int run(const SystemClass *s, const double *p, const double *y0, const do
                double rtol, SimResult *r)
 {
     SimOptions opt = {.rtol = rtol};
-    char err[256] = "";
-    int rc = sim_run(s, p, 0.0, y0, times, nt, &opt, r, err, sizeof err);
-    if (rc)
-        printf("      sim_run failed: %s\n", err);
-    return rc;
+    return simtest_run(s, p, y0, times, nt, &opt, r);
 }
 
 /* Complete elliptic integral of the first kind K(k) = pi / (2 AGM(1, sqrt(1 - k^2))). */

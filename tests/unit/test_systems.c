@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "simtest.h"
 #include "sim/sim.h"
 
 /* the systems under test (each file exports one; the group tables list them) */
@@ -23,11 +24,7 @@ static int run_tol(const SystemClass *s, const double *p, const double *y0, cons
                    int nt, const char *method, double dt, double rtol, SimResult *r)
 {
     SimOptions opt = {.method = method, .dt = dt, .rtol = rtol};
-    char err[256] = "";
-    int rc = sim_run(s, p, 0.0, y0, times, nt, &opt, r, err, sizeof err);
-    if (rc)
-        printf("      sim_run failed: %s\n", err);
-    return rc;
+    return simtest_run(s, p, y0, times, nt, &opt, r);
 }
 
 /* run_tol at the default rtol. */
