@@ -33,24 +33,6 @@ static int run(const SystemClass *s, const double *p, const double *y0, const do
         CHECK_REL(name, gs_, ws_, rtol);                                                           \
     } while (0)
 
-/* The first event `which` of r, or NULL. */
-static const SimEvent *first_event(const SimResult *r, int which)
-{
-    for (int i = 0; i < r->n_events; i++)
-        if (r->events[i].which == which)
-            return &r->events[i];
-    return NULL;
-}
-
-/* Number of events `which` in r. */
-static int count_events(const SimResult *r, int which)
-{
-    int n = 0;
-    for (int i = 0; i < r->n_events; i++)
-        n += r->events[i].which == which;
-    return n;
-}
-
 /* ---------------------------------------------------------------------------- table ---- */
 
 /* Parameter names are identifiers that clash with no state or derived name; rhs agrees with
@@ -104,7 +86,7 @@ static void test_block_slides_back(void)
     double t1 = v0 / (g * up), x1 = v0 * v0 / (2 * g * up), t2 = sqrt(2 * x1 / (g * dn));
     SimResult r;
     int rc = run(&sys_incline_block, p, y0, &tend, 1, NULL, 0, &r);
-    const SimEvent *top = first_event(&r, 0), *back = first_event(&r, 2);
+    const SimEvent *top = simtest_first_event(&r, 0), *back = simtest_first_event(&r, 2);
     CHECK("incline_block: run with a top and a return to the start", rc == 0 && top && back);
     if (!top || !back) {
         sim_result_free(&r);
@@ -150,11 +132,11 @@ static void test_block_sticks(void)
         SimResult r;
         char name[128];
         int rc = run(&sys_incline_block, p, y0, times, 3, methods[k], 1e-2, &r);
-        const SimEvent *top = first_event(&r, 0);
+        const SimEvent *top = simtest_first_event(&r, 0);
         snprintf(name, sizeof name, "incline_block %s: sticks at the top (one top, no return)",
                  methods[k]);
-        CHECK(name,
-              rc == 0 && r.n == 3 && top && count_events(&r, 0) == 1 && count_events(&r, 2) == 0);
+        CHECK(name, rc == 0 && r.n == 3 && top && simtest_count_events(&r, 0) == 1 &&
+                        simtest_count_events(&r, 2) == 0);
         if (rc || r.n != 3 || !top) {
             sim_result_free(&r);
             continue;
@@ -172,7 +154,8 @@ static void test_block_sticks(void)
     SimResult r;
     int rc = run(&sys_incline_block, p, y0, &tend, 1, NULL, 0, &r);
     CHECK("incline_block: mu_s = 0.57 < tan 30 deg slides back",
-          rc == 0 && count_events(&r, 0) == 1 && count_events(&r, 2) == 1 && r.y[3] == -1.0);
+          rc == 0 && simtest_count_events(&r, 0) == 1 && simtest_count_events(&r, 2) == 1 &&
+              r.y[3] == -1.0);
     sim_result_free(&r);
     char err[128];
     double bad[4] = {9.8, 0.5, 0.3, 0.2};
@@ -189,7 +172,7 @@ static void test_block_stops_downhill(void)
     double dec = g * (mu * cos(th) - sin(th));
     SimResult r;
     int rc = run(&sys_incline_block, p, y0, &tend, 1, NULL, 0, &r);
-    const SimEvent *stop = first_event(&r, 1);
+    const SimEvent *stop = simtest_first_event(&r, 1);
     CHECK("incline_block: sliding down with mu > tan(theta) stops", rc == 0 && stop);
     if (stop) {
         /* 1e-12: event location on a linear v(t) */
@@ -288,7 +271,7 @@ static void test_grip(void)
     double p[5] = {g, 0.0, mu, q, a}, y0[5] = {0, v0, 0, 0, 1};
     SimResult r;
     int rc = run(&sys_rolling_incline, p, y0, &T, 1, NULL, 0, &r);
-    const SimEvent *gr = first_event(&r, 0);
+    const SimEvent *gr = simtest_first_event(&r, 0);
     CHECK("rolling_incline: sliding sphere grips once", rc == 0 && gr && r.n_events == 1);
     if (gr) {
         CHECK_REL_SHOW("rolling_incline: grip at v0 / (mu g (1 + 1/q))", gr->t,
@@ -300,7 +283,7 @@ static void test_grip(void)
     double th = 10 * DEG, p2[5] = {g, th, 0.4, q, a}, y2[5] = {0, v0, 0, 0, 1};
     double decay = g * (0.4 * cos(th) * (1 + 1 / q) - sin(th)), ts = v0 / decay;
     rc = run(&sys_rolling_incline, p2, y2, &T, 1, NULL, 0, &r);
-    gr = first_event(&r, 0);
+    gr = simtest_first_event(&r, 0);
     CHECK("rolling_incline: on a slope the slip decays and grips", rc == 0 && gr);
     if (gr) {
         CHECK_REL_SHOW("rolling_incline: slope grip time u0 / (mu g cos (1+1/q) - g sin)", gr->t,
@@ -328,7 +311,7 @@ static void test_wedge(const char *method, double dt)
     sys_wedge.init(&sys_wedge, p, y0);
     SimResult r;
     int rc = run(&sys_wedge, p, y0, &tend, 1, method, dt, &r);
-    const SimEvent *b = first_event(&r, 0);
+    const SimEvent *b = simtest_first_event(&r, 0);
     snprintf(name, sizeof name, "wedge %s: reaches the bottom and stops", method);
     CHECK(name, rc == 0 && b && r.stopped && r.n == 0);
     if (!b) {
@@ -379,7 +362,7 @@ static void test_leaking(void)
         sys_leaking_box.init(&sys_leaking_box, p, y0);
         SimResult r;
         int rc = run(&sys_leaking_box, p, y0, times, 4, NULL, 0, &r);
-        const SimEvent *e = first_event(&r, 0);
+        const SimEvent *e = simtest_first_event(&r, 0);
         snprintf(name, sizeof name, "leaking_box model %d: empties, stops before t = 10", model);
         CHECK(name, rc == 0 && e && r.stopped && r.n == 3);
         if (!e || r.n != 3) {

@@ -42,24 +42,6 @@ static void grid(double *times, int n, double t1)
         times[i] = t1 * (i + 1) / n;
 }
 
-/* The first event of kind `which`, or NULL. */
-static const SimEvent *first_event(const SimResult *r, int which)
-{
-    for (int i = 0; i < r->n_events; i++)
-        if (r->events[i].which == which)
-            return &r->events[i];
-    return NULL;
-}
-
-/* Number of events of kind `which`. */
-static int count_events(const SimResult *r, int which)
-{
-    int n = 0;
-    for (int i = 0; i < r->n_events; i++)
-        n += r->events[i].which == which;
-    return n;
-}
-
 /* ------------------------------------------------------------------------------ rocket ---- */
 
 enum { R_C, R_VE, R_MR, R_MF, R_U0, R_G };
@@ -93,8 +75,8 @@ static void test_rocket_free(void)
     /* dp45 at rtol 1e-10: the global error stays near 1e-10 over the burn */
     printf("      rocket: worst rel error of v(t) during the burn %.3g\n", werr);
     CHECK("rocket: v = u0 + v_e ln(m0/(m0 - c t)) during the burn (rel 1e-9)", werr <= 1e-9);
-    const SimEvent *ev = first_event(&r, 0);
-    CHECK("rocket: one burnout event", ev && count_events(&r, 0) == 1 && r.n_events == 1);
+    const SimEvent *ev = simtest_first_event(&r, 0);
+    CHECK("rocket: one burnout event", ev && simtest_count_events(&r, 0) == 1 && r.n_events == 1);
     if (!ev) {
         sim_result_free(&r);
         return;
@@ -125,7 +107,8 @@ static void test_rocket_gravity(void)
     sys_rocket.init(&sys_rocket, p, y0);
     SimResult r;
     int rc = run(&sys_rocket, p, y0, &t1, 1, NULL, 0, &r);
-    const SimEvent *eb = first_event(&r, 0), *ea = first_event(&r, 1), *el = first_event(&r, 2);
+    const SimEvent *eb = simtest_first_event(&r, 0), *ea = simtest_first_event(&r, 1),
+                   *el = simtest_first_event(&r, 2);
     CHECK("rocket g: burnout, apex and landing, then stops",
           rc == 0 && eb && ea && el && r.stopped && r.n_events == 3);
     if (!(eb && ea && el)) {
@@ -391,7 +374,7 @@ static void test_atwood_defaults(void)
     SimResult r;
     int rc = run(&sys_atwood_double, p, y0, &t1, 1, NULL, 0, &r);
     /* m1 rises to its pulley first: x1 = x1_0 + a t^2/2 = 0 */
-    const SimEvent *ev = first_event(&r, 2);
+    const SimEvent *ev = simtest_first_event(&r, 2);
     CHECK("atwood_double: stops when m1 reaches the movable pulley",
           rc == 0 && r.stopped && ev && r.n_events == 1);
     if (!ev) {
@@ -446,7 +429,7 @@ static void test_atwood_free_fall(void)
     CHECK_NEAR("atwood_double M2 = 0: x1 stays constant", wx, 0, 1e-12);
     CHECK_NEAR("atwood_double M2 = 0: X1 falls freely, X1_0 + g t^2/2", wX, 0, 1e-12);
     /* M2 reaches the fixed pulley when X1 = k1: t = sqrt(2 (k1 - X1_0)/g) */
-    const SimEvent *ev = first_event(&r, 1);
+    const SimEvent *ev = simtest_first_event(&r, 1);
     CHECK("atwood_double M2 = 0: M2_top stops the run", ev && r.stopped);
     if (ev)
         CHECK_REL("atwood_double M2 = 0: M2_top at sqrt(2 (k1 - X1_0)/g)", ev->t,
@@ -474,7 +457,7 @@ static void gh_bound(double v0, double rtol)
     SimResult r;
     char name[160];
     int rc = run_tol(&sys_gravity_height, p, y0, times, 200, NULL, 0, rtol, &r);
-    const SimEvent *ea = first_event(&r, 0), *es = first_event(&r, 1);
+    const SimEvent *ea = simtest_first_event(&r, 0), *es = simtest_first_event(&r, 1);
     snprintf(name, sizeof name, "gravity_height v0=%g: apex, then the surface stops the run", v0);
     CHECK(name, rc == 0 && ea && es && r.stopped && r.n_events == 2);
     if (!(ea && es)) {
