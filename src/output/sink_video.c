@@ -9,6 +9,7 @@
 
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/cpu.h>
 #include <libavutil/dict.h>
 #include <libavutil/error.h>
 #include <libavutil/log.h>
@@ -313,6 +314,37 @@ static int video_check(const VideoKind *k, const char *path, const SinkOptions *
     return 0;
 }
 
+/* x264's AVX-512 kernels (r3095, Debian 12) read memory they never wrote: with them the
+ * bitstream, and so the decoded pixels, depended on what the heap held (MALLOC_PERTURB_
+ * changed it at 320x180 and 960x540; the AVX2, SSE and C kernels give one stream whatever the
+ * heap holds). On a CPU with AVX-512, hand x264 its flags less AVX-512 ("asm=..."); elsewhere
+ * leave x264's own detection. Writes "" when nothing is to be set. */
+static void x264_asm_flags(char *buf, size_t n)
+{
+    buf[0] = '\0';
+#if defined(__x86_64__) || defined(__i386__)
+    static const struct {
+        int av;
+        const char *x264;
+    } map[] = {{AV_CPU_FLAG_MMXEXT, "MMX2"}, {AV_CPU_FLAG_SSE, "SSE"},
+               {AV_CPU_FLAG_SSE2, "SSE2"},   {AV_CPU_FLAG_SSE3, "SSE3"},
+               {AV_CPU_FLAG_SSSE3, "SSSE3"}, {AV_CPU_FLAG_SSE4, "SSE4.1"},
+               {AV_CPU_FLAG_SSE42, "SSE4.2"}, {AV_CPU_FLAG_AVX, "AVX"},
+               {AV_CPU_FLAG_XOP, "XOP"},     {AV_CPU_FLAG_FMA4, "FMA4"},
+               {AV_CPU_FLAG_FMA3, "FMA3"},   {AV_CPU_FLAG_BMI1, "BMI1,LZCNT"},
+               {AV_CPU_FLAG_BMI2, "BMI2"},   {AV_CPU_FLAG_AVX2, "AVX2"}};
+    int have = av_get_cpu_flags();
+    if (!(have & AV_CPU_FLAG_AVX512))
+        return;
+    size_t k = 0;
+    for (size_t i = 0; i < sizeof map / sizeof map[0] && k < n; i++)
+        if (have & map[i].av)
+            k += (size_t)snprintf(buf + k, n - k, "%s%s", k ? "," : "asm=", map[i].x264);
+#else
+    (void)n;
+#endif
+}
+
 /* The encoder options of each kind, as libavcodec private options. */
 static void video_codec_opts(const VideoKind *k, const SinkOptions *opt, AVDictionary **d)
 {
@@ -320,6 +352,10 @@ static void video_codec_opts(const VideoKind *k, const SinkOptions *opt, AVDicti
     if (k == &kind_mp4) {
         av_dict_set(d, "preset", opt->preset ? opt->preset : SINK_DEFAULT_PRESET, 0);
         av_dict_set_int(d, "crf", crf, 0);
+        char flags[200];
+        x264_asm_flags(flags, sizeof flags);
+        if (flags[0])
+            av_dict_set(d, "x264-params", flags, 0);
     } else if (k == &kind_webm) {
         av_dict_set_int(d, "crf", crf, 0);
         /* "good" quality at speed 4 and row multithreading: a few times faster than the

@@ -170,7 +170,7 @@ static void test_foreign_formats(void)
     static const char *fmts[] = {"pal8", "gray", "rgb48be", "ya8"};
     char cmd[400], path[64], err[256];
     for (int i = 0; i < 4; i++) {
-        snprintf(path, sizeof path, "/tmp/mechanim_png_%s.png", fmts[i]);
+        snprintf(path, sizeof path, "/tmp/mechanim_png_%ld_%s.png", (long)getpid(), fmts[i]);
         snprintf(cmd, sizeof cmd,
                  "ffmpeg -v error -y -f lavfi -i testsrc=size=40x30 -frames:v 1 -pix_fmt %s "
                  "%s",

@@ -10,6 +10,9 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h> /* mallopt(M_PERTURB): test_heap_independence */
+#endif
 
 #include "check.h"
 #include "core/image.h"
@@ -108,7 +111,7 @@ static void check_probe(const char *path, const char *key, const char *want)
 static int decode_frame(const char *path, int k, Image *out)
 {
     char cmd[600], png[100], err[256];
-    snprintf(png, sizeof png, "/tmp/mechanim_vt_frame%d.png", k);
+    snprintf(png, sizeof png, "mechanim_vt_frame%d.png", k);
     snprintf(cmd, sizeof cmd, "ffmpeg -v error -y -i '%s' -vf 'select=eq(n\\,%d)' -frames:v 1 %s",
              path, k, png);
     if (system(cmd) != 0)
@@ -213,6 +216,27 @@ static void test_determinism(const char *path, const char *path2, const char *pa
     CHECK(name, ok && same_bytes(path, path3));
     unlink(path2);
     unlink(path3);
+}
+
+/* The encoders read no memory they never wrote: the same frames encoded under two heap
+ * fillings (glibc's M_PERTURB fills every new block) give the same bytes. x264's AVX-512
+ * kernels failed this until sink_video.c handed x264 the CPU flags without AVX-512. */
+static void test_heap_independence(const SinkClass *cls, const char *a, const char *b)
+{
+#ifdef __GLIBC__
+    char name[200];
+    mallopt(M_PERTURB, 0x55);
+    int ok = encode(cls, a, 0, 30) == 0;
+    mallopt(M_PERTURB, 0xaa);
+    ok = ok && encode(cls, b, 0, 30) == 0;
+    mallopt(M_PERTURB, 0);
+    snprintf(name, sizeof name, "%s: the same bytes whatever the heap held", a);
+    CHECK(name, ok && same_bytes(a, b));
+    unlink(a);
+    unlink(b);
+#else
+    (void)cls, (void)a, (void)b;
+#endif
 }
 
 static void test_frames(void)
@@ -430,30 +454,41 @@ static void test_sink_for_path(void)
 
 int main(void)
 {
+    /* every fixed name below lives in a directory of this run's own, so that test runs side
+     * by side (two checkouts, CI) never write each other's files */
+    char dir[] = "/tmp/mechanim_video_XXXXXX";
+    if (!mkdtemp(dir) || chdir(dir) != 0)
+        return printf("FAIL: cannot make a temporary directory\n"), 1;
     test_sink_for_path();
     test_async_contract();
     /* tolerances: H.264 at CRF 18 keeps flat colours within a few levels; 24 allows VP9's
      * CRF 32 and the GIF palette (exact here: < 256 colours) with margin */
-    test_video_format("/tmp/mechanim_test.mp4", "h264", 1e-3, 12);
-    test_video_format("/tmp/mechanim_test.webm", "vp9", 1e-3, 24);
-    test_video_format("/tmp/mechanim_test.gif", "gif", 0.02, 0);
-    test_determinism("/tmp/mechanim_test.mp4", "/tmp/mechanim_test2.mp4",
-                     "/tmp/mechanim_test3.mp4");
-    test_determinism("/tmp/mechanim_test.webm", "/tmp/mechanim_test2.webm",
-                     "/tmp/mechanim_test3.webm");
-    test_determinism("/tmp/mechanim_test.gif", "/tmp/mechanim_test2.gif",
-                     "/tmp/mechanim_test3.gif");
-    test_title(&sink_mp4, "/tmp/mechanim_title.mp4");
-    test_title(&sink_webm, "/tmp/mechanim_title.webm");
+    test_video_format("mechanim_test.mp4", "h264", 1e-3, 12);
+    test_video_format("mechanim_test.webm", "vp9", 1e-3, 24);
+    test_video_format("mechanim_test.gif", "gif", 0.02, 0);
+    test_determinism("mechanim_test.mp4", "mechanim_test2.mp4",
+                     "mechanim_test3.mp4");
+    test_determinism("mechanim_test.webm", "mechanim_test2.webm",
+                     "mechanim_test3.webm");
+    test_determinism("mechanim_test.gif", "mechanim_test2.gif",
+                     "mechanim_test3.gif");
+    test_heap_independence(&sink_mp4, "mechanim_heap1.mp4", "mechanim_heap2.mp4");
+    test_heap_independence(&sink_webm, "mechanim_heap1.webm", "mechanim_heap2.webm");
+    test_heap_independence(&sink_gif, "mechanim_heap1.gif", "mechanim_heap2.gif");
+    test_title(&sink_mp4, "mechanim_title.mp4");
+    test_title(&sink_webm, "mechanim_title.webm");
     test_frames();
     test_abort_and_errors();
     /* keep the outputs only when asked (MECHANIM_KEEP=1), for looking at them */
     if (!getenv("MECHANIM_KEEP")) {
-        const char *files[] = {"/tmp/mechanim_test.mp4", "/tmp/mechanim_test.webm",
-                               "/tmp/mechanim_test.gif", "/tmp/mechanim_vt_frame0.png",
-                               "/tmp/mechanim_vt_frame29.png"};
+        const char *files[] = {"mechanim_test.mp4", "mechanim_test.webm",
+                               "mechanim_test.gif", "mechanim_vt_frame0.png",
+                               "mechanim_vt_frame29.png"};
         for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
             unlink(files[i]);
+        rmdir(dir);
+    } else {
+        printf("outputs kept in %s\n", dir);
     }
     return check_exit();
 }
