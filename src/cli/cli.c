@@ -1,6 +1,8 @@
 /* cli.c - option helpers shared by the subcommands. */
 #include "cli/cli.h"
 
+#include <errno.h>
+
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,6 +16,18 @@ void cli_error(const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     fputc('\n', stderr);
     va_end(ap);
+}
+
+int cli_stdout_close(void)
+{
+    /* a failed buffered write is retried by fflush, which then names the cause */
+    int failed = ferror(stdout);
+    errno = 0;
+    if (fflush(stdout) != 0 || (failed && (errno = EIO)) || fclose(stdout) != 0) {
+        cli_error("cannot write standard output: %s", strerror(errno ? errno : EIO));
+        return -1;
+    }
+    return 0;
 }
 
 const char *cli_value(int argc, char **argv, int *i)

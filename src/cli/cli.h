@@ -30,6 +30,14 @@ int cli_size(const char *opt, const char *s, int *w, int *h);
 /* Parse a number option. Returns 0 or -1 (message printed). */
 int cli_number(const char *opt, const char *s, double *v);
 
+/* Start the thread that removes every temporary output on SIGINT, SIGTERM or SIGHUP and
+ * exits 128 + the signal. Call first in main, before any other thread starts. 0 or -1. */
+int cli_signals_start(void);
+
+/* Flush standard output and report a write error on it ("cannot write standard output: No
+ * space left on device"). Returns 0, or -1 with the message printed. */
+int cli_stdout_close(void);
+
 /* The subcommands: each gets argv after the subcommand name (argv[0] is the subcommand). */
 int cmd_render(int argc, char **argv);
 int cmd_sim(int argc, char **argv);

@@ -1,5 +1,6 @@
 /* cmd_render.c - `mechanim render`: a scene to a still, a frame sequence or a video. */
 #include "cli/cli.h"
+#include "output/sink.h"
 #include "pipeline/pipeline.h"
 
 #include <stdio.h>
@@ -8,14 +9,19 @@
 #include <unistd.h>
 
 static const char help[] =
-    "usage: mechanim render SCENE [-o FILE] [--set SECTION.KEY=VALUE]... [--size WxH]\n"
-    "                       [--scale S] [--fps N] [--duration SECONDS] [--frames A:B]\n"
+    "usage: mechanim render SCENE [-o FILE] [--format KIND] [--set SECTION.KEY=VALUE]...\n"
+    "                       [--size WxH] [--scale S] [--fps N] [--duration SECONDS] [--frames "
+    "A:B]\n"
     "                       [--at T] [--crf N] [--preset NAME] [--backend auto|osmesa|egl]\n"
     "                       [--quiet] [--stats]\n"
     "\n"
     "The output kind follows -o: NAME.png (one still: the final state, or the state at --at T),\n"
     "DIR/ or NAME_%05d.png (a PNG frame sequence), NAME.mp4 (H.264), NAME.webm (VP9), NAME.gif.\n"
-    "Without -o the output is out/<scene>.<the scene's default kind>.\n"
+    "Without -o the output is out/<scene>.<the scene's default kind>. -o - writes standard\n"
+    "output; a symlink is written through; a FIFO or device is written in place (MP4 then\n"
+    "fragmented, frames as one PNG after another).\n"
+    "  --format KIND  png, frames, mp4, webm or gif, when -o does not tell (default for -o -:\n"
+    "                 the scene's kind)\n"
     "  --set S.K=V    override key K of section [S] (e.g. system.GM=2, family.fan.alpha=30*deg)\n"
     "  --size WxH     picture size in px (default: the scene's [scene] size); the layout scales\n"
     "  --scale S      multiply the size, and so every line width and font size, by S\n"
@@ -63,10 +69,10 @@ static int option(RenderArgs *r, int argc, char **argv, int *i)
         return r->quiet = 1;
     if (!strcmp(o, "--stats"))
         return r->stats = 1;
-    static const char *valued[] = {"-o",   "--size",    "--scale", "--frames",
-                                   "--at", "--backend", "--crf",   "--preset"};
+    static const char *valued[] = {"-o",        "--size", "--scale",  "--frames", "--at",
+                                   "--backend", "--crf",  "--preset", "--format"};
     int k = -1;
-    for (int j = 0; j < 8; j++)
+    for (int j = 0; j < (int)(sizeof valued / sizeof valued[0]); j++)
         if (!strcmp(o, valued[j]))
             k = j;
     if (k < 0)
@@ -97,7 +103,12 @@ static int option(RenderArgs *r, int argc, char **argv, int *i)
             return cli_error("--crf must be a whole number in [1, 63]"), -1;
         r->job.crf = (int)x;
         return 1;
-    default: r->job.preset = v; return 1;
+    case 7: r->job.preset = v; return 1;
+    default:
+        if (!sink_by_name(v))
+            return cli_error("--format: expected one of " SINK_NAMES ", not '%s'", v), -1;
+        r->job.format = v;
+        return 1;
     }
 }
 

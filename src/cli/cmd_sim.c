@@ -1,6 +1,6 @@
 /* cmd_sim.c - `mechanim sim`: the simulated trajectories of a scene as CSV, and its events. */
 #include "cli/cli.h"
-#include "output/atomic.h"
+#include "output/outfile.h"
 #include "pipeline/runs.h"
 #include "scene/scene.h"
 
@@ -16,7 +16,9 @@ static const char help[] =
     "Writes a header row and one row per sample: the run (when the scene has several), t, every\n"
     "state variable and every derived quantity (energy, ...). Samples are taken at exact times:\n"
     "every DT seconds with --dt, else the scene's [time] samples. Without -o the CSV goes to\n"
-    "standard output. --events writes one row per located event: run, event, t, state.\n";
+    "standard output (as with -o -). --events writes one row per located event: run, event, t,\n"
+    "state. A symlink is written through, a FIFO or device in place; any other file through a\n"
+    "temporary file renamed over it at the end.\n";
 
 /* Header and rows of one table; `events` selects the event table. */
 static void write_header(FILE *fp, const Scene *s, int events)
@@ -71,19 +73,17 @@ static void write_events(FILE *fp, const Scene *s, const SceneRuns *runs)
         }
 }
 
-/* Write one table to `path` (NULL: stdout) through a temporary file. */
+/* Write one table to `path` ("-" or NULL: standard output) through output/outfile.h. */
 static int emit(const char *path, const Scene *s, const SceneRuns *runs, int events)
 {
     char err[1024];
-    if (!path) {
-        (events ? write_events : write_samples)(stdout, s, runs);
-        return fflush(stdout) ? -1 : 0;
-    }
-    AtomicFile af;
-    if (atomic_open(&af, path, err, sizeof err) < 0)
+    OutFile af;
+    if (!path)
+        path = "-";
+    if (outfile_open(&af, path, err, sizeof err) < 0)
         return cli_error("%s", err), -1;
     (events ? write_events : write_samples)(af.fp, s, runs);
-    if (atomic_commit(&af, err, sizeof err) < 0)
+    if (outfile_commit(&af, err, sizeof err) < 0)
         return cli_error("%s", err), -1;
     return 0;
 }
@@ -121,6 +121,10 @@ int cmd_sim(int argc, char **argv)
     }
     if (!scene)
         return cli_error("sim: no scene given (see --help)"), EXIT_ERROR;
+    if (events && !strcmp(events, "-") && (!out || !strcmp(out, "-")))
+        return cli_error("sim: --events - needs -o FILE: both tables cannot go to standard "
+                         "output"),
+               EXIT_ERROR;
     char err[1024];
     Scene *s = NULL;
     if (scene_load(&s, scene, sa.sets, sa.n_sets, err, sizeof err) < 0)

@@ -30,7 +30,7 @@ int main(int argc, char **argv)
                 {"hash", cmd_hash},     {"list", cmd_list}, {"eom", cmd_eom}};
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
         fputs(usage, argc < 2 ? stderr : stdout);
-        return argc < 2 ? EXIT_ERROR : EXIT_OK;
+        return argc < 2 || cli_stdout_close() < 0 ? EXIT_ERROR : EXIT_OK;
     }
     if (!strcmp(argv[1], "--version")) {
 #ifdef HAVE_OSMESA
@@ -38,11 +38,18 @@ int main(int argc, char **argv)
 #else
         printf("mechanim %s (GL backends: egl)\n", MECHANIM_VERSION);
 #endif
-        return EXIT_OK;
+        return cli_stdout_close() < 0 ? EXIT_ERROR : EXIT_OK;
     }
-    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
-        if (!strcmp(argv[1], cmds[i].name))
-            return cmds[i].run(argc - 1, argv + 1);
+    if (cli_signals_start() < 0)
+        cli_error("warning: cannot watch for signals: temporary files may stay after Ctrl-C");
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+        if (strcmp(argv[1], cmds[i].name))
+            continue;
+        int rc = cmds[i].run(argc - 1, argv + 1);
+        /* a command that failed has said why; one that succeeded may still not have been
+         * able to write its output */
+        return rc == EXIT_OK && cli_stdout_close() < 0 ? EXIT_ERROR : rc;
+    }
     cli_error("unknown command '%s' (see 'mechanim --help')", argv[1]);
     return EXIT_ERROR;
 }

@@ -2,6 +2,7 @@
  * the baseline text format (load/save), the exact-then-fuzzy comparison and the diff image.
  * Integer arithmetic throughout the signature, so every host computes the same bytes. */
 #include "output/golden.h"
+#include "output/outfile.h"
 
 #include <errno.h>
 #include <stdint.h>
@@ -565,29 +566,12 @@ int golden_save(const char *path, const GoldenBaseline *b, char *err, size_t err
         snprintf(err, errsz, "%s: baseline has no scene name (without spaces) or signature", path);
         return -EINVAL;
     }
-    size_t n = strlen(path) + 5;
-    char *tmp = malloc(n);
-    if (!tmp) {
-        snprintf(err, errsz, "%s: out of memory", path);
-        return -ENOMEM;
-    }
-    snprintf(tmp, n, "%s.tmp", path);
-    FILE *f = fopen(tmp, "w");
-    int rc = f ? 0 : -errno;
-    if (f) {
-        write_baseline(f, b);
-        rc = ferror(f) ? -EIO : 0;
-        if (fclose(f) != 0 && rc == 0)
-            rc = -errno;
-        if (rc == 0 && rename(tmp, path) != 0)
-            rc = -errno;
-        if (rc < 0)
-            remove(tmp);
-    }
+    OutFile f;
+    int rc = outfile_open(&f, path, err, errsz);
     if (rc < 0)
-        snprintf(err, errsz, "%s: cannot write: %s", path, strerror(-rc));
-    free(tmp);
-    return rc;
+        return rc;
+    write_baseline(f.fp, b);
+    return outfile_commit(&f, err, errsz);
 }
 
 /* ---- load ------------------------------------------------------------------------------- */

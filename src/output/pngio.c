@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "output/atomic.h"
+#include "output/outfile.h"
 
 /* Largest accepted side in pixels: keeps width * height * 4 far from overflow. */
 #define PNGIO_MAX_SIDE 32768
@@ -209,7 +209,7 @@ int pngio_write_file(const char *path, const Image *img, const PngWriteOptions *
             snprintf(err, errsz, "cannot encode PNG '%s': %s", path, msg);
         return rc;
     }
-    rc = atomic_write_mem(path, buf, len, err, errsz);
+    rc = outfile_write_mem(path, buf, len, err, errsz);
     free(buf);
     return rc;
 }

@@ -33,18 +33,31 @@ static int ends_with(const char *path, const char *ext)
     return 1;
 }
 
+static const SinkClass *const every_sink[] = {&sink_png, &sink_frames, &sink_mp4, &sink_webm,
+                                              &sink_gif};
+
 const SinkClass *sink_for_path(const char *path)
 {
-    static const SinkClass *const by_ext[] = {&sink_png, &sink_mp4, &sink_webm, &sink_gif};
     struct stat st;
-    if (!path || !path[0])
+    if (!path || !path[0] || !strcmp(path, "-"))
         return NULL;
-    if (has_frame_pattern(path) || path[strlen(path) - 1] == '/' ||
-        (stat(path, &st) == 0 && S_ISDIR(st.st_mode)))
+    if (has_frame_pattern(path) || path[strlen(path) - 1] == '/')
         return &sink_frames;
-    for (size_t i = 0; i < sizeof by_ext / sizeof by_ext[0]; i++)
-        if (ends_with(path, by_ext[i]->ext))
-            return by_ext[i];
+    /* a file extension decides before an existing directory does: "-o d.png" where d.png is a
+     * directory is an error of the png sink, not a frame sequence inside it */
+    for (size_t i = 0; i < sizeof every_sink / sizeof every_sink[0]; i++)
+        if (every_sink[i] != &sink_frames && ends_with(path, every_sink[i]->ext))
+            return every_sink[i];
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        return &sink_frames;
+    return NULL;
+}
+
+const SinkClass *sink_by_name(const char *name)
+{
+    for (size_t i = 0; name && i < sizeof every_sink / sizeof every_sink[0]; i++)
+        if (!strcmp(name, every_sink[i]->name))
+            return every_sink[i];
     return NULL;
 }
 

@@ -1,7 +1,8 @@
 /* sink.h - output sinks: where rendered frames go. One table type (SinkClass) with one
  * instance per format: a PNG still, a numbered PNG frame sequence, and H.264 MP4, VP9 WebM
- * and GIF video through FFmpeg's libraries. Every sink writes to temp names and renames on
- * finish, so a final path never holds a half-written file. */
+ * and GIF video through FFmpeg's libraries. Every sink writes through output/outfile.h: to
+ * temp names renamed on finish, so a final path never holds a half-written file, or directly
+ * to a pipe, a device or standard output ("-"). */
 #ifndef MECHANIM_SINK_H
 #define MECHANIM_SINK_H
 
@@ -49,7 +50,7 @@ typedef struct SinkClass {
     /* Flush encoders, close, rename the temp file(s) into place. Frees state, even on error
      * (then, as with abort, no temp or partial file is left). */
     int (*finish)(void *state, char *err, size_t errsz);
-    /* Remove every temp/partial file this sink made (for frames: the frames it wrote) and
+    /* Remove every temp/partial file this sink made (for frames: its hidden directory) and
      * free state. */
     void (*abort)(void *state);
 } SinkClass;
@@ -57,7 +58,10 @@ typedef struct SinkClass {
 /* png: a single still; exactly one frame must be written (a second write fails). */
 extern const SinkClass sink_png;
 /* frames: a directory (created if missing; files frame_00000.png, ...) or a pattern such as
- * "dir/name_%05d.png" (one %d conversion, with optional 0 flag and width, and "%%"). */
+ * "dir/name_%05d.png" (one %d conversion, with optional 0 flag and width, and "%%"). The
+ * frames are written into a hidden directory inside the target directory and moved into place
+ * on finish, so the target shows all frames or none. To "-", a FIFO or a device the frames go
+ * as one stream of PNG files, one after another (what ffmpeg's image2pipe reads). */
 extern const SinkClass sink_frames;
 /* The video sinks (mp4, webm, gif) lower FFmpeg's log level to AV_LOG_QUIET when it is still
  * at its default (AV_LOG_INFO), so the libraries print nothing; a program that set another
@@ -69,10 +73,17 @@ extern const SinkClass sink_webm;
 /* gif: 256-colour palette chosen from the first frame, loops forever. */
 extern const SinkClass sink_gif;
 
-/* Pick the sink for an output path: a printf frame pattern ("%05d", "%d"), a path ending
- * in '/' or naming an existing directory -> frames; else by extension (case-insensitive)
- * ".png", ".mp4", ".webm", ".gif". NULL for anything else. */
+/* Pick the sink for an output path: a printf frame pattern ("%05d", "%d") or a path ending
+ * in '/' -> frames; else by extension (case-insensitive) ".png", ".mp4", ".webm", ".gif"; else
+ * an existing directory -> frames. NULL for anything else and for "-" (standard output has no
+ * name to tell the kind by: see sink_by_name). */
 const SinkClass *sink_for_path(const char *path);
+
+/* The sink named `name` ("png", "frames", "mp4", "webm", "gif"), or NULL. */
+const SinkClass *sink_by_name(const char *name);
+
+/* The sink names joined by ", " (for messages and help texts). */
+#define SINK_NAMES "png, frames, mp4, webm, gif"
 
 /* For sink implementations: deep-copy n text entries into one malloc'd block (array and
  * strings; *out = NULL when n is 0). Caller frees with free(). Returns 0 or -ENOMEM. */

@@ -1,6 +1,8 @@
 /* sink_frames.c - a numbered PNG sequence: "dir/" -> dir/frame_00000.png, ..., or a pattern
- * "dir/name_%05d.png". Each frame is written to a temp name and renamed, so no file is ever
- * half-written; abort deletes the frames this run wrote. Numbering starts at 0. */
+ * "dir/name_%05d.png". The frames are written into a hidden directory "dir/.mechanim-XXXXXX"
+ * (so on the same file system) and renamed into dir on finish, under the pending lock, so a
+ * signal or a failure leaves all frames or none. To a stream ("-", a FIFO, a device) the
+ * frames go one PNG file after another. Numbering starts at SinkOptions.first_frame. */
 #include <ctype.h>
 #include <errno.h>
 #include <stdio.h>
@@ -9,12 +11,18 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "output/outfile.h"
+#include "output/pending.h"
 #include "output/sink.h"
 
 typedef struct FramesSink {
-    char *pattern;   /* validated printf pattern with exactly one %d-style conversion */
-    char *dir;       /* the directory the frames go to */
-    int created_dir; /* 1 when open created dir (abort then removes it if empty) */
+    char *pattern;         /* validated printf pattern with exactly one %d-style conversion */
+    char *dir;             /* the directory the frames go to */
+    char *hidden;          /* the hidden directory inside dir the frames are written to first */
+    char *hidden_pattern;  /* hidden + "/" + the pattern's file name */
+    int dir_id, hidden_id; /* their entries in output/pending.h (dir_id when open made dir) */
+    int created_dir;       /* 1 when open created dir (abort then removes it if empty) */
+    OutFile *stream;       /* a stream target: every frame is appended to it; else NULL */
     int width, height;
     PngText *text; /* owned copy */
     int n_text;
@@ -26,8 +34,15 @@ static void frames_free(FramesSink *s)
 {
     if (!s)
         return;
+    if (s->stream)
+        outfile_discard(s->stream);
+    pending_forget(s->hidden_id);
+    pending_forget(s->dir_id);
+    free(s->stream);
     free(s->pattern);
     free(s->dir);
+    free(s->hidden);
+    free(s->hidden_pattern);
     free(s->text);
     free(s);
 }
@@ -100,6 +115,69 @@ static int frames_parse_path(FramesSink *s, const char *path)
     return s->pattern && s->dir ? 0 : -ENOMEM;
 }
 
+/* Make the target directory (registered when made here) and the hidden one inside it. */
+static int frames_make_dirs(FramesSink *s, char *err, size_t errsz)
+{
+    int rc = make_dirs(s->dir, &s->created_dir);
+    if (rc < 0) {
+        snprintf(err, errsz, "cannot create directory '%s': %s", s->dir, strerror(-rc));
+        return rc;
+    }
+    if (s->created_dir)
+        s->dir_id = pending_add(s->dir, PENDING_DIR);
+    const char *name = strrchr(s->pattern, '/');
+    name = name ? name + 1 : s->pattern;
+    size_t n = strlen(s->dir) + 24, m = n + strlen(name) + 2;
+    s->hidden = malloc(n);
+    s->hidden_pattern = malloc(m);
+    if (!s->hidden || !s->hidden_pattern) {
+        snprintf(err, errsz, "out of memory opening '%s'", s->pattern);
+        return -ENOMEM;
+    }
+    snprintf(s->hidden, n, "%s/.mechanim-XXXXXX", s->dir);
+    if (!mkdtemp(s->hidden)) {
+        rc = -errno;
+        snprintf(err, errsz, "cannot write frames into '%s': %s", s->dir, strerror(-rc));
+        s->hidden[0] = '\0';
+        return rc;
+    }
+    s->hidden_id = pending_add(s->hidden, PENDING_DIR);
+    snprintf(s->hidden_pattern, m, "%s/%s", s->hidden, name);
+    return 0;
+}
+
+/* The stream target of a frames path, or 0 when it is a directory or pattern. */
+static int frames_open_stream(FramesSink *s, const char *path, char *err, size_t errsz)
+{
+    if (!(s->stream = malloc(sizeof *s->stream)) || !(s->pattern = strdup(path))) {
+        snprintf(err, errsz, "out of memory opening '%s'", path);
+        return -ENOMEM;
+    }
+    int rc = outfile_open(s->stream, path, err, errsz);
+    if (rc < 0) {
+        free(s->stream);
+        s->stream = NULL;
+    }
+    return rc;
+}
+
+/* Open the sink's files: a stream, or the directories of a sequence. */
+static int frames_open_files(FramesSink *s, const char *path, char *err, size_t errsz)
+{
+    if (outfile_mode_of(path) != OUTFILE_REPLACE)
+        return frames_open_stream(s, path, err, errsz);
+    int rc = frames_parse_path(s, path);
+    if (rc == -EINVAL)
+        snprintf(err, errsz,
+                 "bad frame pattern '%s': use one %%d conversion such as %%05d in the file name",
+                 path);
+    else if (rc < 0)
+        snprintf(err, errsz, "out of memory opening '%s'", path);
+    return rc < 0 ? rc : frames_make_dirs(s, err, errsz);
+}
+
+static void frames_abort(void *state);
+
 static int frames_open(void **state, const char *path, const SinkOptions *opt, char *err,
                        size_t errsz)
 {
@@ -109,21 +187,14 @@ static int frames_open(void **state, const char *path, const SinkOptions *opt, c
         return -EINVAL;
     }
     FramesSink *s = calloc(1, sizeof *s);
-    int rc = s ? frames_parse_path(s, path) : -ENOMEM;
-    if (rc == 0)
-        rc = sink_text_copy(&s->text, opt->text, opt->n_text);
-    if (rc == 0 && (rc = make_dirs(s->dir, &s->created_dir)) < 0) {
-        snprintf(err, errsz, "cannot create directory '%s': %s", s->dir, strerror(-rc));
-    } else if (rc == -EINVAL) {
-        snprintf(err, errsz,
-                 "bad frame pattern '%s': use one %%d conversion such as %%05d "
-                 "in the file name",
-                 path);
-    } else if (rc < 0) {
+    if (!s || sink_text_copy(&s->text, opt->text, opt->n_text) < 0) {
+        free(s);
         snprintf(err, errsz, "out of memory opening '%s'", path);
+        return -ENOMEM;
     }
+    int rc = frames_open_files(s, path, err, errsz);
     if (rc < 0) {
-        frames_free(s);
+        frames_abort(s);
         return rc;
     }
     s->n_text = opt->text ? opt->n_text : 0;
@@ -134,10 +205,23 @@ static int frames_open(void **state, const char *path, const SinkOptions *opt, c
     return 0;
 }
 
-/* The file name of frame k (pattern validated in open). */
-static void frame_name(const FramesSink *s, int k, char *out, size_t outsz)
+/* Append one encoded frame to the stream. */
+static int frames_write_stream(FramesSink *s, const Image *frame, const PngWriteOptions *po,
+                               char *err, size_t errsz)
 {
-    snprintf(out, outsz, s->pattern, k);
+    unsigned char *png;
+    size_t len;
+    int rc = pngio_write_mem(frame, po, &png, &len);
+    if (rc < 0) {
+        snprintf(err, errsz, "cannot encode PNG for '%s': %s", s->stream->path, strerror(-rc));
+        return rc;
+    }
+    if (fwrite(png, 1, len, s->stream->fp) != len) {
+        rc = -(errno ? errno : EIO);
+        snprintf(err, errsz, "cannot write '%s': %s", s->stream->path, strerror(-rc));
+    }
+    free(png);
+    return rc;
 }
 
 static int frames_write(void *state, const Image *frame, char *err, size_t errsz)
@@ -149,11 +233,44 @@ static int frames_write(void *state, const Image *frame, char *err, size_t errsz
                  frame->height, s->pattern, s->width, s->height);
         return -EINVAL;
     }
-    frame_name(s, s->first + s->count, name, sizeof name);
     PngWriteOptions po = {.text = s->text, .n_text = s->n_text};
-    int rc = pngio_write_file(name, frame, &po, err, errsz);
+    int rc;
+    if (s->stream) {
+        rc = frames_write_stream(s, frame, &po, err, errsz);
+    } else {
+        snprintf(name, sizeof name, s->hidden_pattern, s->first + s->count);
+        rc = pngio_write_file(name, frame, &po, err, errsz);
+    }
     if (rc == 0)
         s->count++;
+    return rc;
+}
+
+/* Rename every frame from the hidden directory into place and remove it; if one cannot be
+ * moved, move the ones already moved back, so that the directory shows all frames or none.
+ * With the pending lock held, so a signal's clean-up sees the hidden directory whole. */
+static int frames_move_into_place(FramesSink *s, char *err, size_t errsz)
+{
+    char from[4200], to[4200];
+    int rc = 0, k;
+    pending_lock();
+    for (k = s->first; k < s->first + s->count; k++) {
+        snprintf(from, sizeof from, s->hidden_pattern, k);
+        snprintf(to, sizeof to, s->pattern, k);
+        if (rename(from, to) != 0) {
+            rc = -errno;
+            snprintf(err, errsz, "cannot write '%s': %s", to, strerror(-rc));
+            break;
+        }
+    }
+    while (rc < 0 && --k >= s->first) {
+        snprintf(from, sizeof from, s->hidden_pattern, k);
+        snprintf(to, sizeof to, s->pattern, k);
+        rename(to, from);
+    }
+    if (rc == 0)
+        rmdir(s->hidden);
+    pending_unlock();
     return rc;
 }
 
@@ -164,19 +281,33 @@ static int frames_finish(void *state, char *err, size_t errsz)
     if (s->count == 0) {
         snprintf(err, errsz, "no frame was written to '%s'", s->pattern);
         rc = -EINVAL;
+    } else if (s->stream) {
+        rc = outfile_commit(s->stream, err, errsz);
+        free(s->stream);
+        s->stream = NULL;
+    } else {
+        rc = frames_move_into_place(s, err, errsz);
+    }
+    if (rc < 0) {
+        frames_abort(s);
+        return rc;
     }
     frames_free(s);
-    return rc;
+    return 0;
 }
 
 static void frames_abort(void *state)
 {
     FramesSink *s = state;
     char name[4200];
-    for (int k = 0; k < s->count; k++) {
-        frame_name(s, s->first + k, name, sizeof name);
+    /* the hidden directory holds only this sink's frames (and their temp files, which
+     * pngio removes itself) */
+    for (int k = 0; s->hidden && s->hidden[0] && k < s->count; k++) {
+        snprintf(name, sizeof name, s->hidden_pattern, s->first + k);
         unlink(name);
     }
+    if (s->hidden && s->hidden[0])
+        rmdir(s->hidden);
     /* fails, harmlessly, when other files are in it */
     if (s->created_dir)
         rmdir(s->dir);

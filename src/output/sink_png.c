@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "output/atomic.h"
+#include "output/outfile.h"
 #include "output/sink.h"
 
 typedef struct PngSink {
@@ -74,7 +74,7 @@ static int png_sink_finish(void *state, char *err, size_t errsz)
     if (!s->png)
         snprintf(err, errsz, "no frame was written for '%s'", s->path);
     else
-        rc = atomic_write_mem(s->path, s->png, s->len, err, errsz);
+        rc = outfile_write_mem(s->path, s->png, s->len, err, errsz);
     png_sink_free(s);
     return rc;
 }

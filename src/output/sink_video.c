@@ -1,6 +1,7 @@
 /* sink_video.c - the video sinks through FFmpeg's libraries: H.264 in MP4 (libx264), VP9 in
  * WebM (libvpx-vp9), both yuv420p BT.709 limited range via libswscale, and GIF (pal8, one
- * palette chosen from frame 0). Output goes to "<path>.tmp-XXXXXX" and is renamed on finish. */
+ * palette chosen from frame 0). Output goes through output/outfile.h: a temp file renamed on
+ * finish, or written directly to a pipe or device (MP4 fragmented there, as it cannot seek). */
 #include <errno.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -16,7 +17,7 @@
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 
-#include "output/atomic.h"
+#include "output/outfile.h"
 #include "output/sink.h"
 
 /* What differs between the three video formats. */
@@ -48,7 +49,7 @@ typedef struct GifPalette {
 
 typedef struct VideoSink {
     const VideoKind *kind;
-    AtomicFile file; /* the reserved temp file the muxer writes */
+    OutFile file; /* the reserved temp file the muxer writes */
     int width, height, fps;
     AVFormatContext *fmt;
     AVCodecContext *enc;
@@ -83,7 +84,7 @@ static void video_free(VideoSink *s)
     av_packet_free(&s->pkt);
     sws_freeContext(s->sws);
     free(s->pal);
-    atomic_discard(&s->file);
+    outfile_discard(&s->file);
     free(s);
 }
 
@@ -326,13 +327,13 @@ static void x264_asm_flags(char *buf, size_t n)
     static const struct {
         int av;
         const char *x264;
-    } map[] = {{AV_CPU_FLAG_MMXEXT, "MMX2"}, {AV_CPU_FLAG_SSE, "SSE"},
-               {AV_CPU_FLAG_SSE2, "SSE2"},   {AV_CPU_FLAG_SSE3, "SSE3"},
-               {AV_CPU_FLAG_SSSE3, "SSSE3"}, {AV_CPU_FLAG_SSE4, "SSE4.1"},
+    } map[] = {{AV_CPU_FLAG_MMXEXT, "MMX2"},  {AV_CPU_FLAG_SSE, "SSE"},
+               {AV_CPU_FLAG_SSE2, "SSE2"},    {AV_CPU_FLAG_SSE3, "SSE3"},
+               {AV_CPU_FLAG_SSSE3, "SSSE3"},  {AV_CPU_FLAG_SSE4, "SSE4.1"},
                {AV_CPU_FLAG_SSE42, "SSE4.2"}, {AV_CPU_FLAG_AVX, "AVX"},
-               {AV_CPU_FLAG_XOP, "XOP"},     {AV_CPU_FLAG_FMA4, "FMA4"},
-               {AV_CPU_FLAG_FMA3, "FMA3"},   {AV_CPU_FLAG_BMI1, "BMI1,LZCNT"},
-               {AV_CPU_FLAG_BMI2, "BMI2"},   {AV_CPU_FLAG_AVX2, "AVX2"}};
+               {AV_CPU_FLAG_XOP, "XOP"},      {AV_CPU_FLAG_FMA4, "FMA4"},
+               {AV_CPU_FLAG_FMA3, "FMA3"},    {AV_CPU_FLAG_BMI1, "BMI1,LZCNT"},
+               {AV_CPU_FLAG_BMI2, "BMI2"},    {AV_CPU_FLAG_AVX2, "AVX2"}};
     int have = av_get_cpu_flags();
     if (!(have & AV_CPU_FLAG_AVX512))
         return;
@@ -420,8 +421,9 @@ static void video_set_metadata(AVFormatContext *fmt, const SinkOptions *opt)
 static int video_open_muxer(VideoSink *s, const AVCodec *codec, const SinkOptions *opt,
                             const char *path, char *err, size_t errsz)
 {
-    const char *tmp = s->file.tmp_path;
-    int rc = avformat_alloc_output_context2(&s->fmt, NULL, s->kind->format, tmp);
+    char url[OUTFILE_PATH_MAX + 16];
+    outfile_url(&s->file, url, sizeof url);
+    int rc = avformat_alloc_output_context2(&s->fmt, NULL, s->kind->format, url);
     if (rc < 0)
         return av_fail(err, errsz, "cannot create muxer for", path, rc);
     /* no random UIDs, dates or version strings: same frames, same bytes */
@@ -435,11 +437,15 @@ static int video_open_muxer(VideoSink *s, const AVCodec *codec, const SinkOption
         return av_fail(err, errsz, "cannot set stream parameters for", path, rc);
     s->st->time_base = s->enc->time_base;
     s->st->avg_frame_rate = s->enc->framerate;
-    if ((rc = avio_open(&s->fmt->pb, tmp, AVIO_FLAG_WRITE)) < 0)
+    if ((rc = avio_open(&s->fmt->pb, url, AVIO_FLAG_WRITE)) < 0)
         return av_fail(err, errsz, "cannot write", path, rc);
     AVDictionary *d = NULL;
-    if (s->kind == &kind_mp4)
+    /* +faststart seeks back to move the index to the front; a pipe or device cannot seek,
+     * so there the MP4 is fragmented (an index per fragment) and streams */
+    if (s->kind == &kind_mp4 && s->file.mode == OUTFILE_REPLACE)
         av_dict_set(&d, "movflags", "+faststart", 0);
+    else if (s->kind == &kind_mp4)
+        av_dict_set(&d, "movflags", "+frag_keyframe+empty_moov+default_base_moof", 0);
     if (s->kind == &kind_gif)
         av_dict_set(&d, "loop", "0", 0); /* forever */
     rc = avformat_write_header(s->fmt, &d);
@@ -508,7 +514,7 @@ static int video_open(const VideoKind *k, void **state, const char *path, const 
     s->width = opt->width;
     s->height = opt->height;
     s->fps = opt->fps ? opt->fps : 30;
-    rc = atomic_reserve(&s->file, path, err, errsz);
+    rc = outfile_reserve(&s->file, path, err, errsz);
     if (rc == 0)
         rc = video_open_muxer(s, codec, opt, path, err, errsz);
     if (rc == 0)
@@ -526,7 +532,7 @@ static int video_open(const VideoKind *k, void **state, const char *path, const 
 /* Send one frame (NULL = flush) and mux every packet the encoder has ready. */
 static int video_encode(VideoSink *s, AVFrame *frame, char *err, size_t errsz)
 {
-    const char *path = s->file.final_path;
+    const char *path = s->file.path;
     int rc = avcodec_send_frame(s->enc, frame);
     if (rc < 0)
         return av_fail(err, errsz, "cannot encode a frame of", path, rc);
@@ -568,7 +574,7 @@ static int video_fill_frame(VideoSink *s, const Image *img)
 static int video_write(void *state, const Image *img, char *err, size_t errsz)
 {
     VideoSink *s = state;
-    const char *path = s->file.final_path;
+    const char *path = s->file.path;
     if (s->failed) {
         snprintf(err, errsz, "'%s' failed earlier: no more frames accepted", path);
         return -EIO;
@@ -601,7 +607,7 @@ static void gif_set_final_delay(VideoSink *s)
 static int video_finish(void *state, char *err, size_t errsz)
 {
     VideoSink *s = state;
-    const char *path = s->file.final_path;
+    const char *path = s->file.path;
     int rc = 0;
     if (s->failed || s->next_pts == 0) {
         if (!s->failed)
@@ -619,7 +625,7 @@ static int video_finish(void *state, char *err, size_t errsz)
     if (rc == 0 && (rc = avio_closep(&s->fmt->pb)) < 0)
         av_fail(err, errsz, "cannot write", path, rc);
     if (rc == 0)
-        rc = atomic_commit(&s->file, err, errsz);
+        rc = outfile_commit(&s->file, err, errsz);
     video_free(s);
     return rc;
 }

@@ -179,14 +179,23 @@ typedef struct Output {
     AsyncSink *async;
 } Output;
 
-static int output_open(Output *o, const char *path, const SinkOptions *so, char *err, size_t errsz)
+/* The sink of a job: its format, else told by the path ("-": the scene's kind). */
+static const SinkClass *output_kind(const Scene *s, const RenderJob *job, const char *path)
+{
+    if (job->format)
+        return sink_by_name(job->format);
+    return strcmp(path, "-") ? sink_for_path(path) : sink_by_name(s->output);
+}
+
+static int output_open(Output *o, const SinkClass *cls, const char *path, const SinkOptions *so,
+                       char *err, size_t errsz)
 {
     memset(o, 0, sizeof *o);
-    o->cls = sink_for_path(path);
+    o->cls = cls;
     if (!o->cls) {
         snprintf(err, errsz,
                  "cannot tell the output kind of '%s' (use .png, .mp4, .webm, .gif, "
-                 "a directory/ or a name_%%05d.png pattern)",
+                 "a directory/ or a name_%%05d.png pattern, or --format NAME)",
                  path);
         return -EINVAL;
     }
@@ -267,7 +276,7 @@ int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderSta
         snprintf(st->path, sizeof st->path, "%s", job->output);
     else
         pipeline_default_output(s, st->path, sizeof st->path);
-    const SinkClass *cls = sink_for_path(st->path);
+    const SinkClass *cls = output_kind(s, job, st->path);
     FramePlan fp = {0};
     SceneRuns runs = {0};
     Figure *fig = NULL;
@@ -291,7 +300,7 @@ int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderSta
     int rc = plan_frames(s, job, cls == &sink_png, &fp, err, errsz);
     so.first_frame = fp.first;
     if (!rc)
-        rc = output_open(&o, st->path, &so, err, errsz);
+        rc = output_open(&o, cls, st->path, &so, err, errsz);
     double t_sim = now();
     if (!rc)
         rc = runs_simulate(s, fp.times, fp.n, &runs, err, errsz);

@@ -26,7 +26,10 @@ int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t,
 
 /* What to render and where. Zero means default for every field. */
 typedef struct RenderJob {
-    const char *output; /* file, directory/ or pattern; NULL = out/<scene>.<scene's kind> */
+    const char *output; /* file, directory/ or pattern, "-" for standard output;
+                           NULL = out/<scene>.<scene's kind> */
+    const char *format; /* sink name (sink_by_name); NULL = told by the output's name, and for
+                           "-" the scene's kind */
     int width, height;  /* px; 0 = the scene's size */
     double scale;       /* multiplies the size (and so every length); 0 = 1 */
     int has_at;         /* still at time `at` instead of the end */

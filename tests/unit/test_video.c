@@ -267,7 +267,9 @@ static void test_frames(void)
     for (int k = 0; rc == 0 && k < 5; k++)
         rc = sink_frames.write(st, &want, err, sizeof err);
     snprintf(file, sizeof file, "%s/pat", dir);
-    CHECK("frames pattern: 5 frames written", rc == 0 && count_prefix(file, "shot_") == 5);
+    /* they wait in the hidden directory until finish: all frames or none */
+    CHECK("frames pattern: 5 frames written, none visible before finish",
+          rc == 0 && count_prefix(file, "shot_") == 0 && count_prefix(file, ".mechanim-") == 1);
     sink_frames.abort(st);
     CHECK("frames pattern: abort leaves nothing", count_prefix(file, "") < 0);
     snprintf(sub, sizeof sub, "%s/bad_%%s.png", dir);
@@ -466,12 +468,9 @@ int main(void)
     test_video_format("mechanim_test.mp4", "h264", 1e-3, 12);
     test_video_format("mechanim_test.webm", "vp9", 1e-3, 24);
     test_video_format("mechanim_test.gif", "gif", 0.02, 0);
-    test_determinism("mechanim_test.mp4", "mechanim_test2.mp4",
-                     "mechanim_test3.mp4");
-    test_determinism("mechanim_test.webm", "mechanim_test2.webm",
-                     "mechanim_test3.webm");
-    test_determinism("mechanim_test.gif", "mechanim_test2.gif",
-                     "mechanim_test3.gif");
+    test_determinism("mechanim_test.mp4", "mechanim_test2.mp4", "mechanim_test3.mp4");
+    test_determinism("mechanim_test.webm", "mechanim_test2.webm", "mechanim_test3.webm");
+    test_determinism("mechanim_test.gif", "mechanim_test2.gif", "mechanim_test3.gif");
     test_heap_independence(&sink_mp4, "mechanim_heap1.mp4", "mechanim_heap2.mp4");
     test_heap_independence(&sink_webm, "mechanim_heap1.webm", "mechanim_heap2.webm");
     test_heap_independence(&sink_gif, "mechanim_heap1.gif", "mechanim_heap2.gif");
@@ -481,9 +480,8 @@ int main(void)
     test_abort_and_errors();
     /* keep the outputs only when asked (MECHANIM_KEEP=1), for looking at them */
     if (!getenv("MECHANIM_KEEP")) {
-        const char *files[] = {"mechanim_test.mp4", "mechanim_test.webm",
-                               "mechanim_test.gif", "mechanim_vt_frame0.png",
-                               "mechanim_vt_frame29.png"};
+        const char *files[] = {"mechanim_test.mp4", "mechanim_test.webm", "mechanim_test.gif",
+                               "mechanim_vt_frame0.png", "mechanim_vt_frame29.png"};
         for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
             unlink(files[i]);
         rmdir(dir);
