@@ -1,6 +1,10 @@
 /* cli.c - option helpers shared by the subcommands. */
 #include "cli/cli.h"
 
+#include <ctype.h>
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,21 +32,66 @@ const char *cli_value(int argc, char **argv, int *i)
 int cli_number(const char *opt, const char *s, double *v)
 {
     char *end;
+    errno = 0;
     *v = strtod(s, &end);
-    if (end == s || *end) {
+    /* strtod also reads hex, "inf" and "nan": only finite decimal numbers are options' values */
+    if (end == s || *end || isspace((unsigned char)*s) || strpbrk(s, "xXnN") || !isfinite(*v)) {
         cli_error("%s: '%s' is not a number", opt, s);
         return -1;
     }
     return 0;
 }
 
+/* Parse s[0..n) as a decimal integer into *v; 0, -1 (not one) or -2 (outside long). */
+static int parse_long(const char *s, size_t n, long *v)
+{
+    char buf[32], *end;
+    size_t k = 0;
+    if (n == 0 || n >= sizeof buf)
+        return n >= sizeof buf && strspn(s, "+-0123456789") >= n ? -2 : -1;
+    memcpy(buf, s, n);
+    buf[n] = 0;
+    k = buf[0] == '-' || buf[0] == '+';
+    if (!buf[k] || strspn(buf + k, "0123456789") != n - k)
+        return -1;
+    errno = 0;
+    *v = strtol(buf, &end, 10);
+    return errno == ERANGE ? -2 : 0;
+}
+
+int cli_int_part(const char *opt, const char *text, const char *s, long min, long max, int *v)
+{
+    long x = 0;
+    int rc = parse_long(s, strlen(s), &x);
+    const char *sep = text != s ? " " : "", *whole = text != s ? text : "";
+    if (rc == -1) {
+        cli_error("%s%s%s: '%s' is not a whole number", opt, sep, whole, s);
+        return -1;
+    }
+    if (rc == -2 || x < min || x > max) {
+        cli_error("%s%s%s: %s is out of range [%ld, %ld]", opt, sep, whole, s, min, max);
+        return -1;
+    }
+    *v = (int)x;
+    return 0;
+}
+
+int cli_int(const char *opt, const char *s, long min, long max, int *v)
+{
+    return cli_int_part(opt, s, s, min < INT_MIN ? INT_MIN : min, max > INT_MAX ? INT_MAX : max,
+                        v);
+}
+
 int cli_size(const char *opt, const char *s, int *w, int *h)
 {
-    char extra;
-    if (sscanf(s, "%dx%d%c", w, h, &extra) != 2 || *w < 16 || *h < 16 || *w > 16384 || *h > 16384) {
+    const char *x = strchr(s, 'x');
+    long a = 0, b = 0;
+    if (!x || parse_long(s, (size_t)(x - s), &a) < 0 || parse_long(x + 1, strlen(x + 1), &b) < 0 ||
+        a < 16 || b < 16 || a > 16384 || b > 16384) {
         cli_error("%s: expected WIDTHxHEIGHT between 16x16 and 16384x16384, not '%s'", opt, s);
         return -1;
     }
+    *w = (int)a, *h = (int)b;
     return 0;
 }
 
@@ -59,12 +108,12 @@ static int add_set(SceneArgs *a, const char *text)
 int cli_scene_option(SceneArgs *a, int argc, char **argv, int *i)
 {
     const char *opt = argv[*i], *v;
-    double x;
     if (!strcmp(opt, "--set")) {
         if (!(v = cli_value(argc, argv, i)))
             return -1;
-        if (!strchr(v, '=')) {
-            cli_error("--set '%s': expected SECTION.KEY=VALUE", v);
+        const char *eq = strchr(v, '='), *dot = eq ? memchr(v, '.', (size_t)(eq - v)) : NULL;
+        if (!eq || !dot || dot == v || dot + 1 == eq) {
+            cli_error("--set %s: expected SECTION.KEY=VALUE", v);
             return -1;
         }
         return add_set(a, v);
@@ -72,8 +121,21 @@ int cli_scene_option(SceneArgs *a, int argc, char **argv, int *i)
     int k = !strcmp(opt, "--fps") ? 0 : !strcmp(opt, "--duration") ? 1 : -1;
     if (k < 0)
         return 0;
-    if (!(v = cli_value(argc, argv, i)) || cli_number(opt, v, &x) < 0)
+    if (!(v = cli_value(argc, argv, i)))
         return -1;
-    snprintf(a->owned[k], sizeof a->owned[k], "time.%s=%s", k ? "duration" : "fps", v);
+    /* the text given to the scene is made from the parsed number, so it is never cut */
+    if (k == 0) {
+        int fps;
+        if (cli_int(opt, v, 1, 240, &fps) < 0)
+            return -1;
+        snprintf(a->owned[k], sizeof a->owned[k], "time.fps=%d", fps);
+    } else {
+        double x;
+        if (cli_number(opt, v, &x) < 0)
+            return -1;
+        if (!(x > 0 && x <= 3600))
+            return cli_error("--duration must be in (0, 3600] s, not %s", v), -1;
+        snprintf(a->owned[k], sizeof a->owned[k], "time.duration=%.17g", x);
+    }
     return add_set(a, a->owned[k]);
 }

@@ -12,7 +12,7 @@ enum { EXIT_OK = 0, EXIT_DIFFERENT = 1, EXIT_ERROR = 2 };
 typedef struct SceneArgs {
     const char *sets[CLI_MAX_SETS];
     int n_sets;
-    char owned[2][64]; /* texts made for --fps and --duration */
+    char owned[2][64]; /* texts made for --fps and --duration (from the parsed number) */
 } SceneArgs;
 
 /* Print "mechanim: <message>" on stderr. */
@@ -27,8 +27,15 @@ const char *cli_value(int argc, char **argv, int *i);
 
 /* Parse "WxH". Returns 0 or -1 (message printed). */
 int cli_size(const char *opt, const char *s, int *w, int *h);
-/* Parse a number option. Returns 0 or -1 (message printed). */
+/* Parse a number option: a finite decimal number, the whole text. Returns 0 or -1 (message
+ * printed). */
 int cli_number(const char *opt, const char *s, double *v);
+/* Parse a whole decimal integer option in [min, max], with overflow checks: "--crf: '99x' is not
+ * a whole number", "--crf: 99 is out of range [1, 63]". Returns 0 or -1 (message printed). */
+int cli_int(const char *opt, const char *s, long min, long max, int *v);
+/* The same for a text that is part of an option's value (the A of --frames A:B); `text` is the
+ * whole value for messages. Returns 0 or -1 (message printed). */
+int cli_int_part(const char *opt, const char *text, const char *s, long min, long max, int *v);
 
 /* The subcommands: each gets argv after the subcommand name (argv[0] is the subcommand). */
 int cmd_render(int argc, char **argv);

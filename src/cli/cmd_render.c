@@ -2,6 +2,7 @@
 #include "cli/cli.h"
 #include "pipeline/pipeline.h"
 
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,22 +34,27 @@ typedef struct RenderArgs {
     int quiet, stats;
 } RenderArgs;
 
+/* "A:B", ":B" or "A:": frame numbers in [0, INT_MAX], B excluded (0 or missing = the end). */
 static int parse_frames(const char *s, RenderJob *job)
 {
-    int a = 0, b = 0, n = 0;
     const char *colon = strchr(s, ':');
-    if (colon && sscanf(s, "%d:%d%n", &a, &b, &n) == 2 && !s[n])
-        ;
-    else if (colon && colon == s && sscanf(s, ":%d%n", &b, &n) == 1 && !s[n])
-        a = 0;
-    else if (colon && !colon[1] && sscanf(s, "%d:%n", &a, &n) == 1 && !s[n])
-        b = 0;
-    else {
+    if (!colon || (colon == s && !colon[1])) {
         cli_error("--frames: expected A:B (frame numbers, B excluded), not '%s'", s);
         return -1;
     }
-    job->frame_first = a, job->frame_last = b;
-    return 0;
+    char *a = strdup(s);
+    if (!a)
+        return cli_error("out of memory"), -1;
+    char *b = a + (colon - s) + 1;
+    b[-1] = 0;
+    job->frame_first = 0, job->frame_last = 0;
+    int rc = 0;
+    if (a[0])
+        rc = cli_int_part("--frames", s, a, 0, INT_MAX, &job->frame_first);
+    if (!rc && b[0])
+        rc = cli_int_part("--frames", s, b, 0, INT_MAX, &job->frame_last);
+    free(a);
+    return rc;
 }
 
 /* One option; returns 1 handled, 0 unknown, -1 bad. */
@@ -77,8 +83,10 @@ static int option(RenderArgs *r, int argc, char **argv, int *i)
     case 0: r->job.output = v; return 1;
     case 1: return cli_size(o, v, &r->job.width, &r->job.height) < 0 ? -1 : 1;
     case 2:
-        if (cli_number(o, v, &x) < 0 || !(x > 0 && x <= 16))
-            return cli_error("--scale must be in (0, 16]"), -1;
+        if (cli_number(o, v, &x) < 0)
+            return -1;
+        if (!(x > 0 && x <= 16))
+            return cli_error("--scale must be in (0, 16], not %s", v), -1;
         r->job.scale = x;
         return 1;
     case 3: return parse_frames(v, &r->job) < 0 ? -1 : 1;
@@ -92,11 +100,7 @@ static int option(RenderArgs *r, int argc, char **argv, int *i)
             return cli_error("--backend: expected auto, osmesa or egl, not '%s'", v), -1;
         r->backend = v;
         return 1;
-    case 6:
-        if (cli_number(o, v, &x) < 0 || !(x >= 1 && x <= 63 && x == (int)x))
-            return cli_error("--crf must be a whole number in [1, 63]"), -1;
-        r->job.crf = (int)x;
-        return 1;
+    case 6: return cli_int(o, v, 1, 63, &r->job.crf) < 0 ? -1 : 1;
     default: r->job.preset = v; return 1;
     }
 }

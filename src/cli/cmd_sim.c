@@ -109,7 +109,9 @@ int cmd_sim(int argc, char **argv)
                 out = v;
             else if (o[2] == 'e')
                 events = v;
-            else if (cli_number(o, v, &dt) < 0 || !(dt > 0))
+            else if (cli_number(o, v, &dt) < 0)
+                return EXIT_ERROR;
+            else if (!(dt > 0))
                 return cli_error("--dt must be a positive number of seconds"), EXIT_ERROR;
         } else if (o[0] == '-' && o[1]) {
             return cli_error("sim: unknown option '%s' (see --help)", o), EXIT_ERROR;

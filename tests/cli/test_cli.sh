@@ -74,7 +74,7 @@ stderr_has "missing scene file named" "nothere.scene: No such file or directory"
 
 # --set
 expect_exit 2 "bad --set syntax: exit 2" $M render scenes/pendulum_phase.scene --set nodot -o "$TMP/out.png"
-stderr_has "bad --set syntax named" "--set 'nodot': expected SECTION.KEY=VALUE"
+stderr_has "bad --set syntax named" "--set nodot: expected SECTION.KEY=VALUE"
 expect_exit 2 "--set of an unknown key: exit 2" $M render scenes/pendulum_phase.scene --set system.q=1 -o "$TMP/out.png"
 stderr_has "--set unknown key named" "--set system.q: unknown key: system 'pendulum' has no parameter 'q'"
 one_line "--set unknown key: one line"
