@@ -139,6 +139,9 @@ int ini_parse(const char *text, const char *name, IniFile *out, char *err, size_
 {
     memset(out, 0, sizeof *out);
     out->path = strdup(name);
+    /* a UTF-8 byte-order mark (some Windows editors write one) is not part of the first line */
+    if (!strncmp(text, "\xEF\xBB\xBF", 3))
+        text += 3;
     char *copy = strdup(text);
     if (!out->path || !copy) {
         free(copy);

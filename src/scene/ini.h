@@ -3,7 +3,8 @@
  * or ';'; an inline comment is whitespace, '#', then whitespace or the line's end (so colours like
  * #0072B2 survive); a line that follows a line ending in '\', or starts with whitespace and holds
  * no '=', continues the previous value. No line-length limit. (Debian's libinih reports no line
- * numbers to its handler and cuts lines at 200 characters, hence this reader.) */
+ * numbers to its handler and cuts lines at 200 characters, hence this reader.) A UTF-8
+ * byte-order mark at the start of the text is skipped. */
 #ifndef MECHANIM_INI_H
 #define MECHANIM_INI_H
 

@@ -50,6 +50,23 @@ static int fail(Loader *L, const IniEntry *e, const char *fmt, ...)
     return -EINVAL;
 }
 
+/* "file:line: [section] msg" for section index sec, or "file: [section] (made by --set) msg"
+ * for a section that only --set options made. */
+static int sec_fail(Loader *L, int sec, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    const IniSection *S = &L->ini.sections[sec];
+    if (S->line > 0)
+        snprintf(L->err, L->errsz, "%s:%d: [%s] %s", L->ini.path, S->line, S->name, msg);
+    else
+        snprintf(L->err, L->errsz, "%s: [%s] (made by --set) %s", L->ini.path, S->name, msg);
+    return -EINVAL;
+}
+
 /* The entry `key` of section `sec` (index), marked used; NULL when absent. */
 static IniEntry *take(Loader *L, int sec, const char *key)
 {
@@ -259,8 +276,10 @@ static int load_system(Loader *L)
     int sec = ini_find_section(&L->ini, "system");
     IniEntry *e = take(L, sec, "name");
     if (!e) {
-        snprintf(L->err, L->errsz, "%s:%d: [system] needs a 'name' key (see 'mechanim list')",
-                 L->ini.path, sec >= 0 ? L->ini.sections[sec].line : 1);
+        if (sec >= 0)
+            return sec_fail(L, sec, "needs a 'name' key (see 'mechanim list')");
+        snprintf(L->err, L->errsz, "%s:1: [system] needs a 'name' key (see 'mechanim list')",
+                 L->ini.path);
         return -EINVAL;
     }
     L->s->sys = system_find(e->value);
@@ -664,9 +683,7 @@ static int load_families(Loader *L)
         if (strncmp(name, "family.", 7))
             continue;
         if (s->n_families == SCENE_MAX_FAMILIES) {
-            snprintf(L->err, L->errsz, "%s:%d: more than %d families", L->ini.path,
-                     L->ini.sections[sec].line, SCENE_MAX_FAMILIES);
-            return -EINVAL;
+            return sec_fail(L, sec, "is one family too many (at most %d)", SCENE_MAX_FAMILIES);
         }
         SceneFamily *f = &s->families[s->n_families++];
         snprintf(f->name, sizeof f->name, "%s", sub_name(name));
@@ -816,9 +833,7 @@ static int load_panel_axes(Loader *L, int sec, ScenePanel *p)
     if (rc)
         return rc;
     if (!p->x[0] || !p->y[0]) {
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'x' and 'y' expressions", L->ini.path,
-                 L->ini.sections[sec].line, L->ini.sections[sec].name);
-        return -EINVAL;
+        return sec_fail(L, sec, "needs 'x' and 'y' expressions");
     }
     rc = opt_numbers(L, sec, "xlim", p->xlim, 2, &p->has_xlim);
     if (!rc)
@@ -856,9 +871,7 @@ static int load_panel(Loader *L, int sec)
     if (!e || (strcmp(e->value, "world") && strcmp(e->value, "plot"))) {
         if (e)
             return fail(L, e, "expected world or plot, not '%s'", e->value);
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'kind = world' or 'kind = plot'", L->ini.path,
-                 L->ini.sections[sec].line, L->ini.sections[sec].name);
-        return -EINVAL;
+        return sec_fail(L, sec, "needs 'kind = world' or 'kind = plot'");
     }
     p->kind = strcmp(e->value, "world") ? PANEL_PLOT : PANEL_WORLD;
     double rect[4] = {0, 0, 1, 1}, trail = 0, body = 7;
@@ -926,9 +939,7 @@ static int load_panels(Loader *L)
         if (strncmp(L->ini.sections[sec].name, "panel.", 6))
             continue;
         if (L->s->n_panels == SCENE_MAX_PANELS) {
-            snprintf(L->err, L->errsz, "%s:%d: more than %d panels", L->ini.path,
-                     L->ini.sections[sec].line, SCENE_MAX_PANELS);
-            return -EINVAL;
+            return sec_fail(L, sec, "is one panel too many (at most %d)", SCENE_MAX_PANELS);
         }
         int rc = load_panel(L, sec);
         if (rc < 0)
@@ -951,9 +962,7 @@ static int panel_ref(Loader *L, int sec, int *panel)
         return 0;
     if (e)
         return fail(L, e, "no [panel.%s] section", e->value);
-    snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'panel = NAME'", L->ini.path,
-             L->ini.sections[sec].line, L->ini.sections[sec].name);
-    return -EINVAL;
+    return sec_fail(L, sec, "needs 'panel = NAME'");
 }
 
 static int load_overlay(Loader *L, int sec, SceneOverlay *o)
@@ -979,9 +988,7 @@ static int load_overlay(Loader *L, int sec, SceneOverlay *o)
     if (rc)
         return rc;
     if (!has_range || !(o->range[1] > o->range[0])) {
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'range = lo, hi' with hi > lo", L->ini.path,
-                 L->ini.sections[sec].line, L->ini.sections[sec].name);
-        return -EINVAL;
+        return sec_fail(L, sec, "needs 'range = lo, hi' with hi > lo");
     }
     if (samples < 2 || samples > 1e5)
         return fail(L, take(L, sec, "samples"), "samples must be in [2, 1e5]");
@@ -991,9 +998,7 @@ static int load_overlay(Loader *L, int sec, SceneOverlay *o)
     scope_define_value(L->s->scope, o->param, zero, "overlay parameter");
     IniEntry *ex = take(L, sec, "x"), *ey = take(L, sec, "y");
     if (!ex || !ey) {
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'x' and 'y' expressions of '%s'", L->ini.path,
-                 L->ini.sections[sec].line, L->ini.sections[sec].name, o->param);
-        return -EINVAL;
+        return sec_fail(L, sec, "needs 'x' and 'y' expressions of '%s'", o->param);
     }
     rc = var_expr(L, ex, o->x, sizeof o->x);
     if (!rc)
@@ -1081,9 +1086,7 @@ static int load_label(Loader *L, int sec, SceneLabel *lb)
     lb->at[0] = (float)at[0], lb->at[1] = (float)at[1], lb->size = (float)size;
     e = take(L, sec, "text");
     if (!e) {
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'text'", L->ini.path,
-                 L->ini.sections[sec].line, L->ini.sections[sec].name);
-        return -EINVAL;
+        return sec_fail(L, sec, "needs 'text'");
     }
     int rc2 = label_fields(L, e, &lb->dynamic);
     if (rc2 < 0)
@@ -1136,9 +1139,7 @@ static int shape_geometry(Loader *L, int sec, SceneShape *sh)
     const char *need = k == SHAPE_POLYGON ? "points" : k >= SHAPE_DISC ? "at" : "from";
     IniEntry *e = take(L, sec, need);
     if (!e) {
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs '%s'", L->ini.path, L->ini.sections[sec].line,
-                 L->ini.sections[sec].name, need);
-        return -EINVAL;
+        return sec_fail(L, sec, "needs '%s'", need);
     }
     rc = shape_points(L, e, sh, k == SHAPE_POLYGON ? 0 : 1);
     if (!rc && k < SHAPE_DISC && k != SHAPE_POLYGON) {
@@ -1180,9 +1181,7 @@ static int load_shape(Loader *L, int sec, SceneShape *sh)
                         "expected polygon, line, rod, spring, arrow, plane, disc, box or "
                         "pivot, not '%s'",
                         e->value);
-        snprintf(L->err, L->errsz, "%s:%d: [%s] needs 'kind'", L->ini.path,
-                 L->ini.sections[sec].line, L->ini.sections[sec].name);
-        return -EINVAL;
+        return sec_fail(L, sec, "needs 'kind'");
     }
     double width = 2, coils = 8;
     sh->color = (Color){0.15f, 0.15f, 0.15f, 1};
@@ -1224,15 +1223,15 @@ static int load_decorations(Loader *L)
         int rc = 0;
         if (!strncmp(name, "overlay.", 8)) {
             if (s->n_overlays == SCENE_MAX_OVERLAYS)
-                return fail(L, &L->ini.entries[0], "too many overlays");
+                return sec_fail(L, sec, "is one overlay too many (at most %d)", SCENE_MAX_OVERLAYS);
             rc = load_overlay(L, sec, &s->overlays[s->n_overlays++]);
         } else if (!strncmp(name, "shape.", 6)) {
             if (s->n_shapes == SCENE_MAX_SHAPES)
-                return fail(L, &L->ini.entries[0], "too many shapes");
+                return sec_fail(L, sec, "is one shape too many (at most %d)", SCENE_MAX_SHAPES);
             rc = load_shape(L, sec, &s->shapes[s->n_shapes++]);
         } else if (!strncmp(name, "label.", 6)) {
             if (s->n_labels == SCENE_MAX_LABELS)
-                return fail(L, &L->ini.entries[0], "too many labels");
+                return sec_fail(L, sec, "is one label too many (at most %d)", SCENE_MAX_LABELS);
             rc = load_label(L, sec, &s->labels[s->n_labels++]);
         }
         if (rc < 0)
@@ -1272,45 +1271,131 @@ static int format_titles(Loader *L)
 
 /* --- unknown keys, overrides, the public entry points --------------------------------------- */
 
-static int check_unknown(Loader *L)
+static const char *const fixed_sections[] = {"scene",      "system", "params",     "initial",
+                                             "integrator", "time",   "lagrangian", NULL};
+static const char *const prefixed_sections[] = {"family", "panel", "overlay", "label", "shape", NULL};
+
+/* Edit distance of a and b counting a swap of neighbours as one edit (optimal string alignment);
+ * texts longer than 31 characters count as far from everything. */
+static int edit_distance(const char *a, const char *b)
 {
-    static const char *fixed[] = {"scene",      "system", "params",    "initial",
-                                  "integrator", "time",   "lagrangian"};
-    static const char *prefixed[] = {"family.", "panel.", "overlay.", "label.", "shape."};
-    for (int sec = 0; sec < L->ini.n_sections; sec++) {
-        const char *name = L->ini.sections[sec].name;
-        int ok = 0;
-        for (int i = 0; i < 7; i++)
-            ok |= !strcmp(name, fixed[i]);
-        for (int i = 0; i < 5; i++)
-            ok |=
-                !strncmp(name, prefixed[i], strlen(prefixed[i])) && name[strlen(prefixed[i])] != 0;
-        if (!ok) {
-            snprintf(L->err, L->errsz, "%s:%d: unknown section [%s]", L->ini.path,
-                     L->ini.sections[sec].line, name);
-            return -EINVAL;
+    size_t m = strlen(a), n = strlen(b);
+    int d[32][32];
+    if (m > 31 || n > 31)
+        return 99;
+    for (size_t i = 0; i <= m; i++)
+        d[i][0] = (int)i;
+    for (size_t j = 0; j <= n; j++)
+        d[0][j] = (int)j;
+    for (size_t i = 1; i <= m; i++) {
+        for (size_t j = 1; j <= n; j++) {
+            int c = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+            c = d[i - 1][j] + 1 < c ? d[i - 1][j] + 1 : c;
+            c = d[i][j - 1] + 1 < c ? d[i][j - 1] + 1 : c;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < c)
+                c = d[i - 2][j - 2] + 1;
+            d[i][j] = c;
         }
     }
+    return d[m][n];
+}
+
+/* The entry of `list` within two edits of `word` (the nearest), or NULL. */
+static const char *nearest(const char *const *list, const char *word)
+{
+    const char *best = NULL;
+    int bd = 3;
+    for (int i = 0; list[i]; i++) {
+        int d = edit_distance(list[i], word);
+        if (d < bd)
+            bd = d, best = list[i];
+    }
+    return best;
+}
+
+/* What is wrong with section name `name`, into msg; 0 when it is a known section. */
+static int section_problem(const char *name, char *msg, size_t n)
+{
+    const char *dot = strchr(name, '.');
+    char kind[64];
+    snprintf(kind, sizeof kind, "%.*s", dot ? (int)(dot - name) : (int)strlen(name), name);
+    int prefixed = 0;
+    for (int i = 0; prefixed_sections[i]; i++)
+        prefixed |= !strcmp(kind, prefixed_sections[i]);
+    for (int i = 0; !dot && fixed_sections[i]; i++)
+        if (!strcmp(name, fixed_sections[i]))
+            return 0;
+    if (prefixed && dot && dot[1])
+        return 0;
+    if (prefixed) {
+        snprintf(msg, n, "section [%s] needs a name: [%s.NAME]", name, kind);
+        return -1;
+    }
+    const char *near = nearest(dot ? prefixed_sections : fixed_sections, kind);
+    int near_prefixed = dot != NULL;
+    if (!near && !dot)
+        near = nearest(prefixed_sections, kind), near_prefixed = 1;
+    if (near) {
+        snprintf(msg, n, "unknown section [%s]; did you mean [%s%s%s]?", name, near,
+                 near_prefixed ? "." : "", near_prefixed ? (dot ? dot + 1 : "NAME") : "");
+        return -1;
+    }
+    snprintf(msg, n,
+             "unknown section [%s] (known: scene, system, lagrangian, params, initial, "
+             "integrator, time, family.NAME, panel.NAME, overlay.NAME, label.NAME, shape.NAME)",
+             name);
+    return -1;
+}
+
+/* Every section name must be a known one: checked before any section is loaded, so that a
+ * misspelt [panle.orbit] is named as such rather than reported as a missing panel. */
+static int check_sections(Loader *L)
+{
+    for (int sec = 0; sec < L->ini.n_sections; sec++) {
+        char msg[400];
+        if (!section_problem(L->ini.sections[sec].name, msg, sizeof msg))
+            continue;
+        int line = L->ini.sections[sec].line;
+        const IniEntry *e = NULL;
+        for (int i = 0; !line && !e && i < L->ini.n_entries; i++)
+            if (L->ini.entries[i].section == sec)
+                e = &L->ini.entries[i];
+        if (line)
+            snprintf(L->err, L->errsz, "%s:%d: %s", L->ini.path, line, msg);
+        else
+            snprintf(L->err, L->errsz, "%s: --set %s.%s: %s", L->ini.path,
+                     L->ini.sections[sec].name, e ? e->key : "", msg);
+        return -EINVAL;
+    }
+    return 0;
+}
+
+/* Every key must have been read by a loader. */
+static int check_unknown(Loader *L)
+{
     for (int i = 0; i < L->ini.n_entries; i++)
         if (!L->ini.entries[i].used)
             return fail(L, &L->ini.entries[i], "unknown key");
     return 0;
 }
 
-/* Apply "section.key=value" overrides to the parsed file. */
+/* Apply "section.key=value" overrides to the parsed file. Values are read whole, whatever their
+ * length; the key is the text between the last '.' before the '=' and the '='. */
 static int apply_overrides(Loader *L, const char *const *ov, int n)
 {
     for (int i = 0; i < n; i++) {
-        char buf[1024];
-        snprintf(buf, sizeof buf, "%s", ov[i]);
-        char *eq = strchr(buf, '=');
-        char *dot = eq ? memchr(buf, '.', (size_t)(eq - buf)) : NULL;
-        if (eq)
-            for (char *p = buf; p < eq; p++)
-                if (*p == '.')
-                    dot = p;
+        char *buf = strdup(ov[i]);
+        if (!buf) {
+            snprintf(L->err, L->errsz, "out of memory");
+            return -ENOMEM;
+        }
+        char *eq = strchr(buf, '='), *dot = NULL;
+        for (char *p = buf; eq && p < eq; p++)
+            if (*p == '.')
+                dot = p;
         if (!eq || !dot || dot == buf || dot + 1 == eq) {
-            snprintf(L->err, L->errsz, "--set '%s': expected SECTION.KEY=VALUE", ov[i]);
+            snprintf(L->err, L->errsz, "--set %s: expected SECTION.KEY=VALUE", ov[i]);
+            free(buf);
             return -EINVAL;
         }
         *eq = *dot = 0;
@@ -1319,7 +1404,9 @@ static int apply_overrides(Loader *L, const char *const *ov, int n)
             value++;
         for (char *p = eq - 1; p > key && *p == ' '; p--)
             *p = 0;
-        if (ini_set(&L->ini, buf, key, value) < 0) {
+        int rc = ini_set(&L->ini, buf, key, value);
+        free(buf);
+        if (rc < 0) {
             snprintf(L->err, L->errsz, "out of memory");
             return -ENOMEM;
         }
@@ -1368,6 +1455,8 @@ int scene_load(Scene **out, const char *path, const char *const *overrides, int 
     snprintf(L.s->path, sizeof L.s->path, "%s", path);
     scene_name_from_path(L.s, path);
     rc = apply_overrides(&L, overrides, n_overrides);
+    if (!rc)
+        rc = check_sections(&L);
     if (!rc)
         rc = load_scene_section(&L);
     if (!rc)

@@ -1,0 +1,84 @@
+# tests/cli/test_messages.sh - error messages that say what is wrong: bad option values (whole
+# numbers with overflow checks), --set syntax and long values, misspelt sections, a byte-order
+# mark, bounded sample counts, eom's checks and the energy-drift guard of fixed-step runs. Each
+# error is one line on stderr, exit status 2, and leaves no output file behind.
+. tests/cli/lib.sh
+
+# fails NAME TEXT COMMAND...: exit 2, TEXT on stderr, one line, no $TMP/out.* left behind.
+fails() {
+    f_name=$1
+    f_text=$2
+    shift 2
+    rm -f "$TMP"/out.*
+    expect_exit 2 "$f_name: exit 2" "$@"
+    stderr_has "$f_name: message" "$f_text"
+    one_line "$f_name: one line"
+    if ls "$TMP"/out.* > /dev/null 2>&1; then bad "$f_name: no output" "$(ls "$TMP")"; else ok "$f_name: no output"; fi
+}
+S=scenes/pendulum_phase.scene
+
+# --- integer options: whole numbers, range-checked, never wrapped ---------------------------
+fails "--frames past INT_MAX" "--frames 0:99999999999: 99999999999 is out of range [0, 2147483647]" \
+    $M render scenes/kepler_orbit.scene --frames 0:99999999999 -o "$TMP/out.mp4"
+fails "--frames with a non-number" "--frames 3:1x: '1x' is not a whole number" \
+    $M render scenes/kepler_orbit.scene --frames 3:1x -o "$TMP/out.mp4"
+fails "--frames without a colon" "--frames: expected A:B" \
+    $M render scenes/kepler_orbit.scene --frames 12 -o "$TMP/out.mp4"
+fails "--size past INT_MAX" "--size: expected WIDTHxHEIGHT between 16x16 and 16384x16384, not '4294967616x200'" \
+    $M render $S --size 4294967616x200 -o "$TMP/out.png"
+fails "--size with trailing text" "not '320x200px'" $M render $S --size 320x200px -o "$TMP/out.png"
+fails "--crf out of range" "--crf: 99 is out of range [1, 63]" $M render $S --crf 99 -o "$TMP/out.mp4"
+fails "--crf not whole" "--crf: '1e1' is not a whole number" $M render $S --crf 1e1 -o "$TMP/out.mp4"
+fails "--fps in hex" "--fps: '0x1E' is not a whole number" $M render $S --fps 0x1E -o "$TMP/out.mp4"
+fails "--fps past INT_MAX" "--fps: 99999999999 is out of range [1, 240]" $M render $S --fps 99999999999 -o "$TMP/out.mp4"
+fails "--duration nan" "--duration: 'nan' is not a number" $M render $S --duration nan -o "$TMP/out.mp4"
+fails "--duration too long" "--duration must be in (0, 3600] s, not 1e9" $M render $S --duration 1e9 -o "$TMP/out.mp4"
+fails "--scale inf" "--scale: 'inf' is not a number" $M render $S --scale inf -o "$TMP/out.png"
+fails "sim --dt inf" "--dt: 'inf' is not a number" $M sim $S --dt inf -o "$TMP/out.csv"
+fails "sim --dt 0" "--dt must be a positive number of seconds" $M sim $S --dt 0 -o "$TMP/out.csv"
+fails "check --size" "--size: expected WIDTHxHEIGHT" $M check $S --size 99999999999x99999999999
+expect_exit 0 "--frames 2:4 still works" $M render scenes/kepler_orbit.scene --size 160x90 --frames 2:4 -o "$TMP/seq/"
+check "--frames 2:4 writes 2 frames" [ "$(ls "$TMP/seq" | wc -l)" -eq 2 ]
+
+# --- --set: the syntax named, long values read whole ----------------------------------------
+fails "--set without =" "--set foo.bar: expected SECTION.KEY=VALUE" $M render $S --set foo.bar -o "$TMP/out.png"
+fails "--set without a section" "--set bar=1: expected SECTION.KEY=VALUE" $M render $S --set bar=1 -o "$TMP/out.png"
+fails "--set of an unknown section" "pendulum_phase.scene: --set foo.bar: unknown section [foo]" \
+    $M render $S --set foo.bar=1 -o "$TMP/out.png"
+grep -qF ':0:' "$TMP/stderr" && bad "--set unknown section: no line 0" "$(cat "$TMP/stderr")" || ok "--set unknown section: no line 0"
+fails "--set of a misspelt section" "--set sytem.l: unknown section [sytem]; did you mean [system]?" \
+    $M render $S --set sytem.l=1 -o "$TMP/out.png"
+# a value of 3000 characters: "1 + 0*(...)" whose end is bad; a cut value would parse differently
+long=$(python3 -c 'print("1" + " + 0" * 700 + " + q")')
+fails "a long --set value is read whole" "unknown name 'q'" $M render $S --set "system.l=$long" -o "$TMP/out.png"
+long_ok=$(python3 -c 'print("2" + " + 0" * 700)')
+expect_exit 0 "a long valid --set value renders" $M render $S --size 160x90 --set "system.l=$long_ok" -o "$TMP/long.png"
+fails "a long --set value is checked whole" "l = 1e+10 is out of range" \
+    $M render $S --set "system.l=$(python3 -c 'print("1" + " + 0" * 300 + " + 1e10")')" -o "$TMP/out.png"
+
+# --- scene files: misspelt sections, a byte-order mark ---------------------------------------
+base='[system]
+name = pendulum
+[time]
+t1 = 1'
+printf '%s\n[panle.orbit]\nkind = plot\n' "$base" > "$TMP/panle.scene"
+fails "misspelt panel section" "panle.scene:5: unknown section [panle.orbit]; did you mean [panel.orbit]?" \
+    $M render "$TMP/panle.scene" -o "$TMP/out.png"
+printf '[sytem]\nname = pendulum\n[time]\nt1 = 1\n[panel.p]\nkind = plot\n' > "$TMP/sytem.scene"
+fails "misspelt fixed section" "sytem.scene:1: unknown section [sytem]; did you mean [system]?" \
+    $M render "$TMP/sytem.scene" -o "$TMP/out.png"
+printf '%s\n[panel]\nkind = plot\n' "$base" > "$TMP/noname.scene"
+fails "a panel without a name" "noname.scene:5: section [panel] needs a name: [panel.NAME]" \
+    $M render "$TMP/noname.scene" -o "$TMP/out.png"
+printf '%s\n[nonsense]\n[panel.p]\nkind = plot\n' "$base" > "$TMP/nonsense.scene"
+fails "an unknown section" "nonsense.scene:5: unknown section [nonsense] (known: scene, system" \
+    $M render "$TMP/nonsense.scene" -o "$TMP/out.png"
+printf '\357\273\277%s\n[panel.p]\nkind = plot\n' "$base" > "$TMP/bom.scene"
+expect_exit 0 "a scene with a UTF-8 byte-order mark renders" $M render "$TMP/bom.scene" --size 160x90 -o "$TMP/bom.png"
+check "the byte-order mark scene wrote its picture" [ -s "$TMP/bom.png" ]
+printf '\357\273\277[system]\nname = pendulum\nbogus = 1\n' > "$TMP/bom2.scene"
+fails "a byte-order mark keeps line numbers" "bom2.scene:3: [system] bogus: unknown key" \
+    $M render "$TMP/bom2.scene" -o "$TMP/out.png"
+printf '%s\n[panel.p]\nkind = plot\n[label.x]\ntext = hi\n' "$base" > "$TMP/label.scene"
+fails "a section that --set made names no line 0" "label.scene: [label.y] (made by --set) needs 'text'" \
+    $M render "$TMP/label.scene" --set label.y.size=12 -o "$TMP/out.png"
