@@ -4,6 +4,7 @@
 #include "core/exprfmt.h"
 #include "core/symbolic.h"
 #include "scene/lagspec.h"
+#include "scene/scene.h"
 #include "sim/lagrange.h"
 
 #include <errno.h>
@@ -91,6 +92,12 @@ int cmd_eom(int argc, char **argv)
     char msg[900];
     if (rc == 0 && (rc = lagrange_build(&m, &spec, msg, sizeof msg)) < 0)
         snprintf(err, sizeof err, "%s: [lagrangian] %s", scene, msg);
+    /* the numeric checks a render makes: parameter values, a singular mass matrix or
+     * contradictory constraints at each run's start */
+    Scene *s = NULL;
+    if (rc == 0)
+        rc = scene_load_model(&s, scene, NULL, 0, err, sizeof err);
+    scene_free(&s);
     if (rc < 0) {
         cli_error("%s", err);
     } else if (latex) {

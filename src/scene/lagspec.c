@@ -12,7 +12,10 @@ _Static_assert(VALUES_ITEM_MAX == sizeof((LagSpecText *)0)->constraints[0],
 
 static int fail(const IniFile *f, const IniEntry *e, const char *msg, char *err, size_t errsz)
 {
-    snprintf(err, errsz, "%s:%d: [lagrangian] %s: %s", f->path, e->line, e->key, msg);
+    if (e->line > 0)
+        snprintf(err, errsz, "%s:%d: [lagrangian] %s: %s", f->path, e->line, e->key, msg);
+    else
+        snprintf(err, errsz, "%s: --set lagrangian.%s: %s", f->path, e->key, msg);
     return -EINVAL;
 }
 
@@ -76,17 +79,18 @@ int lagspec_from_ini(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, s
     }
     c->used = 1;
     int rc = read_coords(f, c, sp, tx, err, errsz);
+    const IniEntry *eL = NULL, *eTV = NULL;
     for (int i = 0; !rc && i < f->n_entries; i++) {
         IniEntry *e = &f->entries[i];
         if (e->section != sec || e == c)
             continue;
         e->used = 1;
         if (!strcmp(e->key, "L"))
-            sp->L = e->value;
+            sp->L = e->value, eL = e;
         else if (!strcmp(e->key, "T"))
-            sp->T = e->value;
+            sp->T = e->value, eTV = eTV ? eTV : e;
         else if (!strcmp(e->key, "V"))
-            sp->V = e->value;
+            sp->V = e->value, eTV = eTV ? eTV : e;
         else if (!strcmp(e->key, "constraints"))
             rc = read_constraints(f, e, sp, tx, err, errsz);
         else if (!strncmp(e->key, "Q_", 2))
@@ -95,6 +99,14 @@ int lagspec_from_ini(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, s
             e->used = 0;
             rc = fail(f, e, "unknown key (coords, L, T, V, Q_<coord>, constraints)", err, errsz);
         }
+    }
+    /* L = T - V: given both ways, one of them would be ignored */
+    if (!rc && eL && eTV) {
+        char msg[160], at[32] = "given by --set";
+        if (eTV->line > 0)
+            snprintf(at, sizeof at, "on line %d", eTV->line);
+        snprintf(msg, sizeof msg, "give L, or T and V, not both (%s is %s)", eTV->key, at);
+        return fail(f, eL, msg, err, errsz);
     }
     if (!rc && !sp->L && !sp->T) {
         snprintf(err, errsz, "%s:%d: [lagrangian] needs L, or T and V", f->path,

@@ -22,7 +22,8 @@ typedef struct LagSpecText {
 
 /* Fill *spec from the file's [lagrangian] and [params] sections (strings borrowed from f and
  * *text, which must outlive spec). Marks the entries it reads as used. Returns 0, -ENOENT
- * when there is no [lagrangian] section, or -EINVAL with "file:line: [lagrangian] key: ..." */
+ * when there is no [lagrangian] section, or -EINVAL with "file:line: [lagrangian] key: ..."
+ * (L together with T or V is an error: one of them would be ignored). */
 int lagspec_from_ini(IniFile *f, LagrangeSpec *spec, LagSpecText *text, char *err, size_t errsz);
 
 #endif

@@ -24,6 +24,8 @@ typedef struct Loader {
     Scene *s;
     char *err;
     size_t errsz;
+    int model_only; /* scene_load_model: a missing initial value is no error... */
+    int no_start;   /* ...and the runs' starts are checked at a trial state instead */
 } Loader;
 
 /* --- small helpers ------------------------------------------------------------------------- */
@@ -261,8 +263,13 @@ static int check_lagrangian_start(Loader *L)
         char msg[512];
         const SceneMember *mem = &L->s->members[i];
         if (lagrange_accel(m, mem->params, L->s->t0, mem->y0, qdd, lam, msg, sizeof msg) < 0) {
-            snprintf(L->err, L->errsz, "%s: [lagrangian] %s at the start of run %d", L->ini.path,
-                     msg, i + 1);
+            if (L->no_start)
+                snprintf(L->err, L->errsz,
+                         "%s: [lagrangian] %s (at a trial state: [initial] gives no start)",
+                         L->ini.path, msg);
+            else
+                snprintf(L->err, L->errsz, "%s: [lagrangian] %s at the start of run %d",
+                         L->ini.path, msg, i + 1);
             return -EDOM;
         }
     }
@@ -614,6 +621,11 @@ static int member_state(Loader *L, SceneMember *m)
             int rc = scope_get(m->scope, name, &m->y0[i], L->err, L->errsz);
             if (rc < 0)
                 return rc;
+        } else if (!sys->init && L->model_only) {
+            /* a generic trial state: nonzero, distinct values, where a mass matrix singular
+             * only at special points (r = 0) is regular */
+            m->y0[i] = 0.3 + 0.17 * i;
+            L->no_start = 1;
         } else if (!sys->init) {
             snprintf(L->err, L->errsz, "%s: [initial] needs a value for '%s'", L->ini.path, name);
             return -EINVAL;
@@ -1437,11 +1449,49 @@ static void scene_name_from_path(Scene *s, const char *path)
         *dot = 0;
 }
 
-int scene_load(Scene **out, const char *path, const char *const *overrides, int n_overrides,
-               char *err, size_t errsz)
+/* model_only: [time] gives only t0 (default 0), and the integrator, panels, decorations and the
+ * unknown-key check are left out. */
+static int load_sections(Loader *L, int model_only)
+{
+    int rc = check_sections(L);
+    if (!rc)
+        rc = load_scene_section(L);
+    if (!rc)
+        rc = load_lagrangian(L);
+    if (!rc)
+        rc = load_system(L);
+    if (!rc)
+        rc = load_params(L);
+    if (!rc)
+        rc = load_initial(L);
+    if (!rc)
+        rc = check_definitions(L);
+    if (!rc && !model_only)
+        rc = load_integrator(L);
+    if (!rc)
+        rc = model_only ? opt_num(L, ini_find_section(&L->ini, "time"), "t0", &L->s->t0)
+                        : load_time(L);
+    if (!rc)
+        rc = load_families(L);
+    if (!rc)
+        rc = check_lagrangian_start(L);
+    if (model_only || rc)
+        return rc;
+    rc = load_panels(L);
+    if (!rc)
+        rc = load_decorations(L);
+    if (!rc)
+        rc = format_titles(L);
+    if (!rc)
+        rc = check_unknown(L);
+    return rc;
+}
+
+static int load_file(Scene **out, const char *path, const char *const *overrides, int n_overrides,
+                     int model_only, char *err, size_t errsz)
 {
     *out = NULL;
-    Loader L = {.err = err, .errsz = errsz};
+    Loader L = {.err = err, .errsz = errsz, .model_only = model_only};
     int rc = ini_load(path, &L.ini, err, errsz);
     if (rc < 0)
         return rc;
@@ -1456,35 +1506,7 @@ int scene_load(Scene **out, const char *path, const char *const *overrides, int 
     scene_name_from_path(L.s, path);
     rc = apply_overrides(&L, overrides, n_overrides);
     if (!rc)
-        rc = check_sections(&L);
-    if (!rc)
-        rc = load_scene_section(&L);
-    if (!rc)
-        rc = load_lagrangian(&L);
-    if (!rc)
-        rc = load_system(&L);
-    if (!rc)
-        rc = load_params(&L);
-    if (!rc)
-        rc = load_initial(&L);
-    if (!rc)
-        rc = check_definitions(&L);
-    if (!rc)
-        rc = load_integrator(&L);
-    if (!rc)
-        rc = load_time(&L);
-    if (!rc)
-        rc = load_families(&L);
-    if (!rc)
-        rc = check_lagrangian_start(&L);
-    if (!rc)
-        rc = load_panels(&L);
-    if (!rc)
-        rc = load_decorations(&L);
-    if (!rc)
-        rc = format_titles(&L);
-    if (!rc)
-        rc = check_unknown(&L);
+        rc = load_sections(&L, model_only);
     ini_free(&L.ini);
     if (rc < 0) {
         scene_free(&L.s);
@@ -1493,6 +1515,18 @@ int scene_load(Scene **out, const char *path, const char *const *overrides, int 
     params_text(L.s);
     *out = L.s;
     return 0;
+}
+
+int scene_load(Scene **out, const char *path, const char *const *overrides, int n_overrides,
+               char *err, size_t errsz)
+{
+    return load_file(out, path, overrides, n_overrides, 0, err, errsz);
+}
+
+int scene_load_model(Scene **out, const char *path, const char *const *overrides, int n_overrides,
+                     char *err, size_t errsz)
+{
+    return load_file(out, path, overrides, n_overrides, 1, err, errsz);
 }
 
 void scene_free(Scene **sp)

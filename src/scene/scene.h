@@ -180,6 +180,15 @@ int scene_load(Scene **out, const char *path, const char *const *overrides, int 
                char *err, size_t errsz);
 void scene_free(Scene **s);
 
+/* Load only the model of `path`: the system or [lagrangian], [params], [initial], the families
+ * and t0 of [time] (default 0), with every check scene_load makes of them (parameter ranges, a
+ * Lagrangian system's accelerations at each run's start), so `mechanim eom` fails exactly where
+ * a render would, on files that hold no [time] t1 or panels. When [initial] leaves a state
+ * variable out, the accelerations are checked at a generic trial state instead (nonzero,
+ * distinct values). The other members of the Scene keep zero values. Free with scene_free. */
+int scene_load_model(Scene **out, const char *path, const char *const *overrides, int n_overrides,
+                     char *err, size_t errsz);
+
 /* Replace every {expr} or {expr:fmt} field of `tmpl` (fmt a printf conversion like .3g or .1f)
  * evaluated in `scope`. */
 int scene_format(Scope *scope, const char *tmpl, const char *where, char *out, size_t outsz,

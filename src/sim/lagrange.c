@@ -367,8 +367,13 @@ static void singular_message(const LagrangeModel *m, const double *s, int col, c
             len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", len ? ", " : "",
                                     m->coord[i]);
     }
-    if (col >= m->n && !len)
-        snprintf(names, sizeof names, "constraint %d", col - m->n + 1);
+    if (col >= m->n && !len) { /* no coordinate is at fault: the constraint's gradient is */
+        snprintf(err, errsz,
+                 "constraint %d depends on the others (the constraints are redundant or "
+                 "contradictory)",
+                 col - m->n + 1);
+        return;
+    }
     snprintf(err, errsz, "the mass matrix is singular in coordinate(s) %s", names);
 }
 

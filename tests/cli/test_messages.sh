@@ -82,3 +82,44 @@ fails "a byte-order mark keeps line numbers" "bom2.scene:3: [system] bogus: unkn
 printf '%s\n[panel.p]\nkind = plot\n[label.x]\ntext = hi\n' "$base" > "$TMP/label.scene"
 fails "a section that --set made names no line 0" "label.scene: [label.y] (made by --set) needs 'text'" \
     $M render "$TMP/label.scene" --set label.y.size=12 -o "$TMP/out.png"
+
+# --- eom makes the checks render makes, with the same message -------------------------------
+q="'"
+lag_scene() { # FILE PARAMS LAGRANGIAN-LINES INITIAL-LINES
+    printf '[params]\n%s\n[lagrangian]\n%s\n[initial]\n%s\n[time]\nt1 = 1\n[panel.p]\nkind = plot\nx = t\ny = x\n' "$2" "$3" "$4" > "$1"
+}
+# same_as_render NAME TEXT FILE: render and eom both fail with the same one-line message
+same_as_render() {
+    fails "$1 (render)" "$2" $M render "$3" -o "$TMP/out.png"
+    cp "$TMP/stderr" "$TMP/render.err"
+    fails "$1 (eom)" "$2" $M eom "$3"
+    cmp -s "$TMP/stderr" "$TMP/render.err" && ok "$1: eom says what render says" || bad "$1: eom says what render says" "$(cat "$TMP/stderr" "$TMP/render.err")"
+    [ ! -s "$TMP/stdout" ] && ok "$1: eom prints no equations" || bad "$1: eom prints no equations"
+}
+lag_scene "$TMP/m0.scene" "m = 0
+k = 4" "coords = x
+T = m*x${q}^2/2
+V = k*x^2/2" "x = 1
+x$q = 0"
+same_as_render "m = 0" "m0.scene: [lagrangian] the mass matrix is singular in coordinate(s) x at the start of run 1" "$TMP/m0.scene"
+lag_scene "$TMP/cc.scene" "m = 1" "coords = x, y
+T = m*(x${q}^2 + y${q}^2)/2
+V = 0
+constraints = x - 1, 2*x - 3" "x = 1
+y = 0
+x$q = 0
+y$q = 0"
+same_as_render "contradictory constraints" "cc.scene: [lagrangian] constraint 2 depends on the others (the constraints are redundant or contradictory) at the start of run 1" "$TMP/cc.scene"
+lag_scene "$TMP/ltv.scene" "m = 1" "coords = x
+L = m*x${q}^2/2
+T = m*x${q}^2
+V = 0" "x = 1
+x$q = 0"
+same_as_render "L with T and V" "ltv.scene:5: [lagrangian] L: give L, or T and V, not both (T is on line 6)" "$TMP/ltv.scene"
+printf '[params]\nm = 0\n[lagrangian]\ncoords = x\nT = m*x%s^2/2\nV = x^2/2\n' "$q" > "$TMP/m0b.scene"
+fails "eom without [initial]: m = 0" "m0b.scene: [lagrangian] the mass matrix is singular in coordinate(s) x (at a trial state: [initial] gives no start)" $M eom "$TMP/m0b.scene"
+printf '[params]\nm = 1\n[lagrangian]\ncoords = r, th\nT = m*(r%s^2 + r^2*th%s^2)/2\nV = 0\n' "$q" "$q" > "$TMP/polar.scene"
+expect_exit 0 "eom of polar coordinates (singular at r = 0 only) without [initial]" $M eom "$TMP/polar.scene"
+for f in scenes/lagrange_*.scene; do
+    expect_exit 0 "eom $f" $M eom "$f"
+done
