@@ -78,8 +78,7 @@ int cli_int_part(const char *opt, const char *text, const char *s, long min, lon
 
 int cli_int(const char *opt, const char *s, long min, long max, int *v)
 {
-    return cli_int_part(opt, s, s, min < INT_MIN ? INT_MIN : min, max > INT_MAX ? INT_MAX : max,
-                        v);
+    return cli_int_part(opt, s, s, min < INT_MIN ? INT_MIN : min, max > INT_MAX ? INT_MAX : max, v);
 }
 
 int cli_size(const char *opt, const char *s, int *w, int *h)

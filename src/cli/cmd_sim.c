@@ -127,10 +127,12 @@ int cmd_sim(int argc, char **argv)
     Scene *s = NULL;
     if (scene_load(&s, scene, sa.sets, sa.n_sets, err, sizeof err) < 0)
         return cli_error("%s", err), EXIT_ERROR;
-    double span = s->t1 - s->t0;
-    if (dt > 0 && span / dt > 1e7) {
+    /* every row of every run is kept until the CSV is written */
+    double span = s->t1 - s->t0, rows = (span / dt + 1) * s->n_members;
+    if (dt > 0 && !(rows <= 1e7)) {
+        cli_error("--dt %g gives %.3g rows for %d run(s): at most 1e7", dt, rows, s->n_members);
         scene_free(&s);
-        return cli_error("--dt %g gives more than 1e7 samples", dt), EXIT_ERROR;
+        return EXIT_ERROR;
     }
     if (dt > 0)
         s->samples = (int)floor(span / dt + 1e-9) + 1, s->t1 = s->t0 + (s->samples - 1) * dt;

@@ -461,8 +461,8 @@ static int load_time(Loader *L)
         return fail(L, e1, "t1 = %g must be after t0 = %g", s->t1, s->t0);
     if ((e = take(L, sec, "fps")) && (fps < 1 || fps > 240 || fps != floor(fps)))
         return fail(L, e, "fps must be a whole number in [1, 240], not %g", fps);
-    if ((e = take(L, sec, "samples")) && (samples < 16 || samples > 1e6))
-        return fail(L, e, "samples must be in [16, 1e6], not %g", samples);
+    if ((e = take(L, sec, "samples")) && !(samples >= 16 && samples <= SCENE_MAX_SAMPLES))
+        return fail(L, e, "samples must be in [16, %d], not %g", SCENE_MAX_SAMPLES, samples);
     s->fps = (int)fps;
     s->samples = (int)samples;
     /* the command line (line 0) wins when both speed and duration are given */
@@ -485,6 +485,23 @@ static int load_time(Loader *L)
         s->duration = 10, s->speed = span / 10;
     }
     return 0;
+}
+
+/* Every run keeps `samples` points: their total is bounded (SCENE_MAX_CURVE_POINTS). */
+static int check_curve_points(Loader *L)
+{
+    const Scene *s = L->s;
+    if ((long)s->samples * s->n_members <= SCENE_MAX_CURVE_POINTS)
+        return 0;
+    int sec = ini_find_section(&L->ini, "time");
+    IniEntry *e = take(L, sec, "samples");
+    char msg[200];
+    snprintf(msg, sizeof msg,
+             "%d samples for each of %d runs are %ld curve points; at most %d in all (%d samples "
+             "per run)",
+             s->samples, s->n_members, (long)s->samples * s->n_members, SCENE_MAX_CURVE_POINTS,
+             SCENE_MAX_CURVE_POINTS / s->n_members);
+    return e ? fail(L, e, "%s", msg) : sec_fail(L, sec, "%s", msg);
 }
 
 /* --- styles, families and members ------------------------------------------------------------ */
@@ -1285,7 +1302,8 @@ static int format_titles(Loader *L)
 
 static const char *const fixed_sections[] = {"scene",      "system", "params",     "initial",
                                              "integrator", "time",   "lagrangian", NULL};
-static const char *const prefixed_sections[] = {"family", "panel", "overlay", "label", "shape", NULL};
+static const char *const prefixed_sections[] = {"family", "panel", "overlay",
+                                                "label",  "shape", NULL};
 
 /* Edit distance of a and b counting a swap of neighbours as one edit (optimal string alignment);
  * texts longer than 31 characters count as far from everything. */
@@ -1304,7 +1322,8 @@ static int edit_distance(const char *a, const char *b)
             int c = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
             c = d[i - 1][j] + 1 < c ? d[i - 1][j] + 1 : c;
             c = d[i][j - 1] + 1 < c ? d[i][j - 1] + 1 : c;
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < c)
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                d[i - 2][j - 2] + 1 < c)
                 c = d[i - 2][j - 2] + 1;
             d[i][j] = c;
         }
@@ -1477,7 +1496,9 @@ static int load_sections(Loader *L, int model_only)
         rc = check_lagrangian_start(L);
     if (model_only || rc)
         return rc;
-    rc = load_panels(L);
+    rc = check_curve_points(L);
+    if (!rc)
+        rc = load_panels(L);
     if (!rc)
         rc = load_decorations(L);
     if (!rc)

@@ -19,6 +19,12 @@
 #define SCENE_MAX_LABELS 16
 #define SCENE_MAX_SHAPES 24
 #define SCENE_SHAPE_EXPRS 16
+/* Curve resolution limits ([time] samples). Every sample of every run is kept through the
+ * visual stage and drawn as a polyline vertex, and the renderer's stroke quads cost several
+ * hundred bytes per vertex that survives simplification: 1e6 samples took 874 MB for one
+ * 320x180 still. 1e5 samples are six per pixel column of the widest canvas (16384 px). */
+#define SCENE_MAX_SAMPLES 100000
+#define SCENE_MAX_CURVE_POINTS 400000 /* samples x runs: about 400 MB at most */
 
 /* How a family's curves look. Sizes are in design pixels (scaled with the canvas). */
 typedef struct SceneStyle {
@@ -156,7 +162,8 @@ typedef struct Scene {
     double speed;    /* simulated seconds per video second */
     double duration; /* video seconds */
     int fps;
-    int samples;  /* curve resolution: samples per run over [t0, t1] */
+    int samples;  /* curve resolution: samples per run over [t0, t1], at most SCENE_MAX_SAMPLES
+                     and SCENE_MAX_CURVE_POINTS in all runs together */
     Scope *scope; /* base scope: params, system parameters, initial values */
     int n_families;
     SceneFamily families[SCENE_MAX_FAMILIES];

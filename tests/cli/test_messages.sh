@@ -123,3 +123,12 @@ expect_exit 0 "eom of polar coordinates (singular at r = 0 only) without [initia
 for f in scenes/lagrange_*.scene; do
     expect_exit 0 "eom $f" $M eom "$f"
 done
+
+# --- bounded sample counts ------------------------------------------------------------------
+fails "samples = 1e6" "kepler_orbit.scene: --set time.samples: samples must be in [16, 100000], not 1e+06" \
+    $M render scenes/kepler_orbit.scene --size 320x180 --set time.samples=1e6 -o "$TMP/out.png"
+fails "samples x runs" "--set time.samples: 90000 samples for each of 5 runs are 450000 curve points; at most 400000 in all (80000 samples per run)" \
+    $M render scenes/incline_projectile.scene --size 320x180 --set time.samples=90000 -o "$TMP/out.png"
+expect_exit 0 "samples = 100000 renders" $M render scenes/kepler_orbit.scene --size 320x180 --set time.samples=100000 -o "$TMP/many.png"
+fails "sim --dt: rows of all runs bounded" "--dt 1e-07 gives 2.04e+08 rows for 5 run(s): at most 1e7" \
+    $M sim scenes/incline_projectile.scene --dt 1e-7 -o "$TMP/out.csv"

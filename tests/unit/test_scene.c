@@ -680,6 +680,81 @@ static void test_format(void)
     scope_free(&s);
 }
 
+/* ---- limits and messages (issue 7) ------------------------------------------------------ */
+
+static void test_limits(void)
+{
+    char err[600], path[400];
+    char text[1200];
+    snprintf(text, sizeof text,
+             PEND_HEAD "[time]\nt1 = 1\nsamples = 100000\n[panel.p]\nkind = plot\n");
+    Scene *s = load_ok(text, err, sizeof err);
+    CHECK("samples = SCENE_MAX_SAMPLES loads", s && s->samples == SCENE_MAX_SAMPLES);
+    scene_free(&s);
+    snprintf(text, sizeof text,
+             PEND_HEAD "[time]\nt1 = 1\nsamples = 1e6\n[panel.p]\nkind = plot\n");
+    CHECK("samples = 1e6 is refused at its line",
+          load_fails(text, 7, "[time] samples: samples must be in [16, 100000], not 1e+06"));
+    /* 5 runs of 90000 samples: more curve points than SCENE_MAX_CURVE_POINTS */
+    snprintf(text, sizeof text,
+             PEND_HEAD "[time]\nt1 = 1\nsamples = 90000\n[panel.p]\nkind = plot\n"
+                       "[family.f]\ntheta = 0.1, 0.2, 0.3, 0.4, 0.5\n");
+    CHECK("samples x runs is bounded",
+          load_fails(text, 7,
+                     "90000 samples for each of 5 runs are 450000 curve points; at "
+                     "most 400000 in all (80000 samples per run)"));
+    snprintf(text, sizeof text,
+             PEND_HEAD "[time]\nt1 = 1\nsamples = 80000\n[panel.p]\nkind = plot\n"
+                       "[family.f]\ntheta = 0.1, 0.2, 0.3, 0.4, 0.5\n");
+    s = load_ok(text, err, sizeof err);
+    CHECK("5 runs of 80000 samples load", s && s->n_members == 5);
+    scene_free(&s);
+
+    /* a byte-order mark is skipped and the line numbers stay */
+    CHECK("a UTF-8 byte-order mark is skipped",
+          load_fails("\xEF\xBB\xBF" PEND_HEAD "bogus = 1\n[time]\nt1 = 1\n[panel.p]\nkind = plot\n",
+                     5, "[system] bogus: unknown key"));
+    CHECK("a misspelt section gets a suggestion",
+          load_fails(PEND_HEAD "[time]\nt1 = 1\n[panle.orbit]\nkind = plot\n", 7,
+                     "unknown section [panle.orbit]; did you mean [panel.orbit]?"));
+    CHECK("a misspelt fixed section gets a suggestion",
+          load_fails(PEND_HEAD "[tiem]\nt1 = 1\n[panel.p]\nkind = plot\n", 5,
+                     "unknown section [tiem]; did you mean [time]?"));
+    CHECK("L with T and V is an error",
+          load_fails("[params]\nm = 1\n[lagrangian]\ncoords = x\nL = m*x'^2/2\nV = 0\n"
+                     "[initial]\nx = 0\nx' = 1\n[time]\nt1 = 1\n[panel.p]\nkind = plot\n",
+                     5, "[lagrangian] L: give L, or T and V, not both (V is on line 6)"));
+
+    /* a --set value longer than any fixed buffer is read whole */
+    static char big[4000];
+    size_t n = (size_t)snprintf(big, sizeof big, "system.l=2");
+    while (n + 5 < sizeof big - 8)
+        n += (size_t)snprintf(big + n, sizeof big - n, " + 0");
+    snprintf(big + n, sizeof big - n, " + 1");
+    const char *ov[] = {big};
+    if (write_scene(PEND_HEAD "[time]\nt1 = 1\n[panel.p]\nkind = plot\n", path, sizeof path) < 0)
+        return;
+    int rc = scene_load(&s, path, ov, 1, err, sizeof err);
+    double l = 0;
+    CHECK("a 4000-character --set value is read whole (l = 3)",
+          rc == 0 && param_of(s, 0, "l", &l) == 0 && l == 3);
+    scene_free(&s);
+
+    /* scene_load_model: no [time] t1, no panel; the start is checked at a trial state */
+    if (write_scene("[params]\nm = 1\n[lagrangian]\ncoords = x\nT = m*x'^2/2\nV = x^2/2\n", path,
+                    sizeof path) < 0)
+        return;
+    rc = scene_load_model(&s, path, NULL, 0, err, sizeof err);
+    CHECK("scene_load_model loads a file without [time] and panels", rc == 0 && s);
+    scene_free(&s);
+    if (write_scene("[params]\nm = 0\n[lagrangian]\ncoords = x\nT = m*x'^2/2\nV = x^2/2\n", path,
+                    sizeof path) < 0)
+        return;
+    rc = scene_load_model(&s, path, NULL, 0, err, sizeof err);
+    CHECK("scene_load_model finds m = 0",
+          rc < 0 && !s && has(err, "the mass matrix is singular in coordinate(s) x"));
+}
+
 int main(void)
 {
     snprintf(tmpdir, sizeof tmpdir, "/tmp/mechanim_test_scene_XXXXXX");
@@ -694,6 +769,7 @@ int main(void)
     test_overrides();
     test_errors();
     test_format();
+    test_limits();
     /* remove the temp files */
     for (int i = 0; i < file_no; i++) {
         char path[400];
