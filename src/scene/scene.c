@@ -408,8 +408,15 @@ static int load_integrator(Loader *L)
         strcpy(s->method, e->value);
     }
     s->sim.method = s->method;
-    double rtol = 0, atol = 0, dt = 0, max_step = 0;
-    int rc = opt_num(L, sec, "rtol", &rtol);
+    double rtol = 0, atol = 0, dt = 0, max_step = 0, max_drift = SIM_DEFAULT_MAX_DRIFT;
+    int rc = opt_num(L, sec, "max_drift", &max_drift);
+    IniEntry *ed = take(L, sec, "max_drift");
+    if (!rc && ed && !(max_drift >= 0 && max_drift <= 1))
+        return fail(L, ed, "must be in [0, 1] (0: no check), not %g", max_drift);
+    /* 0 turns the check off; SimOptions reads 0 as the default, < 0 as off */
+    s->sim.max_drift = max_drift > 0 ? max_drift : -1;
+    if (!rc)
+        rc = opt_num(L, sec, "rtol", &rtol);
     if (!rc)
         rc = opt_num(L, sec, "atol", &atol);
     if (!rc)

@@ -71,6 +71,17 @@ static int lag_explain(const SystemClass *sys, const double *p, double t, const 
     return lagrange_accel(self(sys)->model, p, t, y, qdd, lam, err, errsz) < 0;
 }
 
+/* h is conserved when L has no explicit t, every Q is zero and no constraint moves; its scale is
+ * the larger of |V| and |h - V|, V being h with the velocities at rest. */
+static void lag_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *scale)
+{
+    const LagrangeModel *m = self(sys)->model;
+    int n = lagrange_coords(m);
+    if (lagrange_conservative(m))
+        scale[0] = system_energy_scale(sys, p, t, y, 0, n, n, 0.0);
+}
+
 static void name_vars(LagSystem *ls, const LagrangeSpec *sp)
 {
     int n = sp->n_coords, nc = sp->n_constraints, d = 0;
@@ -128,6 +139,7 @@ int lagsys_create(const SystemClass **out, const LagrangeSpec *sp, const char *n
     c->n_state = 2 * sp->n_coords, c->state = ls->state;
     c->derived_vars = ls->derived;
     c->rhs = lag_rhs, c->derived = lag_derived, c->explain = lag_explain;
+    c->invariants = lag_invariants;
     c->view_x = -1, c->view_y = -1, c->phase_q = 0, c->phase_p = sp->n_coords;
     *out = c;
     return 0;

@@ -31,6 +31,12 @@ typedef struct Run {
     double *g0, *g1, *gd;    /* event functions at t, t_new and a trial point */
     double *yd, *work;       /* dense-output scratch, the method's scratch */
     double *yd_jump;         /* the state after an event's action */
+    double *inv_ref;         /* n_derived: the invariants' reference values */
+    double *inv_scale;       /* n_derived: their scales; < 0 for quantities not checked */
+    double *inv_now;         /* n_derived: their values at the current step's end */
+    double *inv_terms;       /* n_derived: the sizes of their terms there */
+    int n_inv;               /* how many derived quantities are checked for drift */
+    double max_drift;        /* relative; < 0 = no check */
     double *buf;
     Crossing *cross; /* ne slots */
     IntegratorControl ctl;
@@ -59,6 +65,7 @@ const char *sim_strerror(int code)
     case SIM_ENONFINITE: return "state became NaN or infinite";
     case SIM_EMAXSTEPS: return "too many steps";
     case SIM_ESTEP: return "step size underflow";
+    case SIM_EDRIFT: return "a conserved quantity drifted";
     default: return "unknown error";
     }
 }
@@ -123,7 +130,7 @@ static int run_alloc(Run *R, const double *y0)
 {
     int n = R->n, ne = R->ne;
     int wpv = R->ic->work_per_var > 2 ? R->ic->work_per_var : 2;
-    size_t nd = (size_t)n * (6 + (size_t)wpv) + 3 * (size_t)ne;
+    size_t nd = (size_t)n * (6 + (size_t)wpv) + 3 * (size_t)ne + 4 * (size_t)R->sys->n_derived;
     R->buf = calloc(nd ? nd : 1, sizeof *R->buf);
     R->cross = calloc(ne ? (size_t)ne : 1, sizeof *R->cross);
     R->out->t = malloc((R->n_times ? (size_t)R->n_times : 1) * sizeof *R->out->t);
@@ -142,8 +149,81 @@ static int run_alloc(Run *R, const double *y0)
     R->g0 = q, q += ne;
     R->g1 = q, q += ne;
     R->gd = q, q += ne;
+    R->inv_ref = q, q += R->sys->n_derived;
+    R->inv_scale = q, q += R->sys->n_derived;
+    R->inv_now = q, q += R->sys->n_derived;
+    R->inv_terms = q, q += R->sys->n_derived;
     R->work = q; /* max(work_per_var, 2) * n: the initial-step estimate borrows 2 n */
     memcpy(R->y, y0, (size_t)n * sizeof *R->y);
+    return SIM_OK;
+}
+
+/* The reference of the drift check: the invariants' values and scales at (t, y). */
+static void drift_reference(Run *R, double t, const double *y)
+{
+    const SystemClass *s = R->sys;
+    R->n_inv = 0;
+    if (!s->invariants || !s->derived || R->max_drift < 0.0)
+        return;
+    s->derived(s, R->pb.p, t, y, R->inv_ref);
+    for (int j = 0; j < s->n_derived; j++)
+        R->inv_scale[j] = -1.0;
+    s->invariants(s, R->pb.p, t, y, R->inv_scale);
+    for (int j = 0; j < s->n_derived; j++) {
+        if (!(R->inv_scale[j] >= 0.0))
+            continue;
+        R->inv_scale[j] = fmax(R->inv_scale[j], fabs(R->inv_ref[j]));
+        if (R->out->drift_which < 0)
+            R->out->drift_which = j;
+        R->n_inv++;
+    }
+}
+
+/* "kepler: conserved E drifted from -19.74 to 3.1e+08 ..." with what to do about it. */
+static int drift_error(Run *R, int j, double rel, double scale)
+{
+    const SystemClass *s = R->sys;
+    char how[200];
+    if (R->ic->adaptive)
+        snprintf(how, sizeof how, "use a smaller rtol or max_step (or [integrator] max_drift)");
+    else
+        snprintf(how, sizeof how,
+                 "%s's fixed step dt = %.3g is too coarse here (a close approach or a "
+                 "singularity?): use method = dp45 or a smaller dt",
+                 R->ic->name, R->h);
+    snprintf(R->err, R->errsz,
+             "%s: conserved %s drifted from %.6g to %.6g by t = %.6g, %.3g of its scale %.3g "
+             "(max_drift = %g): %s",
+             s->name, s->derived_vars[j].name, R->inv_ref[j], R->inv_now[j], R->t_new, rel, scale,
+             R->max_drift, how);
+    return SIM_EDRIFT;
+}
+
+/* After an accepted step: each invariant at t_new against its reference, relative to the larger
+ * of its scale at the start and the size of its terms now. The start's scale keeps a drift
+ * through small terms visible; the present terms keep the rounding of huge ones near a
+ * singularity the path really passes (an orbit through the centre with dp45) from counting,
+ * while a step that throws the body out still reads as a drift of order 1 once it is out. */
+static int check_drift(Run *R)
+{
+    const SystemClass *s = R->sys;
+    if (!R->n_inv)
+        return SIM_OK;
+    for (int j = 0; j < s->n_derived; j++)
+        R->inv_terms[j] = -1.0;
+    s->invariants(s, R->pb.p, R->t_new, R->y1, R->inv_terms);
+    s->derived(s, R->pb.p, R->t_new, R->y1, R->inv_now);
+    for (int j = 0; j < s->n_derived; j++) {
+        if (R->inv_scale[j] < 0.0)
+            continue;
+        double d = fabs(R->inv_now[j] - R->inv_ref[j]);
+        double scale = fmax(R->inv_scale[j], R->inv_terms[j]);
+        double rel = scale > 0.0 ? d / scale : d > 0.0 ? INFINITY : 0.0;
+        if (!(rel <= R->out->drift))
+            R->out->drift = rel, R->out->drift_which = j;
+        if (!(rel <= R->max_drift)) /* NaN too */
+            return drift_error(R, j, rel, scale);
+    }
     return SIM_OK;
 }
 
@@ -167,6 +247,7 @@ static int run_start(Run *R, const SimOptions *opt)
     }
     if (R->ne)
         s->events(s, R->pb.p, R->t0, R->y, R->g0);
+    drift_reference(R, R->t0, R->y);
     /* Step size: the caller's, else an estimate from the tolerances. */
     if (opt->dt < 0.0 || !isfinite(opt->dt) || opt->max_step < 0.0) {
         snprintf(R->err, R->errsz, "%s: dt and max_step must be >= 0", s->name);
@@ -438,7 +519,10 @@ static int restart_at(Run *R, double tj, const double *y_jump)
     }
     R->tb = tj, R->k = 0, R->t_restart = tj;
     R->ctl = (IntegratorControl){0}; /* the error history belongs to the old trajectory */
-    return check_finite(R);
+    int rc = check_finite(R);
+    if (!rc) /* the event's action changes the invariants: measure from here */
+        drift_reference(R, tj, R->y1);
+    return rc;
 }
 
 /* ------------------------------------------------------------------------------ driver ---- */
@@ -472,6 +556,8 @@ static int run_loop(Run *R)
     while (R->next < R->n_times) {
         int rc = R->ic->adaptive ? step_adaptive(R) : step_fixed(R);
         double t_stop = INFINITY, t_jump = INFINITY;
+        if (!rc)
+            rc = check_drift(R);
         if (!rc)
             rc = run_events(R, &t_stop, &t_jump, R->yd_jump);
         if (rc)
@@ -529,6 +615,7 @@ int sim_run(const SystemClass *sys, const double *p, double t0, const double *y0
         .t_last = n_times ? times[n_times - 1] : t0,
         .max_steps = opt->max_steps > 0 ? opt->max_steps : 10000000L,
         .max_step = opt->max_step,
+        .max_drift = opt->max_drift == 0.0 ? SIM_DEFAULT_MAX_DRIFT : opt->max_drift,
         .times = times,
         .n_times = n_times,
         .out = out,
@@ -536,6 +623,7 @@ int sim_run(const SystemClass *sys, const double *p, double t0, const double *y0
         .errsz = errsz,
     };
     out->n_state = R.n;
+    out->drift_which = -1;
     rc = run_alloc(&R, y0);
     if (!rc)
         rc = run_start(&R, opt);

@@ -18,7 +18,13 @@ enum {
     SIM_ENONFINITE = -5, /* the state or its derivative became NaN or infinite */
     SIM_EMAXSTEPS = -6,  /* more than max_steps step attempts */
     SIM_ESTEP = -7,      /* adaptive step size underflow (h below 16 ulp of t) */
+    SIM_EDRIFT = -8,     /* a conserved quantity drifted by more than max_drift */
 };
+
+/* The default of SimOptions.max_drift: a relative drift no shipped scene comes near (their
+ * largest is 2e-9, see tests/unit/test_drift.c) and a fixed step through a singularity exceeds
+ * by orders of magnitude. */
+#define SIM_DEFAULT_MAX_DRIFT 1e-3
 
 /* Run options; zero means default for every field. */
 typedef struct SimOptions {
@@ -29,6 +35,10 @@ typedef struct SimOptions {
     double rtol, atol;  /* dp45 tolerances (and the basis of the automatic dt); 0 = 1e-10, 1e-12 */
     double max_step;    /* largest step (s); 0 = no limit */
     long max_steps;     /* most step attempts (accepted + rejected); 0 = 10 million */
+    double max_drift;   /* largest drift of a conserved quantity (SystemClass.invariants) at a
+                           step end, relative to the largest of |its initial value| and the sizes
+                           of its terms at the start and at that step end (so never near zero);
+                           0 = SIM_DEFAULT_MAX_DRIFT, < 0 = no check */
 } SimOptions;
 
 /* One located event. */
@@ -50,6 +60,8 @@ typedef struct SimResult {
     long n_steps;     /* accepted steps */
     long n_rejected;  /* rejected step attempts (dp45) */
     long n_evals;     /* rhs or accel calls by the integrator (event location calls events) */
+    double drift;     /* largest relative drift of a conserved quantity seen (0 when none) */
+    int drift_which;  /* its index among the derived quantities, or -1 when none is checked */
 } SimResult;
 
 /* Integrate `sys` with parameters p (checked with system_check_params) from (t0, y0) and sample

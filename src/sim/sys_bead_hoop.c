@@ -82,6 +82,16 @@ static void hoop_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_WTH] = 0.0;
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least g a + omega^2 a^2 / 2 (both vanish together only at rest
+ * at the top of a hoop that does not turn). */
+static void hoop_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *scale)
+{
+    scale[0] = system_energy_scale(
+        sys, p, t, y, 0, 1, 1, p[P_G] * p[P_A] + 0.5 * p[P_OMEGA] * p[P_OMEGA] * p[P_A] * p[P_A]);
+}
+
 const SystemClass sys_bead_hoop = {
     .name = "bead_hoop",
     .doc = "bead on a hoop spinning about its vertical diameter: the pitchfork at omega^2 = g/a",
@@ -97,6 +107,7 @@ const SystemClass sys_bead_hoop = {
     .rhs = hoop_rhs,
     .accel = hoop_accel,
     .derived = hoop_derived_fn,
+    .invariants = hoop_invariants,
     .events = hoop_events_fn,
     .validate = NULL,
     .init = hoop_init,

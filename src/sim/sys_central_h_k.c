@@ -89,6 +89,13 @@ static void hk_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VY] = 0.97 * sqrt(h / a + k / (a * a * a));
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies. */
+static void hk_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 2, 2, 0.0);
+}
+
 const SystemClass sys_central_h_k = {
     .name = "central_h_k",
     .doc = "planar orbit under the attraction h/r^2 + k/r^4 per unit mass",
@@ -104,6 +111,7 @@ const SystemClass sys_central_h_k = {
     .rhs = hk_rhs,
     .accel = hk_accel,
     .derived = hk_derived_fn,
+    .invariants = hk_invariants,
     .events = hk_events_fn,
     .validate = NULL,
     .init = hk_init,

@@ -96,6 +96,14 @@ static void power_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VY] = 0.9 * sqrt(p[P_K]);
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least |k| (V is zero at r = 1). */
+static void power_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 2, 2, fabs(p[P_K]));
+}
+
 const SystemClass sys_central_power = {
     .name = "central_power",
     .doc = "planar orbit under a power-law central attraction k r^n per unit mass",
@@ -111,6 +119,7 @@ const SystemClass sys_central_power = {
     .rhs = power_rhs,
     .accel = power_accel,
     .derived = power_derived_fn,
+    .invariants = power_invariants,
     .events = power_events_fn,
     .validate = NULL,
     .init = power_init,

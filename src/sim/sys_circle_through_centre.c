@@ -102,6 +102,15 @@ static void ctc_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VY] = p[P_H] / (2.0 * p[P_A]);
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least h^2 / (8 a^2), the potential at the far side r = 2a. */
+static void ctc_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *scale)
+{
+    scale[0] =
+        system_energy_scale(sys, p, t, y, 0, 2, 2, p[P_H] * p[P_H] / (8.0 * p[P_A] * p[P_A]));
+}
+
 const SystemClass sys_circle_through_centre = {
     .name = "circle_through_centre",
     .doc = "circular orbit through the force centre under an inverse-fifth attraction",
@@ -117,6 +126,7 @@ const SystemClass sys_circle_through_centre = {
     .rhs = ctc_rhs,
     .accel = ctc_accel,
     .derived = ctc_derived_fn,
+    .invariants = ctc_invariants,
     .events = ctc_events_fn,
     .validate = ctc_validate,
     .init = ctc_init,

@@ -84,6 +84,14 @@ static void coriolis_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VZ] = 0.0;
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least g |h| (a drop from height h). */
+static void coriolis_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                                double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 3, 3, p[P_G] * fabs(p[P_H]));
+}
+
 const SystemClass sys_coriolis = {
     .name = "coriolis",
     .doc = "free body near the rotating Earth's surface: Coriolis deflection of drops and shots",
@@ -99,6 +107,7 @@ const SystemClass sys_coriolis = {
     .rhs = coriolis_rhs,
     .accel = NULL, /* the Coriolis force depends on velocity: not separable */
     .derived = coriolis_derived_fn,
+    .invariants = coriolis_invariants,
     .events = coriolis_events_fn,
     .validate = NULL,
     .init = coriolis_init,

@@ -114,6 +114,14 @@ static void foucault_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VY] = 0.0;
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least g l. */
+static void foucault_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                                double *scale)
+{
+    scale[2] = system_energy_scale(sys, p, t, y, 2, 2, 2, p[P_G] * p[P_L]);
+}
+
 const SystemClass sys_foucault = {
     .name = "foucault",
     .doc = "Foucault pendulum in the rotating Earth frame (full constrained equations)",
@@ -129,6 +137,7 @@ const SystemClass sys_foucault = {
     .rhs = foucault_rhs,
     .accel = NULL, /* Coriolis depends on velocity: not separable */
     .derived = foucault_derived_fn,
+    .invariants = foucault_invariants,
     .events = foucault_events_fn,
     .validate = NULL,
     .init = foucault_init,

@@ -77,6 +77,13 @@ static void gh_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_V] = 5000.0;
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies. */
+static void gh_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 1, 1, 0.0);
+}
+
 const SystemClass sys_gravity_height = {
     .name = "gravity_height",
     .doc = "vertical launch with gravity varying with height, apex and escape speed",
@@ -92,6 +99,7 @@ const SystemClass sys_gravity_height = {
     .rhs = gh_rhs,
     .accel = gh_accel,
     .derived = gh_derived_fn,
+    .invariants = gh_invariants,
     .events = gh_events_fn,
     .validate = NULL,
     .init = gh_init,

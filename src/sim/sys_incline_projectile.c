@@ -95,6 +95,14 @@ static void incline_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VY] = p[P_U] * sin(p[P_ALPHA]);
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least u^2 / 2 (the launch speed's). */
+static void incline_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                               double *scale)
+{
+    scale[2] = system_energy_scale(sys, p, t, y, 2, 2, 2, 0.5 * p[P_U] * p[P_U]);
+}
+
 const SystemClass sys_incline_projectile = {
     .name = "incline_projectile",
     .doc = "projectile from the origin over an inclined plane, landing on it",
@@ -110,6 +118,7 @@ const SystemClass sys_incline_projectile = {
     .rhs = incline_rhs,
     .accel = incline_accel,
     .derived = incline_derived_fn,
+    .invariants = incline_invariants,
     .events = incline_events_fn,
     .validate = incline_validate,
     .init = incline_init,

@@ -105,6 +105,13 @@ static void kepler_init(const SystemClass *sys, const double *p, double *y0)
     sys_kepler_periapsis_state(p[P_GM], 1.0, 0.5, y0);
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies. */
+static void kepler_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                              double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 2, 2, 0.0);
+}
+
 const SystemClass sys_kepler = {
     .name = "kepler",
     .doc = "planar Kepler orbit about a fixed centre, inverse-square attraction",
@@ -120,6 +127,7 @@ const SystemClass sys_kepler = {
     .rhs = kepler_rhs,
     .accel = kepler_accel,
     .derived = kepler_derived_fn,
+    .invariants = kepler_invariants,
     .events = kepler_events_fn,
     .validate = NULL,
     .init = kepler_init,

@@ -101,6 +101,13 @@ static void spiral_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VY] = p[P_H] / p[P_R0];
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies. */
+static void spiral_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                              double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 2, 2, 0.0);
+}
+
 const SystemClass sys_log_spiral = {
     .name = "log_spiral",
     .doc = "logarithmic-spiral orbit under an inverse-cube central attraction",
@@ -116,6 +123,7 @@ const SystemClass sys_log_spiral = {
     .rhs = spiral_rhs,
     .accel = spiral_accel,
     .derived = spiral_derived_fn,
+    .invariants = spiral_invariants,
     .events = spiral_events_fn,
     .validate = spiral_validate,
     .init = spiral_init,

@@ -102,6 +102,15 @@ static void osc_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_V] = 0.0;
 }
 
+/* The energy is conserved only without damping and driving: its scale is the larger of the
+ * kinetic and potential energies. */
+static void osc_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *scale)
+{
+    if (p[P_C] == 0.0 && p[P_F0] == 0.0)
+        scale[D_E] = system_energy_scale(sys, p, t, y, D_E, 1, 1, 0.0);
+}
+
 const SystemClass sys_oscillator = {
     .name = "oscillator",
     .doc = "linear oscillator: SHM (S-37), damped (S-58) or driven (S-59)",
@@ -117,6 +126,7 @@ const SystemClass sys_oscillator = {
     .rhs = osc_rhs,
     .accel = NULL, /* the damping force depends on v */
     .derived = osc_derived_fn,
+    .invariants = osc_invariants,
     .events = osc_events_fn,
     .validate = NULL,
     .init = osc_init,

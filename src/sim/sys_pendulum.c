@@ -77,6 +77,14 @@ static void pendulum_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_OMEGA] = 0.0;
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least g l (at rest level with the pivot both vanish). */
+static void pendulum_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                                double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 1, 1, p[P_G] * p[P_L]);
+}
+
 const SystemClass sys_pendulum = {
     .name = "pendulum",
     .doc = "simple pendulum at any amplitude",
@@ -92,6 +100,7 @@ const SystemClass sys_pendulum = {
     .rhs = pendulum_rhs,
     .accel = pendulum_accel,
     .derived = pendulum_derived_fn,
+    .invariants = pendulum_invariants,
     .events = pendulum_events_fn,
     .validate = NULL,
     .init = pendulum_init,

@@ -89,6 +89,14 @@ static void phys_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_OMEGA] = 0.0;
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least g L (at rest level with the pivot both vanish). */
+static void phys_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 1, 1, p[P_G] * p[P_L]);
+}
+
 const SystemClass sys_physical_pendulum = {
     .name = "physical_pendulum",
     .doc = "compound pendulum: pivot distance L, radius of gyration kc about the centre of mass",
@@ -104,6 +112,7 @@ const SystemClass sys_physical_pendulum = {
     .rhs = phys_rhs,
     .accel = phys_accel,
     .derived = phys_derived_fn,
+    .invariants = phys_invariants,
     .events = phys_events_fn,
     .validate = NULL,
     .init = phys_init,

@@ -86,6 +86,14 @@ static void rod_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_OMEGA] = 0.0;
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least m g l / 2. */
+static void rod_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *scale)
+{
+    scale[3] = system_energy_scale(sys, p, t, y, 3, 1, 1, 0.5 * p[P_M] * p[P_G] * p[P_L]);
+}
+
 const SystemClass sys_rod_torque = {
     .name = "rod_torque",
     .doc = "rod pivoted at one end with a constant torque at the pivot, under gravity",
@@ -101,6 +109,7 @@ const SystemClass sys_rod_torque = {
     .rhs = rod_rhs,
     .accel = rod_accel,
     .derived = rod_derived_fn,
+    .invariants = rod_invariants,
     .events = rod_events_fn,
     .validate = NULL,
     .init = rod_init,

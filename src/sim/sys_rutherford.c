@@ -127,6 +127,13 @@ static void ruth_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VY] = -(vr * st + vt * ct);
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies. */
+static void ruth_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                            double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 2, 2, 0.0);
+}
+
 const SystemClass sys_rutherford = {
     .name = "rutherford",
     .doc = "Rutherford scattering: a repulsive inverse square from a fixed centre",
@@ -142,6 +149,7 @@ const SystemClass sys_rutherford = {
     .rhs = ruth_rhs,
     .accel = ruth_accel,
     .derived = ruth_derived_fn,
+    .invariants = ruth_invariants,
     .events = ruth_events_fn,
     .validate = ruth_validate,
     .init = ruth_init,

@@ -87,6 +87,14 @@ static void sph_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_WPH] = 0.8 * sqrt(p[P_G] / (p[P_A] * cos(th)));
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least g a (at rest at the bottom both vanish). */
+static void sph_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                           double *scale)
+{
+    scale[0] = system_energy_scale(sys, p, t, y, 0, 2, 2, p[P_G] * p[P_A]);
+}
+
 const SystemClass sys_spherical_pendulum = {
     .name = "spherical_pendulum",
     .doc = "spherical pendulum, or a particle inside a smooth sphere: steady circles and rosettes",
@@ -102,6 +110,7 @@ const SystemClass sys_spherical_pendulum = {
     .rhs = sph_rhs,
     .accel = NULL, /* theta'' depends on phi' and phi'' on both rates: not separable */
     .derived = sph_derived_fn,
+    .invariants = sph_invariants,
     .events = sph_events_fn,
     .validate = NULL,
     .init = sph_init,

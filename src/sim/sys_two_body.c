@@ -114,6 +114,13 @@ static void tb_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VY2] = f2 * v;
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies. */
+static void tb_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                          double *scale)
+{
+    scale[D_E] = system_energy_scale(sys, p, t, y, D_E, 4, 4, 0.0);
+}
+
 const SystemClass sys_two_body = {
     .name = "two_body",
     .doc = "two masses orbiting their common centre of mass under mutual gravity",
@@ -129,6 +136,7 @@ const SystemClass sys_two_body = {
     .rhs = tb_rhs,
     .accel = tb_accel,
     .derived = tb_derived_fn,
+    .invariants = tb_invariants,
     .events = tb_events_fn,
     .validate = NULL,
     .init = tb_init,

@@ -99,6 +99,14 @@ static void wedge_init(const SystemClass *sys, const double *p, double *y0)
     y0[S_VS] = 0.0;
 }
 
+/* The conserved energy: its scale is the larger of the kinetic and potential energies,
+ * at least m g h. */
+static void wedge_invariants(const SystemClass *sys, const double *p, double t, const double *y,
+                             double *scale)
+{
+    scale[D_E] = system_energy_scale(sys, p, t, y, D_E, 2, 2, p[P_M] * p[P_G] * p[P_H]);
+}
+
 const SystemClass sys_wedge = {
     .name = "wedge",
     .doc = "particle sliding down a smooth wedge that recoils on a smooth floor",
@@ -114,6 +122,7 @@ const SystemClass sys_wedge = {
     .rhs = wedge_rhs,
     .accel = wedge_accel,
     .derived = wedge_derived_fn,
+    .invariants = wedge_invariants,
     .events = wedge_events_fn,
     .validate = NULL,
     .init = wedge_init,

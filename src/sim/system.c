@@ -84,3 +84,20 @@ int system_check_params(const SystemClass *sys, const double *p, char *err, size
     }
     return 0;
 }
+
+double system_energy_scale(const SystemClass *sys, const double *p, double t, const double *y,
+                           int j, int v_first, int n_v, double floor)
+{
+    double d[64], y0[64];
+    if (!sys->derived || sys->n_state > 64 || sys->n_derived > 64 || j >= sys->n_derived)
+        return floor;
+    sys->derived(sys, p, t, y, d);
+    double E = d[j];
+    /* the same state at rest: what is left is the potential */
+    memcpy(y0, y, (size_t)sys->n_state * sizeof *y0);
+    for (int i = v_first; i < v_first + n_v && i < sys->n_state; i++)
+        y0[i] = 0.0;
+    sys->derived(sys, p, t, y0, d);
+    double V = d[j];
+    return fmax(fmax(fabs(V), fabs(E - V)), floor);
+}

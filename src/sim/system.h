@@ -78,6 +78,18 @@ typedef struct SystemClass {
      * ("the mass matrix is singular in coordinate(s) y") into err; return 1 if it did. */
     int (*explain)(const struct SystemClass *sys, const double *p, double t, const double *y,
                    char *err, size_t errsz);
+    /* Optional (NULL; needs derived): the constants of the motion among the derived quantities,
+     * for parameters p. scale[0..n_derived) arrives filled with -1 (not conserved); for each
+     * derived quantity j that stays constant along every exact trajectory with these parameters
+     * (an energy without damping, driving or a moving constraint), write the size of the terms
+     * it is a sum of at (t, y), >= 0: for an energy the larger of the kinetic and the potential
+     * energy (system_energy_scale), with a floor from the parameters (g l) where both can vanish.
+     * The run driver stops a run whose invariant drifts from its initial value by more than
+     * SimOptions.max_drift times the largest of |initial value| and that size at the start and at
+     * the step's end (a fixed step through a singularity); events whose apply slot changes the
+     * state start a new reference. */
+    void (*invariants)(const struct SystemClass *sys, const double *p, double t, const double *y,
+                       double *scale);
 
     /* Hints for the visual stage. Each is an index into the combined vector
      * [state[0..n_state), derived[0..n_derived)] (so n_state + j names derived j), or -1. */
@@ -113,6 +125,13 @@ void system_defaults(const SystemClass *sys, double *p);
 /* Check p: every value finite and inside its [min, max], then the system's validate slot.
  * Returns 0, or -1 with a message naming the system and parameter in err. */
 int system_check_params(const SystemClass *sys, const double *p, char *err, size_t errsz);
+
+/* For an invariants slot: the larger of |V| and |E - V| for the derived quantity j = E, where
+ * V is E at (t, y) with the n_v velocities y[v_first..v_first + n_v) set to zero (so a kinetic
+ * energy quadratic in the velocities and a potential of the positions separate), and `floor`.
+ * Needs sys->derived, n_state and n_derived <= 64 (else returns floor). */
+double system_energy_scale(const SystemClass *sys, const double *p, double t, const double *y,
+                           int j, int v_first, int n_v, double floor);
 
 /* Kepler helper: the state (x, y, vx, vy) at periapsis on the +x axis, moving counter-clockwise,
  * for the conic with gravitational parameter GM (m^3/s^2), semi-major axis a (m; negative for a

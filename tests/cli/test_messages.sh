@@ -132,3 +132,27 @@ fails "samples x runs" "--set time.samples: 90000 samples for each of 5 runs are
 expect_exit 0 "samples = 100000 renders" $M render scenes/kepler_orbit.scene --size 320x180 --set time.samples=100000 -o "$TMP/many.png"
 fails "sim --dt: rows of all runs bounded" "--dt 1e-07 gives 2.04e+08 rows for 5 run(s): at most 1e7" \
     $M sim scenes/incline_projectile.scene --dt 1e-7 -o "$TMP/out.csv"
+
+# --- a fixed step through a singularity: the energy drift stops the run --------------------
+# a radial fall from rest at r = 2 into the centre (zero angular momentum), E0 = -19.74
+printf '[system]\nname = kepler\nGM = 4*pi^2\n[initial]\nx = 2\ny = 0\nvx = 0\nvy = 0\n[integrator]\nmethod = leapfrog\ndt = 1e-3\n[time]\nt1 = 3\n[panel.w]\nkind = world\n' > "$TMP/radial.scene"
+for m in leapfrog rk4; do
+    fails "$m through the centre" "radial.scene: kepler: conserved E drifted from -19.7392 to" \
+        $M render "$TMP/radial.scene" --set integrator.method=$m --size 160x90 -o "$TMP/out.png"
+    stderr_has "$m through the centre: names t, the drift, max_drift" "by t = 0.4"
+    stderr_has "$m through the centre: suggests dp45 or a smaller dt" "$m's fixed step dt = 0.001 is too coarse here (a close approach or a singularity?): use method = dp45 or a smaller dt"
+    fails "$m through the centre, sim" "conserved E drifted" \
+        $M sim "$TMP/radial.scene" --set integrator.method=$m -o "$TMP/out.csv"
+done
+fails "dp45 through the centre" "radial.scene: kepler: step size underflow" \
+    $M render "$TMP/radial.scene" --set integrator.method=dp45 --size 160x90 -o "$TMP/out.png"
+expect_exit 0 "max_drift = 0 turns the check off" $M render "$TMP/radial.scene" --set integrator.max_drift=0 --size 160x90 -o "$TMP/off.png"
+fails "max_drift out of range" "--set integrator.max_drift: must be in [0, 1] (0: no check), not 2" \
+    $M render "$TMP/radial.scene" --set integrator.max_drift=2 --size 160x90 -o "$TMP/out.png"
+# a damped oscillator's energy is not an invariant: a coarse rk4 step is not stopped
+expect_exit 0 "damped oscillator with a coarse rk4 step renders" $M render scenes/oscillator_damped.scene \
+    --set integrator.method=rk4 --set integrator.dt=0.5 --size 160x90 -o "$TMP/damped.png"
+# the shipped scenes with fixed steps still render
+for s in kepler_orbit rod_torque spring_input; do
+    expect_exit 0 "$s renders with the drift check" $M render scenes/$s.scene --size 160x90 -o "$TMP/$s.png"
+done
