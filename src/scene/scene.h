@@ -19,6 +19,12 @@
 #define SCENE_MAX_LABELS 16
 #define SCENE_MAX_SHAPES 24
 #define SCENE_SHAPE_EXPRS 16
+/* Curve resolution limits ([time] samples). Every sample of every run is kept through the
+ * visual stage and drawn as a polyline vertex, and the renderer's stroke quads cost several
+ * hundred bytes per vertex that survives simplification: 1e6 samples took 874 MB for one
+ * 320x180 still. 1e5 samples are six per pixel column of the widest canvas (16384 px). */
+#define SCENE_MAX_SAMPLES 100000
+#define SCENE_MAX_CURVE_POINTS 400000 /* samples x runs: about 400 MB at most */
 
 /* How a family's curves look. Sizes are in design pixels (scaled with the canvas). */
 typedef struct SceneStyle {
@@ -156,7 +162,8 @@ typedef struct Scene {
     double speed;    /* simulated seconds per video second */
     double duration; /* video seconds */
     int fps;
-    int samples;  /* curve resolution: samples per run over [t0, t1] */
+    int samples;  /* curve resolution: samples per run over [t0, t1], at most SCENE_MAX_SAMPLES
+                     and SCENE_MAX_CURVE_POINTS in all runs together */
     Scope *scope; /* base scope: params, system parameters, initial values */
     int n_families;
     SceneFamily families[SCENE_MAX_FAMILIES];
@@ -179,6 +186,15 @@ typedef struct Scene {
 int scene_load(Scene **out, const char *path, const char *const *overrides, int n_overrides,
                char *err, size_t errsz);
 void scene_free(Scene **s);
+
+/* Load only the model of `path`: the system or [lagrangian], [params], [initial], the families
+ * and t0 of [time] (default 0), with every check scene_load makes of them (parameter ranges, a
+ * Lagrangian system's accelerations at each run's start), so `mechanim eom` fails exactly where
+ * a render would, on files that hold no [time] t1 or panels. When [initial] leaves a state
+ * variable out, the accelerations are checked at a generic trial state instead (nonzero,
+ * distinct values). The other members of the Scene keep zero values. Free with scene_free. */
+int scene_load_model(Scene **out, const char *path, const char *const *overrides, int n_overrides,
+                     char *err, size_t errsz);
 
 /* Replace every {expr} or {expr:fmt} field of `tmpl` (fmt a printf conversion like .3g or .1f)
  * evaluated in `scope`. */
