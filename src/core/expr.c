@@ -23,13 +23,14 @@ const ExprFuncInfo expr_func_info[] = {
     [F_SIGN] = {"sign", 1},
 };
 
-/* Parser state: the text, the cursor, and the first error. */
+/* Parser state: the text, the cursor, the nesting depth, and the first error. */
 typedef struct Parser {
     const char *src;
     const char *p;
     char *err;
     size_t errsz;
     int failed;
+    int depth; /* recursion levels entered (parentheses, signs, calls, exponents) */
 } Parser;
 
 static Expr *parse_expr(Parser *ps);
@@ -40,6 +41,32 @@ static void fail(Parser *ps, const char *msg)
         return;
     ps->failed = 1;
     snprintf(ps->err, ps->errsz, "column %d: %s", (int)(ps->p - ps->src) + 1, msg);
+}
+
+static void fail_depth(Parser *ps)
+{
+    char msg[64];
+    snprintf(msg, sizeof msg, "expression nested deeper than %d levels", EXPR_MAX_DEPTH);
+    fail(ps, msg);
+}
+
+/* Enter one level of recursion; 0 (and the error) past EXPR_MAX_DEPTH. */
+static int enter(Parser *ps)
+{
+    if (++ps->depth <= EXPR_MAX_DEPTH)
+        return 1;
+    fail_depth(ps);
+    return 0;
+}
+
+/* A node of e's kind is complete: NULL (freeing it) when its tree is too deep. */
+static Expr *check_depth(Parser *ps, Expr *e)
+{
+    if (e && e->depth > EXPR_MAX_DEPTH) {
+        fail_depth(ps);
+        expr_free(&e);
+    }
+    return e;
 }
 
 static void skip_space(Parser *ps)
@@ -54,11 +81,12 @@ static Expr *node(ExprOp op)
     if (e) {
         e->op = op;
         e->slot = -1;
+        e->depth = 1;
     }
     return e;
 }
 
-static Expr *binary(ExprOp op, Expr *a, Expr *b)
+static Expr *binary(Parser *ps, ExprOp op, Expr *a, Expr *b)
 {
     Expr *e = (a && b) ? node(op) : NULL;
     if (!e) {
@@ -69,7 +97,8 @@ static Expr *binary(ExprOp op, Expr *a, Expr *b)
     e->nkids = 2;
     e->kid[0] = a;
     e->kid[1] = b;
-    return e;
+    e->depth = expr_depth_of(a, b);
+    return check_depth(ps, e);
 }
 
 static Expr *number(Parser *ps)
@@ -118,7 +147,8 @@ static Expr *call(Parser *ps, const char *name)
         skip_space(ps);
         if (*ps->p == ')' && e->nkids == 0)
             break;
-        Expr *arg = parse_expr(ps);
+        Expr *arg = enter(ps) ? parse_expr(ps) : NULL;
+        ps->depth--;
         if (!arg || e->nkids == 2) {
             expr_free(&arg);
             if (e->nkids == 2)
@@ -145,7 +175,9 @@ static Expr *call(Parser *ps, const char *name)
         fail(ps, msg);
         expr_free(&e);
     }
-    return e;
+    if (e)
+        e->depth = expr_depth_of(e->kid[0], e->kid[1]);
+    return check_depth(ps, e);
 }
 
 /* A name: a constant, a function call, or a free name. */
@@ -194,7 +226,8 @@ static Expr *atom(Parser *ps)
         return name_or_call(ps);
     if (c == '(') {
         ps->p++;
-        Expr *e = parse_expr(ps);
+        Expr *e = enter(ps) ? parse_expr(ps) : NULL;
+        ps->depth--;
         skip_space(ps);
         if (e && *ps->p != ')') {
             fail(ps, "expected ')'");
@@ -217,20 +250,23 @@ static Expr *power(Parser *ps)
     if (!base || *ps->p != '^')
         return base;
     ps->p++;
-    return binary(OP_POW, base, unary(ps));
+    Expr *exponent = enter(ps) ? unary(ps) : NULL;
+    ps->depth--;
+    return binary(ps, OP_POW, base, exponent);
 }
 
 static Expr *unary(Parser *ps)
 {
     skip_space(ps);
-    if (*ps->p == '+') {
+    while (*ps->p == '+') { /* a plus sign changes nothing: no node, no recursion */
         ps->p++;
-        return unary(ps);
+        skip_space(ps);
     }
     if (*ps->p != '-')
         return power(ps);
     ps->p++;
-    Expr *a = unary(ps);
+    Expr *a = enter(ps) ? unary(ps) : NULL;
+    ps->depth--;
     Expr *e = a ? node(OP_NEG) : NULL;
     if (!e) {
         expr_free(&a);
@@ -238,7 +274,8 @@ static Expr *unary(Parser *ps)
     }
     e->nkids = 1;
     e->kid[0] = a;
-    return e;
+    e->depth = expr_depth_of(a, NULL);
+    return check_depth(ps, e);
 }
 
 static Expr *term(Parser *ps)
@@ -250,7 +287,7 @@ static Expr *term(Parser *ps)
         if (!e || (c != '*' && c != '/'))
             return e;
         ps->p++;
-        e = binary(c == '*' ? OP_MUL : OP_DIV, e, unary(ps));
+        e = binary(ps, c == '*' ? OP_MUL : OP_DIV, e, unary(ps));
     }
 }
 
@@ -263,7 +300,7 @@ static Expr *parse_expr(Parser *ps)
         if (!e || (c != '+' && c != '-'))
             return e;
         ps->p++;
-        e = binary(c == '+' ? OP_ADD : OP_SUB, e, term(ps));
+        e = binary(ps, c == '+' ? OP_ADD : OP_SUB, e, term(ps));
     }
 }
 
@@ -361,27 +398,96 @@ double expr_eval(const Expr *e, const double *slots)
     return NAN;
 }
 
-/* Walk the tree calling fn once per distinct name; `seen` holds names already reported. */
-static void names_walk(const Expr *e, void (*fn)(void *, const char *), void *ctx,
-                       const char **seen, int *nseen, int cap)
+/* The distinct names of a tree, in first-appearance order (borrowed from the tree), with a
+ * hash set of their indices (open addressing, size a power of two at least twice n). */
+typedef struct NameList {
+    const char **name;
+    int n, cap;
+    int *set, setsz; /* index + 1 into name, 0 = empty */
+    int oom;
+} NameList;
+
+static unsigned name_hash(const char *s)
 {
-    if (e->op == OP_NAME) {
-        for (int i = 0; i < *nseen; i++)
-            if (!strcmp(seen[i], e->name))
-                return;
-        if (*nseen < cap)
-            seen[(*nseen)++] = e->name;
-        fn(ctx, e->name);
-    }
-    for (int i = 0; i < e->nkids; i++)
-        names_walk(e->kid[i], fn, ctx, seen, nseen, cap);
+    unsigned h = 2166136261u; /* FNV-1a */
+    for (; *s; s++)
+        h = (h ^ (unsigned char)*s) * 16777619u;
+    return h;
 }
 
+/* The set slot holding `name`, or the empty slot where it would go. */
+static int *names_slot(NameList *l, const char *name)
+{
+    unsigned mask = (unsigned)l->setsz - 1, i = name_hash(name) & mask;
+    while (l->set[i] && strcmp(l->name[l->set[i] - 1], name))
+        i = (i + 1) & mask;
+    return &l->set[i];
+}
+
+/* Grow the list and the set so one more name fits; 0 when out of memory. */
+static int names_grow(NameList *l)
+{
+    if (l->n < l->cap)
+        return 1;
+    int cap = l->cap ? 2 * l->cap : 16;
+    const char **k = realloc(l->name, (size_t)cap * sizeof *k);
+    int *set = calloc(2 * (size_t)cap, sizeof *set);
+    if (k)
+        l->name = k;
+    if (!k || !set) {
+        free(set);
+        return 0;
+    }
+    free(l->set);
+    l->set = set, l->setsz = 2 * cap, l->cap = cap;
+    for (int i = 0; i < l->n; i++)
+        *names_slot(l, l->name[i]) = i + 1;
+    return 1;
+}
+
+static void names_add(NameList *l, const char *name)
+{
+    if (l->oom || (l->set && *names_slot(l, name)))
+        return;
+    if (!names_grow(l)) {
+        l->oom = 1;
+        return;
+    }
+    l->name[l->n++] = name;
+    *names_slot(l, name) = l->n;
+}
+
+/* Collect the names of e (recursion: one frame per level of a tree <= EXPR_TREE_MAX_DEPTH). */
+static void names_walk(const Expr *e, NameList *l)
+{
+    if (e->op == OP_NAME)
+        names_add(l, e->name);
+    for (int i = 0; i < e->nkids; i++)
+        names_walk(e->kid[i], l);
+}
+
+/* The fallback when out of memory: fn for every occurrence, repeats included. */
+static void names_each(const Expr *e, void (*fn)(void *, const char *), void *ctx)
+{
+    if (e->op == OP_NAME)
+        fn(ctx, e->name);
+    for (int i = 0; i < e->nkids; i++)
+        names_each(e->kid[i], fn, ctx);
+}
+
+/* fn runs after the walk, not inside it, so a callback that evaluates other trees (scope.c's
+ * dependencies) does not stack its walks on top of this one's. */
 void expr_names(const Expr *e, void (*fn)(void *ctx, const char *name), void *ctx)
 {
-    const char *seen[256];
-    int nseen = 0;
-    names_walk(e, fn, ctx, seen, &nseen, 256);
+    NameList l = {0};
+    names_walk(e, &l);
+    if (l.oom)
+        names_each(e, fn, ctx);
+    else
+        for (int i = 0; i < l.n; i++)
+            fn(ctx, l.name[i]);
+    free(l.name);
+    free(l.set);
 }
 
 int expr_is_constant(const Expr *e)

@@ -13,6 +13,20 @@
 
 #include <stddef.h>
 
+/* The deepest expression the parser accepts: 256 levels. Each parenthesis, unary sign, function
+ * call, '^' and each operator of a chain counts one level, so a flat sum a+b+c+... (a
+ * left-nested tree) may hold at most 256 terms. Every walk over a tree (parse, bind, evaluate,
+ * print, compile, differentiate, simplify) recurses at most a few frames per level, so the
+ * limit keeps them all to well under 1 MiB of stack (tests/unit/test_robust.c runs them at the
+ * limit on a 1 MiB thread), far below the default 8 MiB stack and the fuzzers'. Deeper text
+ * fails with "column C: expression nested deeper than 256 levels". */
+#define EXPR_MAX_DEPTH 256
+
+/* The deepest tree any module builds: symbolic work (core/symbolic.h) may deepen a parsed tree
+ * (a derivative is up to about three times as deep), so its builders allow this fixed multiple
+ * of EXPR_MAX_DEPTH and fail past it. */
+#define EXPR_TREE_MAX_DEPTH (4 * EXPR_MAX_DEPTH)
+
 typedef struct Expr Expr; /* opaque tree */
 
 /* Parse `src`. On success *out owns a tree (free with expr_free) and 0 is returned; on error a

@@ -51,7 +51,16 @@ struct Expr {
     int func;     /* OP_CALL: an ExprFunc */
     int nkids;
     Expr *kid[2];
+    int depth; /* height of the tree: 1 for a leaf, 1 + the deepest kid's otherwise; every
+                  builder keeps it, and none builds past EXPR_TREE_MAX_DEPTH (expr.h) */
 };
+
+/* The height a node with kids a and b (either may be NULL) would have. */
+static inline int expr_depth_of(const Expr *a, const Expr *b)
+{
+    int da = a ? a->depth : 0, db = b ? b->depth : 0;
+    return 1 + (da > db ? da : db);
+}
 
 /* Name and argument count of each function, indexed by ExprFunc. */
 typedef struct ExprFuncInfo {

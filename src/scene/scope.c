@@ -156,10 +156,12 @@ typedef struct Walk {
     char *err;
     size_t errsz;
     int rc;
+    int depth;       /* definitions being evaluated, one inside the other */
     char chain[256]; /* the names being evaluated, for cycle messages */
 } Walk;
 
 static int eval_def(Walk *w, int i);
+static int eval_body(Walk *w, int i, size_t mark);
 
 static void eval_dep(void *ctx, const char *name)
 {
@@ -181,7 +183,23 @@ static int eval_def(Walk *w, int i)
         snprintf(w->err, w->errsz, "%s: circular definition %s", d->where, w->chain);
         return -ELOOP;
     }
+    if (w->depth >= EXPR_MAX_DEPTH) { /* each level is a few stack frames: bound them */
+        snprintf(w->err, w->errsz, "%s: definitions nested deeper than %d (%s)", d->where,
+                 EXPR_MAX_DEPTH, w->chain);
+        return -ELOOP;
+    }
     d->state = EVALUATING;
+    w->depth++;
+    int rc = eval_body(w, i, mark);
+    w->depth--;
+    return rc;
+}
+
+/* Bind and evaluate definition i (marked EVALUATING) after its dependencies; chain[mark] is
+ * where its name starts in the chain. */
+static int eval_body(Walk *w, int i, size_t mark)
+{
+    Def *d = &w->s->defs[i];
     char msg[192];
     if (expr_bind(d->expr, resolve, w->s, msg, sizeof msg) < 0) {
         snprintf(w->err, w->errsz, "%s: %s", d->where, msg);
