@@ -12,11 +12,58 @@
 
 #define LN10 2.30258509299404568402
 
+/* The budget of one operation (sym_diff, sym_simplify, sym_expand). Its recursive walks count
+ * the levels they enter and the steps they take; past SYM_MAX_RECURSION levels or
+ * SYM_MAX_WORK steps the operation gives up and returns NULL, so no input can overflow the
+ * stack (simplification re-enters itself on exponents) or run for an exponential time
+ * (expansion of nested powers of sums, re-simplification of towers of powers). The walks
+ * that do not re-enter (clone, compare, depends, subst) recurse once per level of a tree no
+ * deeper than EXPR_TREE_MAX_DEPTH, which every builder here enforces. */
+typedef struct Sym {
+    int depth;  /* recursion levels entered */
+    long work;  /* steps left */
+    int failed; /* a limit was passed */
+} Sym;
+
+#define SYM_MAX_RECURSION (2 * EXPR_TREE_MAX_DEPTH)
+#define SYM_MAX_WORK 20000000L
+
+static Sym sym_budget(void)
+{
+    return (Sym){.depth = 0, .work = SYM_MAX_WORK, .failed = 0};
+}
+
+/* Enter one level of a walk: 0 (and failed) once a limit is passed. */
+static int enter(Sym *cx)
+{
+    if (!cx->failed && (++cx->depth > SYM_MAX_RECURSION || --cx->work < 0))
+        cx->failed = 1;
+    if (cx->failed)
+        cx->depth--;
+    return !cx->failed;
+}
+
+static void leave(Sym *cx)
+{
+    cx->depth--;
+}
+
+/* Charge n steps: 0 (and failed) once the work budget is spent. */
+static int charge(Sym *cx, long n)
+{
+    cx->work -= n;
+    if (cx->work < 0)
+        cx->failed = 1;
+    return !cx->failed;
+}
+
 /* --- builders ------------------------------------------------------------------------------ */
 
+/* The one constructor of this module: NULL (freeing a and b) when out of memory or when the
+ * tree would be deeper than EXPR_TREE_MAX_DEPTH. */
 static Expr *node(ExprOp op, int nkids, Expr *a, Expr *b)
 {
-    if ((nkids > 0 && !a) || (nkids > 1 && !b)) {
+    if ((nkids > 0 && !a) || (nkids > 1 && !b) || expr_depth_of(a, b) > EXPR_TREE_MAX_DEPTH) {
         expr_free(&a), expr_free(&b);
         return NULL;
     }
@@ -27,6 +74,7 @@ static Expr *node(ExprOp op, int nkids, Expr *a, Expr *b)
     }
     e->op = op, e->slot = -1, e->nkids = nkids;
     e->kid[0] = a, e->kid[1] = b;
+    e->depth = expr_depth_of(a, b);
     return e;
 }
 
@@ -79,22 +127,72 @@ static Expr *call1(int f, Expr *a)
     return e;
 }
 
-Expr *sym_clone(const Expr *e)
+/* e's node alone (operator, number, name, function), without its kids. */
+static Expr *copy_node(const Expr *e)
 {
-    if (!e)
-        return NULL;
     Expr *c = node(e->op, 0, NULL, NULL);
     if (!c)
         return NULL;
     c->value = e->value, c->func = e->func;
     if (e->name && !(c->name = strdup(e->name)))
         expr_free(&c);
+    return c;
+}
+
+/* Give c (a copy_node, owned) the kids k[0..n) (owned; NULL frees all): NULL when one is
+ * missing or the tree would be deeper than EXPR_TREE_MAX_DEPTH. */
+static Expr *adopt(Expr *c, int n, Expr **k)
+{
+    int ok = c != NULL;
+    for (int i = 0; i < n; i++)
+        ok &= k[i] != NULL;
+    if (ok && expr_depth_of(k[0], n > 1 ? k[1] : NULL) > EXPR_TREE_MAX_DEPTH)
+        ok = 0;
+    if (!ok) {
+        expr_free(&c);
+        for (int i = 0; i < n; i++)
+            expr_free(&k[i]);
+        return NULL;
+    }
+    for (int i = 0; i < n; i++)
+        c->kid[i] = k[i];
+    c->nkids = n;
+    c->depth = n ? expr_depth_of(k[0], n > 1 ? k[1] : NULL) : 1;
+    return c;
+}
+
+/* A deep copy that adds its node count to *nodes. */
+static Expr *clone_counted(const Expr *e, long *nodes)
+{
+    if (!e)
+        return NULL;
+    Expr *c = copy_node(e);
+    if (!c)
+        return NULL;
+    ++*nodes;
+    c->depth = e->depth;
     for (int i = 0; c && i < e->nkids; i++) {
-        c->kid[i] = sym_clone(e->kid[i]);
+        c->kid[i] = clone_counted(e->kid[i], nodes);
         c->nkids = i + 1;
         if (!c->kid[i])
             expr_free(&c);
     }
+    return c;
+}
+
+Expr *sym_clone(const Expr *e)
+{
+    long nodes = 0;
+    return clone_counted(e, &nodes);
+}
+
+/* A copy inside an operation, charged to its budget. */
+static Expr *clone(Sym *cx, const Expr *e)
+{
+    long nodes = 0;
+    Expr *c = cx->failed ? NULL : clone_counted(e, &nodes);
+    if (!charge(cx, nodes))
+        expr_free(&c);
     return c;
 }
 
@@ -144,23 +242,18 @@ Expr *sym_subst(const Expr *e, const char *var, const Expr *with)
 {
     if (e->op == OP_NAME && !strcmp(e->name, var))
         return sym_clone(with);
-    Expr *c = sym_clone(e);
-    for (int i = 0; c && i < c->nkids; i++) {
-        Expr *k = sym_subst(e->kid[i], var, with);
-        expr_free(&c->kid[i]);
-        c->kid[i] = k;
-        if (!k)
-            expr_free(&c);
-    }
-    return c;
+    Expr *k[2] = {NULL, NULL};
+    for (int i = 0; i < e->nkids; i++)
+        k[i] = sym_subst(e->kid[i], var, with);
+    return adopt(copy_node(e), e->nkids, k);
 }
 
 /* --- differentiation ----------------------------------------------------------------------- */
 
-#define C(e) sym_clone(e)
+#define C(e) clone(cx, e)
 
 /* Derivative of f(u) with respect to u, for a one-argument function. */
-static Expr *dcall1(int f, const Expr *u)
+static Expr *dcall1(Sym *cx, int f, const Expr *u)
 {
     switch ((ExprFunc)f) {
     case F_SIN: return call1(F_COS, C(u));
@@ -185,13 +278,13 @@ static Expr *dcall1(int f, const Expr *u)
     }
 }
 
-static Expr *diff(const Expr *e, const char *v);
+static Expr *diff(Sym *cx, const Expr *e, const char *v);
 
 /* Two-argument functions by their partial derivatives. */
-static Expr *dcall2(const Expr *e, const char *v)
+static Expr *dcall2(Sym *cx, const Expr *e, const char *v)
 {
     const Expr *a = e->kid[0], *b = e->kid[1];
-    Expr *da = diff(a, v), *db = diff(b, v);
+    Expr *da = diff(cx, a, v), *db = diff(cx, b, v);
     Expr *r;
     switch ((ExprFunc)e->func) {
     case F_ATAN2: /* (b a' - a b') / (a^2 + b^2) */
@@ -202,7 +295,7 @@ static Expr *dcall2(const Expr *e, const char *v)
         return sym_div(sym_add(sym_mul(C(a), da), sym_mul(C(b), db)), C(e));
     case F_POW: {
         Expr *p = sym_pow(C(a), C(b));
-        r = diff(p, v);
+        r = diff(cx, p, v);
         expr_free(&p), expr_free(&da), expr_free(&db);
         return r;
     }
@@ -216,36 +309,52 @@ static Expr *dcall2(const Expr *e, const char *v)
     }
 }
 
-static Expr *diff(const Expr *e, const char *v)
+static Expr *diff_node(Sym *cx, const Expr *e, const char *v)
 {
     const Expr *a = e->kid[0], *b = e->kid[1];
     switch (e->op) {
     case OP_NUM: return sym_number(0);
     case OP_NAME: return sym_number(!strcmp(e->name, v));
-    case OP_NEG: return sym_neg(diff(a, v));
-    case OP_ADD: return sym_add(diff(a, v), diff(b, v));
-    case OP_SUB: return sym_sub(diff(a, v), diff(b, v));
-    case OP_MUL: return sym_add(sym_mul(diff(a, v), C(b)), sym_mul(C(a), diff(b, v)));
+    case OP_NEG: return sym_neg(diff(cx, a, v));
+    case OP_ADD: return sym_add(diff(cx, a, v), diff(cx, b, v));
+    case OP_SUB: return sym_sub(diff(cx, a, v), diff(cx, b, v));
+    case OP_MUL: return sym_add(sym_mul(diff(cx, a, v), C(b)), sym_mul(C(a), diff(cx, b, v)));
     case OP_DIV: /* a'/b - a b' / b^2 */
-        return sym_sub(sym_div(diff(a, v), C(b)),
-                       sym_div(sym_mul(C(a), diff(b, v)), sym_pow(C(b), sym_number(2))));
+        return sym_sub(sym_div(diff(cx, a, v), C(b)),
+                       sym_div(sym_mul(C(a), diff(cx, b, v)), sym_pow(C(b), sym_number(2))));
     case OP_POW:
         if (!sym_depends(b, v)) /* b a^(b-1) a' */
-            return sym_mul(sym_mul(C(b), sym_pow(C(a), sym_sub(C(b), sym_number(1)))), diff(a, v));
+            return sym_mul(sym_mul(C(b), sym_pow(C(a), sym_sub(C(b), sym_number(1)))), diff(cx, a, v));
         /* a^b (b' log a + b a'/a) */
-        return sym_mul(C(e), sym_add(sym_mul(diff(b, v), call1(F_LOG, C(a))),
-                                     sym_div(sym_mul(C(b), diff(a, v)), C(a))));
+        return sym_mul(C(e), sym_add(sym_mul(diff(cx, b, v), call1(F_LOG, C(a))),
+                                     sym_div(sym_mul(C(b), diff(cx, a, v)), C(a))));
     case OP_CALL:
         if (expr_func_info[e->func].nargs == 2)
-            return dcall2(e, v);
-        return sym_mul(dcall1(e->func, a), diff(a, v));
+            return dcall2(cx, e, v);
+        return sym_mul(dcall1(cx, e->func, a), diff(cx, a, v));
     }
     return NULL;
 }
 
+/* d e / d v, within the budget. */
+static Expr *diff(Sym *cx, const Expr *e, const char *v)
+{
+    if (!enter(cx))
+        return NULL;
+    Expr *r = diff_node(cx, e, v);
+    leave(cx);
+    if (cx->failed)
+        expr_free(&r);
+    return r;
+}
+
+static Expr *simp(Sym *cx, Expr *e);
+
 Expr *sym_diff(const Expr *e, const char *var)
 {
-    return sym_simplify(diff(e, var));
+    Sym cx = sym_budget();
+    Expr *d = diff(&cx, e, var);
+    return simp(&cx, d);
 }
 
 /* --- simplification ------------------------------------------------------------------------ */
@@ -275,19 +384,24 @@ typedef struct Sum {
     int oom;
 } Sum;
 
-static Expr *simp(Expr *e);
+static Expr *simp(Sym *cx, Expr *e);
 
 /* Add base^exp (both owned) to the product, merging an equal base. */
-static void product_put(Product *p, Expr *base, Expr *exp)
+static void product_put(Sym *cx, Product *p, Expr *base, Expr *exp)
 {
     if (!base || !exp) {
         expr_free(&base), expr_free(&exp);
         p->oom = 1;
         return;
     }
+    if (!charge(cx, p->n)) {
+        expr_free(&base), expr_free(&exp);
+        p->oom = 1;
+        return;
+    }
     for (int i = 0; i < p->n; i++) {
         if (sym_equal(p->f[i].base, base)) {
-            p->f[i].exp = simp(sym_add(p->f[i].exp, exp));
+            p->f[i].exp = simp(cx, sym_add(p->f[i].exp, exp));
             expr_free(&base);
             if (!p->f[i].exp)
                 p->oom = 1;
@@ -307,28 +421,41 @@ static void product_put(Product *p, Expr *base, Expr *exp)
     p->f[p->n++] = (Factor){base, exp};
 }
 
+static void product_collect(Sym *cx, Product *p, const Expr *e, double k);
+
 /* Multiply the product by e^k (e borrowed, already simplified). */
-static void product_collect(Product *p, const Expr *e, double k)
+static void product_collect_node(Sym *cx, Product *p, const Expr *e, double k)
 {
     if (e->op == OP_NUM) {
         p->coef *= pow(e->value, k);
     } else if (e->op == OP_NEG) {
         p->coef *= pow(-1.0, k);
-        product_collect(p, e->kid[0], k);
+        product_collect(cx, p, e->kid[0], k);
     } else if (e->op == OP_MUL) {
-        product_collect(p, e->kid[0], k);
-        product_collect(p, e->kid[1], k);
+        product_collect(cx, p, e->kid[0], k);
+        product_collect(cx, p, e->kid[1], k);
     } else if (e->op == OP_DIV) {
-        product_collect(p, e->kid[0], k);
-        product_collect(p, e->kid[1], -k);
+        product_collect(cx, p, e->kid[0], k);
+        product_collect(cx, p, e->kid[1], -k);
     } else if (e->op == OP_POW && k == floor(k) && e->kid[1]->op == OP_NUM) {
         /* (a^b)^k = a^(b k) for a whole k; (x^2)^0.5 is |x|, so a fractional k stays outside */
-        product_collect(p, e->kid[0], k * e->kid[1]->value);
+        product_collect(cx, p, e->kid[0], k * e->kid[1]->value);
     } else if (e->op == OP_POW && k == floor(k)) {
-        product_put(p, sym_clone(e->kid[0]), simp(sym_mul(sym_number(k), sym_clone(e->kid[1]))));
+        product_put(cx, p, clone(cx, e->kid[0]),
+                    simp(cx, sym_mul(sym_number(k), clone(cx, e->kid[1]))));
     } else {
-        product_put(p, sym_clone(e), sym_number(k));
+        product_put(cx, p, clone(cx, e), sym_number(k));
     }
+}
+
+static void product_collect(Sym *cx, Product *p, const Expr *e, double k)
+{
+    if (!enter(cx)) {
+        p->oom = 1;
+        return;
+    }
+    product_collect_node(cx, p, e, k);
+    leave(cx);
 }
 
 /* Display rank: constants and parameters first, then functions, then velocities and
@@ -355,7 +482,8 @@ static int factor_cmp(const void *a, const void *b)
 /* Rebuild prod(base^exp) without the coefficient (NULL for an empty product). */
 static Expr *product_monomial(Product *p)
 {
-    qsort(p->f, (size_t)p->n, sizeof *p->f, factor_cmp);
+    if (p->n > 1) /* qsort wants a valid array even for no elements */
+        qsort(p->f, (size_t)p->n, sizeof *p->f, factor_cmp);
     Expr *m = NULL;
     for (int i = 0; i < p->n; i++) {
         Expr *b = p->f[i].base, *x = p->f[i].exp;
@@ -384,19 +512,20 @@ static void product_free(Product *p)
 }
 
 /* Split a simplified e into coef * monomial (a number divisor folds into the coefficient). */
-static double split_term(const Expr *e, Expr **mono, int *oom)
+static double split_term(Sym *cx, const Expr *e, Expr **mono, int *oom)
 {
     Product p = {.coef = 1};
-    product_collect(&p, e, 1);
+    product_collect(cx, &p, e, 1);
     *mono = p.coef != 0 ? product_monomial(&p) : NULL;
     *oom |= p.oom;
     product_free(&p);
     return p.coef;
 }
 
-static void sum_put(Sum *s, double coef, Expr *mono)
+static void sum_put(Sym *cx, Sum *s, double coef, Expr *mono)
 {
-    if (coef == 0) {
+    if (coef == 0 || !charge(cx, s->n)) {
+        s->oom |= cx->failed;
         expr_free(&mono);
         return;
     }
@@ -422,19 +551,31 @@ static void sum_put(Sum *s, double coef, Expr *mono)
     s->t[s->n++] = (Term){coef, mono};
 }
 
+static void sum_collect(Sym *cx, Sum *s, const Expr *e, double k);
+
 /* Add k * e (e borrowed, simplified) to the sum. */
-static void sum_collect(Sum *s, const Expr *e, double k)
+static void sum_collect_node(Sym *cx, Sum *s, const Expr *e, double k)
 {
     if (e->op == OP_ADD || e->op == OP_SUB) {
-        sum_collect(s, e->kid[0], k);
-        sum_collect(s, e->kid[1], e->op == OP_SUB ? -k : k);
+        sum_collect(cx, s, e->kid[0], k);
+        sum_collect(cx, s, e->kid[1], e->op == OP_SUB ? -k : k);
     } else if (e->op == OP_NEG) {
-        sum_collect(s, e->kid[0], -k);
+        sum_collect(cx, s, e->kid[0], -k);
     } else {
         Expr *mono;
-        double c = split_term(e, &mono, &s->oom);
-        sum_put(s, k * c, mono);
+        double c = split_term(cx, e, &mono, &s->oom);
+        sum_put(cx, s, k * c, mono);
     }
+}
+
+static void sum_collect(Sym *cx, Sum *s, const Expr *e, double k)
+{
+    if (!enter(cx)) {
+        s->oom = 1;
+        return;
+    }
+    sum_collect_node(cx, s, e, k);
+    leave(cx);
 }
 
 /* 2 when e holds an acceleration (x''), 1 a velocity, else 0. */
@@ -483,7 +624,8 @@ static Expr *scaled(double c, Expr *m)
 /* Rebuild the sum: positive terms added, negative ones subtracted. */
 static Expr *sum_build(Sum *s)
 {
-    qsort(s->t, (size_t)s->n, sizeof *s->t, term_cmp);
+    if (s->n > 1) /* qsort wants a valid array even for no elements */
+        qsort(s->t, (size_t)s->n, sizeof *s->t, term_cmp);
     Expr *r = NULL;
     for (int i = 0; i < s->n; i++) {
         double c = s->t[i].coef;
@@ -505,10 +647,10 @@ static Expr *sum_build(Sum *s)
     return r ? r : sym_number(0);
 }
 
-static Expr *simp_sum(Expr *e)
+static Expr *simp_sum(Sym *cx, Expr *e)
 {
     Sum s = {0};
-    sum_collect(&s, e, 1);
+    sum_collect(cx, &s, e, 1);
     expr_free(&e);
     Expr *r = s.oom ? NULL : sum_build(&s);
     for (int i = 0; i < s.n; i++)
@@ -517,11 +659,11 @@ static Expr *simp_sum(Expr *e)
     return r;
 }
 
-static Expr *simp_product(Expr *e)
+static Expr *simp_product(Sym *cx, Expr *e)
 {
     Expr *mono;
     int oom = 0;
-    double c = split_term(e, &mono, &oom);
+    double c = split_term(cx, e, &mono, &oom);
     expr_free(&e);
     if (oom) {
         expr_free(&mono);
@@ -541,43 +683,63 @@ static Expr *fold_call(Expr *e)
     return sym_number(v);
 }
 
-static Expr *simp(Expr *e)
+static Expr *simp_node(Sym *cx, Expr *e)
 {
+    Expr *k[2] = {NULL, NULL};
+    int n = e->nkids;
+    for (int i = 0; i < n; i++) {
+        k[i] = simp(cx, e->kid[i]);
+        e->kid[i] = NULL;
+    }
+    e->nkids = 0;
+    e = adopt(e, n, k); /* simplified kids may be deeper */
     if (!e)
         return NULL;
-    for (int i = 0; i < e->nkids; i++) {
-        e->kid[i] = simp(e->kid[i]);
-        if (!e->kid[i]) {
-            expr_free(&e);
-            return NULL;
-        }
-    }
     switch (e->op) {
     case OP_NUM:
     case OP_NAME: return e;
     case OP_NEG:
     case OP_ADD:
-    case OP_SUB: return simp_sum(e);
+    case OP_SUB: return simp_sum(cx, e);
     case OP_MUL:
     case OP_DIV:
     case OP_POW: {
-        Expr *p = simp_product(e);
-        return p ? simp_sum(p) : NULL;
+        Expr *p = simp_product(cx, e);
+        return p ? simp_sum(cx, p) : NULL;
     }
     case OP_CALL: return fold_call(e);
     }
     return e;
 }
 
+/* A simplified equivalent of e (owned), within the budget. */
+static Expr *simp(Sym *cx, Expr *e)
+{
+    if (!e)
+        return NULL;
+    if (!enter(cx)) {
+        expr_free(&e);
+        return NULL;
+    }
+    Expr *r = simp_node(cx, e);
+    leave(cx);
+    if (cx->failed)
+        expr_free(&r);
+    return r;
+}
+
 Expr *sym_simplify(Expr *e)
 {
-    return simp(e);
+    Sym cx = sym_budget();
+    return simp(&cx, e);
 }
 
 /* --- expansion ----------------------------------------------------------------------------- */
 
+static Expr *distribute(Sym *cx, Expr *a, Expr *b);
+
 /* Distribute a product over the sums among its two (expanded) factors. */
-static Expr *distribute(Expr *a, Expr *b)
+static Expr *distribute_node(Sym *cx, Expr *a, Expr *b)
 {
     if (!a || !b) {
         expr_free(&a), expr_free(&b);
@@ -588,47 +750,70 @@ static Expr *distribute(Expr *a, Expr *b)
         Expr *l = a->kid[0], *r = a->kid[1];
         a->kid[0] = a->kid[1] = NULL;
         expr_free(&a);
-        Expr *b2 = sym_clone(b);
-        return node(op, 2, distribute(l, b), distribute(r, b2));
+        Expr *b2 = clone(cx, b);
+        return node(op, 2, distribute(cx, l, b), distribute(cx, r, b2));
     }
     if (b->op == OP_ADD || b->op == OP_SUB)
-        return distribute(b, a);
+        return distribute(cx, b, a);
     return sym_mul(a, b);
 }
 
-static Expr *expand(const Expr *e)
+static Expr *distribute(Sym *cx, Expr *a, Expr *b)
+{
+    if (!enter(cx)) {
+        expr_free(&a), expr_free(&b);
+        return NULL;
+    }
+    Expr *r = distribute_node(cx, a, b);
+    leave(cx);
+    return r;
+}
+
+static Expr *expand(Sym *cx, const Expr *e);
+
+static Expr *expand_node(Sym *cx, const Expr *e)
 {
     switch (e->op) {
-    case OP_MUL: return distribute(expand(e->kid[0]), expand(e->kid[1]));
-    case OP_DIV: return distribute(expand(e->kid[0]), sym_pow(expand(e->kid[1]), sym_number(-1)));
+    case OP_MUL: return distribute(cx, expand(cx, e->kid[0]), expand(cx, e->kid[1]));
+    case OP_DIV: return distribute(cx, expand(cx, e->kid[0]),
+                          sym_pow(expand(cx, e->kid[1]), sym_number(-1)));
     case OP_POW: {
         const Expr *k = e->kid[1];
         int whole =
             k->op == OP_NUM && k->value >= 2 && k->value <= 4 && k->value == floor(k->value);
-        Expr *base = expand(e->kid[0]);
+        Expr *base = expand(cx, e->kid[0]);
         if (!whole || !base || (base->op != OP_ADD && base->op != OP_SUB))
-            return sym_pow(base, sym_clone(k));
-        Expr *r = sym_clone(base);
+            return sym_pow(base, clone(cx, k));
+        Expr *r = clone(cx, base);
         for (int i = 1; i < (int)k->value; i++)
-            r = distribute(r, sym_clone(base));
+            r = distribute(cx, r, clone(cx, base));
         expr_free(&base);
         return r;
     }
     default: {
-        Expr *c = sym_clone(e);
-        for (int i = 0; c && i < c->nkids; i++) {
-            Expr *k = expand(e->kid[i]);
-            expr_free(&c->kid[i]);
-            c->kid[i] = k;
-            if (!k)
-                expr_free(&c);
-        }
-        return c;
+        Expr *k[2] = {NULL, NULL};
+        for (int i = 0; i < e->nkids; i++)
+            k[i] = expand(cx, e->kid[i]);
+        return adopt(copy_node(e), e->nkids, k);
     }
     }
 }
 
+/* e expanded, within the budget. */
+static Expr *expand(Sym *cx, const Expr *e)
+{
+    if (!enter(cx))
+        return NULL;
+    Expr *r = expand_node(cx, e);
+    leave(cx);
+    if (cx->failed)
+        expr_free(&r);
+    return r;
+}
+
 Expr *sym_expand(const Expr *e)
 {
-    return sym_simplify(expand(e));
+    Sym cx = sym_budget();
+    Expr *x = expand(&cx, e);
+    return simp(&cx, x);
 }
