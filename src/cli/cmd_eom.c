@@ -103,6 +103,7 @@ int cmd_eom(int argc, char **argv)
         print_text(m, exprfmt_text);
     }
     lagrange_free(&m);
+    lagspec_text_free(&text);
     ini_free(&f);
     return rc < 0 ? EXIT_ERROR : EXIT_OK;
 }

@@ -8,6 +8,7 @@
 _Static_assert(VALUES_ITEM_MAX == sizeof((LagSpecText *)0)->constraints[0],
                "a constraint holds one list item");
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int fail(const IniFile *f, const IniEntry *e, const char *msg, char *err, size_t errsz)
@@ -63,9 +64,34 @@ static int read_force(IniFile *f, IniEntry *e, LagrangeSpec *sp, char *err, size
     return fail(f, e, "no coordinate of that name (see 'coords')", err, errsz);
 }
 
+/* The [params] names, in file order, as the spec's parameter list. */
+static int read_params(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, size_t errsz)
+{
+    int ps = ini_find_section(f, "params"), n = 0;
+    for (int i = 0; ps >= 0 && i < f->n_entries; i++)
+        n += f->entries[i].section == ps;
+    tx->params = calloc((size_t)n + 1, sizeof *tx->params);
+    if (!tx->params) {
+        snprintf(err, errsz, "out of memory");
+        return -ENOMEM;
+    }
+    for (int i = 0; ps >= 0 && i < f->n_entries; i++)
+        if (f->entries[i].section == ps)
+            tx->params[sp->n_params++] = f->entries[i].key;
+    sp->params = tx->params;
+    return 0;
+}
+
+void lagspec_text_free(LagSpecText *tx)
+{
+    free(tx->params);
+    tx->params = NULL;
+}
+
 int lagspec_from_ini(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, size_t errsz)
 {
     memset(sp, 0, sizeof *sp);
+    tx->params = NULL;
     int sec = ini_find_section(f, "lagrangian");
     if (sec < 0)
         return -ENOENT;
@@ -101,9 +127,5 @@ int lagspec_from_ini(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, s
                  f->sections[sec].line);
         rc = -EINVAL;
     }
-    int ps = ini_find_section(f, "params");
-    for (int i = 0; !rc && ps >= 0 && i < f->n_entries; i++)
-        if (f->entries[i].section == ps && sp->n_params < LAGRANGE_MAX_PARAMS)
-            sp->params[sp->n_params++] = f->entries[i].key;
-    return rc;
+    return rc ? rc : read_params(f, sp, tx, err, errsz);
 }

@@ -18,11 +18,16 @@
 typedef struct LagSpecText {
     char coords[LAGRANGE_MAX_COORDS][32];
     char constraints[LAGRANGE_MAX_CONSTRAINTS][256];
+    const char **params; /* the spec's parameter list (names borrowed from the file); owned:
+                            free with lagspec_text_free */
 } LagSpecText;
 
 /* Fill *spec from the file's [lagrangian] and [params] sections (strings borrowed from f and
- * *text, which must outlive spec). Marks the entries it reads as used. Returns 0, -ENOENT
+ * *text, which must outlive spec; free *text with lagspec_text_free). Any number of [params]. Marks the entries it reads as used. Returns 0, -ENOENT
  * when there is no [lagrangian] section, or -EINVAL with "file:line: [lagrangian] key: ..." */
 int lagspec_from_ini(IniFile *f, LagrangeSpec *spec, LagSpecText *text, char *err, size_t errsz);
+
+/* Free what lagspec_from_ini allocated in *text (safe after any return of it, and twice). */
+void lagspec_text_free(LagSpecText *text);
 
 #endif

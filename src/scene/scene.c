@@ -220,13 +220,16 @@ static int load_lagrangian(Loader *L)
     if (rc == 0 && ini_find_section(&L->ini, "system") >= 0) {
         snprintf(L->err, L->errsz, "%s:%d: a scene has [system] or [lagrangian], not both",
                  L->ini.path, L->ini.sections[ini_find_section(&L->ini, "system")].line);
+        lagspec_text_free(&text);
         return -EINVAL;
     }
     if (rc < 0) {
         snprintf(L->err, L->errsz, "%s", msg);
+        lagspec_text_free(&text);
         return rc;
     }
     rc = lagsys_create(&L->s->sys_owned, &spec, L->s->name, msg, sizeof msg);
+    lagspec_text_free(&text); /* the system keeps copies of the names */
     if (rc < 0) {
         snprintf(L->err, L->errsz, "%s: [lagrangian] %s", L->ini.path, msg);
         return rc;

@@ -18,7 +18,7 @@
 struct LagrangeModel {
     int n, nc, np;
     char coord[N_MAX][32], vel[N_MAX][34], acc[N_MAX][35], lam[C_MAX][24];
-    char param[LAGRANGE_MAX_PARAMS][32];
+    char **param; /* np parameter names, owned */
     Expr *L, *h;
     Expr *mom[N_MAX];      /* dL/dq_i' */
     Expr *M[N_MAX][N_MAX]; /* d2L/dq_i'dq_j' */
@@ -61,6 +61,35 @@ static int n_slots(const LagrangeModel *m)
     return 1 + 3 * m->n + m->nc + m->np;
 }
 
+/* Slot values: on the stack for up to SMALL_PARAMS parameters, else on the heap. */
+#define SMALL_PARAMS 64
+typedef struct Slots {
+    double *s;
+    double small[1 + 3 * N_MAX + C_MAX + SMALL_PARAMS];
+} Slots;
+
+/* The slot array of b for m, or NULL when out of memory. Release with slots_release. */
+static double *slots_get(const LagrangeModel *m, Slots *b)
+{
+    size_t n = (size_t)n_slots(m);
+    b->s = n <= sizeof b->small / sizeof b->small[0] ? b->small : malloc(n * sizeof *b->s);
+    return b->s;
+}
+
+static void slots_release(Slots *b)
+{
+    if (b->s != b->small)
+        free(b->s);
+    b->s = NULL;
+}
+
+/* memcpy of n doubles that tolerates src == NULL when n == 0 (memcpy does not). */
+static void copy_doubles(double *dst, const double *src, int n)
+{
+    if (n > 0)
+        memcpy(dst, src, (size_t)n * sizeof *dst);
+}
+
 /* Parse src (what names it in messages) and check its names against the model. */
 static int parse(LagrangeModel *m, const char *src, const char *what, Expr **out, char *err,
                  size_t errsz)
@@ -87,9 +116,8 @@ static Expr *convective(const LagrangeModel *m, const Expr *e)
 static int set_names(LagrangeModel *m, const LagrangeSpec *sp, char *err, size_t errsz)
 {
     if (sp->n_coords < 1 || sp->n_coords > N_MAX || sp->n_constraints < 0 ||
-        sp->n_constraints > C_MAX || sp->n_params < 0 || sp->n_params > LAGRANGE_MAX_PARAMS) {
-        snprintf(err, errsz, "1 to %d coordinates, at most %d constraints and %d parameters", N_MAX,
-                 C_MAX, LAGRANGE_MAX_PARAMS);
+        sp->n_constraints > C_MAX || sp->n_params < 0 || (sp->n_params > 0 && !sp->params)) {
+        snprintf(err, errsz, "1 to %d coordinates and at most %d constraints", N_MAX, C_MAX);
         return -EINVAL;
     }
     m->n = sp->n_coords, m->nc = sp->n_constraints, m->np = sp->n_params;
@@ -102,8 +130,14 @@ static int set_names(LagrangeModel *m, const LagrangeSpec *sp, char *err, size_t
     }
     for (int k = 0; k < m->nc; k++)
         snprintf(m->lam[k], sizeof m->lam[k], "lambda_%d", k + 1);
-    for (int k = 0; k < m->np; k++)
-        snprintf(m->param[k], sizeof m->param[k], "%s", sp->params[k]);
+    m->param = calloc((size_t)m->np + 1, sizeof *m->param);
+    for (int k = 0; m->param && k < m->np; k++)
+        if (!(m->param[k] = strdup(sp->params[k])))
+            break;
+    if (!m->param || (m->np > 0 && !m->param[m->np - 1])) {
+        snprintf(err, errsz, "out of memory");
+        return -ENOMEM;
+    }
     return 0;
 }
 
@@ -273,8 +307,11 @@ int lagrange_build(LagrangeModel **out, const LagrangeSpec *spec, char *err, siz
     if (!rc)
         rc = bind_all(m, err, errsz);
     if (rc < 0) {
-        if (rc == -ENOMEM)
-            snprintf(err, errsz, "out of memory");
+        if (rc == -ENOMEM) /* the symbolic stage returns NULL for both */
+            snprintf(err, errsz,
+                     "the derived equations are too large (nested deeper than %d levels or "
+                     "too many terms), or out of memory",
+                     EXPR_TREE_MAX_DEPTH);
         lagrange_free(&m);
         return rc;
     }
@@ -299,6 +336,9 @@ void lagrange_free(LagrangeModel **mp)
         for (int j = 0; j < N_MAX; j++)
             expr_free(&m->A[k][j]), exprprog_free(&m->pA[k][j]);
     }
+    for (int k = 0; m->param && k < m->np; k++)
+        free(m->param[k]);
+    free(m->param);
     free(m);
     *mp = NULL;
 }
@@ -312,8 +352,8 @@ static void fill(const LagrangeModel *m, const double *p, double t, const double
     int n = m->n;
     memset(s, 0, (size_t)n_slots(m) * sizeof *s);
     s[0] = t;
-    memcpy(s + 1, y, 2 * (size_t)n * sizeof *s);
-    memcpy(s + 1 + 3 * n + m->nc, p, (size_t)m->np * sizeof *s);
+    copy_doubles(s + 1, y, 2 * n);
+    copy_doubles(s + 1 + 3 * n + m->nc, p, m->np);
 }
 
 /* Solve K x = r (k x k, row-major, destroyed) by Gaussian elimination with partial pivoting.
@@ -372,19 +412,15 @@ static void singular_message(const LagrangeModel *m, const double *s, int col, c
     snprintf(err, errsz, "the mass matrix is singular in coordinate(s) %s", names);
 }
 
-int lagrange_accel(const LagrangeModel *m, const double *p, double t, const double *y, double *qdd,
-                   double *lambda, char *err, size_t errsz)
+/* Solve for q'' and lambda with the slot values s (t, q, q' and the parameters filled). */
+static int accel_at(const LagrangeModel *m, double *s, double *qdd, double *lambda, char *err,
+                    size_t errsz)
 {
     int n = m->n, k = n + m->nc;
-    double s[1 + 3 * N_MAX + C_MAX + LAGRANGE_MAX_PARAMS], K[K_MAX * K_MAX], r[K_MAX], x[K_MAX];
-    /* only t, q, q' and the parameters: M, F, A and c read nothing else */
-    s[0] = t;
-    memcpy(s + 1, y, 2 * (size_t)n * sizeof *s);
-    memcpy(s + 1 + 3 * n + m->nc, p, (size_t)m->np * sizeof *s);
+    double K[K_MAX * K_MAX], r[K_MAX], x[K_MAX];
     if (k == 1) { /* one coordinate, no constraint: q'' = F / M */
         double M = exprprog_eval(m->pM[0][0], s);
         if (!(fabs(M) > 0)) {
-            fill(m, p, t, y, s);
             singular_message(m, s, 0, err, errsz);
             return -EDOM;
         }
@@ -410,29 +446,48 @@ int lagrange_accel(const LagrangeModel *m, const double *p, double t, const doub
         singular_message(m, s, -1 - rc, err, errsz);
         return -EDOM;
     }
-    memcpy(qdd, x, (size_t)n * sizeof *qdd);
+    copy_doubles(qdd, x, n);
     if (lambda)
-        memcpy(lambda, x + n, (size_t)m->nc * sizeof *lambda);
+        copy_doubles(lambda, x + n, m->nc);
     return 0;
+}
+
+int lagrange_accel(const LagrangeModel *m, const double *p, double t, const double *y, double *qdd,
+                   double *lambda, char *err, size_t errsz)
+{
+    Slots b;
+    double *s = slots_get(m, &b);
+    if (!s) {
+        snprintf(err, errsz, "out of memory");
+        return -ENOMEM;
+    }
+    /* zero accelerations and multipliers: the singular-matrix message evaluates M with them */
+    fill(m, p, t, y, s);
+    int rc = accel_at(m, s, qdd, lambda, err, errsz);
+    slots_release(&b);
+    return rc;
 }
 
 double lagrange_eval(const LagrangeModel *m, const Expr *e, const double *p, double t,
                      const double *y, const double *qdd, const double *lambda)
 {
-    double s[1 + 3 * N_MAX + C_MAX + LAGRANGE_MAX_PARAMS];
+    Slots b;
+    double *s = slots_get(m, &b);
+    if (!s)
+        return NAN;
     fill(m, p, t, y, s);
     if (qdd)
-        memcpy(s + 1 + 2 * m->n, qdd, (size_t)m->n * sizeof *s);
+        copy_doubles(s + 1 + 2 * m->n, qdd, m->n);
     if (lambda)
-        memcpy(s + 1 + 3 * m->n, lambda, (size_t)m->nc * sizeof *s);
-    return expr_eval(e, s);
+        copy_doubles(s + 1 + 3 * m->n, lambda, m->nc);
+    double v = expr_eval(e, s);
+    slots_release(&b);
+    return v;
 }
 
 double lagrange_energy(const LagrangeModel *m, const double *p, double t, const double *y)
 {
-    double s[1 + 3 * N_MAX + C_MAX + LAGRANGE_MAX_PARAMS];
-    fill(m, p, t, y, s);
-    return expr_eval(m->h, s);
+    return lagrange_eval(m, m->h, p, t, y, NULL, NULL);
 }
 
 int lagrange_coords(const LagrangeModel *m)

@@ -15,7 +15,6 @@
 
 #define LAGRANGE_MAX_COORDS 8
 #define LAGRANGE_MAX_CONSTRAINTS 4
-#define LAGRANGE_MAX_PARAMS 48
 
 /* What a scene declares. Strings are borrowed during lagrange_build only. */
 typedef struct LagrangeSpec {
@@ -26,8 +25,8 @@ typedef struct LagrangeSpec {
     const char *Q[LAGRANGE_MAX_COORDS];      /* generalized force of each coordinate, NULL = 0 */
     int n_constraints;
     const char *constraints[LAGRANGE_MAX_CONSTRAINTS]; /* f(q, t), meaning f = 0 */
-    int n_params;
-    const char *params[LAGRANGE_MAX_PARAMS]; /* parameter names, in the order of p[] */
+    int n_params;                /* any number, 0 included */
+    const char *const *params;   /* n_params parameter names, in the order of p[] */
 } LagrangeSpec;
 
 typedef struct LagrangeModel LagrangeModel; /* opaque, immutable once built */

@@ -17,8 +17,8 @@ typedef struct LagSystem {
     SystemClass cls; /* first: the slots get &cls and convert it back */
     LagrangeModel *model;
     char name[64];
-    SysParam params[LAGRANGE_MAX_PARAMS];
-    char param_names[LAGRANGE_MAX_PARAMS][32];
+    SysParam *params;   /* n_param entries, owned */
+    char **param_names; /* n_param names, owned */
     SysVar state[2 * N_MAX];
     char state_names[2 * N_MAX][36];
     SysVar derived[D_MAX];
@@ -114,8 +114,20 @@ int lagsys_create(const SystemClass **out, const LagrangeSpec *sp, const char *n
         return rc;
     }
     snprintf(ls->name, sizeof ls->name, "%s", name);
+    ls->cls.n_param = sp->n_params;
+    ls->params = calloc((size_t)sp->n_params + 1, sizeof *ls->params);
+    ls->param_names = calloc((size_t)sp->n_params + 1, sizeof *ls->param_names);
+    for (int i = 0; ls->params && ls->param_names && i < sp->n_params; i++)
+        if (!(ls->param_names[i] = strdup(sp->params[i])))
+            break;
+    if (!ls->params || !ls->param_names ||
+        (sp->n_params > 0 && !ls->param_names[sp->n_params - 1])) {
+        snprintf(err, errsz, "out of memory");
+        const SystemClass *c = &ls->cls;
+        lagsys_destroy(&c);
+        return -ENOMEM;
+    }
     for (int i = 0; i < sp->n_params; i++) {
-        snprintf(ls->param_names[i], sizeof ls->param_names[i], "%s", sp->params[i]);
         ls->params[i] =
             (SysParam){ls->param_names[i], "",      0,
                        -DBL_MAX,           DBL_MAX, "a parameter of the Lagrangian ([params])"};
@@ -139,6 +151,10 @@ void lagsys_destroy(const SystemClass **sys)
         return;
     LagSystem *ls = (LagSystem *)*sys;
     lagrange_free(&ls->model);
+    for (int i = 0; ls->param_names && i < ls->cls.n_param; i++)
+        free(ls->param_names[i]);
+    free(ls->param_names);
+    free(ls->params);
     free(ls);
     *sys = NULL;
 }

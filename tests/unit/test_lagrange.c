@@ -33,7 +33,7 @@ static void wedge(void)
                        .T = "m/2*(X'^2 + s'^2 - 2*X'*s'*cos(th)) + M/2*X'^2",
                        .V = "-m*g*s*sin(th)",
                        .n_params = 4,
-                       .params = {"m", "M", "g", "th"}};
+                       .params = (const char *const[]){"m", "M", "g", "th"}};
     LagrangeModel *L = build(&sp);
     if (!CHECK("wedge (S-86) builds", L != NULL))
         return;
@@ -56,7 +56,7 @@ static void atwood(void)
                        .T = "M1/2*X1'^2 + M2/2*X1'^2 + m1/2*(X1' + x1')^2 + m2/2*(X1' - x1')^2",
                        .V = "-M1*g*X1 - M2*g*(k1 - X1) - m1*g*(X1 + x1) - m2*g*(X1 + k2 - x1)",
                        .n_params = 7,
-                       .params = {"M1", "M2", "m1", "m2", "g", "k1", "k2"}};
+                       .params = (const char *const[]){"M1", "M2", "m1", "m2", "g", "k1", "k2"}};
     LagrangeModel *L = build(&sp);
     if (!CHECK("double Atwood (S-89) builds", L != NULL))
         return;
@@ -82,7 +82,7 @@ static void paraboloid(void)
                        .n_constraints = 1,
                        .constraints = {"rho^2 - a*z"},
                        .n_params = 3,
-                       .params = {"m", "g", "a"}};
+                       .params = (const char *const[]){"m", "g", "a"}};
     LagrangeModel *L = build(&sp);
     if (!CHECK("paraboloid (S-91) builds with its constraint", L != NULL))
         return;
@@ -111,7 +111,7 @@ static void spring_and_rod(void)
                        .coords = {"x"},
                        .L = "m*x'^2/2 - k*x^2/2",
                        .n_params = 2,
-                       .params = {"m", "k"}};
+                       .params = (const char *const[]){"m", "k"}};
     LagrangeModel *L = build(&sp);
     char text[256], err[256];
     exprfmt_text(lagrange_eom_lhs(L, 0), text, sizeof text);
@@ -130,7 +130,7 @@ static void spring_and_rod(void)
                         .V = "m*g*l/2*sin(theta)",
                         .Q = {"tau"},
                         .n_params = 4,
-                        .params = {"m", "l", "g", "tau"}};
+                        .params = (const char *const[]){"m", "l", "g", "tau"}};
     L = build(&rod);
     double pr[4] = {1.5, 0.8, 9.8, 2.0}, yr[2] = {0.4, 0.1}, qdd[1];
     lagrange_accel(L, pr, 0, yr, qdd, NULL, err, sizeof err);
@@ -149,7 +149,7 @@ static void ring_and_errors(void)
                        .T = "m/2*(a^2*theta'^2 + (a^2 + d^2 - 2*a*d*cos(theta))*w^2"
                             " + 2*a*theta'*w*(a - d*cos(theta)))",
                        .n_params = 4,
-                       .params = {"m", "a", "d", "w"}};
+                       .params = (const char *const[]){"m", "a", "d", "w"}};
     LagrangeModel *L = build(&sp);
     double p[4] = {1, 0.5, 0.3, 2.0}, y[2] = {1.1, 0.7}, qdd[1];
     char err[256];
@@ -189,20 +189,20 @@ static void catalog_equations(void)
                         .T = "((M + m)*x'^2 - 2*m*l*x'*th'*sin(th) + 4/3*m*l^2*th'^2)/2",
                         .V = "-(M + m)*g*x*cos(al) - m*g*l*cos(th - al)",
                         .n_params = 5,
-                        .params = {"M", "m", "l", "g", "al"}};
+                        .params = (const char *const[]){"M", "m", "l", "g", "al"}};
     LagrangeSpec s90 = {.n_coords = 2,
                         .coords = {"r", "th"},
                         .L = "m/2*(r'^2 + r^2*th'^2) - k*r^2/2",
                         .Q = {NULL, "lam"},
                         .n_params = 3,
-                        .params = {"m", "k", "lam"}};
+                        .params = (const char *const[]){"m", "k", "lam"}};
     LagrangeSpec s91 = {.n_coords = 3,
                         .coords = {"rho", "phi", "z"},
                         .L = "m/2*(rho'^2 + rho^2*phi'^2 + z'^2) - m*g*z",
                         .n_constraints = 1,
                         .constraints = {"rho^2 - a*z"},
                         .n_params = 3,
-                        .params = {"m", "g", "a"}};
+                        .params = (const char *const[]){"m", "g", "a"}};
     LagrangeModel *a = build(&s88), *b = build(&s90), *c = build(&s91);
     double w88 = 0, w90 = 0, w91 = 0;
     for (int k = 0; k < 20 && a && b && c; k++) {

@@ -50,7 +50,7 @@ static void pendulum(void)
                        .T = "m*l^2*theta'^2/2",
                        .V = "-m*g*l*cos(theta)",
                        .n_params = 3,
-                       .params = {"m", "l", "g"}};
+                       .params = (const char *const[]){"m", "l", "g"}};
     const SystemClass *s = make(&sp);
     double pl[3] = {0.7, 1.3, 9.8}, pc[2] = {9.8, 1.3}, y0[2] = {2.5, 0.3};
     SimResult a, b;
@@ -76,7 +76,7 @@ static void kepler_polar(void)
                        .coords = {"r", "phi"},
                        .L = "(r'^2 + r^2*phi'^2)/2 + GM/r",
                        .n_params = 1,
-                       .params = {"GM"}};
+                       .params = (const char *const[]){"GM"}};
     const SystemClass *s = make(&sp);
     double GM = 1, a = 1, e = 0.5, yk[4], yl[4];
     sys_kepler_periapsis_state(GM, a, e, yk);
@@ -103,7 +103,7 @@ static void wedge(void)
                        .T = "m/2*(X'^2 + s'^2 - 2*X'*s'*cos(theta)) + M/2*X'^2",
                        .V = "-m*g*s*sin(theta)",
                        .n_params = 4,
-                       .params = {"g", "theta", "m", "M"}};
+                       .params = (const char *const[]){"g", "theta", "m", "M"}};
     const SystemClass *s = make(&sp);
     double p[5] = {9.8, 0.5, 1.0, 3.0, 100.0}, y0[4] = {0, 0, 0, 0};
     SimResult L, W;
@@ -125,7 +125,7 @@ static void damped(void)
                        .L = "m*x'^2/2 - k*x^2/2",
                        .Q = {"-c*x'"},
                        .n_params = 3,
-                       .params = {"m", "k", "c"}};
+                       .params = (const char *const[]){"m", "k", "c"}};
     const SystemClass *s = make(&sp);
     double p[3] = {1, 4, 0.3}, y0[2] = {1, 0};
     SimResult r;
@@ -200,7 +200,7 @@ static void bead_rod(void)
                        .T = "((M + m)*x'^2 - 2*m*l*x'*th'*sin(th) + 4/3*m*l^2*th'^2)/2",
                        .V = "-(M + m)*g*x*cos(al) - m*g*l*cos(th - al)",
                        .n_params = 5,
-                       .params = {"M", "m", "l", "g", "al"}};
+                       .params = (const char *const[]){"M", "m", "l", "g", "al"}};
     double M = 2, m = 1, l = 0.5, g = 9.8, al = 40 * 3.14159265358979323846 / 180;
     double p[5] = {M, m, l, g, al}, y0[4] = {0, al, 0, 0}, worst = 0, scale = 0;
     const SystemClass *s;
@@ -227,7 +227,7 @@ static void transverse(void)
                        .L = "m/2*(r'^2 + r^2*th'^2) - k*r^2/2",
                        .Q = {NULL, "lam"},
                        .n_params = 3,
-                       .params = {"m", "k", "lam"}};
+                       .params = (const char *const[]){"m", "k", "lam"}};
     double p[3] = {2, 3, 0.4}, y0[4] = {1, 0, 0, 1.1};
     const SystemClass *s;
     SimResult r;
@@ -251,7 +251,7 @@ static void spring_step(void)
                        .L = "m*x'^2/2 - k*x^2/2",
                        .Q = {"u0"},
                        .n_params = 3,
-                       .params = {"m", "k", "u0"}};
+                       .params = (const char *const[]){"m", "k", "u0"}};
     double p[3] = {1.5, 6, 2}, y0[2] = {0, 0}, wn = sqrt(6 / 1.5), worst = 0;
     const SystemClass *s;
     SimResult r;
@@ -273,7 +273,7 @@ static void rod_hanging(void)
                        .V = "m*g*l/2*sin(th)",
                        .Q = {"tau"},
                        .n_params = 4,
-                       .params = {"m", "l", "g", "tau"}};
+                       .params = (const char *const[]){"m", "l", "g", "tau"}};
     double m = 1.2, l = 0.9, g = 9.8, tau = 0.8, p[4] = {m, l, g, tau}, y0[2] = {0, 0};
     const SystemClass *s;
     SimResult r;
@@ -306,7 +306,7 @@ static void wedge_normal_force(void)
                        .n_constraints = 1,
                        .constraints = {"y + (x - W)*tan(th)"},
                        .n_params = 4,
-                       .params = {"m", "M", "g", "th"}};
+                       .params = (const char *const[]){"m", "M", "g", "th"}};
     double m = 1, M = 3, g = 9.8, th = 0.6, p[4] = {m, M, g, th};
     double y0[6] = {0.2, -0.2 * tan(th), 0, 0, 0, 0}, qdd[3], lam[1];
     const SystemClass *s = make(&sp);
@@ -330,7 +330,7 @@ static void hoop_period(void)
                        .coords = {"th"},
                        .L = "m/2*a^2*(th'^2 + w^2*sin(th)^2) + m*g*a*cos(th)",
                        .n_params = 4,
-                       .params = {"m", "a", "g", "w"}};
+                       .params = (const char *const[]){"m", "a", "g", "w"}};
     double a = 0.5, g = 9.8, w = 7, al = acos(g / (w * w * a)), p[4] = {1, a, g, w};
     double y0[2] = {al + 1e-4, 0}, T = 2 * 3.14159265358979323846 / (w * sin(al));
     const SystemClass *s;
