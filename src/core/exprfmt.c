@@ -3,6 +3,7 @@
 
 #include "core/expr_int.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -226,4 +227,37 @@ size_t exprfmt_text(const Expr *e, char *buf, size_t n)
 size_t exprfmt_latex(const Expr *e, char *buf, size_t n)
 {
     return format(e, buf, n, 1);
+}
+
+/* Read the decimal digits at *p (advancing it) into *v, saturating at 10^6. */
+static void small_number(const char **p, int *v)
+{
+    *v = 0;
+    for (; **p >= '0' && **p <= '9'; ++*p)
+        *v = *v >= 100000 ? 1000000 : 10 * *v + (**p - '0');
+}
+
+int exprfmt_number_spec(const char *fmt, char *spec, size_t specsz, char *why, size_t whysz)
+{
+    const char *p = fmt;
+    int width, prec = 0;
+    small_number(&p, &width);
+    if (*p == '.') {
+        p++;
+        small_number(&p, &prec);
+    }
+    if (!*p || !strchr("fegG", *p) || p[1]) {
+        snprintf(why, whysz, "use e.g. .3g or .1f");
+        return -EINVAL;
+    }
+    if (width > EXPRFMT_MAX_WIDTH || prec > EXPRFMT_MAX_PRECISION) {
+        snprintf(why, whysz, "width at most %d, precision at most %d", EXPRFMT_MAX_WIDTH,
+                 EXPRFMT_MAX_PRECISION);
+        return -EINVAL;
+    }
+    if ((size_t)snprintf(spec, specsz, "%%%s", fmt) >= specsz) {
+        snprintf(why, whysz, "format too long");
+        return -EINVAL;
+    }
+    return 0;
 }

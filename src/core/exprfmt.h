@@ -12,4 +12,16 @@
 size_t exprfmt_text(const Expr *e, char *buf, size_t n);
 size_t exprfmt_latex(const Expr *e, char *buf, size_t n);
 
+/* The number format of a text field {expr:fmt}: [width][.precision]conversion, conversion one
+ * of f e g G. The width is at most 64 characters (a label line) and the precision at most 17
+ * digits (all a double holds), so no field can ask printf for a huge buffer (.999999999f
+ * would want about 1 GB). */
+#define EXPRFMT_MAX_WIDTH 64
+#define EXPRFMT_MAX_PRECISION 17
+
+/* Check fmt (the text after the colon, e.g. ".3g") and write the printf conversion ("%.3g")
+ * into spec (specsz >= 16). Returns 0, or -EINVAL with the reason in why ("precision at most
+ * 17"), for the caller to put after the field's name. */
+int exprfmt_number_spec(const char *fmt, char *spec, size_t specsz, char *why, size_t whysz);
+
 #endif

@@ -4,6 +4,7 @@
 #include "scene/scene.h"
 
 #include "core/expr.h"
+#include "core/exprfmt.h" /* exprfmt_number_spec: the formats of {expr:fmt} fields */
 #include "scene/lagspec.h"
 #include "scene/values.h"
 #include "sim/lagsys.h"
@@ -1045,7 +1046,9 @@ static int label_fields(Loader *L, IniEntry *e, int *dynamic)
             return fail(L, e, "unclosed '{'");
         char field[300], buf[300];
         snprintf(field, sizeof field, "%.*s", (int)(close - p - 1), p + 1);
-        char *colon = strrchr(field, ':');
+        char *colon = strrchr(field, ':'), spec[24], why[96];
+        if (colon && exprfmt_number_spec(colon + 1, spec, sizeof spec, why, sizeof why) < 0)
+            return fail(L, e, "bad format ':%s' in {%s} (%s)", colon + 1, field, why);
         if (colon)
             *colon = 0;
         int rc = var_text(L, e, field, buf, sizeof buf);
@@ -1438,21 +1441,17 @@ static int format_field(Scope *scope, const char *field, const char *where, char
     }
     memcpy(expr, field, n);
     expr[n] = 0;
-    if (colon) {
+    if (colon)
         snprintf(fmt, sizeof fmt, "%s", colon + 1);
-        if (strspn(fmt, "0123456789.") != strlen(fmt) - 1 ||
-            !strchr("fgeG", fmt[strlen(fmt) - 1])) {
-            snprintf(err, errsz, "%s: bad format ':%s' in {%s} (use e.g. .3g or .1f)", where, fmt,
-                     field);
-            return -EINVAL;
-        }
+    char spec[24], why[96];
+    if (exprfmt_number_spec(fmt, spec, sizeof spec, why, sizeof why) < 0) {
+        snprintf(err, errsz, "%s: bad format ':%s' in {%s} (%s)", where, fmt, field, why);
+        return -EINVAL;
     }
     double v;
     int rc = scope_eval(scope, expr, where, &v, err, errsz);
     if (rc < 0)
         return rc;
-    char spec[24];
-    snprintf(spec, sizeof spec, "%%%s", fmt);
     char num[64];
     snprintf(num, sizeof num, spec, v);
     /* a leading '-' becomes the markup's minus sign through the font's minus rule */

@@ -2,6 +2,8 @@
  * "E = {E:.4f} J"): compiled once, filled in for each frame from the first run's state. */
 #include "visual/figure_int.h"
 
+#include "core/exprfmt.h" /* exprfmt_number_spec */
+
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -36,8 +38,13 @@ static int compile_label(Figure *f, const SceneLabel *lb, struct LabelRun *r, ch
         }
         char src[300];
         snprintf(src, sizeof src, "%.*s", (int)(close - p - 1), p + 1);
-        char *colon = strrchr(src, ':');
-        snprintf(r->fmt[r->n], sizeof r->fmt[0], "%%%s", colon ? colon + 1 : ".4g");
+        char *colon = strrchr(src, ':'), why[96];
+        if (exprfmt_number_spec(colon ? colon + 1 : ".4g", r->fmt[r->n], sizeof r->fmt[0], why,
+                                sizeof why) < 0) {
+            snprintf(err, errsz, "%s: bad format in {%s} (%s)", what, src, why);
+            rc = -EINVAL;
+            break;
+        }
         if (colon)
             *colon = 0;
         rc = varenv_compile(&r->env, src, what, &r->field[r->n], err, errsz);
