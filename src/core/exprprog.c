@@ -34,7 +34,9 @@ struct ExprProg {
     int depth; /* stack needed */
 };
 
-#define STACK_MAX 64
+/* A postfix program of a tree needs at most one stack entry per level, so every tree that can
+ * exist (no deeper than EXPR_TREE_MAX_DEPTH) compiles; the array is 8 KiB of stack. */
+#define STACK_MAX (EXPR_TREE_MAX_DEPTH + 1)
 
 static int emit(ExprProg *p, Code c, int arg, double v)
 {
