@@ -48,13 +48,14 @@ fails "--set of an unknown section" "pendulum_phase.scene: --set foo.bar: unknow
 grep -qF ':0:' "$TMP/stderr" && bad "--set unknown section: no line 0" "$(cat "$TMP/stderr")" || ok "--set unknown section: no line 0"
 fails "--set of a misspelt section" "--set sytem.l: unknown section [sytem]; did you mean [system]?" \
     $M render $S --set sytem.l=1 -o "$TMP/out.png"
-# a value of 3000 characters: "1 + 0*(...)" whose end is bad; a cut value would parse differently
-long=$(python3 -c 'print("1" + " + 0" * 700 + " + q")')
+# a value of 3000 characters: a number of 2800 digits, then a bad end; a cut value would parse
+# differently (a long sum would do as well, but nests deeper than the expression limit)
+long=$(python3 -c 'print("1." + "0" * 2800 + " + q")')
 fails "a long --set value is read whole" "unknown name 'q'" $M render $S --set "system.l=$long" -o "$TMP/out.png"
-long_ok=$(python3 -c 'print("2" + " + 0" * 700)')
+long_ok=$(python3 -c 'print("2." + "0" * 2800)')
 expect_exit 0 "a long valid --set value renders" $M render $S --size 160x90 --set "system.l=$long_ok" -o "$TMP/long.png"
 fails "a long --set value is checked whole" "l = 1e+10 is out of range" \
-    $M render $S --set "system.l=$(python3 -c 'print("1" + " + 0" * 300 + " + 1e10")')" -o "$TMP/out.png"
+    $M render $S --set "system.l=$(python3 -c 'print("1." + "0" * 1200 + " + 1e10")')" -o "$TMP/out.png"
 
 # --- scene files: misspelt sections, a byte-order mark ---------------------------------------
 base='[system]

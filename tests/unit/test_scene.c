@@ -727,9 +727,9 @@ static void test_limits(void)
 
     /* a --set value longer than any fixed buffer is read whole */
     static char big[4000];
-    size_t n = (size_t)snprintf(big, sizeof big, "system.l=2");
+    size_t n = (size_t)snprintf(big, sizeof big, "system.l=2.");
     while (n + 5 < sizeof big - 8)
-        n += (size_t)snprintf(big + n, sizeof big - n, " + 0");
+        big[n++] = '0';
     snprintf(big + n, sizeof big - n, " + 1");
     const char *ov[] = {big};
     if (write_scene(PEND_HEAD "[time]\nt1 = 1\n[panel.p]\nkind = plot\n", path, sizeof path) < 0)
