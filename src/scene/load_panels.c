@@ -1,0 +1,179 @@
+/* load_panels.c - [panel.NAME] sections: world and plot panels, their axes, limits and
+ * decorations. */
+#include "scene/loader.h"
+
+#include "scene/values.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
+/* "families = a, b": which families a panel draws (default all). */
+static int panel_families(Loader *L, int sec, ScenePanel *p)
+{
+    IniEntry *e = loader_take(L, sec, "families");
+    p->families_mask = ~0;
+    if (!e)
+        return 0;
+    char items[SCENE_MAX_FAMILIES + 1][VALUES_ITEM_MAX];
+    int n = values_split(e->value, items, SCENE_MAX_FAMILIES);
+    if (n < 0)
+        return loader_fail(L, e, "more than %d families", SCENE_MAX_FAMILIES);
+    p->families_mask = 0;
+    for (int i = 0; i < n; i++) {
+        int f = -1;
+        for (int k = 0; k < L->s->n_families; k++)
+            if (!strcmp(L->s->families[k].name, items[i]))
+                f = k;
+        if (f < 0)
+            return loader_fail(L, e, "no [family.%s] section", items[i]);
+        p->families_mask |= 1 << f;
+    }
+    return 0;
+}
+
+static int var_name_of(const SystemClass *sys, int idx, char *buf, size_t n)
+{
+    if (idx < 0)
+        return -1;
+    const char *name =
+        idx < sys->n_state ? sys->state[idx].name : sys->derived_vars[idx - sys->n_state].name;
+    snprintf(buf, n, "%s", name);
+    return 0;
+}
+
+static int load_panel_axes(Loader *L, int sec, ScenePanel *p)
+{
+    const SystemClass *sys = L->s->sys;
+    int hx = p->kind == PANEL_WORLD ? sys->view_x : sys->phase_q;
+    int hy = p->kind == PANEL_WORLD ? sys->view_y : sys->phase_p;
+    var_name_of(sys, hx, p->x, sizeof p->x);
+    var_name_of(sys, hy, p->y, sizeof p->y);
+    int rc = loader_opt_var_expr(L, sec, "x", p->x, sizeof p->x);
+    if (!rc)
+        rc = loader_opt_var_expr(L, sec, "y", p->y, sizeof p->y);
+    if (rc)
+        return rc;
+    if (!p->x[0] || !p->y[0]) {
+        return loader_sec_fail(L, sec, "needs 'x' and 'y' expressions");
+    }
+    rc = loader_numbers(L, sec, "xlim", p->xlim, 2, &p->has_xlim);
+    if (!rc)
+        rc = loader_numbers(L, sec, "ylim", p->ylim, 2, &p->has_ylim);
+    if (!rc)
+        rc = loader_numbers(L, sec, "xwrap", p->xwrap, 2, &p->has_xwrap);
+    if (!rc)
+        rc = loader_numbers(L, sec, "ywrap", p->ywrap, 2, &p->has_ywrap);
+    if (rc)
+        return rc;
+    if (p->has_ywrap && !(p->ywrap[1] > p->ywrap[0]))
+        return loader_fail(L, loader_take(L, sec, "ywrap"),
+                           "the upper bound must exceed the lower");
+    if (p->has_xlim && !(p->xlim[1] > p->xlim[0]))
+        return loader_fail(L, loader_take(L, sec, "xlim"), "the upper limit must exceed the lower");
+    if (p->has_ylim && !(p->ylim[1] > p->ylim[0]))
+        return loader_fail(L, loader_take(L, sec, "ylim"), "the upper limit must exceed the lower");
+    if (p->has_xwrap && !(p->xwrap[1] > p->xwrap[0]))
+        return loader_fail(L, loader_take(L, sec, "xwrap"),
+                           "the upper bound must exceed the lower");
+    IniEntry *e;
+    if ((e = loader_take(L, sec, "xticks")) && strcmp(e->value, "pi") && strcmp(e->value, "auto"))
+        return loader_fail(L, e, "expected auto or pi, not '%s'", e->value);
+    p->xpi = e && !strcmp(e->value, "pi");
+    if ((e = loader_take(L, sec, "yticks")) && strcmp(e->value, "pi") && strcmp(e->value, "auto"))
+        return loader_fail(L, e, "expected auto or pi, not '%s'", e->value);
+    p->ypi = e && !strcmp(e->value, "pi");
+    return 0;
+}
+
+static int load_panel(Loader *L, int sec)
+{
+    Scene *s = L->s;
+    ScenePanel *p = &s->panels[s->n_panels++];
+    snprintf(p->name, sizeof p->name, "%s", loader_sub_name(L->ini.sections[sec].name));
+    IniEntry *e = loader_take(L, sec, "kind");
+    if (!e || (strcmp(e->value, "world") && strcmp(e->value, "plot"))) {
+        if (e)
+            return loader_fail(L, e, "expected world or plot, not '%s'", e->value);
+        return loader_sec_fail(L, sec, "needs 'kind = world' or 'kind = plot'");
+    }
+    p->kind = strcmp(e->value, "world") ? PANEL_PLOT : PANEL_WORLD;
+    double rect[4] = {0, 0, 1, 1}, trail = 0, body = 7;
+    int has_rect, rc = loader_numbers(L, sec, "rect", rect, 4, &has_rect);
+    if (!rc && has_rect &&
+        !(rect[0] >= 0 && rect[1] >= 0 && rect[2] <= 1 && rect[3] <= 1 && rect[2] > rect[0] &&
+          rect[3] > rect[1]))
+        return loader_fail(L, loader_take(L, sec, "rect"),
+                           "expected x0, y0, x1, y1 with 0 <= x0 < x1 <= 1 "
+                           "and 0 <= y0 < y1 <= 1");
+    for (int i = 0; i < 4; i++)
+        p->rect[i] = (float)rect[i];
+    p->legend = 0;
+    p->show_path = 1;
+    p->trace = 1;
+    if (!rc)
+        rc = loader_text(L, sec, "title", p->title, sizeof p->title);
+    if (!rc)
+        rc = loader_text(L, sec, "xlabel", p->xlabel, sizeof p->xlabel);
+    if (!rc)
+        rc = loader_text(L, sec, "ylabel", p->ylabel, sizeof p->ylabel);
+    if (!rc)
+        rc = loader_bool(L, sec, "grid", &p->grid);
+    if (!rc)
+        rc = loader_bool(L, sec, "path", &p->show_path);
+    if (!rc)
+        rc = loader_bool(L, sec, "trace", &p->trace);
+    if (!rc)
+        rc = loader_num(L, sec, "trail", &trail);
+    if (!rc)
+        rc = loader_num(L, sec, "body_radius", &body);
+    if (!rc)
+        rc = loader_num(L, sec, "scalebar", &p->scalebar);
+    if (!rc)
+        rc = loader_text(L, sec, "scalebar_label", p->scalebar_label, sizeof p->scalebar_label);
+    if (!rc && p->scalebar < 0)
+        return loader_fail(L, loader_take(L, sec, "scalebar"), "scalebar must not be negative");
+    if (!rc)
+        rc = load_panel_axes(L, sec, p);
+    if (!rc)
+        rc = panel_families(L, sec, p);
+    if (rc)
+        return rc;
+    if ((e = loader_take(L, sec, "trail")) && trail < 0)
+        return loader_fail(L, e, "trail must not be negative");
+    if ((e = loader_take(L, sec, "body_radius")) && (body < 0 || body > 100))
+        return loader_fail(L, e, "body_radius must be in [0, 100] px");
+    p->trail = trail, p->body_radius = (float)body;
+    if ((e = loader_take(L, sec, "legend"))) {
+        static const char *pos[] = {"none", "upper right", "upper left", "lower right",
+                                    "lower left"};
+        p->legend = -1;
+        for (int i = 0; i < 5; i++)
+            if (!strcmp(e->value, pos[i]))
+                p->legend = i;
+        if (p->legend < 0)
+            return loader_fail(L, e,
+                               "expected none, upper right, upper left, lower right or lower left");
+    }
+    return 0;
+}
+
+int load_panels(Loader *L)
+{
+    for (int sec = 0; sec < L->ini.n_sections; sec++) {
+        if (strncmp(L->ini.sections[sec].name, "panel.", 6))
+            continue;
+        if (L->s->n_panels == SCENE_MAX_PANELS) {
+            return loader_sec_fail(L, sec, "is one panel too many (at most %d)", SCENE_MAX_PANELS);
+        }
+        int rc = load_panel(L, sec);
+        if (rc < 0)
+            return rc;
+    }
+    if (L->s->n_panels == 0) {
+        snprintf(L->err, L->errsz, "%s: a scene needs at least one [panel.NAME] section",
+                 L->ini.path);
+        return -EINVAL;
+    }
+    return 0;
+}

@@ -1,0 +1,121 @@
+/* load_shapes.c - [shape.NAME] sections: the pieces of a mechanism drawn in a world panel at
+ * positions that are expressions of the run's variables. */
+#include "scene/loader.h"
+
+#include "scene/values.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static const char *const shape_kinds[] = {"polygon", "line", "rod", "spring", "arrow",
+                                          "plane",   "disc", "box", "pivot",  NULL};
+
+/* "x1, y1; x2, y2; ...": `want` points (0 = 2 to 8), each expression checked, into sh->expr. */
+static int shape_points(Loader *L, IniEntry *e, SceneShape *sh, int want)
+{
+    char pts[SCENE_SHAPE_EXPRS / 2 + 1][VALUES_ITEM_MAX], xy[3][VALUES_ITEM_MAX];
+    int n = 0;
+    for (const char *p = e->value; *p && n <= SCENE_SHAPE_EXPRS / 2; n++) {
+        size_t k = strcspn(p, ";");
+        if (k >= VALUES_ITEM_MAX)
+            return loader_fail(L, e, "a point is too long");
+        memcpy(pts[n], p, k), pts[n][k] = 0;
+        p += k + (p[k] == ';');
+    }
+    if ((want && n != want) || (!want && (n < 2 || n > SCENE_SHAPE_EXPRS / 2)))
+        return loader_fail(L, e,
+                           want == 1 ? "expected one point x, y" : "expected points x, y; x, y...");
+    for (int i = 0; i < n; i++) {
+        if (values_split(pts[i], xy, 2) != 2)
+            return loader_fail(L, e, "point %d: expected x, y", i + 1);
+        for (int c = 0; c < 2; c++) {
+            int rc = loader_var_text(L, e, xy[c], sh->expr[sh->n_exprs], sizeof sh->expr[0]);
+            if (rc < 0)
+                return rc;
+            sh->n_exprs++;
+        }
+    }
+    return 0;
+}
+
+static int shape_geometry(Loader *L, int sec, SceneShape *sh)
+{
+    int k = sh->kind, rc = 0;
+    const char *need = k == SHAPE_POLYGON ? "points" : k >= SHAPE_DISC ? "at" : "from";
+    IniEntry *e = loader_take(L, sec, need);
+    if (!e) {
+        return loader_sec_fail(L, sec, "needs '%s'", need);
+    }
+    rc = shape_points(L, e, sh, k == SHAPE_POLYGON ? 0 : 1);
+    if (!rc && k < SHAPE_DISC && k != SHAPE_POLYGON) {
+        IniEntry *to = loader_take(L, sec, "to");
+        if (!to)
+            return loader_fail(L, e, "a %s also needs 'to = x, y'", shape_kinds[k]);
+        rc = shape_points(L, to, sh, 1);
+    }
+    IniEntry *r = loader_take(L, sec, k == SHAPE_BOX ? "size" : "radius");
+    if (!rc && r && k == SHAPE_BOX) {
+        char wh[3][VALUES_ITEM_MAX];
+        if (values_split(r->value, wh, 2) != 2)
+            return loader_fail(L, r, "expected width, height");
+        rc = loader_var_text(L, r, wh[0], sh->size[0], sizeof sh->size[0]);
+        if (!rc)
+            rc = loader_var_text(L, r, wh[1], sh->size[1], sizeof sh->size[1]);
+    } else if (!rc && r) {
+        rc = loader_var_text(L, r, r->value, sh->size[0], sizeof sh->size[0]);
+    } else if (!rc && (k == SHAPE_DISC || k == SHAPE_BOX)) {
+        return loader_fail(L, e, "a %s also needs '%s'", shape_kinds[k],
+                           k == SHAPE_BOX ? "size" : "radius");
+    }
+    if (!rc)
+        rc = loader_opt_var_expr(L, sec, "angle", sh->angle, sizeof sh->angle);
+    return rc;
+}
+
+int load_shape(Loader *L, int sec, SceneShape *sh)
+{
+    snprintf(sh->name, sizeof sh->name, "%s", loader_sub_name(L->ini.sections[sec].name));
+    IniEntry *e = loader_take(L, sec, "kind");
+    sh->kind = -1;
+    for (int i = 0; e && shape_kinds[i]; i++)
+        if (!strcmp(e->value, shape_kinds[i]))
+            sh->kind = i;
+    if ((int)sh->kind < 0) {
+        if (e)
+            return loader_fail(L, e,
+                               "expected polygon, line, rod, spring, arrow, plane, disc, box or "
+                               "pivot, not '%s'",
+                               e->value);
+        return loader_sec_fail(L, sec, "needs 'kind'");
+    }
+    double width = 2, coils = 8;
+    sh->color = (Color){0.15f, 0.15f, 0.15f, 1};
+    sh->fill = sh->kind == SHAPE_POLYGON ? (Color){0.88f, 0.88f, 0.88f, 1}
+                                         : (Color){0.55f, 0.72f, 0.86f, 1};
+    int rc = loader_panel_ref(L, sec, &sh->panel);
+    if (!rc)
+        rc = shape_geometry(L, sec, sh);
+    if (!rc)
+        rc = loader_num(L, sec, "width", &width);
+    if (!rc)
+        rc = loader_num(L, sec, "coils", &coils);
+    if (!rc)
+        rc = loader_color(L, sec, "color", &sh->color);
+    if (!rc)
+        rc = loader_color(L, sec, "fill", &sh->fill);
+    if (rc)
+        return rc;
+    if (!(width > 0 && width <= 50))
+        return loader_fail(L, loader_take(L, sec, "width"), "width must be in (0, 50] px");
+    if (!(coils >= 1 && coils <= 100))
+        return loader_fail(L, loader_take(L, sec, "coils"), "coils must be in [1, 100]");
+    sh->width = (float)width, sh->coils = coils;
+    if ((e = loader_take(L, sec, "runs"))) {
+        if (strcmp(e->value, "all") && strcmp(e->value, "first"))
+            return loader_fail(L, e, "expected all or first");
+        sh->first_only = !strcmp(e->value, "first");
+    }
+    if (L->s->panels[sh->panel].kind != PANEL_WORLD)
+        return loader_fail(L, loader_take(L, sec, "panel"), "shapes go in world panels");
+    return 0;
+}
