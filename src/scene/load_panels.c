@@ -108,7 +108,7 @@ static int load_panel(Loader *L, int sec)
                            "and 0 <= y0 < y1 <= 1");
     for (int i = 0; i < 4; i++)
         p->rect[i] = (float)rect[i];
-    p->legend = 0;
+    p->legend = LEGEND_NONE;
     p->show_path = 1;
     p->trace = 1;
     if (!rc)
@@ -145,15 +145,14 @@ static int load_panel(Loader *L, int sec)
         return loader_fail(L, e, "body_radius must be in [0, 100] px");
     p->trail = trail, p->body_radius = (float)body;
     if ((e = loader_take(L, sec, "legend"))) {
-        static const char *pos[] = {"none", "upper right", "upper left", "lower right",
-                                    "lower left"};
-        p->legend = -1;
-        for (int i = 0; i < 5; i++)
-            if (!strcmp(e->value, pos[i]))
-                p->legend = i;
-        if (p->legend < 0)
+        int pos = -1;
+        for (int i = 0; i < LEGEND_COUNT; i++)
+            if (!strcmp(e->value, scene_legend_names[i]))
+                pos = i;
+        if (pos < 0)
             return loader_fail(L, e,
                                "expected none, upper right, upper left, lower right or lower left");
+        p->legend = (LegendPos)pos;
     }
     return 0;
 }

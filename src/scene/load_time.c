@@ -2,6 +2,8 @@
  * simulated span, the video's length and rate, and the curve resolution. */
 #include "scene/loader.h"
 
+#include "sim/integrator.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -14,17 +16,16 @@ int load_integrator(Loader *L)
     strcpy(s->method, "dp45");
     IniEntry *e = loader_take(L, sec, "method");
     if (e) {
-        static const char *known[] = {"dp45", "rk4", "leapfrog", "yoshida4"};
-        int ok = 0;
-        for (int i = 0; i < 4; i++)
-            ok |= !strcmp(e->value, known[i]);
-        if (!ok)
-            return loader_fail(L, e, "unknown method '%s' (dp45, rk4, leapfrog, yoshida4)",
-                               e->value);
-        if (strcmp(e->value, "dp45") && strcmp(e->value, "rk4") && !s->sys->accel)
+        /* the names and the separable-system rule come from the integrator table */
+        const IntegratorClass *ic = integrator_find(e->value);
+        char names[128];
+        integrator_names(names, sizeof names);
+        if (!ic || !e->value[0])
+            return loader_fail(L, e, "unknown method '%s' (%s)", e->value, names);
+        if (ic->needs_accel && !s->sys->accel)
             return loader_fail(L, e, "method '%s' needs a separable system; '%s' is not", e->value,
                                s->sys->name);
-        strcpy(s->method, e->value);
+        snprintf(s->method, sizeof s->method, "%s", ic->name);
     }
     s->sim.method = s->method;
     double rtol = 0, atol = 0, dt = 0, max_step = 0, max_drift = SIM_DEFAULT_MAX_DRIFT;
@@ -52,7 +53,7 @@ int load_integrator(Loader *L)
                                        : dt < 0   ? "dt"
                                                   : "max_step"),
                            "must not be negative");
-    if (strcmp(s->method, "dp45") && dt == 0) {
+    if (!integrator_find(s->method)->adaptive && dt == 0) {
         snprintf(L->err, L->errsz, "%s: [integrator] method %s needs a fixed step 'dt'",
                  L->ini.path, s->method);
         return -EINVAL;

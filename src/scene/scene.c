@@ -14,6 +14,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+const char *const scene_legend_names[LEGEND_COUNT] = {"none", "upper right", "upper left",
+                                                      "lower right", "lower left"};
+
 static int load_scene_section(Loader *L)
 {
     Scene *s = L->s;

@@ -60,6 +60,19 @@ typedef struct SceneMember {
     Color color;     /* resolved colour */
 } SceneMember;
 
+/* Where a panel's legend goes: its names in a scene file are scene_legend_names[pos]. */
+typedef enum LegendPos {
+    LEGEND_NONE,
+    LEGEND_UPPER_RIGHT,
+    LEGEND_UPPER_LEFT,
+    LEGEND_LOWER_RIGHT,
+    LEGEND_LOWER_LEFT,
+    LEGEND_COUNT
+} LegendPos;
+
+/* "none", "upper right", ... indexed by LegendPos. */
+extern const char *const scene_legend_names[LEGEND_COUNT];
+
 typedef enum PanelKind { PANEL_WORLD, PANEL_PLOT } PanelKind;
 
 /* A panel: a rectangle of the figure holding a world view or a plot. Expression texts are kept
@@ -78,8 +91,7 @@ typedef struct ScenePanel {
     double xwrap[2]; /* plot: wrap x into [lo, hi) (angles) */
     int has_ywrap;
     double ywrap[2]; /* plot: wrap y into [lo, hi) */
-    int legend;      /* 0 none, 1 upper right, 2 upper left, 3 lower right,
-                        4 lower left */
+    LegendPos legend; /* where the panel's legend goes, LEGEND_NONE by default */
     int grid;
     double trail;            /* world: trail length in simulated seconds, 0 = whole path */
     int show_path;           /* world: draw each member's whole path faintly */

@@ -5,6 +5,7 @@
 #include "sim/integrator.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 /* y = a + s b, elementwise over n values. */
@@ -267,6 +268,14 @@ const IntegratorClass *integrator_find(const char *name)
             return integrator_table[i];
     }
     return NULL;
+}
+
+void integrator_names(char *buf, size_t n)
+{
+    size_t k = 0;
+    buf[0] = '\0';
+    for (int i = 0; integrator_table[i] && k < n; i++)
+        k += (size_t)snprintf(buf + k, n - k, "%s%s", i ? ", " : "", integrator_table[i]->name);
 }
 
 /* ------------------------------------------------------------------------- controller ---- */

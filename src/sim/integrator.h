@@ -51,6 +51,9 @@ extern const IntegratorClass *const integrator_table[];
 /* The integrator called `name`, or NULL. NULL or "" selects dp45. */
 const IntegratorClass *integrator_find(const char *name);
 
+/* The names of every integrator, "rk4, dp45, ..." (table order), for messages and help. */
+void integrator_names(char *buf, size_t n);
+
 /* Cubic Hermite interpolant on [t, t + h] through (y0, f0) and (y1, f1) at t + theta h: the dense
  * output of the fixed-step methods (local error O(h^4)). theta 0 and 1 return y0 and y1 exactly. */
 void integrator_hermite(int n, double h, double theta, const double *y0, const double *f0,

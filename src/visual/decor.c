@@ -4,7 +4,9 @@
  * const table; the positions assume the panel shows the system's default (x, y). */
 #include "visual/figure_int.h"
 
+#include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #define PI 3.14159265358979323846
@@ -12,18 +14,24 @@
 static const Color INK = {0.15f, 0.15f, 0.15f, 1};
 static const Color MUTED = {0.45f, 0.45f, 0.45f, 1};
 
+/* The decorations of one system. The names of what they read are declared here and checked
+ * against the system's own descriptors (decor_check) before a figure is drawn, so a renamed
+ * parameter or a reordered state is an error, not a decoration silently drawn at 0. */
 typedef struct Decor {
     const char *system;
+    const char *params[4]; /* the parameters draw and extent read with param(), NULL-ended */
+    const char *state[5];  /* the state variables they read by index 0, 1, ..., NULL-ended */
     void (*draw)(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl);
     /* optional: widen the world bounding box b = {xmin, xmax, ymin, ymax} */
     void (*extent)(const Figure *f, double *b);
 } Decor;
 
-/* Parameter `name` of member m (0 when the system has none of that name). */
+/* Parameter `name` of member m: one of its Decor's params, which decor_check found; NAN
+ * (nothing drawn) for a name the Decor does not declare. */
 static double param(const Figure *f, int m, const char *name)
 {
     int i = system_param_index(f->s->sys, name);
-    return i >= 0 ? f->s->members[m].params[i] : 0;
+    return i >= 0 ? f->s->members[m].params[i] : NAN;
 }
 
 static Stroke stroke(Color c, float w, int clip)
@@ -218,18 +226,66 @@ static void pendulum_draw(const Figure *f, const PanelState *p, double t, int la
 }
 
 static const Decor decors[] = {
-    {"kepler", kepler_draw, NULL},
-    {"incline_projectile", incline_draw, incline_extent},
-    {"foucault", foucault_draw, NULL},
-    {"pendulum", pendulum_draw, pendulum_extent},
+    {"kepler", {"GM", NULL}, {"x", "y", "vx", "vy", NULL}, kepler_draw, NULL},
+    {"incline_projectile", {"beta", NULL}, {"x", "y", NULL}, incline_draw, incline_extent},
+    {"foucault", {"lat", NULL}, {NULL}, foucault_draw, NULL},
+    {"pendulum", {"l", NULL}, {NULL}, pendulum_draw, pendulum_extent},
 };
+
+static const Decor *find_decor(const SystemClass *sys)
+{
+    for (size_t i = 0; i < sizeof decors / sizeof decors[0]; i++)
+        if (!strcmp(decors[i].system, sys->name))
+            return &decors[i];
+    return NULL;
+}
 
 static const Decor *find(const Figure *f)
 {
-    for (size_t i = 0; i < sizeof decors / sizeof decors[0]; i++)
-        if (!strcmp(decors[i].system, f->s->sys->name))
-            return &decors[i];
-    return NULL;
+    return find_decor(f->s->sys);
+}
+
+/* Check one Decor against the system's descriptors. */
+static int check_decor(const Decor *d, const SystemClass *sys, char *err, size_t errsz)
+{
+    for (int k = 0; d->params[k]; k++)
+        if (system_param_index(sys, d->params[k]) < 0) {
+            snprintf(err, errsz,
+                     "the decorations of system '%s' read parameter '%s', which it "
+                     "does not have",
+                     sys->name, d->params[k]);
+            return -EINVAL;
+        }
+    for (int k = 0; d->state[k]; k++)
+        if (k >= sys->n_state || strcmp(sys->state[k].name, d->state[k])) {
+            snprintf(err, errsz,
+                     "the decorations of system '%s' read state variable %d as '%s', "
+                     "but it is '%s'",
+                     sys->name, k, d->state[k], k < sys->n_state ? sys->state[k].name : "(none)");
+            return -EINVAL;
+        }
+    return 0;
+}
+
+int decor_check(const SystemClass *sys, char *err, size_t errsz)
+{
+    const Decor *d = find_decor(sys);
+    return d ? check_decor(d, sys, err, errsz) : 0;
+}
+
+int decor_check_all(char *err, size_t errsz)
+{
+    for (size_t i = 0; i < sizeof decors / sizeof decors[0]; i++) {
+        const SystemClass *sys = system_find(decors[i].system);
+        if (!sys) {
+            snprintf(err, errsz, "decorations for an unknown system '%s'", decors[i].system);
+            return -EINVAL;
+        }
+        int rc = check_decor(&decors[i], sys, err, errsz);
+        if (rc < 0)
+            return rc;
+    }
+    return 0;
 }
 
 void decor_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl)

@@ -174,7 +174,9 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
     f->u = fminf((float)width / (float)s->width, (float)height / (float)s->height);
     f->fs = s->font_size * f->u;
     f->n_panels = s->n_panels;
-    int rc0 = shapes_prepare(f, err, errsz);
+    int rc0 = decor_check(s->sys, err, errsz);
+    if (rc0 == 0)
+        rc0 = shapes_prepare(f, err, errsz);
     if (rc0 == 0)
         rc0 = labels_prepare(f, err, errsz);
     if (rc0 < 0) {

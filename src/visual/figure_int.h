@@ -77,6 +77,11 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
 /* The legend of panel p and its labels at time t. */
 void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
 
+/* Check that the stock decorations of system sys (if it has any) read parameters and state
+ * variables the system has, under the names and at the indices they assume. 0 or -EINVAL with
+ * a message (figure_prepare fails with it). decor_check_all checks every system's (tests). */
+int decor_check(const SystemClass *sys, char *err, size_t errsz);
+int decor_check_all(char *err, size_t errsz);
 /* System-specific decorations of a world panel (the Sun, an inclined plane, a pivot): drawn
  * under (layer 0) or over (layer 1) the trajectories. Unknown systems draw nothing. */
 void decor_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl);

@@ -43,7 +43,7 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
 void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
 {
     Entry e[MAX_ENTRIES];
-    int n = p->spec->legend ? collect(f, p, e) : 0;
+    int n = p->spec->legend != LEGEND_NONE ? collect(f, p, e) : 0;
     float tfs = 0.85f * f->fs, swatch = 1.8f * f->fs, pad = 0.45f * f->fs, row = 1.35f * tfs;
     float tw = 0;
     for (int i = 0; i < n; i++)
@@ -51,9 +51,11 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
     if (n > 0) {
         float w = pad + swatch + 0.5f * f->fs + tw + pad, h = 2 * pad + n * row - 0.2f * tfs;
         float m = 0.5f * f->fs;
-        int pos = p->spec->legend; /* 1 upper right, 2 upper left, 3 lower right, 4 lower left */
-        float x0 = (pos == 1 || pos == 3) ? p->axes.x1 - m - w : p->axes.x0 + m;
-        float y0 = (pos <= 2) ? p->axes.y0 + m : p->axes.y1 - m - h;
+        LegendPos pos = p->spec->legend;
+        int right = pos == LEGEND_UPPER_RIGHT || pos == LEGEND_LOWER_RIGHT;
+        int upper = pos == LEGEND_UPPER_RIGHT || pos == LEGEND_UPPER_LEFT;
+        float x0 = right ? p->axes.x1 - m - w : p->axes.x0 + m;
+        float y0 = upper ? p->axes.y0 + m : p->axes.y1 - m - h;
         Vec2 box[4] = {{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}};
         drawlist_polygon(dl, box, 4, (Color){1, 1, 1, 0.88f}, -1);
         Vec2 frame[5] = {box[0], box[1], box[2], box[3], box[0]};

@@ -7,6 +7,7 @@
 #include "scene/scene.h"
 #include "text/font.h"
 #include "visual/figure.h"
+#include "visual/figure_int.h" /* decor_check */
 
 #include <stdlib.h>
 #include <string.h>
@@ -360,8 +361,36 @@ static void test_wrapped_events(void)
     rmdir(dir);
 }
 
+/* The stock decorations read their system's parameters and state by name and index: a
+ * renamed parameter or a reordered state is an error, not a decoration drawn at 0. */
+static void test_decor_names(void)
+{
+    char err[256] = "";
+    CHECK("every system's decorations match its descriptors", decor_check_all(err, sizeof err) == 0);
+    const SystemClass *kepler = system_find("kepler");
+    if (!kepler || kepler->n_param > 16 || kepler->n_state > 16)
+        return;
+    SystemClass renamed = *kepler, reordered = *kepler;
+    SysParam params[16];
+    memcpy(params, kepler->params, sizeof params[0] * (size_t)kepler->n_param);
+    for (int i = 0; i < kepler->n_param; i++)
+        if (!strcmp(params[i].name, "GM"))
+            params[i].name = "mu";
+    renamed.params = params;
+    CHECK("a renamed parameter is an error naming it",
+          decor_check(&renamed, err, sizeof err) < 0 && strstr(err, "parameter 'GM'"));
+    SysVar state[16];
+    memcpy(state, kepler->state, sizeof state[0] * (size_t)kepler->n_state);
+    SysVar x = state[0];
+    state[0] = state[1], state[1] = x;
+    reordered.state = state;
+    CHECK("a reordered state is an error naming it",
+          decor_check(&reordered, err, sizeof err) < 0 && strstr(err, "state variable 0 as 'x'"));
+}
+
 int main(void)
 {
+    test_decor_names();
     char err[256];
     if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
         printf("      %s\n", err);
