@@ -490,7 +490,8 @@ static int place(Lay *L, uint32_t cp, int px, int y)
     GlyphBitmap bm = e->bm;
     L->pen += kern26(L, face, gi, px);
     long x = round26(L->pen);
-    GlyphPlacement gp = {face, gi, px, (float)x, (float)y};
+    GlyphPlacement gp = {
+        .cp = cp, .face = face, .glyph = gi, .pixel_size = px, .x = (float)x, .y = (float)y};
     if ((rc = push_glyph(L, gp)) < 0)
         return rc;
     L->pen += adv;

@@ -1,6 +1,6 @@
 /* font.h - text with FreeType: label markup to placed glyphs, and glyph coverage bitmaps.
- * Used by the visual stage (to measure labels for layout) and by the renderer (to draw them);
- * both see the same deterministic layout. No GL here.
+ * The visual stage lays labels out (font_layout) when it adds them to the draw list, which then
+ * carries the placed glyphs; the renderer only rasterises those (font_glyph). No GL here.
  *
  * Label markup: UTF-8 text plus TeX-like escapes:
  *   \alpha \beta \gamma \delta \epsilon \theta \lambda \mu \nu \pi \rho \sigma \tau \phi \omega
@@ -12,6 +12,7 @@
 #define MECHANIM_FONT_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 typedef struct Font Font; /* opaque: a FreeType library plus the regular and bold faces */
 
@@ -30,6 +31,7 @@ const char *font_fingerprint(const Font *f);
 
 /* One glyph of a laid-out label. */
 typedef struct GlyphPlacement {
+    uint32_t cp;    /* the Unicode code point it sets (escapes and the minus rule resolved) */
     int face;       /* 0 regular, 1 bold */
     unsigned glyph; /* FreeType glyph index in that face */
     int pixel_size; /* the integer em size the glyph is rasterised at */
