@@ -77,23 +77,23 @@ static void kepler_draw(const Figure *f, const PanelState *p, double t, int laye
                 stroke(INK, 1.5f * u, -1));
         segment(dl, (Vec2){f2.x - c, f2.y + c}, (Vec2){f2.x + c, f2.y - c},
                 stroke(INK, 1.5f * u, -1));
-        drawlist_text(dl, "empty focus", (Vec2){f2.x, f2.y + 1.2f * c}, fs,
+        drawlist_text(dl, f->font, "empty focus", (Vec2){f2.x, f2.y + 1.2f * c}, fs,
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, MUTED, -1);
         drawlist_disc(dl, peri, 2.5f * u, MUTED, MUTED, 0, -1);
         drawlist_disc(dl, apo, 2.5f * u, MUTED, MUTED, 0, -1);
         /* apsis names inside the orbit, above the major axis */
         int right = peri.x >= apo.x;
-        drawlist_text(dl, "periapsis", (Vec2){peri.x + (right ? -1 : 1) * 6 * u, peri.y - 5 * u},
-                      fs, (right ? ANCHOR_RIGHT : ANCHOR_LEFT) | ANCHOR_BOTTOM, FONT_REGULAR, 0,
-                      MUTED, -1);
-        drawlist_text(dl, "apoapsis", (Vec2){apo.x + (right ? 1 : -1) * 6 * u, apo.y - 5 * u}, fs,
-                      (right ? ANCHOR_LEFT : ANCHOR_RIGHT) | ANCHOR_BOTTOM, FONT_REGULAR, 0, MUTED,
-                      -1);
+        drawlist_text(
+            dl, f->font, "periapsis", (Vec2){peri.x + (right ? -1 : 1) * 6 * u, peri.y - 5 * u}, fs,
+            (right ? ANCHOR_RIGHT : ANCHOR_LEFT) | ANCHOR_BOTTOM, FONT_REGULAR, 0, MUTED, -1);
+        drawlist_text(
+            dl, f->font, "apoapsis", (Vec2){apo.x + (right ? 1 : -1) * 6 * u, apo.y - 5 * u}, fs,
+            (right ? ANCHOR_LEFT : ANCHOR_RIGHT) | ANCHOR_BOTTOM, FONT_REGULAR, 0, MUTED, -1);
     }
     drawlist_disc(dl, sun, 10 * u, (Color){0.95f, 0.68f, 0.05f, 1}, (Color){0.75f, 0.45f, 0, 1},
                   1.5f * u, -1);
-    drawlist_text(dl, "Sun (focus)", (Vec2){sun.x, sun.y + 13 * u}, fs, ANCHOR_HCENTER | ANCHOR_TOP,
-                  FONT_REGULAR, 0, INK, -1);
+    drawlist_text(dl, f->font, "Sun (focus)", (Vec2){sun.x, sun.y + 13 * u}, fs,
+                  ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
 }
 
 /* --- inclined plane: the wedge, the ground with hatching, the angle beta --------------------- */
@@ -141,8 +141,8 @@ static void incline_draw(const Figure *f, const PanelState *p, double t, int lay
         arc(dl, o, r, 0, beta, stroke(INK, 1.2f * u, -1));
         Vec2 at = {o.x + (r + 10 * u) * (float)cos(beta / 2),
                    o.y - (r + 10 * u) * (float)sin(beta / 2)};
-        drawlist_text(dl, "\\beta", at, f->fs, ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK,
-                      -1);
+        drawlist_text(dl, f->font, "\\beta", at, f->fs, ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR,
+                      0, INK, -1);
     }
     drawlist_disc(dl, o, 4 * u, INK, INK, 0, -1);
 }
@@ -156,10 +156,10 @@ static void compass(const Figure *f, const PanelState *p, DrawList *dl)
     Stroke s = stroke(INK, 1.5f * u, -1);
     drawlist_arrow(dl, c, (Vec2){c.x, c.y - len}, 7 * u, s);
     drawlist_arrow(dl, c, (Vec2){c.x + len * 0.8f, c.y}, 7 * u, s);
-    drawlist_text(dl, "N", (Vec2){c.x, c.y - len - 3 * u}, fs, ANCHOR_HCENTER | ANCHOR_BOTTOM,
-                  FONT_BOLD, 0, INK, -1);
-    drawlist_text(dl, "E", (Vec2){c.x + len * 0.8f + 4 * u, c.y}, fs, ANCHOR_LEFT | ANCHOR_VCENTER,
-                  FONT_BOLD, 0, INK, -1);
+    drawlist_text(dl, f->font, "N", (Vec2){c.x, c.y - len - 3 * u}, fs,
+                  ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
+    drawlist_text(dl, f->font, "E", (Vec2){c.x + len * 0.8f + 4 * u, c.y}, fs,
+                  ANCHOR_LEFT | ANCHOR_VCENTER, FONT_BOLD, 0, INK, -1);
 }
 
 static void foucault_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl)
@@ -180,7 +180,8 @@ static void foucault_draw(const Figure *f, const PanelState *p, double t, int la
         double d = lat >= 0 ? -0.35 : 0.35;
         Vec2 back = {c.x + r * (float)cos(a1 - d), c.y - r * (float)sin(a1 - d)};
         drawlist_arrow(dl, back, tip, 6 * u, stroke(MUTED, 1.5f * u, -1));
-        drawlist_text(dl, lat >= 0 ? "precession: clockwise" : "precession: counter-clockwise",
+        drawlist_text(dl, f->font,
+                      lat >= 0 ? "precession: clockwise" : "precession: counter-clockwise",
                       (Vec2){c.x + r + 6 * u, c.y}, 0.8f * f->fs, ANCHOR_LEFT | ANCHOR_VCENTER,
                       FONT_REGULAR, 0, MUTED, -1);
         if (i >= 0)

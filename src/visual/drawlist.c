@@ -1,6 +1,9 @@
-/* drawlist.c - building, dumping and digesting the plain-data draw list. */
+/* drawlist.c - building, dumping and digesting the plain-data draw list. Text items are laid out
+ * here, through text/font.h, as they are added. */
 #include "visual/drawlist.h"
 
+#include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -35,12 +38,13 @@ void drawlist_free(DrawList *dl)
     free(dl->alphas);
     free(dl->text);
     free(dl->clips);
+    free(dl->glyphs);
     memset(dl, 0, sizeof *dl);
 }
 
 void drawlist_clear(DrawList *dl)
 {
-    dl->n_items = dl->n_pts = dl->n_alphas = dl->n_text = dl->n_clips = 0;
+    dl->n_items = dl->n_pts = dl->n_alphas = dl->n_text = dl->n_clips = dl->n_glyphs = 0;
     dl->oom = 0;
 }
 
@@ -154,8 +158,100 @@ int drawlist_arrow(DrawList *dl, Vec2 a, Vec2 b, float head_px, Stroke s)
     return dl->n_items - 1;
 }
 
-int drawlist_text(DrawList *dl, const char *markup, Vec2 at, float size_px, int anchor, int font,
-                  float angle_deg, Color color, int clip)
+int drawlist_text_axes(float angle_deg, Vec2 *ex, Vec2 *ey)
+{
+    /* quarter turns get exact axes, so upright and vertical labels stay on the pixel grid */
+    double quarters = angle_deg / 90.0;
+    double k = floor(quarters + 0.5);
+    if (fabs(quarters - k) < 1e-6) {
+        static const float cs[4] = {1, 0, -1, 0}, sn[4] = {0, 1, 0, -1};
+        int q = (int)(((long)k % 4 + 4) % 4);
+        *ex = (Vec2){cs[q], -sn[q]};
+        *ey = (Vec2){sn[q], cs[q]};
+        return 1;
+    }
+    double r = angle_deg * 3.14159265358979323846 / 180.0;
+    *ex = (Vec2){(float)cos(r), (float)-sin(r)};
+    *ey = (Vec2){(float)sin(r), (float)cos(r)};
+    return 0;
+}
+
+/* The left end of the main baseline relative to the anchor point, in the text frame. */
+static Vec2 anchor_offset(int anchor, const TextLayout *lay)
+{
+    int h = anchor & 3, vpart = anchor & 12;
+    float ox = h == ANCHOR_HCENTER ? -0.5f * lay->width : h == ANCHOR_RIGHT ? -lay->width : 0.0f;
+    float oy = vpart == ANCHOR_TOP       ? lay->ascent
+               : vpart == ANCHOR_VCENTER ? 0.5f * (lay->ascent - lay->descent)
+               : vpart == ANCHOR_BOTTOM  ? -lay->descent
+                                         : 0.0f;
+    return (Vec2){ox, oy};
+}
+
+/* Text-frame point (lx, ly) of an item anchored at `at` with axes ex, ey, in device px. */
+static Vec2 frame_point(Vec2 at, Vec2 ex, Vec2 ey, float lx, float ly)
+{
+    return (Vec2){at.x + lx * ex.x + ly * ey.x, at.y + lx * ex.y + ly * ey.y};
+}
+
+/* The box of a layout whose baseline starts at text-frame point o of item `it`. */
+static TextBox text_box(const DrawItem *it, const TextLayout *lay, Vec2 o)
+{
+    Vec2 ex, ey;
+    drawlist_text_axes(it->angle, &ex, &ey);
+    TextBox b = {.width = lay->width, .ascent = lay->ascent, .descent = lay->descent};
+    b.baseline = frame_point(it->center, ex, ey, o.x, o.y);
+    b.top_left = frame_point(it->center, ex, ey, o.x, o.y - lay->ascent);
+    b.bounds = (Rect){b.top_left.x, b.top_left.y, b.top_left.x, b.top_left.y};
+    /* the hull of the four corners */
+    for (int k = 1; k < 4; k++) {
+        Vec2 c = frame_point(it->center, ex, ey, o.x + (k & 1 ? lay->width : 0.0f),
+                             o.y + (k & 2 ? lay->descent : -lay->ascent));
+        b.bounds.x0 = fminf(b.bounds.x0, c.x), b.bounds.x1 = fmaxf(b.bounds.x1, c.x);
+        b.bounds.y0 = fminf(b.bounds.y0, c.y), b.bounds.y1 = fmaxf(b.bounds.y1, c.y);
+    }
+    return b;
+}
+
+/* Copy a layout's glyphs into the pool for `it`, moved by the anchor offset o. */
+static int push_glyphs(DrawList *dl, DrawItem *it, const TextLayout *lay, Vec2 o)
+{
+    if (grow((void **)&dl->glyphs, &dl->cap_glyphs, dl->n_glyphs + lay->n, sizeof(DrawGlyph)))
+        return -ENOMEM;
+    it->glyph_first = dl->n_glyphs;
+    it->glyph_count = lay->n;
+    for (int i = 0; i < lay->n; i++) {
+        const GlyphPlacement *g = &lay->glyphs[i];
+        /* the renderer adds the bitmap bearing to these sums, as it did to o + g before */
+        dl->glyphs[dl->n_glyphs++] = (DrawGlyph){.cp = g->cp,
+                                                 .glyph = g->glyph,
+                                                 .face = g->face,
+                                                 .pixel_size = g->pixel_size,
+                                                 .x = o.x + g->x,
+                                                 .y = o.y + g->y};
+    }
+    return 0;
+}
+
+/* Lay out the markup of text item `it` once and store its glyphs and box. */
+static int measure_text(DrawList *dl, DrawItem *it, Font *font, const char *markup)
+{
+    TextLayout lay;
+    memset(&lay, 0, sizeof lay);
+    it->glyph_first = dl->n_glyphs;
+    if (font && it->size > 0.0f)
+        it->text_error = font_layout(font, markup, it->size, it->font == FONT_BOLD ? 1 : 0, &lay);
+    if (it->text_error == -ENOMEM)
+        return -ENOMEM;
+    Vec2 o = anchor_offset(it->anchor, &lay);
+    int rc = push_glyphs(dl, it, &lay, o);
+    it->box = text_box(it, &lay, o);
+    font_layout_free(&lay);
+    return rc;
+}
+
+int drawlist_text(DrawList *dl, Font *font, const char *markup, Vec2 at, float size_px, int anchor,
+                  int face, float angle_deg, Color color, int clip)
 {
     int len = (int)strlen(markup) + 1;
     if (dl->oom || grow((void **)&dl->text, &dl->cap_text, dl->n_text + len, 1)) {
@@ -171,9 +267,13 @@ int drawlist_text(DrawList *dl, const char *markup, Vec2 at, float size_px, int 
     it->center = at;
     it->size = size_px;
     it->anchor = anchor;
-    it->font = font;
+    it->font = face;
     it->angle = angle_deg;
     it->color = color;
+    if (measure_text(dl, it, font, dl->text + it->text_off) < 0) {
+        dl->oom = 1;
+        return -1;
+    }
     return dl->n_items - 1;
 }
 
@@ -191,7 +291,10 @@ void drawlist_dump(const DrawList *dl, FILE *out)
         fprintf(out, "%4d %-8s clip=%d rgba=(%.3f %.3f %.3f %.3f) w=%.2f", i, kind_name(it->kind),
                 it->clip, it->color.r, it->color.g, it->color.b, it->color.a, it->width);
         if (it->kind == DRAW_TEXT)
-            fprintf(out, " at=(%.1f %.1f) size=%.1f \"%s\"", it->center.x, it->center.y, it->size,
+            fprintf(out,
+                    " at=(%.1f %.1f) size=%.1f box=(%.1f %.1f %.1f %.1f) glyphs=%d err=%d \"%s\"",
+                    it->center.x, it->center.y, it->size, it->box.bounds.x0, it->box.bounds.y0,
+                    it->box.bounds.x1, it->box.bounds.y1, it->glyph_count, it->text_error,
                     dl->text + it->text_off);
         else if (it->kind == DRAW_DISC)
             fprintf(out, " c=(%.1f %.1f) r=%.2f", it->center.x, it->center.y, it->radius);
@@ -225,5 +328,6 @@ uint64_t drawlist_digest(const DrawList *dl)
     h = fnv(h, dl->alphas, (size_t)dl->n_alphas * sizeof(float));
     h = fnv(h, dl->text, (size_t)dl->n_text);
     h = fnv(h, dl->clips, (size_t)dl->n_clips * sizeof(Rect));
+    h = fnv(h, dl->glyphs, (size_t)dl->n_glyphs * sizeof(DrawGlyph));
     return h;
 }

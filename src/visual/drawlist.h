@@ -9,6 +9,8 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "text/font.h" /* Font: drawlist_text lays out text items with it */
+
 typedef struct Vec2 {
     float x, y;
 } Vec2;
@@ -28,7 +30,7 @@ typedef enum DrawKind {
     DRAW_POLYGON,  /* filled convex polygon pts[first..first+count), antialiased edges */
     DRAW_DISC,     /* filled circle at center/radius, optional outline of `width` in `color2` */
     DRAW_ARROW,    /* stroke from pts[first] to pts[first+1] with a filled head at the end */
-    DRAW_TEXT,     /* label markup text+text_off at `center`, see TextAnchor */
+    DRAW_TEXT,     /* label markup text+text_off at `center`, measured: see TextBox, DrawGlyph */
 } DrawKind;
 
 /* Where `center` sits on the text's box: horizontal part | vertical part. */
@@ -43,6 +45,33 @@ enum {
 };
 
 enum { FONT_REGULAR = 0, FONT_BOLD = 1 };
+
+/* Text is laid out when it is added (drawlist_text), so the list carries measured text: a box per
+ * item and positioned glyphs the renderer only rasterises. Both are in the text frame or derived
+ * from it: origin at the anchor point (DrawItem.center), x along the reading direction, y down,
+ * the whole turned counter-clockwise on screen by DrawItem.angle (see drawlist_text_axes). */
+
+/* One positioned glyph of a text item: what the renderer needs to rasterise it through its glyph
+ * atlas. Glyph indices are those of the Font the text was laid out with. */
+typedef struct DrawGlyph {
+    uint32_t cp;    /* the code point it sets (markup resolved: \theta gives U+03B8) */
+    unsigned glyph; /* glyph index in `face` */
+    int face;       /* FONT_REGULAR or FONT_BOLD: the face that had the glyph */
+    int pixel_size; /* em size it is rasterised at, px (sub/superscripts are smaller) */
+    float x, y;     /* pen position (the glyph's origin on its baseline) in the text frame, px:
+                       relative to the anchor point, with the anchor applied */
+} DrawGlyph;
+
+/* The measured box of a text item: advance width by ink ascent + descent around the main
+ * baseline. All zero, at the anchor point, when the text was not laid out. */
+typedef struct TextBox {
+    float width;   /* advance width along the reading direction, px */
+    float ascent;  /* ink above the main baseline, px (>= 0) */
+    float descent; /* ink below the main baseline, px (>= 0) */
+    Vec2 baseline; /* the left end of the main baseline, device px */
+    Vec2 top_left; /* the box's top-left corner (ascent above that end), device px */
+    Rect bounds;   /* the axis-aligned device-px hull of the (turned) box */
+} TextBox;
 
 /* One item. Fields a kind does not use are zero. */
 typedef struct DrawItem {
@@ -64,9 +93,15 @@ typedef struct DrawItem {
     int anchor;      /* text: ANCHOR_* horizontal | vertical */
     int font;        /* text: FONT_REGULAR or FONT_BOLD */
     float angle;     /* text rotation in degrees, counter-clockwise on screen (90 = reads up) */
+    int glyph_first; /* text: first glyph in DrawList.glyphs */
+    int glyph_count; /* text: number of glyphs (blanks such as spaces included) */
+    int text_error;  /* text: 0, or font_layout's negative code (bad markup -EINVAL, a character
+                        no face has -ENOENT); such a text has no glyphs and a zero box */
+    TextBox box;     /* text: the measured box */
 } DrawItem;
 
-/* The list owns all its arrays; create with drawlist_init, release with drawlist_free. */
+/* The list owns all its arrays (plain data: items refer into them by index, nothing points into
+ * a Font); create with drawlist_init, release with drawlist_free. */
 typedef struct DrawList {
     int width, height; /* output size in px */
     Color background;
@@ -80,6 +115,8 @@ typedef struct DrawList {
     int n_text, cap_text;
     Rect *clips;
     int n_clips, cap_clips;
+    DrawGlyph *glyphs; /* the glyphs of all text items, each item's a contiguous run */
+    int n_glyphs, cap_glyphs;
     int oom; /* set when an allocation failed; later adds are ignored */
 } DrawList;
 
@@ -112,9 +149,18 @@ int drawlist_disc(DrawList *dl, Vec2 c, float radius, Color fill, Color outline,
                   float outline_width, int clip);
 /* Append an arrow from a to b with a head of length head_px. */
 int drawlist_arrow(DrawList *dl, Vec2 a, Vec2 b, float head_px, Stroke s);
-/* Append a label (markup copied, see text/font.h). */
-int drawlist_text(DrawList *dl, const char *markup, Vec2 at, float size_px, int anchor, int font,
-                  float angle_deg, Color color, int clip);
+/* Append a label: the markup (see text/font.h) is copied, laid out once with `font` (borrowed,
+ * only during the call) at em size size_px in face FONT_REGULAR or FONT_BOLD, and its glyphs and
+ * box are stored with `anchor` (ANCHOR_*) placing the box at `at`. A NULL font, or a size that is
+ * not positive, leaves the text unmeasured (no glyphs, zero box); markup that does not lay out is
+ * kept with its code in DrawItem.text_error. Returns the item index or -1 (out of memory). */
+int drawlist_text(DrawList *dl, Font *font, const char *markup, Vec2 at, float size_px, int anchor,
+                  int face, float angle_deg, Color color, int clip);
+
+/* The text frame's unit axes for a rotation of angle_deg (counter-clockwise on screen): ex along
+ * the reading direction, ey down the glyphs. Returns 1 when the angle is a whole number of
+ * quarter turns (the axes are then exact), else 0. */
+int drawlist_text_axes(float angle_deg, Vec2 *ex, Vec2 *ey);
 
 /* Write a readable dump of the list (one item a line) to a caller-owned FILE*. */
 void drawlist_dump(const DrawList *dl, FILE *out);

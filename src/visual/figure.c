@@ -232,7 +232,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
         legend_draw(f, p, t, dl);
     }
     if (s->title[0])
-        drawlist_text(dl, s->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1.2f * f->fs,
+        drawlist_text(dl, f->font, s->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1.2f * f->fs,
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD, 0, (Color){0.1f, 0.1f, 0.1f, 1}, -1);
     return dl->oom ? -ENOMEM : 0;
 }

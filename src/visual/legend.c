@@ -69,7 +69,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
                                        .dash_on = e[i].dash_on,
                                        .dash_off = e[i].dash_off,
                                        .clip = -1});
-            drawlist_text(dl, e[i].label, (Vec2){x0 + pad + swatch + 0.5f * f->fs, y}, tfs,
+            drawlist_text(dl, f->font, e[i].label, (Vec2){x0 + pad + swatch + 0.5f * f->fs, y}, tfs,
                           ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK, -1);
         }
     }
@@ -81,6 +81,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
         labels_text(f, i, t, text, sizeof text);
         Vec2 at = {p->axes.x0 + lb->at[0] * (p->axes.x1 - p->axes.x0),
                    p->axes.y0 + lb->at[1] * (p->axes.y1 - p->axes.y0)};
-        drawlist_text(dl, text, at, lb->size * f->u, lb->anchor, FONT_REGULAR, 0, lb->color, -1);
+        drawlist_text(dl, f->font, text, at, lb->size * f->u, lb->anchor, FONT_REGULAR, 0,
+                      lb->color, -1);
     }
 }

@@ -123,7 +123,7 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
     for (int i = 0; i < p->xt.n; i++) {
         float x = panel_map(p, p->xt.value[i], p->ylo).x;
         line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + tick}, INK, w);
-        drawlist_text(dl, p->xt.label[i], (Vec2){x, a.y1 + tick + 0.25f * tfs}, tfs,
+        drawlist_text(dl, f->font, p->xt.label[i], (Vec2){x, a.y1 + tick + 0.25f * tfs}, tfs,
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
     }
     for (int i = 0; i < p->xt.n_minor; i++) {
@@ -134,7 +134,7 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
     for (int i = 0; i < p->yt.n; i++) {
         float y = panel_map(p, p->xlo, p->yt.value[i]).y;
         line(dl, (Vec2){a.x0 - tick, y}, (Vec2){a.x0, y}, INK, w);
-        drawlist_text(dl, p->yt.label[i], (Vec2){a.x0 - tick - 0.3f * fs, y}, tfs,
+        drawlist_text(dl, f->font, p->yt.label[i], (Vec2){a.x0 - tick - 0.3f * fs, y}, tfs,
                       ANCHOR_RIGHT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK, -1);
         yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
     }
@@ -143,20 +143,21 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
         line(dl, (Vec2){a.x0 - 0.55f * tick, y}, (Vec2){a.x0, y}, INK, w);
     }
     if (p->yt.offset_label[0])
-        drawlist_text(dl, p->yt.offset_label, (Vec2){a.x0, a.y0 - 0.3f * tfs}, tfs,
+        drawlist_text(dl, f->font, p->yt.offset_label, (Vec2){a.x0, a.y0 - 0.3f * tfs}, tfs,
                       ANCHOR_LEFT | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
     if (p->xt.offset_label[0])
-        drawlist_text(dl, p->xt.offset_label, (Vec2){a.x1, a.y1 + tick + 1.5f * tfs}, tfs,
+        drawlist_text(dl, f->font, p->xt.offset_label, (Vec2){a.x1, a.y1 + tick + 1.5f * tfs}, tfs,
                       ANCHOR_RIGHT | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
     if (sp->xlabel[0])
-        drawlist_text(dl, sp->xlabel, (Vec2){0.5f * (a.x0 + a.x1), p->box.y1 - 0.6f * fs}, fs,
-                      ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
+        drawlist_text(dl, f->font, sp->xlabel, (Vec2){0.5f * (a.x0 + a.x1), p->box.y1 - 0.6f * fs},
+                      fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
     if (sp->ylabel[0])
-        drawlist_text(dl, sp->ylabel, (Vec2){a.x0 - tick - 0.65f * fs - yw, 0.5f * (a.y0 + a.y1)},
-                      fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 90, INK, -1);
+        drawlist_text(dl, f->font, sp->ylabel,
+                      (Vec2){a.x0 - tick - 0.65f * fs - yw, 0.5f * (a.y0 + a.y1)}, fs,
+                      ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 90, INK, -1);
     if (sp->title[0])
         drawlist_text(
-            dl, sp->title,
+            dl, f->font, sp->title,
             (Vec2){0.5f * (a.x0 + a.x1), a.y0 - (p->yt.offset_label[0] ? 1.6f * tfs : 0.5f * fs)},
             1.05f * fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
 }

@@ -94,8 +94,8 @@ static void scale_bar(const Figure *f, const PanelState *p, DrawList *dl)
     float x0 = p->axes.x0 + 8 * u, y = p->axes.y1 - 8 * u, tick = 4 * u;
     Vec2 bar[4] = {{x0, y - tick}, {x0, y}, {x0 + len, y}, {x0 + len, y - tick}};
     drawlist_polyline(dl, bar, NULL, 4, (Stroke){.color = INK, .width = 1.5f * u, .clip = -1});
-    drawlist_text(dl, sp->scalebar_label, (Vec2){x0 + 0.5f * len, y - 3 * u}, 0.85f * f->fs,
-                  ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
+    drawlist_text(dl, f->font, sp->scalebar_label, (Vec2){x0 + 0.5f * len, y - 3 * u},
+                  0.85f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
 }
 
 void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
@@ -111,7 +111,7 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
     if (p->spec->scalebar > 0)
         scale_bar(f, p, dl);
     if (p->spec->title[0])
-        drawlist_text(dl, p->spec->title,
+        drawlist_text(dl, f->font, p->spec->title,
                       (Vec2){0.5f * (p->axes.x0 + p->axes.x1), p->axes.y0 - 0.5f * f->fs},
                       1.05f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
 }

@@ -1,13 +1,17 @@
 /* test_drawlist.c - the plain-data draw list of src/visual/drawlist.c: each add function stores
  * what it was given, degenerate shapes are refused, clear keeps the allocations, the digest sees
- * every field and only the content, and the dump names every item. */
+ * every field and only the content, and the dump names every item. Text is laid out with the
+ * real font (its measurements are checked in test_textbox.c). */
 #include "check.h"
 #include "visual/drawlist.h"
 
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
 static const Color RED = {1, 0, 0, 1}, BLUE = {0, 0, 1, 0.5f}, WHITE = {1, 1, 1, 1};
+
+static Font *font; /* DejaVu, for the text items */
 
 static int same_color(Color a, Color b)
 {
@@ -29,8 +33,8 @@ static void build_reference(DrawList *dl)
     drawlist_disc(dl, (Vec2){80, 90}, 7, RED, BLUE, 1.5f, -1);
     drawlist_arrow(dl, (Vec2){5, 5}, (Vec2){60, 70}, 9,
                    (Stroke){.color = BLUE, .width = 1.5f, .clip = -1});
-    drawlist_text(dl, "x_{max} = 3", (Vec2){150, 40}, 14, ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD,
-                  90, RED, 0);
+    drawlist_text(dl, font, "x_{max} = 3", (Vec2){150, 40}, 14, ANCHOR_HCENTER | ANCHOR_TOP,
+                  FONT_BOLD, 90, RED, 0);
     Vec2 plain[2] = {{0, 0}, {319, 199}};
     drawlist_polyline(dl, plain, NULL, 2, (Stroke){.color = RED, .width = 1, .clip = -1});
 }
@@ -120,10 +124,10 @@ static void test_adds(void)
 
     /* text */
     char label[] = "\\theta_0 = 1";
-    int i5 = drawlist_text(&dl, label, (Vec2){32, 24}, 13, ANCHOR_RIGHT | ANCHOR_BOTTOM, FONT_BOLD,
-                           90, RED, c0);
+    int i5 = drawlist_text(&dl, font, label, (Vec2){32, 24}, 13, ANCHOR_RIGHT | ANCHOR_BOTTOM,
+                           FONT_BOLD, 90, RED, c0);
     label[0] = 'X';
-    int i6 = drawlist_text(&dl, "second", (Vec2){1, 2}, 10, 0, FONT_REGULAR, 0, BLUE, -1);
+    int i6 = drawlist_text(&dl, font, "second", (Vec2){1, 2}, 10, 0, FONT_REGULAR, 0, BLUE, -1);
     it = &dl.items[5];
     const DrawItem *it2 = &dl.items[6];
     CHECK("text: anchor point, size, anchor, font, angle, colour, clip",
@@ -136,17 +140,35 @@ static void test_adds(void)
           i6 == 6 && dl.text[it->text_off + 12] == 0 && it2->text_off == it->text_off + 13 &&
               !strcmp(dl.text + it2->text_off, "second") && dl.n_text == 13 + 7);
     CHECK("text: empty markup is a valid label",
-          drawlist_text(&dl, "", (Vec2){0, 0}, 10, 0, 0, 0, RED, -1) == 7 &&
+          drawlist_text(&dl, font, "", (Vec2){0, 0}, 10, 0, 0, 0, RED, -1) == 7 &&
               dl.text[dl.items[7].text_off] == 0);
+    CHECK("text: laid out when added, glyphs contiguous in the pool",
+          it->glyph_first == 0 && it->glyph_count == 6 && it2->glyph_first == 6 &&
+              it2->glyph_count == 6 && dl.n_glyphs == 12 && it->text_error == 0 &&
+              dl.glyphs[0].cp == 0x3B8 && dl.glyphs[11].cp == 'd');
+    CHECK("text: measured box", it->box.width > 0 && it->box.ascent > 0 && it2->box.width > 0);
+    int i8 = drawlist_text(&dl, font, "a \\bogus b", (Vec2){3, 4}, 10, 0, 0, 0, RED, -1);
+    CHECK("text: markup that does not lay out is kept with its code, no glyphs, zero box",
+          i8 == 8 && dl.items[8].text_error == -EINVAL && dl.items[8].glyph_count == 0 &&
+              dl.items[8].box.width == 0 && dl.items[8].box.top_left.x == 3 &&
+              dl.items[8].box.top_left.y == 4 && dl.n_glyphs == 12 &&
+              !strcmp(dl.text + dl.items[8].text_off, "a \\bogus b"));
+    int i9 = drawlist_text(&dl, NULL, "no font", (Vec2){5, 6}, 10, 0, 0, 0, RED, -1);
+    int i10 = drawlist_text(&dl, font, "size 0", (Vec2){5, 6}, 0, 0, 0, 0, RED, -1);
+    CHECK("text: without a font or a size it is unmeasured, not an error",
+          i9 == 9 && i10 == 10 && dl.items[9].glyph_count == 0 && dl.items[10].glyph_count == 0 &&
+              dl.items[9].text_error == 0 && dl.items[10].text_error == 0 &&
+              dl.items[9].box.bounds.x0 == 5 && dl.items[9].box.bounds.y1 == 6 &&
+              dl.n_glyphs == 12);
     CHECK("no allocation failure", !dl.oom);
 
     /* many items: growth keeps earlier content */
     for (int k = 0; k < 500; k++)
         drawlist_disc(&dl, (Vec2){(float)k, 0}, 1, RED, RED, 0, -1);
-    CHECK("growth: 508 items, earlier ones intact",
-          dl.n_items == 508 && dl.items[5].kind == DRAW_TEXT &&
+    CHECK("growth: 511 items, earlier ones intact",
+          dl.n_items == 511 && dl.items[5].kind == DRAW_TEXT &&
               !strcmp(dl.text + dl.items[5].text_off, "\\theta_0 = 1") &&
-              dl.items[507].center.x == 499);
+              dl.items[510].center.x == 499);
     drawlist_free(&dl);
     CHECK("free: zeroes the struct", dl.items == NULL && dl.pts == NULL && dl.text == NULL &&
                                          dl.n_items == 0 && dl.cap_items == 0);
@@ -197,8 +219,8 @@ static void test_clear(void)
     drawlist_disc(&a, (Vec2){80, 90}, 7, RED, BLUE, 1.5f, -1);
     drawlist_arrow(&a, (Vec2){5, 5}, (Vec2){60, 70}, 9,
                    (Stroke){.color = BLUE, .width = 1.5f, .clip = -1});
-    drawlist_text(&a, "x_{max} = 3", (Vec2){150, 40}, 14, ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD,
-                  90, RED, 0);
+    drawlist_text(&a, font, "x_{max} = 3", (Vec2){150, 40}, 14, ANCHOR_HCENTER | ANCHOR_TOP,
+                  FONT_BOLD, 90, RED, 0);
     Vec2 plain[2] = {{0, 0}, {319, 199}};
     drawlist_polyline(&a, plain, NULL, 2, (Stroke){.color = RED, .width = 1, .clip = -1});
     build_reference(&b);
@@ -217,14 +239,16 @@ static void copy_list(DrawList *dst, const DrawList *src)
     dst->alphas = malloc((size_t)(src->n_alphas + 1) * sizeof(float));
     dst->text = malloc((size_t)src->n_text + 1);
     dst->clips = malloc((size_t)(src->n_clips + 1) * sizeof(Rect));
+    dst->glyphs = malloc((size_t)(src->n_glyphs + 1) * sizeof(DrawGlyph));
     memcpy(dst->items, src->items, (size_t)src->n_items * sizeof(DrawItem));
     memcpy(dst->pts, src->pts, (size_t)src->n_pts * sizeof(Vec2));
     memcpy(dst->alphas, src->alphas, (size_t)src->n_alphas * sizeof(float));
     memcpy(dst->text, src->text, (size_t)src->n_text);
     memcpy(dst->clips, src->clips, (size_t)src->n_clips * sizeof(Rect));
+    memcpy(dst->glyphs, src->glyphs, (size_t)src->n_glyphs * sizeof(DrawGlyph));
     dst->cap_items = src->n_items + 1, dst->cap_pts = src->n_pts + 1;
     dst->cap_alphas = src->n_alphas + 1, dst->cap_text = src->n_text + 1;
-    dst->cap_clips = src->n_clips + 1;
+    dst->cap_clips = src->n_clips + 1, dst->cap_glyphs = src->n_glyphs + 1;
 }
 
 /* Change one field of item i. */
@@ -313,6 +337,30 @@ static void m_angle(DrawItem *it)
 {
     it->angle += 1;
 }
+static void m_glyph_first(DrawItem *it)
+{
+    it->glyph_first += 1;
+}
+static void m_glyph_count(DrawItem *it)
+{
+    it->glyph_count += 1;
+}
+static void m_text_error(DrawItem *it)
+{
+    it->text_error -= 1;
+}
+static void m_box_width(DrawItem *it)
+{
+    it->box.width += 0.5f;
+}
+static void m_box_top_left(DrawItem *it)
+{
+    it->box.top_left.y += 0.5f;
+}
+static void m_box_bounds(DrawItem *it)
+{
+    it->box.bounds.x1 += 0.5f;
+}
 
 static void test_digest(void)
 {
@@ -341,6 +389,12 @@ static void test_digest(void)
         {"digest: item anchor", m_anchor},
         {"digest: item font", m_font},
         {"digest: item angle", m_angle},
+        {"digest: item glyph_first", m_glyph_first},
+        {"digest: item glyph_count", m_glyph_count},
+        {"digest: item text_error", m_text_error},
+        {"digest: item box.width", m_box_width},
+        {"digest: item box.top_left", m_box_top_left},
+        {"digest: item box.bounds", m_box_bounds},
     };
     DrawList ref, again;
     build_reference(&ref);
@@ -400,6 +454,16 @@ static void test_digest(void)
         drawlist_free(&c);
     }
     CHECK("digest: every clip rectangle", ok);
+    ok = 1;
+    for (int k = 0; k < ref.n_glyphs; k++) {
+        copy_list(&c, &ref);
+        c.glyphs[k].x += 1;
+        ok &= drawlist_digest(&c) != h;
+        c.glyphs[k].x -= 1, c.glyphs[k].glyph ^= 1;
+        ok &= drawlist_digest(&c) != h;
+        drawlist_free(&c);
+    }
+    CHECK("digest: every glyph", ok && ref.n_glyphs == 8);
     copy_list(&c, &ref);
     c.width++;
     ok = drawlist_digest(&c) != h;
@@ -467,9 +531,15 @@ static void test_dump(void)
 
 int main(void)
 {
+    char err[256];
+    if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
+        printf("      %s\n", err);
+        return check_exit();
+    }
     test_adds();
     test_clear();
     test_digest();
     test_dump();
+    font_close(&font);
     return check_exit();
 }

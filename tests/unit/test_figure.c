@@ -170,7 +170,7 @@ static int geometry_inside(const DrawList *dl)
     return bad == 0;
 }
 
-/* Every text item lays out with the font. */
+/* Every text item lays out with the font, and the draw list carries that measurement. */
 static int texts_lay_out(const DrawList *dl)
 {
     int n = 0;
@@ -179,11 +179,18 @@ static int texts_lay_out(const DrawList *dl)
         if (it->kind != DRAW_TEXT)
             continue;
         TextLayout l;
-        if (font_layout(font, text_of(dl, it), it->size, it->font, &l) != 0) {
+        if (it->text_error || font_layout(font, text_of(dl, it), it->size, it->font, &l) != 0) {
             printf("      label \"%s\" does not lay out\n", text_of(dl, it));
             return 0;
         }
+        int same = it->glyph_count == l.n && it->box.width == l.width &&
+                   it->box.ascent == l.ascent && it->box.descent == l.descent;
         font_layout_free(&l);
+        if (!same) {
+            printf("      label \"%s\": the draw list's box is not the layout's\n",
+                   text_of(dl, it));
+            return 0;
+        }
         n++;
     }
     return n > 0;
@@ -224,7 +231,7 @@ static void common_checks(const char *tag, const char *path, const Fixture *fx, 
     CHECK(name, geometry_inside(&a));
     snprintf(name, sizeof name, "%s: geometry inside the image and clip rects (still)", tag);
     CHECK(name, geometry_inside(&still));
-    snprintf(name, sizeof name, "%s: every label lays out with the font", tag);
+    snprintf(name, sizeof name, "%s: every label measured as the font lays it out", tag);
     CHECK(name, texts_lay_out(&a) && texts_lay_out(&still));
 
     /* the same frame twice from one figure, then from a freshly built pipeline */

@@ -272,8 +272,8 @@ static void test_text(Renderer *r, Font *font)
         return;
     DrawList dl;
     drawlist_init(&dl, 200, 100, WHITE);
-    drawlist_text(&dl, "Fy", (Vec2){40, 50}, 20, ANCHOR_LEFT | ANCHOR_BASELINE, FONT_REGULAR, 0,
-                  BLACK, -1);
+    drawlist_text(&dl, font, "Fy", (Vec2){40, 50}, 20, ANCHOR_LEFT | ANCHOR_BASELINE, FONT_REGULAR,
+                  0, BLACK, -1);
     Image im;
     CHECK("text: draw", draw(r, &dl, &im) == 0);
     int b[4];
@@ -289,8 +289,8 @@ static void test_text(Renderer *r, Font *font)
     image_free(&im);
     /* centred both ways: the ink box's middle sits on the anchor */
     drawlist_clear(&dl);
-    drawlist_text(&dl, "Fy", (Vec2){100, 50}, 20, ANCHOR_HCENTER | ANCHOR_VCENTER, FONT_REGULAR, 0,
-                  BLACK, -1);
+    drawlist_text(&dl, font, "Fy", (Vec2){100, 50}, 20, ANCHOR_HCENTER | ANCHOR_VCENTER,
+                  FONT_REGULAR, 0, BLACK, -1);
     CHECK("text centred: draw", draw(r, &dl, &im) == 0);
     ink_box(&im, b);
     /* ink vs advance box: side bearings of 'F' and 'y' are about 1-2 px at 20 px */
@@ -299,8 +299,8 @@ static void test_text(Renderer *r, Font *font)
     image_free(&im);
     /* the same label rotated 90 degrees about a TOP|RIGHT anchor: reads upward */
     drawlist_clear(&dl);
-    drawlist_text(&dl, "Fy", (Vec2){100, 60}, 20, ANCHOR_RIGHT | ANCHOR_TOP, FONT_BOLD, 90, BLACK,
-                  -1);
+    drawlist_text(&dl, font, "Fy", (Vec2){100, 60}, 20, ANCHOR_RIGHT | ANCHOR_TOP, FONT_BOLD, 90,
+                  BLACK, -1);
     CHECK("text90: draw", draw(r, &dl, &im) == 0);
     ink_box(&im, b);
     TextLayout lb;
@@ -320,6 +320,8 @@ static void test_text(Renderer *r, Font *font)
 }
 
 /* A figure-like list: grid, axes, a curve, a dashed curve, a fading trail, bodies, labels. */
+static Font *font; /* DejaVu: the sample figure's labels are laid out with it */
+
 static void sample_figure(DrawList *dl, int w, int h, int n_curves, int pts_per_curve)
 {
     float sx = w / 640.0f, sy = h / 360.0f;
@@ -357,15 +359,15 @@ static void sample_figure(DrawList *dl, int w, int h, int n_curves, int pts_per_
     for (int i = 0; i < 30; i++) {
         char label[32];
         snprintf(label, sizeof label, i % 2 ? "%d.%d" : "x_%d = v^2", i, i % 7);
-        drawlist_text(dl, label, (Vec2){(60 + 18.5f * i) * sx, 335 * sy}, 12,
+        drawlist_text(dl, font, label, (Vec2){(60 + 18.5f * i) * sx, 335 * sy}, 12,
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, BLACK, -1);
     }
-    drawlist_text(dl, "\\theta(t) / rad", (Vec2){25 * sx, 170 * sy}, 14,
+    drawlist_text(dl, font, "\\theta(t) / rad", (Vec2){25 * sx, 170 * sy}, 14,
                   ANCHOR_HCENTER | ANCHOR_VCENTER, FONT_REGULAR, 90, BLACK, -1);
-    drawlist_text(dl, "Damped pendulum, \\omega_0 = 2\\pi", (Vec2){340 * sx, 14 * sy}, 16,
+    drawlist_text(dl, font, "Damped pendulum, \\omega_0 = 2\\pi", (Vec2){340 * sx, 14 * sy}, 16,
                   ANCHOR_HCENTER | ANCHOR_BASELINE, FONT_BOLD, 0, BLACK, -1);
-    drawlist_text(dl, "tilted 30\\deg", (Vec2){420 * sx, 200 * sy}, 14, ANCHOR_LEFT, FONT_REGULAR,
-                  30, (Color){0.5f, 0, 0.5f, 1}, -1);
+    drawlist_text(dl, font, "tilted 30\\deg", (Vec2){420 * sx, 200 * sy}, 14, ANCHOR_LEFT,
+                  FONT_REGULAR, 30, (Color){0.5f, 0, 0.5f, 1}, -1);
     free(p);
     free(al);
 }
@@ -487,7 +489,6 @@ int main(int argc, char **argv)
     CHECK("create: unknown backend fails",
           renderer_create(&bad, &(RendererConfig){.backend = "x"}, err, sizeof err) == -EINVAL &&
               !bad && err[0]);
-    Font *font = NULL;
     int frc = font_open(&font, NULL, err, sizeof err);
     CHECK("font: open", frc == 0);
     if (frc < 0)
