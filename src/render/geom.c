@@ -386,19 +386,7 @@ typedef struct TextFrame {
 static TextFrame text_frame(const DrawItem *it)
 {
     TextFrame fr = {it->center, {1, 0}, {0, 1}, 1};
-    double quarters = it->angle / 90.0;
-    double k = floor(quarters + 0.5);
-    if (fabs(quarters - k) < 1e-6) {
-        static const float cs[4] = {1, 0, -1, 0}, sn[4] = {0, 1, 0, -1};
-        int q = (int)(((long)k % 4 + 4) % 4);
-        fr.ex = (Vec2){cs[q], -sn[q]};
-        fr.ey = (Vec2){sn[q], cs[q]};
-        return fr;
-    }
-    double r = it->angle * 3.14159265358979323846 / 180.0;
-    fr.ex = (Vec2){(float)cos(r), (float)-sin(r)};
-    fr.ey = (Vec2){(float)sin(r), (float)cos(r)};
-    fr.snap = 0;
+    fr.snap = drawlist_text_axes(it->angle, &fr.ex, &fr.ey);
     return fr;
 }
 
@@ -435,34 +423,23 @@ static int push_glyph(GeomFrame *f, const TextFrame *fr, const AtlasGlyph *g, fl
     return 0;
 }
 
-/* Label origin (left end of the baseline) relative to the anchor point, in the label frame. */
-static Vec2 text_origin(const DrawItem *it, const TextLayout *lay)
-{
-    int h = it->anchor & 3, vpart = it->anchor & 12;
-    float ox = h == ANCHOR_HCENTER ? -0.5f * lay->width : h == ANCHOR_RIGHT ? -lay->width : 0.0f;
-    float oy = vpart == ANCHOR_TOP       ? lay->ascent
-               : vpart == ANCHOR_VCENTER ? 0.5f * (lay->ascent - lay->descent)
-               : vpart == ANCHOR_BOTTOM  ? -lay->descent
-                                         : 0.0f;
-    return (Vec2){ox, oy};
-}
-
-static int text_glyphs(GeomFrame *f, const DrawItem *it, const TextLayout *lay, Font *font,
+/* Quads for the glyphs the visual stage placed (pens relative to the anchor point, in the
+ * label frame); blank glyphs draw nothing. */
+static int text_glyphs(GeomFrame *f, const DrawList *dl, const DrawItem *it, Font *font,
                        Atlas *atlas, int *n_quads)
 {
     TextFrame fr = text_frame(it);
-    Vec2 o = text_origin(it, lay);
     float color[4];
     color4(color, it->color);
-    for (int i = 0; i < lay->n; i++) {
-        const GlyphPlacement *gp = &lay->glyphs[i];
+    for (int i = 0; i < it->glyph_count; i++) {
+        const DrawGlyph *gp = &dl->glyphs[it->glyph_first + i];
         AtlasGlyph g;
         int rc = atlas_get(atlas, font, gp->face, gp->glyph, gp->pixel_size, &g);
         if (rc < 0)
             return rc;
         if (g.w <= 0 || g.h <= 0)
             continue;
-        rc = push_glyph(f, &fr, &g, o.x + gp->x + (float)g.left, o.y + gp->y - (float)g.top, color);
+        rc = push_glyph(f, &fr, &g, gp->x + (float)g.left, gp->y - (float)g.top, color);
         if (rc < 0)
             return rc;
         (*n_quads)++;
@@ -470,24 +447,29 @@ static int text_glyphs(GeomFrame *f, const DrawItem *it, const TextLayout *lay, 
     return 0;
 }
 
+/* The markup of a text item, for messages. */
+static const char *markup_of(const DrawList *dl, const DrawItem *it)
+{
+    return it->text_off >= 0 && it->text_off < dl->n_text ? dl->text + it->text_off : "?";
+}
+
 static int build_text(GeomFrame *f, const DrawList *dl, const DrawItem *it, int clip, Font *font,
                       Atlas *atlas, char *err, size_t errsz)
 {
-    if (!font || it->text_off < 0 || it->text_off >= dl->n_text || !(it->color.a > 0.0f) ||
-        !finite2(it->center) || !(it->size > 0.0f))
+    int glyphs_ok = it->glyph_first >= 0 && it->glyph_count >= 0 &&
+                    it->glyph_first <= dl->n_glyphs - it->glyph_count;
+    if (!font || !glyphs_ok || !(it->color.a > 0.0f) || !finite2(it->center))
         return 0;
-    const char *markup = dl->text + it->text_off;
-    TextLayout lay;
-    int rc = font_layout(font, markup, it->size, it->font == FONT_BOLD ? 1 : 0, &lay);
-    if (rc < 0) {
-        snprintf(err, errsz, "render: cannot lay out label \"%.60s\" (code %d)", markup, rc);
-        return rc;
+    /* the visual stage keeps a label that did not lay out; drawing it would hide the error */
+    if (it->text_error < 0) {
+        snprintf(err, errsz, "render: cannot lay out label \"%.60s\" (code %d)", markup_of(dl, it),
+                 it->text_error);
+        return it->text_error;
     }
     int n_quads = 0;
-    rc = text_glyphs(f, it, &lay, font, atlas, &n_quads);
-    font_layout_free(&lay);
+    int rc = text_glyphs(f, dl, it, font, atlas, &n_quads);
     if (rc < 0) {
-        snprintf(err, errsz, "render: glyphs of label \"%.60s\": %s", markup,
+        snprintf(err, errsz, "render: glyphs of label \"%.60s\": %s", markup_of(dl, it),
                  rc == -ENOSPC ? "glyph atlas full" : "cannot rasterise");
         return rc;
     }

@@ -97,9 +97,11 @@ static inline int geom_quads(const GeomFrame *f, GeomStream s)
 /* The stream a program draws from. */
 GeomStream geom_stream_of(GeomProg p);
 
-/* Rebuild `f` for `dl`. Text uses `font` (NULL: text items are skipped) and packs glyphs into
- * `atlas`. Returns 0, or a negative code with a one-line message in err (-EINVAL bad label
- * markup, -ENOMEM, -ENOSPC atlas full). Buffers only grow, so steady frames do not allocate. */
+/* Rebuild `f` for `dl`. Text items come laid out (their glyphs placed by the visual stage); their
+ * glyphs are rasterised with `font` (NULL: text items are skipped) and packed into `atlas`.
+ * Returns 0, or a negative code with a one-line message in err (a text item's text_error when
+ * its markup did not lay out, -ENOMEM, -ENOSPC atlas full). Buffers only grow, so steady frames
+ * do not allocate. */
 int geom_build(GeomFrame *f, const DrawList *dl, Font *font, Atlas *atlas, char *err, size_t errsz);
 
 /* Free all buffers and zero the struct. */

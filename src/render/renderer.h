@@ -17,7 +17,9 @@ typedef struct RendererConfig {
     const char *backend;    /* "auto" (NULL = auto), "osmesa" or "egl"; auto = osmesa when built
                                with HAVE_OSMESA, else egl */
     const char *shader_dir; /* NULL = $MECHANIM_SHADER_DIR, else the MECHANIM_SHADER_DIR macro */
-    Font *font;             /* borrowed, must outlive the renderer; NULL = no text drawn */
+    Font *font;             /* borrowed, must outlive the renderer: rasterises the glyphs of text
+                               items, which must have been laid out with this font (or one
+                               opened from the same files); NULL = no text drawn */
 } RendererConfig;
 
 /* Create a context on the chosen backend, load GL, build the shader programs. cfg may be NULL

@@ -286,6 +286,26 @@ static void test_text(Renderer *r, Font *font)
                                                  b[3] <= 50 + lay.descent + 1);
     CHECK("text: ink reaches the box top and bottom",
           b[1] <= 50 - lay.ascent + 1 && b[3] >= 50 + lay.descent - 1);
+    const Rect bx = dl.items[0].box.bounds;
+    CHECK("text: ink inside the draw list's box",
+          b[0] >= bx.x0 - 1 && b[2] < bx.x1 + 1 && b[1] >= bx.y0 && b[3] < bx.y1);
+    image_free(&im);
+    /* the renderer draws the glyphs the list carries: moved glyphs move the ink */
+    for (int i = 0; i < dl.n_glyphs; i++)
+        dl.glyphs[i].x += 7, dl.glyphs[i].y -= 5;
+    int moved[4];
+    CHECK("text: draw moved glyphs", draw(r, &dl, &im) == 0);
+    ink_box(&im, moved);
+    CHECK("text: the ink follows the list's glyphs, not a layout of the markup",
+          moved[0] == b[0] + 7 && moved[2] == b[2] + 7 && moved[1] == b[1] - 5 &&
+              moved[3] == b[3] - 5);
+    image_free(&im);
+    /* markup the visual stage could not lay out fails the draw and names the label */
+    drawlist_clear(&dl);
+    drawlist_text(&dl, font, "F \\nosuch", (Vec2){40, 50}, 20, 0, FONT_REGULAR, 0, BLACK, -1);
+    CHECK("text: a label that did not lay out fails the draw, naming it",
+          image_alloc(&im, dl.width, dl.height) == 0 && renderer_draw(r, &dl, &im) == -EINVAL &&
+              strstr(renderer_last_error(r), "\\nosuch") != NULL);
     image_free(&im);
     /* centred both ways: the ink box's middle sits on the anchor */
     drawlist_clear(&dl);
