@@ -2,6 +2,8 @@
  * here, through text/font.h, as they are added. */
 #include "visual/drawlist.h"
 
+#include "text/font.h" /* font_layout */
+
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>

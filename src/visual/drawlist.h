@@ -9,8 +9,6 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "text/font.h" /* Font: drawlist_text lays out text items with it */
-
 typedef struct Vec2 {
     float x, y;
 } Vec2;
@@ -63,7 +61,7 @@ typedef struct DrawGlyph {
 } DrawGlyph;
 
 /* The measured box of a text item: advance width by ink ascent + descent around the main
- * baseline. All zero, at the anchor point, when the text was not laid out. */
+ * baseline. A text that was not laid out has zero extents and every point at its anchor point. */
 typedef struct TextBox {
     float width;   /* advance width along the reading direction, px */
     float ascent;  /* ink above the main baseline, px (>= 0) */
@@ -149,6 +147,8 @@ int drawlist_disc(DrawList *dl, Vec2 c, float radius, Color fill, Color outline,
                   float outline_width, int clip);
 /* Append an arrow from a to b with a head of length head_px. */
 int drawlist_arrow(DrawList *dl, Vec2 a, Vec2 b, float head_px, Stroke s);
+typedef struct Font Font; /* text/font.h: what drawlist_text lays text out with */
+
 /* Append a label: the markup (see text/font.h) is copied, laid out once with `font` (borrowed,
  * only during the call) at em size size_px in face FONT_REGULAR or FONT_BOLD, and its glyphs and
  * box are stored with `anchor` (ANCHOR_*) placing the box at `at`. A NULL font, or a size that is

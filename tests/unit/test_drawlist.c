@@ -3,6 +3,7 @@
  * every field and only the content, and the dump names every item. Text is laid out with the
  * real font (its measurements are checked in test_textbox.c). */
 #include "check.h"
+#include "text/font.h"
 #include "visual/drawlist.h"
 
 #include <errno.h>

@@ -4,6 +4,7 @@
  * anchor, upright, vertical and tilted. Oracles: font_layout, FreeType's own advances and glyph
  * indices, and the coverage bitmaps the renderer will draw (font_glyph). */
 #include "check.h"
+#include "text/font.h"
 #include "visual/drawlist.h"
 
 #include <math.h>
