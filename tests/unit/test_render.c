@@ -264,7 +264,9 @@ static void ink_box(const Image *im, int box[4])
             }
 }
 
-static void test_text(Renderer *r, Font *font)
+static Font *font; /* DejaVu: text items are laid out with it, the renderers draw with it */
+
+static void test_text(Renderer *r)
 {
     TextLayout lay;
     CHECK("text: layout", font && font_layout(font, "Fy", 20, 0, &lay) == 0);
@@ -340,8 +342,6 @@ static void test_text(Renderer *r, Font *font)
 }
 
 /* A figure-like list: grid, axes, a curve, a dashed curve, a fading trail, bodies, labels. */
-static Font *font; /* DejaVu: the sample figure's labels are laid out with it */
-
 static void sample_figure(DrawList *dl, int w, int h, int n_curves, int pts_per_curve)
 {
     float sx = w / 640.0f, sy = h / 360.0f;
@@ -416,7 +416,7 @@ static void test_determinism_and_resize(Renderer *r)
 }
 
 /* A second renderer on the same backend, alive at the same time, draws the same bytes. */
-static void test_two_renderers(Renderer *r, const char *backend, Font *font)
+static void test_two_renderers(Renderer *r, const char *backend)
 {
     char err[512];
     Renderer *r2 = NULL;
@@ -530,9 +530,9 @@ int main(int argc, char **argv)
     test_transparent(r);
     test_alpha_and_thin(r);
     test_shapes(r);
-    test_text(r, font);
+    test_text(r);
     test_determinism_and_resize(r);
-    test_two_renderers(r, backend, font);
+    test_two_renderers(r, backend);
     bench(r);
     const char *png = getenv("MECHANIM_RENDER_PNG");
     if (png && png[0])
