@@ -264,7 +264,9 @@ static void ink_box(const Image *im, int box[4])
             }
 }
 
-static void test_text(Renderer *r, Font *font)
+static Font *font; /* DejaVu: text items are laid out with it, the renderers draw with it */
+
+static void test_text(Renderer *r)
 {
     TextLayout lay;
     CHECK("text: layout", font && font_layout(font, "Fy", 20, 0, &lay) == 0);
@@ -272,8 +274,8 @@ static void test_text(Renderer *r, Font *font)
         return;
     DrawList dl;
     drawlist_init(&dl, 200, 100, WHITE);
-    drawlist_text(&dl, "Fy", (Vec2){40, 50}, 20, ANCHOR_LEFT | ANCHOR_BASELINE, FONT_REGULAR, 0,
-                  BLACK, -1);
+    drawlist_text(&dl, font, "Fy", (Vec2){40, 50}, 20, ANCHOR_LEFT | ANCHOR_BASELINE, FONT_REGULAR,
+                  0, BLACK, -1);
     Image im;
     CHECK("text: draw", draw(r, &dl, &im) == 0);
     int b[4];
@@ -286,11 +288,31 @@ static void test_text(Renderer *r, Font *font)
                                                  b[3] <= 50 + lay.descent + 1);
     CHECK("text: ink reaches the box top and bottom",
           b[1] <= 50 - lay.ascent + 1 && b[3] >= 50 + lay.descent - 1);
+    const Rect bx = dl.items[0].box.bounds;
+    CHECK("text: ink inside the draw list's box",
+          b[0] >= bx.x0 - 1 && b[2] < bx.x1 + 1 && b[1] >= bx.y0 && b[3] < bx.y1);
+    image_free(&im);
+    /* the renderer draws the glyphs the list carries: moved glyphs move the ink */
+    for (int i = 0; i < dl.n_glyphs; i++)
+        dl.glyphs[i].x += 7, dl.glyphs[i].y -= 5;
+    int moved[4];
+    CHECK("text: draw moved glyphs", draw(r, &dl, &im) == 0);
+    ink_box(&im, moved);
+    CHECK("text: the ink follows the list's glyphs, not a layout of the markup",
+          moved[0] == b[0] + 7 && moved[2] == b[2] + 7 && moved[1] == b[1] - 5 &&
+              moved[3] == b[3] - 5);
+    image_free(&im);
+    /* markup the visual stage could not lay out fails the draw and names the label */
+    drawlist_clear(&dl);
+    drawlist_text(&dl, font, "F \\nosuch", (Vec2){40, 50}, 20, 0, FONT_REGULAR, 0, BLACK, -1);
+    CHECK("text: a label that did not lay out fails the draw, naming it",
+          image_alloc(&im, dl.width, dl.height) == 0 && renderer_draw(r, &dl, &im) == -EINVAL &&
+              strstr(renderer_last_error(r), "\\nosuch") != NULL);
     image_free(&im);
     /* centred both ways: the ink box's middle sits on the anchor */
     drawlist_clear(&dl);
-    drawlist_text(&dl, "Fy", (Vec2){100, 50}, 20, ANCHOR_HCENTER | ANCHOR_VCENTER, FONT_REGULAR, 0,
-                  BLACK, -1);
+    drawlist_text(&dl, font, "Fy", (Vec2){100, 50}, 20, ANCHOR_HCENTER | ANCHOR_VCENTER,
+                  FONT_REGULAR, 0, BLACK, -1);
     CHECK("text centred: draw", draw(r, &dl, &im) == 0);
     ink_box(&im, b);
     /* ink vs advance box: side bearings of 'F' and 'y' are about 1-2 px at 20 px */
@@ -299,8 +321,8 @@ static void test_text(Renderer *r, Font *font)
     image_free(&im);
     /* the same label rotated 90 degrees about a TOP|RIGHT anchor: reads upward */
     drawlist_clear(&dl);
-    drawlist_text(&dl, "Fy", (Vec2){100, 60}, 20, ANCHOR_RIGHT | ANCHOR_TOP, FONT_BOLD, 90, BLACK,
-                  -1);
+    drawlist_text(&dl, font, "Fy", (Vec2){100, 60}, 20, ANCHOR_RIGHT | ANCHOR_TOP, FONT_BOLD, 90,
+                  BLACK, -1);
     CHECK("text90: draw", draw(r, &dl, &im) == 0);
     ink_box(&im, b);
     TextLayout lb;
@@ -357,15 +379,15 @@ static void sample_figure(DrawList *dl, int w, int h, int n_curves, int pts_per_
     for (int i = 0; i < 30; i++) {
         char label[32];
         snprintf(label, sizeof label, i % 2 ? "%d.%d" : "x_%d = v^2", i, i % 7);
-        drawlist_text(dl, label, (Vec2){(60 + 18.5f * i) * sx, 335 * sy}, 12,
+        drawlist_text(dl, font, label, (Vec2){(60 + 18.5f * i) * sx, 335 * sy}, 12,
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, BLACK, -1);
     }
-    drawlist_text(dl, "\\theta(t) / rad", (Vec2){25 * sx, 170 * sy}, 14,
+    drawlist_text(dl, font, "\\theta(t) / rad", (Vec2){25 * sx, 170 * sy}, 14,
                   ANCHOR_HCENTER | ANCHOR_VCENTER, FONT_REGULAR, 90, BLACK, -1);
-    drawlist_text(dl, "Damped pendulum, \\omega_0 = 2\\pi", (Vec2){340 * sx, 14 * sy}, 16,
+    drawlist_text(dl, font, "Damped pendulum, \\omega_0 = 2\\pi", (Vec2){340 * sx, 14 * sy}, 16,
                   ANCHOR_HCENTER | ANCHOR_BASELINE, FONT_BOLD, 0, BLACK, -1);
-    drawlist_text(dl, "tilted 30\\deg", (Vec2){420 * sx, 200 * sy}, 14, ANCHOR_LEFT, FONT_REGULAR,
-                  30, (Color){0.5f, 0, 0.5f, 1}, -1);
+    drawlist_text(dl, font, "tilted 30\\deg", (Vec2){420 * sx, 200 * sy}, 14, ANCHOR_LEFT,
+                  FONT_REGULAR, 30, (Color){0.5f, 0, 0.5f, 1}, -1);
     free(p);
     free(al);
 }
@@ -394,7 +416,7 @@ static void test_determinism_and_resize(Renderer *r)
 }
 
 /* A second renderer on the same backend, alive at the same time, draws the same bytes. */
-static void test_two_renderers(Renderer *r, const char *backend, Font *font)
+static void test_two_renderers(Renderer *r, const char *backend)
 {
     char err[512];
     Renderer *r2 = NULL;
@@ -487,7 +509,6 @@ int main(int argc, char **argv)
     CHECK("create: unknown backend fails",
           renderer_create(&bad, &(RendererConfig){.backend = "x"}, err, sizeof err) == -EINVAL &&
               !bad && err[0]);
-    Font *font = NULL;
     int frc = font_open(&font, NULL, err, sizeof err);
     CHECK("font: open", frc == 0);
     if (frc < 0)
@@ -509,9 +530,9 @@ int main(int argc, char **argv)
     test_transparent(r);
     test_alpha_and_thin(r);
     test_shapes(r);
-    test_text(r, font);
+    test_text(r);
     test_determinism_and_resize(r);
-    test_two_renderers(r, backend, font);
+    test_two_renderers(r, backend);
     bench(r);
     const char *png = getenv("MECHANIM_RENDER_PNG");
     if (png && png[0])
