@@ -113,7 +113,8 @@ typedef struct SceneOverlay {
     char x[256], y[256];
     char label[160];
     SceneStyle style;
-    int above; /* 1: drawn over the runs ("above = yes"), else under them */
+    int above; /* 1 (default): drawn over the runs; 0 ("above = no"): under them and the
+                  mechanism, as a background reference */
 } SceneOverlay;
 
 /* A text placed in a panel at fractional panel coordinates, with {expr:fmt} fields. */

@@ -327,6 +327,45 @@ void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, d
     free(pts), free(alpha);
 }
 
+Stroke member_stroke(const Figure *f, int m, int clip)
+{
+    const Scene *s = f->s;
+    const SceneStyle *st = &s->families[s->members[m].family].style;
+    return (Stroke){.color = color_alpha(s->members[m].color, st->alpha),
+                    .width = st->width * f->u,
+                    .dash_on = st->dash_on * f->u,
+                    .dash_off = st->dash_off * f->u,
+                    .clip = clip};
+}
+
+float mark_radius(const Figure *f, const SceneStyle *st)
+{
+    return fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
+}
+
+int mark_clip(const PanelState *p, Vec2 at, int clip)
+{
+    const float eps = 0.5f;
+    int inside = at.x >= p->axes.x0 - eps && at.x <= p->axes.x1 + eps && at.y >= p->axes.y0 - eps &&
+                 at.y <= p->axes.y1 + eps;
+    return inside ? -1 : clip;
+}
+
+void event_marks_draw(const Figure *f, const PanelState *p, int m, double t, int clip, DrawList *dl)
+{
+    const Scene *s = f->s;
+    const Series *se = &p->series[m];
+    const SceneStyle *st = &s->families[s->members[m].family].style;
+    Color c = member_stroke(f, m, clip).color;
+    for (int e = 0; st->mark_events && e < se->n_events; e++) {
+        if (se->ev_t[e] > t || !s->sys->event_defs[se->ev_which[e]].terminal)
+            continue;
+        Vec2 at = panel_map(p, se->ev_x[e], se->ev_y[e]);
+        drawlist_disc(dl, at, mark_radius(f, st), c, (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u),
+                      mark_clip(p, at, clip));
+    }
+}
+
 void overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl)
 {
     const Scene *s = f->s;
@@ -364,4 +403,3 @@ void figure_env_at(const Figure *f, int member, double t, VarEnv *env)
     }
     varenv_set_state(env, p, run->t[lo], run->y + (size_t)lo * run->n_state, 0);
 }
-

@@ -66,6 +66,24 @@ int series_index_at(const Series *s, double t);
 void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, double fade,
                  Stroke st);
 
+/* Draw order inside a panel, the same for every scene ("semantic order"): system decorations
+ * (layer 0), overlays with above = no, the mechanism ([shape.*]), the runs' paths, the
+ * closed-form overlays (above = yes, the default), event marks and moving markers or bodies,
+ * system decorations (layer 1), then the legend and labels. So the lesson's curve is never
+ * under the mechanism, a translucent run never recolours a closed form, and a landing mark is
+ * drawn whole. */
+
+/* The stroke of member m's curve: its colour at the family's opacity, width and dashes. */
+Stroke member_stroke(const Figure *f, int m, int clip);
+/* The radius of event marks and moving markers for a family of style st. */
+float mark_radius(const Figure *f, const SceneStyle *st);
+/* The clip for a mark centred at `at`: none when the centre is inside the axes (half a pixel
+ * of slack for a point on the frame), else `clip`. */
+int mark_clip(const PanelState *p, Vec2 at, int clip);
+/* Member m's terminal-event marks up to time t. */
+void event_marks_draw(const Figure *f, const PanelState *p, int m, double t, int clip,
+                      DrawList *dl);
+
 /* Draw the overlays of panel p that go under (above = 0) or over (above = 1) the runs. */
 void overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl);
 

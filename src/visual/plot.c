@@ -162,9 +162,18 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
             1.05f * fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
 }
 
-/* Curves, event marks and moving markers of every member, clipped to the axes. */
-static void draw_members(const Figure *f, const PanelState *p, double t, int still, int clip,
-                         DrawList *dl)
+/* Every member's curve, clipped to the axes. */
+static void draw_curves(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
+{
+    for (int m = 0; m < f->s->n_members; m++)
+        if (p->series[m].n)
+            series_draw(dl, p, &p->series[m], t, 0, member_stroke(f, m, clip));
+}
+
+/* Every member's event marks and (in animations) its moving marker, drawn whole where their
+ * centre is inside the axes. */
+static void draw_marks(const Figure *f, const PanelState *p, double t, int still, int clip,
+                       DrawList *dl)
 {
     const Scene *s = f->s;
     for (int m = 0; m < s->n_members; m++) {
@@ -172,21 +181,13 @@ static void draw_members(const Figure *f, const PanelState *p, double t, int sti
         const SceneStyle *st = &s->families[s->members[m].family].style;
         if (se->n == 0)
             continue;
-        Stroke k = {.color = color_alpha(s->members[m].color, st->alpha),
-                    .width = st->width * f->u,
-                    .dash_on = st->dash_on * f->u,
-                    .dash_off = st->dash_off * f->u,
-                    .clip = clip};
-        series_draw(dl, p, se, t, 0, k);
-        float r = fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
-        for (int e = 0; st->mark_events && e < se->n_events; e++)
-            if (se->ev_t[e] <= t && s->sys->event_defs[se->ev_which[e]].terminal)
-                drawlist_disc(dl, panel_map(p, se->ev_x[e], se->ev_y[e]), r, k.color,
-                              (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u), clip);
+        event_marks_draw(f, p, m, t, clip, dl);
         int i = series_index_at(se, t);
-        if (!still && st->marker && i >= 0)
-            drawlist_disc(dl, panel_map(p, se->x[i], se->y[i]), r, k.color, (Color){1, 1, 1, 1},
-                          fmaxf(1.0f, f->u), clip);
+        if (!still && st->marker && i >= 0) {
+            Vec2 at = panel_map(p, se->x[i], se->y[i]);
+            drawlist_disc(dl, at, mark_radius(f, st), member_stroke(f, m, clip).color,
+                          (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u), mark_clip(p, at, clip));
+        }
     }
 }
 
@@ -195,8 +196,11 @@ void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawLi
     int clip = drawlist_add_clip(dl, p->axes);
     if (p->spec->grid)
         draw_grid(f, p, dl);
+    /* semantic order: closed forms over the runs, marks over both and over the frame
+     * (figure_int.h) */
     overlays_draw(f, p, 0, clip, dl);
-    draw_members(f, p, t, still, clip, dl);
+    draw_curves(f, p, t, clip, dl);
     overlays_draw(f, p, 1, clip, dl);
     draw_axes(f, p, dl);
+    draw_marks(f, p, t, still, clip, dl);
 }

@@ -1,5 +1,6 @@
-/* world.c - world panels: the physical picture at equal aspect, with each member's whole path
- * drawn faintly, its (optionally fading) trail up to time t, its body, and the system's own
+/* world.c - world panels: the physical picture at equal aspect, with the mechanism
+ * ([shape.*]), each member's whole path drawn faintly, its (optionally fading) trail up to
+ * time t, the closed-form overlays, the event marks and bodies, and the system's own
  * decorations (decor.c) under and over them. */
 #include "visual/figure_int.h"
 
@@ -50,39 +51,44 @@ void world_layout(Figure *f, PanelState *p)
     p->axes = a;
 }
 
-/* Each member: faint whole path, trail up to t, terminal-event marks, the body. */
-static void draw_members(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
+/* Each member's faint whole path and its (fading) trail up to t. */
+static void draw_traces(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
+{
+    const Scene *s = f->s;
+    const ScenePanel *sp = p->spec;
+    for (int m = 0; sp->trace && m < s->n_members; m++) {
+        const Series *se = &p->series[m];
+        if (se->n == 0)
+            continue;
+        Stroke k = member_stroke(f, m, clip);
+        if (sp->show_path && sp->trail > 0) {
+            Stroke faint = k;
+            faint.color = color_alpha(k.color, 0.22f);
+            faint.width = fmaxf(1.0f, 0.6f * k.width);
+            series_draw(dl, p, se, NAN, 0, faint);
+        }
+        series_draw(dl, p, se, t, sp->trail, k);
+    }
+}
+
+/* Each member's terminal-event marks and its body at t, whole where their centre is inside
+ * the axes (a landing point on the frame is not cut in half). */
+static void draw_marks(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
 {
     const Scene *s = f->s;
     const ScenePanel *sp = p->spec;
     for (int m = 0; m < s->n_members; m++) {
         const Series *se = &p->series[m];
-        const SceneStyle *st = &s->families[s->members[m].family].style;
         if (se->n == 0)
             continue;
-        Color c = color_alpha(s->members[m].color, st->alpha);
-        Stroke k = {.color = c,
-                    .width = st->width * f->u,
-                    .dash_on = st->dash_on * f->u,
-                    .dash_off = st->dash_off * f->u,
-                    .clip = clip};
-        if (sp->trace && sp->show_path && sp->trail > 0) {
-            Stroke faint = k;
-            faint.color = color_alpha(c, 0.22f);
-            faint.width = fmaxf(1.0f, 0.6f * k.width);
-            series_draw(dl, p, se, NAN, 0, faint);
-        }
-        if (sp->trace)
-            series_draw(dl, p, se, t, sp->trail, k);
-        float r = fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
-        for (int e = 0; st->mark_events && e < se->n_events; e++)
-            if (se->ev_t[e] <= t && s->sys->event_defs[se->ev_which[e]].terminal)
-                drawlist_disc(dl, panel_map(p, se->ev_x[e], se->ev_y[e]), r, c, (Color){1, 1, 1, 1},
-                              fmaxf(1.0f, f->u), clip);
+        Color c = member_stroke(f, m, clip).color;
+        event_marks_draw(f, p, m, t, clip, dl);
         int i = series_index_at(se, t);
-        if (i >= 0 && sp->body_radius > 0)
-            drawlist_disc(dl, panel_map(p, se->x[i], se->y[i]), sp->body_radius * f->u, c,
-                          color_alpha(INK, 0.9f), fmaxf(1.0f, 1.2f * f->u), clip);
+        if (i >= 0 && sp->body_radius > 0) {
+            Vec2 at = panel_map(p, se->x[i], se->y[i]);
+            drawlist_disc(dl, at, sp->body_radius * f->u, c, color_alpha(INK, 0.9f),
+                          fmaxf(1.0f, 1.2f * f->u), mark_clip(p, at, clip));
+        }
     }
 }
 
@@ -102,11 +108,14 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
 {
     (void)still;
     int clip = drawlist_add_clip(dl, p->axes);
+    /* semantic order: the mechanism under the paths it makes, the closed forms over the runs,
+     * the marks over everything that is data (figure_int.h) */
     decor_draw(f, p, t, 0, dl);
     overlays_draw(f, p, 0, clip, dl);
-    draw_members(f, p, t, clip, dl);
     shapes_draw(f, p, t, clip, dl);
+    draw_traces(f, p, t, clip, dl);
     overlays_draw(f, p, 1, clip, dl);
+    draw_marks(f, p, t, clip, dl);
     decor_draw(f, p, t, 1, dl);
     if (p->spec->scalebar > 0)
         scale_bar(f, p, dl);

@@ -89,9 +89,11 @@ static int is_text(const DrawItem *it)
 {
     return it->kind == DRAW_TEXT;
 }
+/* Unclipped items other than discs: axes, ticks, decorations (marks and moving markers are
+ * discs drawn unclipped so that they stay whole on the frame) */
 static int is_unclipped(const DrawItem *it)
 {
-    return it->clip < 0;
+    return it->clip < 0 && it->kind != DRAW_DISC;
 }
 static int is_not_disc(const DrawItem *it)
 {
@@ -373,7 +375,8 @@ static void test_wrapped_events(void)
 static void test_decor_names(void)
 {
     char err[256] = "";
-    CHECK("every system's decorations match its descriptors", decor_check_all(err, sizeof err) == 0);
+    CHECK("every system's decorations match its descriptors",
+          decor_check_all(err, sizeof err) == 0);
     const SystemClass *kepler = system_find("kepler");
     if (!kepler || kepler->n_param > 16 || kepler->n_state > 16)
         return;
@@ -395,9 +398,90 @@ static void test_decor_names(void)
           decor_check(&reordered, err, sizeof err) < 0 && strstr(err, "state variable 0 as 'x'"));
 }
 
+/* Index of the last item of `kind` drawn with colour c (any alpha when alpha < 0), or -1. */
+static int last_item(const DrawList *dl, DrawKind kind, Color c, int dashed)
+{
+    int k = -1;
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->kind == kind && it->color.r == c.r && it->color.g == c.g && it->color.b == c.b &&
+            (dashed < 0 || (it->dash_on > 0) == dashed))
+            k = i;
+    }
+    return k;
+}
+
+/* Semantic draw order: the mechanism under the runs' paths, closed forms over the runs, marks
+ * on the frame drawn whole. */
+static void test_draw_order(void)
+{
+    Fixture fx;
+    DrawList dl;
+    if (fixture_open(&fx, MECHANIM_ROOT "/scenes/lagrange_wedge.scene", NULL, 0) == 0 &&
+        frame(&fx, fx.s->t1, 1, &dl) == 0) {
+        int path = last_item(&dl, DRAW_POLYLINE, fx.s->members[0].color, 0);
+        int first_path = -1, last_shape = -1;
+        for (int i = 0; i < dl.n_items; i++)
+            if (dl.items[i].kind == DRAW_POLYGON && dl.items[i].clip >= 0)
+                last_shape = i;
+        for (int i = 0; i < dl.n_items && first_path < 0; i++)
+            if (i == path || (dl.items[i].kind == DRAW_POLYLINE &&
+                              dl.items[i].color.b == fx.s->members[0].color.b &&
+                              dl.items[i].color.r == fx.s->members[0].color.r))
+                first_path = i;
+        CHECK("lagrange_wedge: the block's path is drawn over the wedge",
+              path >= 0 && last_shape >= 0 && first_path > last_shape);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+    if (fixture_open(&fx, MECHANIM_ROOT "/scenes/accretion.scene", NULL, 0) == 0 &&
+        frame(&fx, fx.s->t1, 1, &dl) == 0) {
+        int last_run = -1, first_overlay = -1;
+        for (int m = 0; m < fx.s->n_members; m++) {
+            int k = last_item(&dl, DRAW_POLYLINE, fx.s->members[m].color, 0);
+            last_run = k > last_run ? k : last_run;
+        }
+        for (int i = 0; i < dl.n_items && first_overlay < 0; i++)
+            if (dl.items[i].kind == DRAW_POLYLINE && dl.items[i].dash_on > 0 &&
+                dl.items[i].clip >= 0)
+                first_overlay = i;
+        /* both panels: the first dashed closed form comes after the first panel's runs */
+        int runs_panel1 = -1;
+        for (int i = 0; i < first_overlay; i++)
+            if (dl.items[i].kind == DRAW_POLYLINE &&
+                dl.items[i].clip == dl.items[first_overlay].clip)
+                runs_panel1 = i;
+        CHECK("accretion: the dashed closed forms are drawn over the runs",
+              last_run >= 0 && first_overlay > 0 && runs_panel1 >= 0);
+        int over = 1;
+        for (int i = first_overlay; i < dl.n_items; i++)
+            if (dl.items[i].kind == DRAW_POLYLINE &&
+                dl.items[i].clip == dl.items[first_overlay].clip && dl.items[i].dash_on == 0 &&
+                dl.items[i].color.a < 1)
+                over = 0;
+        CHECK("accretion: no translucent run is drawn over a closed form", over);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+    if (fixture_open(&fx, MECHANIM_ROOT "/scenes/gravity_height.scene", NULL, 0) == 0 &&
+        frame(&fx, fx.s->t1, 1, &dl) == 0) {
+        int discs = 0, whole = 1;
+        for (int i = 0; i < dl.n_items; i++)
+            if (dl.items[i].kind == DRAW_DISC) {
+                discs++;
+                whole &= dl.items[i].clip == -1;
+            }
+        CHECK("gravity_height: the landing marks on the frame are drawn whole (unclipped)",
+              discs >= 3 && whole);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
+    test_draw_order();
     char err[256];
     if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
         printf("      %s\n", err);
