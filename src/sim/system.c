@@ -1,4 +1,5 @@
-/* system.c - the table of all systems and the helpers that read a SystemClass.
+/* system.c - the lookup over all systems (the group lists, in catalog order) and the helpers
+ * that read a SystemClass.
  * Adding a system: write src/sim/sys_<name>.c exporting `const SystemClass sys_<name>` and list
  * it in its group's table (src/sim/group_<group>.c). */
 #include "sim/system.h"

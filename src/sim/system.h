@@ -1,6 +1,7 @@
-/* system.h - the table type every dynamical system implements, and the table of all systems.
- * A system is a const SystemClass: documented parameters, state and derived quantities, and slot
- * functions (right-hand side, optional separable acceleration, events, checks, a default state). */
+/* system.h - the table type every dynamical system implements, and the lookup over all systems
+ * (the NULL-terminated group lists of src/sim/group_<name>.c, walked in order). A system is a
+ * const SystemClass: documented parameters, state and derived quantities, and slot functions
+ * (right-hand side, optional separable acceleration, events, checks, a default state). */
 #ifndef MECHANIM_SYSTEM_H
 #define MECHANIM_SYSTEM_H
 
@@ -110,7 +111,7 @@ const SystemClass *system_at(int i);
 /* The system called `name`, or NULL when there is none. */
 const SystemClass *system_find(const char *name);
 
-/* Number of systems in system_table (not counting the NULL). */
+/* Number of systems over all the groups (system_at(i) is non-NULL for i below it). */
 int system_count(void);
 
 /* Index of parameter `name` in sys->params, or -1. */
