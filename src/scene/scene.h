@@ -10,7 +10,7 @@
 #include "scene/scope.h"
 #include "sim/sim.h"
 #include "sim/system.h"
-#include "visual/drawlist.h"
+#include "core/geom2d.h" /* Color, ANCHOR_* */
 
 #define SCENE_MAX_PANELS 8
 #define SCENE_MAX_FAMILIES 8

@@ -3,7 +3,7 @@
 #ifndef MECHANIM_VALUES_H
 #define MECHANIM_VALUES_H
 
-#include "visual/drawlist.h"
+#include "core/geom2d.h" /* Color, ANCHOR_* */
 
 #define VALUES_ITEM_MAX 256
 

@@ -9,14 +9,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
-typedef struct Vec2 {
-    float x, y;
-} Vec2;
-
-/* Straight-alpha colour, each channel 0..1 (sRGB-encoded values, blended as stored). */
-typedef struct Color {
-    float r, g, b, a;
-} Color;
+#include "core/geom2d.h" /* Vec2, Color, ANCHOR_* */
 
 /* Axis-aligned rectangle in pixels: x0 <= x < x1, y0 <= y < y1. */
 typedef struct Rect {
@@ -28,19 +21,8 @@ typedef enum DrawKind {
     DRAW_POLYGON,  /* filled convex polygon pts[first..first+count), antialiased edges */
     DRAW_DISC,     /* filled circle at center/radius, optional outline of `width` in `color2` */
     DRAW_ARROW,    /* stroke from pts[first] to pts[first+1] with a filled head at the end */
-    DRAW_TEXT,     /* label markup text+text_off at `center`, see TextAnchor */
+    DRAW_TEXT,     /* label markup text+text_off at `center`, see ANCHOR_* */
 } DrawKind;
-
-/* Where `center` sits on the text's box: horizontal part | vertical part. */
-enum {
-    ANCHOR_LEFT = 0,
-    ANCHOR_HCENTER = 1,
-    ANCHOR_RIGHT = 2,
-    ANCHOR_BASELINE = 0,
-    ANCHOR_TOP = 4,
-    ANCHOR_VCENTER = 8,
-    ANCHOR_BOTTOM = 12,
-};
 
 enum { FONT_REGULAR = 0, FONT_BOLD = 1 };
 
