@@ -54,22 +54,6 @@ typedef struct Run {
     size_t errsz;
 } Run;
 
-const char *sim_strerror(int code)
-{
-    switch (code) {
-    case SIM_OK: return "success";
-    case SIM_EINVAL: return "invalid argument";
-    case SIM_ENOMEM: return "out of memory";
-    case SIM_EMETHOD: return "unknown or unsuitable integration method";
-    case SIM_EPARAM: return "parameter out of range";
-    case SIM_ENONFINITE: return "state became NaN or infinite";
-    case SIM_EMAXSTEPS: return "too many steps";
-    case SIM_ESTEP: return "step size underflow";
-    case SIM_EDRIFT: return "a conserved quantity drifted";
-    default: return "unknown error";
-    }
-}
-
 void sim_result_free(SimResult *r)
 {
     if (!r)
@@ -92,7 +76,7 @@ static int check_args(const SystemClass *sys, const double *p, double t0, const 
     if (!sys || !sys->rhs || (sys->n_param > 0 && !p) || !y0 || n_times < 0 ||
         (n_times > 0 && !times) || !isfinite(t0)) {
         snprintf(err, errsz, "sim_run: missing system, parameters, state or times");
-        return SIM_EINVAL;
+        return -EINVAL;
     }
     for (int i = 0; i < n_times; i++) {
         if (!isfinite(times[i]) || times[i] < (i ? times[i - 1] : t0)) {
@@ -100,19 +84,19 @@ static int check_args(const SystemClass *sys, const double *p, double t0, const 
                      "%s: sample time %d (%.10g) is not finite, sorted and >= t0 = "
                      "%.10g",
                      sys->name, i, times[i], t0);
-            return SIM_EINVAL;
+            return -EINVAL;
         }
     }
     if (system_check_params(sys, p, err, errsz) < 0)
-        return SIM_EPARAM;
+        return ERRCODE_PARAM;
     if (ic->needs_accel && (!sys->accel || sys->n_state % 2)) {
         snprintf(err, errsz,
                  "%s: method %s needs a separable system (accel slot); use rk4 or "
                  "dp45",
                  sys->name, ic->name);
-        return SIM_EMETHOD;
+        return ERRCODE_METHOD;
     }
-    return SIM_OK;
+    return 0;
 }
 
 /* Index of the first non-finite value of v[0..n), or -1. */
@@ -137,7 +121,7 @@ static int run_alloc(Run *R, const double *y0)
     R->out->y = malloc((R->n_times ? (size_t)R->n_times : 1) * (size_t)n * sizeof *R->out->y);
     if (!R->buf || !R->cross || !R->out->t || !R->out->y) {
         snprintf(R->err, R->errsz, "%s: out of memory", R->sys->name);
-        return SIM_ENOMEM;
+        return -ENOMEM;
     }
     double *q = R->buf;
     R->y = q, q += n;
@@ -155,7 +139,7 @@ static int run_alloc(Run *R, const double *y0)
     R->inv_terms = q, q += R->sys->n_derived;
     R->work = q; /* max(work_per_var, 2) * n: the initial-step estimate borrows 2 n */
     memcpy(R->y, y0, (size_t)n * sizeof *R->y);
-    return SIM_OK;
+    return 0;
 }
 
 /* The reference of the drift check: the invariants' values and scales at (t, y). */
@@ -196,7 +180,7 @@ static int drift_error(Run *R, int j, double rel, double scale)
              "(max_drift = %g): %s",
              s->name, s->derived_vars[j].name, R->inv_ref[j], R->inv_now[j], R->t_new, rel, scale,
              R->max_drift, how);
-    return SIM_EDRIFT;
+    return ERRCODE_DRIFT;
 }
 
 /* After an accepted step: each invariant at t_new against its reference, relative to the larger
@@ -208,7 +192,7 @@ static int check_drift(Run *R)
 {
     const SystemClass *s = R->sys;
     if (!R->n_inv)
-        return SIM_OK;
+        return 0;
     for (int j = 0; j < s->n_derived; j++)
         R->inv_terms[j] = -1.0;
     s->invariants(s, R->pb.p, R->t_new, R->y1, R->inv_terms);
@@ -224,7 +208,7 @@ static int check_drift(Run *R)
         if (!(rel <= R->max_drift)) /* NaN too */
             return drift_error(R, j, rel, scale);
     }
-    return SIM_OK;
+    return 0;
 }
 
 /* Derivative and events at t0, and the first step size. */
@@ -235,7 +219,7 @@ static int run_start(Run *R, const SimOptions *opt)
     if (bad >= 0) {
         snprintf(R->err, R->errsz, "%s: initial state %s is %g", s->name, s->state[bad].name,
                  R->y[bad]);
-        return SIM_EINVAL;
+        return -EINVAL;
     }
     s->rhs(s, R->pb.p, R->t0, R->y, R->f);
     R->out->n_evals++;
@@ -243,7 +227,7 @@ static int run_start(Run *R, const SimOptions *opt)
     if (bad >= 0) {
         snprintf(R->err, R->errsz, "%s: derivative of %s is %g at t = %.10g", s->name,
                  s->state[bad].name, R->f[bad], R->t0);
-        return SIM_ENONFINITE;
+        return ERRCODE_NONFINITE;
     }
     if (R->ne)
         s->events(s, R->pb.p, R->t0, R->y, R->g0);
@@ -251,7 +235,7 @@ static int run_start(Run *R, const SimOptions *opt)
     /* Step size: the caller's, else an estimate from the tolerances. */
     if (opt->dt < 0.0 || !isfinite(opt->dt) || opt->max_step < 0.0) {
         snprintf(R->err, R->errsz, "%s: dt and max_step must be >= 0", s->name);
-        return SIM_EINVAL;
+        return -EINVAL;
     }
     R->h = opt->dt;
     if (R->h == 0.0) {
@@ -261,7 +245,7 @@ static int run_start(Run *R, const SimOptions *opt)
     }
     if (R->max_step > 0.0)
         R->h = fmin(R->h, R->max_step);
-    return SIM_OK;
+    return 0;
 }
 
 /* ------------------------------------------------------------------------------ stepping ---- */
@@ -279,24 +263,24 @@ static int check_finite(Run *R)
         v = bad >= 0 ? R->f1[bad] : 0.0;
     }
     if (bad < 0)
-        return SIM_OK;
+        return 0;
     char why[256];
     if (what[0] == 'd' && s->explain && s->explain(s, R->pb.p, R->t_new, R->y1, why, sizeof why))
         snprintf(R->err, R->errsz, "%s: %s at t = %.10g", s->name, why, R->t_new);
     else
         snprintf(R->err, R->errsz, "%s: %s %s became %s at t = %.10g", s->name, what,
                  s->state[bad].name, isnan(v) ? "NaN" : "inf", R->t_new);
-    return SIM_ENONFINITE;
+    return ERRCODE_NONFINITE;
 }
 
 /* Count one attempt against max_steps. */
 static int count_attempt(Run *R)
 {
     if (++R->attempts <= R->max_steps)
-        return SIM_OK;
+        return 0;
     snprintf(R->err, R->errsz, "%s: more than max_steps = %ld steps before t = %.10g", R->sys->name,
              R->max_steps, R->t);
-    return SIM_EMAXSTEPS;
+    return ERRCODE_MAXSTEPS;
 }
 
 /* Fixed-step methods: the step from t0 + k h to t0 + (k + 1) h. */
@@ -329,7 +313,7 @@ static int step_adaptive(Run *R)
                 return check_finite(R);
             snprintf(R->err, R->errsz, "%s: step size underflow (h = %.3g) at t = %.10g",
                      R->sys->name, R->h, R->t);
-            return SIM_ESTEP;
+            return ERRCODE_STEP;
         }
         R->hs = R->h;
         R->t_new = R->t + R->h;
@@ -352,7 +336,7 @@ static int step_adaptive(Run *R)
         R->h = R->max_step > 0.0 ? fmin(hn, R->max_step) : hn;
         if (accept) {
             R->out->n_steps++;
-            return SIM_OK;
+            return 0;
         }
         R->out->n_rejected++;
     }
@@ -438,10 +422,10 @@ static int record_event(Run *R, int which, double tt)
         goto nomem;
     dense_at(R, tt, y);
     o->events[o->n_events++] = (SimEvent){.which = which, .t = tt, .y = y};
-    return SIM_OK;
+    return 0;
 nomem:
     snprintf(R->err, R->errsz, "%s: out of memory", R->sys->name);
-    return SIM_ENOMEM;
+    return -ENOMEM;
 }
 
 /* Crossings of the current step, located and sorted by time (ties by event index). Crossings
@@ -475,7 +459,7 @@ static int find_crossings(Run *R)
 static int run_events(Run *R, double *t_stop, double *t_jump, double *y_jump)
 {
     if (!R->ne)
-        return SIM_OK;
+        return 0;
     R->sys->events(R->sys, R->pb.p, R->t_new, R->y1, R->g1);
     int nc = find_crossings(R);
     for (int c = 0; c < nc; c++) {
@@ -494,7 +478,7 @@ static int run_events(Run *R, double *t_stop, double *t_jump, double *y_jump)
             }
         }
     }
-    return SIM_OK;
+    return 0;
 }
 
 /* Continue from the state y_jump at time tj: it replaces the end of the current step. */
@@ -565,7 +549,7 @@ static int run_loop(Run *R)
         take_samples(R, fmin(fmin(t_stop, t_jump), R->t_new));
         if (t_stop < INFINITY) {
             R->out->stopped = 1;
-            return SIM_OK;
+            return 0;
         }
         if (t_jump < INFINITY && (rc = restart_at(R, t_jump, R->yd_jump)))
             return rc;
@@ -576,7 +560,7 @@ static int run_loop(Run *R)
         sw = R->g0, R->g0 = R->g1, R->g1 = sw;
         R->t = R->t_new;
     }
-    return SIM_OK;
+    return 0;
 }
 
 int sim_run(const SystemClass *sys, const double *p, double t0, const double *y0,
@@ -585,7 +569,7 @@ int sim_run(const SystemClass *sys, const double *p, double t0, const double *y0
 {
     static const SimOptions defaults = {0};
     if (!out)
-        return SIM_EINVAL;
+        return -EINVAL;
     memset(out, 0, sizeof *out);
     if (!opt)
         opt = &defaults;
@@ -593,7 +577,7 @@ int sim_run(const SystemClass *sys, const double *p, double t0, const double *y0
     if (!ic) {
         snprintf(err, errsz, "%s: unknown integration method \"%s\"", sys ? sys->name : "sim",
                  opt->method);
-        return SIM_EMETHOD;
+        return ERRCODE_METHOD;
     }
     int rc = check_args(sys, p, t0, y0, times, n_times, ic, err, errsz);
     if (rc)

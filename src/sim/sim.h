@@ -6,20 +6,8 @@
 
 #include <stddef.h>
 
+#include "core/errcode.h" /* the codes sim_run returns */
 #include "sim/system.h"
-
-/* Error codes (negative); sim_strerror() names them. */
-enum {
-    SIM_OK = 0,
-    SIM_EINVAL = -1,     /* bad argument: NULL pointer, unsorted or early sample times, NaN y0 */
-    SIM_ENOMEM = -2,     /* out of memory */
-    SIM_EMETHOD = -3,    /* unknown method, or a symplectic method on a system without accel */
-    SIM_EPARAM = -4,     /* a parameter out of range or violating the system's constraints */
-    SIM_ENONFINITE = -5, /* the state or its derivative became NaN or infinite */
-    SIM_EMAXSTEPS = -6,  /* more than max_steps step attempts */
-    SIM_ESTEP = -7,      /* adaptive step size underflow (h below 16 ulp of t) */
-    SIM_EDRIFT = -8,     /* a conserved quantity drifted by more than max_drift */
-};
 
 /* The default of SimOptions.max_drift: a relative drift no shipped scene comes near (their
  * largest is 2e-9, see tests/unit/test_drift.c) and a fixed step through a singularity exceeds
@@ -74,16 +62,18 @@ typedef struct SimResult {
  * stops: samples after it are not taken (out->n < n_times) and out->stopped = 1.
  * All inputs are borrowed. out is overwritten (not freed first); on any return, including
  * failures, it holds what was computed so far and must be released with sim_result_free.
- * Returns 0, or a negative SIM_E* code with a one-line message in err (caller-owned, errsz
- * bytes), e.g. "kepler: state vx became NaN at t = 1.25". */
+ * Returns 0, or a negative code (core/errcode.h) with a one-line message in err (caller-owned,
+ * errsz bytes), e.g. "kepler: state vx became NaN at t = 1.25": -EINVAL a bad argument (NULL
+ * pointer, unsorted or early sample times, NaN y0), -ENOMEM, ERRCODE_METHOD an unknown method or
+ * a symplectic one on a system without accel, ERRCODE_PARAM a parameter out of range or
+ * violating the system's constraints, ERRCODE_NONFINITE the state or its derivative became NaN
+ * or infinite, ERRCODE_MAXSTEPS more than max_steps step attempts, ERRCODE_STEP an adaptive step
+ * below 16 ulp of t, ERRCODE_DRIFT a conserved quantity drifted by more than max_drift. */
 int sim_run(const SystemClass *sys, const double *p, double t0, const double *y0,
             const double *times, int n_times, const SimOptions *opt, SimResult *out, char *err,
             size_t errsz);
 
 /* Free everything a SimResult owns and zero it; safe on a zeroed result. */
 void sim_result_free(SimResult *r);
-
-/* A static English name of a SIM_E* code ("unknown error" for others). */
-const char *sim_strerror(int code);
 
 #endif

@@ -44,8 +44,8 @@ static void test_singular_orbit(void)
     for (int i = 0; i < 2; i++) {
         char name[96];
         int rc = radial_fall(fixed[i], 0, &r, err, sizeof err);
-        snprintf(name, sizeof name, "%s through the centre stops with SIM_EDRIFT", fixed[i]);
-        CHECK(name, rc == SIM_EDRIFT);
+        snprintf(name, sizeof name, "%s through the centre stops with ERRCODE_DRIFT", fixed[i]);
+        CHECK(name, rc == ERRCODE_DRIFT);
         /* the fall reaches the centre at t = 0.4998: the stop is near it, not at t1 */
         snprintf(name, sizeof name, "%s: the message names E, t, the drift and dp45", fixed[i]);
         CHECK(name, strstr(err, "conserved E drifted from -19.7392") && strstr(err, "by t = 0.4") &&
@@ -78,7 +78,7 @@ static void test_which_invariants(void)
     double p_shm[] = {1, 0, 0, 1}, y0[] = {1, 0};
     SimOptions o = {.method = "rk4", .dt = 3.0};
     int rc = sim_run(OSCILLATOR, p_shm, 0, y0, t, 200, &o, &r, err, sizeof err);
-    CHECK("undamped oscillator, rk4 with dt = 3: energy drift stops it", rc == SIM_EDRIFT);
+    CHECK("undamped oscillator, rk4 with dt = 3: energy drift stops it", rc == ERRCODE_DRIFT);
     sim_result_free(&r);
     /* the same step with damping c = 0.5: energy is not an invariant, nothing is checked */
     double p_damped[] = {1, 0.5, 0, 1};

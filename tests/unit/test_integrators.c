@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "core/errcode.h"
 #include "sim/integrator.h"
 #include "sim/sim.h"
 
@@ -318,7 +319,7 @@ static void test_errors(void)
     SimOptions rk = {.method = "rk4", .dt = 0.25};
     int rc = sim_run(&sqrtsys, NULL, 0.0, y0, &tend, 1, &rk, &r, err, sizeof err);
     printf("      %s\n", err);
-    CHECK("NaN state stops with SIM_ENONFINITE", rc == SIM_ENONFINITE);
+    CHECK("NaN state stops with ERRCODE_NONFINITE", rc == ERRCODE_NONFINITE);
     CHECK("NaN message names system, variable and time",
           strcmp(err, "sqrtsys: state y became NaN at t = 1.25") == 0);
     sim_result_free(&r);
@@ -328,37 +329,47 @@ static void test_errors(void)
     /* dp45 rejects non-finite trials and shrinks the step until it cannot pass t = 1: the
      * error then names the variable that becomes NaN there */
     CHECK("dp45 NaN message names system and variable, t >= 1",
-          rc == SIM_ENONFINITE && strncmp(err, "sqrtsys: state y became NaN at t = ", 35) == 0 &&
+          rc == ERRCODE_NONFINITE && strncmp(err, "sqrtsys: state y became NaN at t = ", 35) == 0 &&
               atof(err + 35) >= 1.0 && atof(err + 35) <= 2.0);
     sim_result_free(&r);
 
     rc = sim_run(&blowsys, NULL, 0.0, y2, &tend, 1, NULL, &r, err, sizeof err);
     printf("      %s\n", err);
     CHECK("y' = y^2 runs into step size underflow near t = 1",
-          rc == SIM_ESTEP && strstr(err, "blowup: step size underflow") &&
+          rc == ERRCODE_STEP && strstr(err, "blowup: step size underflow") &&
               fabs(atof(strstr(err, "t = ") + 4) - 1.0) < 1e-6);
     sim_result_free(&r);
 
     SimOptions few = {.max_steps = 10};
     tend = 100.0;
     rc = sim_run(&osc, NULL, 0.0, y2, &tend, 1, &few, &r, err, sizeof err);
-    CHECK("max_steps is enforced", rc == SIM_EMAXSTEPS && strstr(err, "max_steps = 10"));
+    CHECK("max_steps is enforced", rc == ERRCODE_MAXSTEPS && strstr(err, "max_steps = 10"));
     sim_result_free(&r);
 
     SimOptions bad = {.method = "euler"};
     rc = sim_run(&osc, NULL, 0.0, y2, &tend, 1, &bad, &r, err, sizeof err);
-    CHECK("unknown method is refused", rc == SIM_EMETHOD && strstr(err, "euler"));
+    CHECK("unknown method is refused", rc == ERRCODE_METHOD && strstr(err, "euler"));
     SimOptions lf = {.method = "leapfrog", .dt = 0.1};
     rc = sim_run(&sqrtsys, NULL, 0.0, y0, &tend, 1, &lf, &r, err, sizeof err);
-    CHECK("leapfrog on a system without accel is refused", rc == SIM_EMETHOD);
+    CHECK("leapfrog on a system without accel is refused", rc == ERRCODE_METHOD);
 
     double times[2] = {1.0, 0.5};
     rc = sim_run(&osc, NULL, 0.0, y2, times, 2, NULL, &r, err, sizeof err);
-    CHECK("unsorted sample times are refused", rc == SIM_EINVAL);
+    CHECK("unsorted sample times are refused", rc == -EINVAL);
     rc = sim_run(&osc, NULL, 2.0, y2, times, 1, NULL, &r, err, sizeof err);
-    CHECK("sample times before t0 are refused", rc == SIM_EINVAL);
-    CHECK("sim_strerror names codes", strcmp(sim_strerror(SIM_ENONFINITE), "success") != 0 &&
-                                          strcmp(sim_strerror(0), "success") == 0);
+    CHECK("sample times before t0 are refused", rc == -EINVAL);
+    CHECK("errcode_strerror names codes",
+          strcmp(errcode_strerror(ERRCODE_NONFINITE), "state became NaN or infinite") == 0 &&
+              strcmp(errcode_strerror(0), "success") == 0);
+    /* the run driver's codes are outside errno's range: SIM_ENOMEM was once -2 = -ENOENT */
+    CHECK("errcode: errno codes keep the C library's text",
+          strcmp(errcode_strerror(-ENOMEM), strerror(ENOMEM)) == 0 &&
+              strcmp(errcode_strerror(-ENOENT), strerror(ENOENT)) == 0);
+    CHECK("errcode: project codes lie past errno's range and are named",
+          ERRCODE_METHOD < -4095 && ERRCODE_DRIFT < -4095 &&
+              strcmp(errcode_strerror(ERRCODE_DRIFT), "a conserved quantity drifted") == 0 &&
+              strcmp(errcode_strerror(ERRCODE_METHOD - 100), "unknown error") == 0 &&
+              strcmp(errcode_strerror(1), "unknown error") == 0);
     sim_result_free(&r);
     CHECK("sim_result_free zeroes", r.n == 0 && r.t == NULL && r.events == NULL);
 }

@@ -263,7 +263,7 @@ static void test_incline(void)
     SimResult r;
     int rc = sim_run(&sys_incline_projectile, p, 0.0, y0, &tend, 1, NULL, &r, err, sizeof err);
     printf("      %s\n", err);
-    CHECK("incline: alpha <= beta is refused", rc == SIM_EPARAM && strstr(err, "alpha"));
+    CHECK("incline: alpha <= beta is refused", rc == ERRCODE_PARAM && strstr(err, "alpha"));
     sim_result_free(&r);
 }
 
