@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_F, P_K };
@@ -70,11 +71,11 @@ const SystemClass sys_accretion = {
     .name = "accretion",
     .doc = "body sweeping up matter at rest at a constant rate, d(m v)/dt = F + m g",
     .catalog_id = "S-64",
-    .n_param = 3,
+    .n_param = COUNT_OF(accretion_params),
     .params = accretion_params,
-    .n_state = 3,
+    .n_state = COUNT_OF(accretion_state),
     .state = accretion_state,
-    .n_derived = 4,
+    .n_derived = COUNT_OF(accretion_derived),
     .derived_vars = accretion_derived,
     .n_event = 0,
     .event_defs = NULL,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_M1, P_M2, P_SM1, P_SM2, P_G, P_K1, P_K2 };
@@ -133,13 +134,13 @@ const SystemClass sys_atwood_double = {
     .name = "atwood_double",
     .doc = "double Atwood machine: a movable pulley with two masses against a third mass",
     .catalog_id = "S-89",
-    .n_param = 7,
+    .n_param = COUNT_OF(atwood_params),
     .params = atwood_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(atwood_state),
     .state = atwood_state,
-    .n_derived = 9,
+    .n_derived = COUNT_OF(atwood_derived),
     .derived_vars = atwood_derived,
-    .n_event = 4,
+    .n_event = COUNT_OF(atwood_events),
     .event_defs = atwood_events,
     .rhs = atwood_rhs,
     .accel = atwood_accel,

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_A, P_OMEGA };
@@ -96,13 +97,13 @@ const SystemClass sys_bead_hoop = {
     .name = "bead_hoop",
     .doc = "bead on a hoop spinning about its vertical diameter: the pitchfork at omega^2 = g/a",
     .catalog_id = "S-49",
-    .n_param = 3,
+    .n_param = COUNT_OF(hoop_params),
     .params = hoop_params,
-    .n_state = 2,
+    .n_state = COUNT_OF(hoop_state),
     .state = hoop_state,
-    .n_derived = 4,
+    .n_derived = COUNT_OF(hoop_derived),
     .derived_vars = hoop_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(hoop_events),
     .event_defs = hoop_events,
     .rhs = hoop_rhs,
     .accel = hoop_accel,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/planar.h"
 #include "sim/system.h"
 
@@ -100,13 +101,13 @@ const SystemClass sys_central_h_k = {
     .name = "central_h_k",
     .doc = "planar orbit under the attraction h/r^2 + k/r^4 per unit mass",
     .catalog_id = "S-83",
-    .n_param = 3,
+    .n_param = COUNT_OF(hk_params),
     .params = hk_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(hk_state),
     .state = hk_state,
-    .n_derived = 6,
+    .n_derived = COUNT_OF(hk_derived),
     .derived_vars = hk_derived,
-    .n_event = 3,
+    .n_event = COUNT_OF(hk_events),
     .event_defs = hk_events,
     .rhs = hk_rhs,
     .accel = hk_accel,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/planar.h"
 #include "sim/system.h"
 
@@ -108,13 +109,13 @@ const SystemClass sys_central_power = {
     .name = "central_power",
     .doc = "planar orbit under a power-law central attraction k r^n per unit mass",
     .catalog_id = "S-80",
-    .n_param = 3,
+    .n_param = COUNT_OF(power_params),
     .params = power_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(power_state),
     .state = power_state,
-    .n_derived = 6,
+    .n_derived = COUNT_OF(power_derived),
     .derived_vars = power_derived,
-    .n_event = 3,
+    .n_event = COUNT_OF(power_events),
     .event_defs = power_events,
     .rhs = power_rhs,
     .accel = power_accel,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_A, P_H, P_RSTOP };
@@ -115,13 +116,13 @@ const SystemClass sys_circle_through_centre = {
     .name = "circle_through_centre",
     .doc = "circular orbit through the force centre under an inverse-fifth attraction",
     .catalog_id = "S-82",
-    .n_param = 3,
+    .n_param = COUNT_OF(ctc_params),
     .params = ctc_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(ctc_state),
     .state = ctc_state,
-    .n_derived = 6,
+    .n_derived = COUNT_OF(ctc_derived),
     .derived_vars = ctc_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(ctc_events),
     .event_defs = ctc_events,
     .rhs = ctc_rhs,
     .accel = ctc_accel,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_M1, P_M2, P_E, P_R1, P_R2 };
@@ -106,13 +107,13 @@ const SystemClass sys_collision_1d = {
     .name = "collision_1d",
     .doc = "two spheres on a line colliding with restitution coefficient e",
     .catalog_id = "S-62",
-    .n_param = 5,
+    .n_param = COUNT_OF(c1d_params),
     .params = c1d_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(c1d_state),
     .state = c1d_state,
-    .n_derived = 5,
+    .n_derived = COUNT_OF(c1d_derived),
     .derived_vars = c1d_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(c1d_events),
     .event_defs = c1d_events,
     .rhs = c1d_rhs,
     .accel = c1d_accel,

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_M1, P_M2, P_E, P_R1, P_R2, P_U, P_B };
@@ -140,13 +141,13 @@ const SystemClass sys_collision_2d = {
     .name = "collision_2d",
     .doc = "oblique collision of two smooth discs, the target at rest, impulse along the centres",
     .catalog_id = "S-63",
-    .n_param = 7,
+    .n_param = COUNT_OF(c2d_params),
     .params = c2d_params,
-    .n_state = 8,
+    .n_state = COUNT_OF(c2d_state),
     .state = c2d_state,
-    .n_derived = 8,
+    .n_derived = COUNT_OF(c2d_derived),
     .derived_vars = c2d_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(c2d_events),
     .event_defs = c2d_events,
     .rhs = c2d_rhs,
     .accel = c2d_accel,

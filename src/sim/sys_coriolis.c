@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_LAT, P_OM, P_H };
@@ -96,13 +97,13 @@ const SystemClass sys_coriolis = {
     .name = "coriolis",
     .doc = "free body near the rotating Earth's surface: Coriolis deflection of drops and shots",
     .catalog_id = "S-20",
-    .n_param = 4,
+    .n_param = COUNT_OF(coriolis_params),
     .params = coriolis_params,
-    .n_state = 6,
+    .n_state = COUNT_OF(coriolis_state),
     .state = coriolis_state,
-    .n_derived = 3,
+    .n_derived = COUNT_OF(coriolis_derived),
     .derived_vars = coriolis_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(coriolis_events),
     .event_defs = coriolis_events,
     .rhs = coriolis_rhs,
     .accel = NULL, /* the Coriolis force depends on velocity: not separable */

@@ -4,6 +4,7 @@
  * through 0) and the landing (y falls through 0, terminal). Not separable: drag needs v. */
 #include <math.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_C, P_N, P_G, P_U, P_ALPHA };
@@ -97,13 +98,13 @@ const SystemClass sys_drag = {
     .name = "drag",
     .doc = "motion under gravity in a resisting medium, linear or quadratic drag",
     .catalog_id = "S-57",
-    .n_param = 5,
+    .n_param = COUNT_OF(drag_params),
     .params = drag_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(drag_state),
     .state = drag_state,
-    .n_derived = 4,
+    .n_derived = COUNT_OF(drag_derived),
     .derived_vars = drag_derived,
-    .n_event = 2,
+    .n_event = COUNT_OF(drag_events),
     .event_defs = drag_events,
     .rhs = drag_rhs,
     .accel = NULL, /* the drag force depends on v */

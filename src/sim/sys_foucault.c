@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_L, P_LAT, P_OM };
@@ -126,13 +127,13 @@ const SystemClass sys_foucault = {
     .name = "foucault",
     .doc = "Foucault pendulum in the rotating Earth frame (full constrained equations)",
     .catalog_id = "S-29",
-    .n_param = 4,
+    .n_param = COUNT_OF(foucault_params),
     .params = foucault_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(foucault_state),
     .state = foucault_state,
-    .n_derived = 5,
+    .n_derived = COUNT_OF(foucault_derived),
     .derived_vars = foucault_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(foucault_events),
     .event_defs = foucault_events,
     .rhs = foucault_rhs,
     .accel = NULL, /* Coriolis depends on velocity: not separable */

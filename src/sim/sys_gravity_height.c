@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_GS, P_R };
@@ -88,13 +89,13 @@ const SystemClass sys_gravity_height = {
     .name = "gravity_height",
     .doc = "vertical launch with gravity varying with height, apex and escape speed",
     .catalog_id = "S-11",
-    .n_param = 2,
+    .n_param = COUNT_OF(gh_params),
     .params = gh_params,
-    .n_state = 2,
+    .n_state = COUNT_OF(gh_state),
     .state = gh_state,
-    .n_derived = 4,
+    .n_derived = COUNT_OF(gh_derived),
     .derived_vars = gh_derived,
-    .n_event = 2,
+    .n_event = COUNT_OF(gh_events),
     .event_defs = gh_events,
     .rhs = gh_rhs,
     .accel = gh_accel,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_THETA, P_MUK, P_MUS };
@@ -144,13 +145,13 @@ const SystemClass sys_incline_block = {
     .name = "incline_block",
     .doc = "block projected up a rough incline, stopping or sliding back (static/kinetic mu)",
     .catalog_id = "S-17",
-    .n_param = 4,
+    .n_param = COUNT_OF(block_params),
     .params = block_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(block_state),
     .state = block_state,
-    .n_derived = 6,
+    .n_derived = COUNT_OF(block_derived),
     .derived_vars = block_derived,
-    .n_event = 3,
+    .n_event = COUNT_OF(block_events),
     .event_defs = block_events,
     .rhs = block_rhs,
     .accel = NULL, /* the acceleration depends on the regime, i.e. on the direction of v */

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_BETA, P_U, P_ALPHA };
@@ -107,13 +108,13 @@ const SystemClass sys_incline_projectile = {
     .name = "incline_projectile",
     .doc = "projectile from the origin over an inclined plane, landing on it",
     .catalog_id = "S-31",
-    .n_param = 4,
+    .n_param = COUNT_OF(incline_params),
     .params = incline_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(incline_state),
     .state = incline_state,
-    .n_derived = 3,
+    .n_derived = COUNT_OF(incline_derived),
     .derived_vars = incline_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(incline_events),
     .event_defs = incline_events,
     .rhs = incline_rhs,
     .accel = incline_accel,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_GM };
@@ -116,13 +117,13 @@ const SystemClass sys_kepler = {
     .name = "kepler",
     .doc = "planar Kepler orbit about a fixed centre, inverse-square attraction",
     .catalog_id = "S-78",
-    .n_param = 1,
+    .n_param = COUNT_OF(kepler_params),
     .params = kepler_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(kepler_state),
     .state = kepler_state,
-    .n_derived = 5,
+    .n_derived = COUNT_OF(kepler_derived),
     .derived_vars = kepler_derived,
-    .n_event = 2,
+    .n_event = COUNT_OF(kepler_events),
     .event_defs = kepler_events,
     .rhs = kepler_rhs,
     .accel = kepler_accel,

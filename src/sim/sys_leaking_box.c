@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_THETA, P_M0, P_MBOX, P_C, P_MODEL };
@@ -100,13 +101,13 @@ const SystemClass sys_leaking_box = {
     .name = "leaking_box",
     .doc = "box of sand leaking while it slides down a smooth incline, two leakage models",
     .catalog_id = "S-66",
-    .n_param = 6,
+    .n_param = COUNT_OF(leak_params),
     .params = leak_params,
-    .n_state = 3,
+    .n_state = COUNT_OF(leak_state),
     .state = leak_state,
-    .n_derived = 5,
+    .n_derived = COUNT_OF(leak_derived),
     .derived_vars = leak_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(leak_events),
     .event_defs = leak_events,
     .rhs = leak_rhs,
     .accel = NULL, /* model 2's thrust c v / m depends on the velocity */

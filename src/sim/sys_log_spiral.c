@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_R0, P_K, P_H, P_RSTOP };
@@ -112,13 +113,13 @@ const SystemClass sys_log_spiral = {
     .name = "log_spiral",
     .doc = "logarithmic-spiral orbit under an inverse-cube central attraction",
     .catalog_id = "S-81",
-    .n_param = 4,
+    .n_param = COUNT_OF(spiral_params),
     .params = spiral_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(spiral_state),
     .state = spiral_state,
-    .n_derived = 5,
+    .n_derived = COUNT_OF(spiral_derived),
     .derived_vars = spiral_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(spiral_events),
     .event_defs = spiral_events,
     .rhs = spiral_rhs,
     .accel = spiral_accel,

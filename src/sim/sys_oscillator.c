@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_W0, P_C, P_F0, P_P };
@@ -115,13 +116,13 @@ const SystemClass sys_oscillator = {
     .name = "oscillator",
     .doc = "linear oscillator: SHM (S-37), damped (S-58) or driven (S-59)",
     .catalog_id = "S-58",
-    .n_param = 4,
+    .n_param = COUNT_OF(osc_params),
     .params = osc_params,
-    .n_state = 2,
+    .n_state = COUNT_OF(osc_state),
     .state = osc_state,
-    .n_derived = 6,
+    .n_derived = COUNT_OF(osc_derived),
     .derived_vars = osc_derived,
-    .n_event = 3,
+    .n_event = COUNT_OF(osc_events),
     .event_defs = osc_events,
     .rhs = osc_rhs,
     .accel = NULL, /* the damping force depends on v */

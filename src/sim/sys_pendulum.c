@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_L };
@@ -89,13 +90,13 @@ const SystemClass sys_pendulum = {
     .name = "pendulum",
     .doc = "simple pendulum at any amplitude",
     .catalog_id = "S-40",
-    .n_param = 2,
+    .n_param = COUNT_OF(pendulum_params),
     .params = pendulum_params,
-    .n_state = 2,
+    .n_state = COUNT_OF(pendulum_state),
     .state = pendulum_state,
-    .n_derived = 4,
+    .n_derived = COUNT_OF(pendulum_derived),
     .derived_vars = pendulum_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(pendulum_events),
     .event_defs = pendulum_events,
     .rhs = pendulum_rhs,
     .accel = pendulum_accel,

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_L, P_KC };
@@ -101,13 +102,13 @@ const SystemClass sys_physical_pendulum = {
     .name = "physical_pendulum",
     .doc = "compound pendulum: pivot distance L, radius of gyration kc about the centre of mass",
     .catalog_id = "S-68",
-    .n_param = 3,
+    .n_param = COUNT_OF(phys_params),
     .params = phys_params,
-    .n_state = 2,
+    .n_state = COUNT_OF(phys_state),
     .state = phys_state,
-    .n_derived = 6,
+    .n_derived = COUNT_OF(phys_derived),
     .derived_vars = phys_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(phys_events),
     .event_defs = phys_events,
     .rhs = phys_rhs,
     .accel = phys_accel,

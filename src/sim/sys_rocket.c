@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_C, P_VE, P_MR, P_MF, P_U0, P_G };
@@ -125,13 +126,13 @@ const SystemClass sys_rocket = {
     .name = "rocket",
     .doc = "rocket with constant burn rate and exhaust speed, optionally against gravity",
     .catalog_id = "S-65",
-    .n_param = 6,
+    .n_param = COUNT_OF(rocket_params),
     .params = rocket_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(rocket_state),
     .state = rocket_state,
-    .n_derived = 5,
+    .n_derived = COUNT_OF(rocket_derived),
     .derived_vars = rocket_derived,
-    .n_event = 3,
+    .n_event = COUNT_OF(rocket_events),
     .event_defs = rocket_events,
     .rhs = rocket_rhs,
     .accel = NULL, /* the acceleration depends on the mass, a state variable */

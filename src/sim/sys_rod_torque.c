@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_M, P_L, P_G, P_TAU };
@@ -98,13 +99,13 @@ const SystemClass sys_rod_torque = {
     .name = "rod_torque",
     .doc = "rod pivoted at one end with a constant torque at the pivot, under gravity",
     .catalog_id = "S-95",
-    .n_param = 4,
+    .n_param = COUNT_OF(rod_params),
     .params = rod_params,
-    .n_state = 2,
+    .n_state = COUNT_OF(rod_state),
     .state = rod_state,
-    .n_derived = 6,
+    .n_derived = COUNT_OF(rod_derived),
     .derived_vars = rod_derived,
-    .n_event = 2,
+    .n_event = COUNT_OF(rod_events),
     .event_defs = rod_events,
     .rhs = rod_rhs,
     .accel = rod_accel,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_THETA, P_MU, P_Q, P_A };
@@ -136,13 +137,13 @@ const SystemClass sys_rolling_incline = {
     .name = "rolling_incline",
     .doc = "sphere, cylinder or hoop rolling or slipping down a rough incline",
     .catalog_id = "S-69",
-    .n_param = 5,
+    .n_param = COUNT_OF(roll_params),
     .params = roll_params,
-    .n_state = 5,
+    .n_state = COUNT_OF(roll_state),
     .state = roll_state,
-    .n_derived = 6,
+    .n_derived = COUNT_OF(roll_derived),
     .derived_vars = roll_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(roll_events),
     .event_defs = roll_events,
     .rhs = roll_rhs,
     .accel = NULL, /* the friction depends on the regime, i.e. on the sign of the slip */

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_K, P_V0, P_B, P_D0, P_FESC };
@@ -138,13 +139,13 @@ const SystemClass sys_rutherford = {
     .name = "rutherford",
     .doc = "Rutherford scattering: a repulsive inverse square from a fixed centre",
     .catalog_id = "S-79",
-    .n_param = 5,
+    .n_param = COUNT_OF(ruth_params),
     .params = ruth_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(ruth_state),
     .state = ruth_state,
-    .n_derived = 6,
+    .n_derived = COUNT_OF(ruth_derived),
     .derived_vars = ruth_derived,
-    .n_event = 2,
+    .n_event = COUNT_OF(ruth_events),
     .event_defs = ruth_events,
     .rhs = ruth_rhs,
     .accel = ruth_accel,

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_A };
@@ -99,13 +100,13 @@ const SystemClass sys_spherical_pendulum = {
     .name = "spherical_pendulum",
     .doc = "spherical pendulum, or a particle inside a smooth sphere: steady circles and rosettes",
     .catalog_id = "S-50",
-    .n_param = 2,
+    .n_param = COUNT_OF(sph_params),
     .params = sph_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(sph_state),
     .state = sph_state,
-    .n_derived = 5,
+    .n_derived = COUNT_OF(sph_derived),
     .derived_vars = sph_derived,
-    .n_event = 2,
+    .n_event = COUNT_OF(sph_events),
     .event_defs = sph_events,
     .rhs = sph_rhs,
     .accel = NULL, /* theta'' depends on phi' and phi'' on both rates: not separable */

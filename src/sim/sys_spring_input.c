@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_M, P_K, P_U0, P_WU };
@@ -89,13 +90,13 @@ const SystemClass sys_spring_input = {
     .name = "spring_input",
     .doc = "mass-spring m x'' + k x = u(t) with a step or sinusoidal input force (S-93: u0 = 0)",
     .catalog_id = "S-94",
-    .n_param = 4,
+    .n_param = COUNT_OF(spring_params),
     .params = spring_params,
-    .n_state = 2,
+    .n_state = COUNT_OF(spring_state),
     .state = spring_state,
-    .n_derived = 4,
+    .n_derived = COUNT_OF(spring_derived),
     .derived_vars = spring_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(spring_events),
     .event_defs = spring_events,
     .rhs = spring_rhs,
     .accel = spring_accel,

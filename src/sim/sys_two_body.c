@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_M1, P_M2 };
@@ -125,13 +126,13 @@ const SystemClass sys_two_body = {
     .name = "two_body",
     .doc = "two masses orbiting their common centre of mass under mutual gravity",
     .catalog_id = "S-61",
-    .n_param = 3,
+    .n_param = COUNT_OF(tb_params),
     .params = tb_params,
-    .n_state = 8,
+    .n_state = COUNT_OF(tb_state),
     .state = tb_state,
-    .n_derived = 8,
+    .n_derived = COUNT_OF(tb_derived),
     .derived_vars = tb_derived,
-    .n_event = 2,
+    .n_event = COUNT_OF(tb_events),
     .event_defs = tb_events,
     .rhs = tb_rhs,
     .accel = tb_accel,

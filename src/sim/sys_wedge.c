@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/countof.h"
 #include "sim/system.h"
 
 enum { P_G, P_THETA, P_M, P_MW, P_H };
@@ -111,13 +112,13 @@ const SystemClass sys_wedge = {
     .name = "wedge",
     .doc = "particle sliding down a smooth wedge that recoils on a smooth floor",
     .catalog_id = "S-86",
-    .n_param = 5,
+    .n_param = COUNT_OF(wedge_params),
     .params = wedge_params,
-    .n_state = 4,
+    .n_state = COUNT_OF(wedge_state),
     .state = wedge_state,
-    .n_derived = 7,
+    .n_derived = COUNT_OF(wedge_derived),
     .derived_vars = wedge_derived,
-    .n_event = 1,
+    .n_event = COUNT_OF(wedge_events),
     .event_defs = wedge_events,
     .rhs = wedge_rhs,
     .accel = wedge_accel,
