@@ -84,7 +84,7 @@ int cmd_eom(int argc, char **argv)
     LagrangeSpec spec;
     LagSpecText text;
     LagrangeModel *m = NULL;
-    if (ini_load(scene, &f, err, sizeof err) < 0)
+    if (inifile_load(scene, &f, err, sizeof err) < 0)
         return cli_error("%s", err), EXIT_ERROR;
     int rc = lagspec_from_ini(&f, &spec, &text, err, sizeof err);
     if (rc == -ENOENT)
@@ -110,6 +110,6 @@ int cmd_eom(int argc, char **argv)
         print_text(m, exprfmt_text);
     }
     lagrange_free(&m);
-    ini_free(&f);
+    inifile_free(&f);
     return rc < 0 ? EXIT_ERROR : EXIT_OK;
 }

@@ -106,7 +106,7 @@ static int parse_line(IniFile *f, char *raw, int lineno, int *cont, int *sec, ch
         }
         *close = 0;
         char *name = trim(s + 1);
-        if (ini_find_section(f, name) >= 0) {
+        if (inifile_find_section(f, name) >= 0) {
             snprintf(err, errsz, "%s:%d: section [%s] appears twice", f->path, lineno, name);
             return -EINVAL;
         }
@@ -127,7 +127,7 @@ static int parse_line(IniFile *f, char *raw, int lineno, int *cont, int *sec, ch
         snprintf(err, errsz, "%s:%d: missing key before '='", f->path, lineno);
         return -EINVAL;
     }
-    if (ini_find(f, *sec, key)) {
+    if (inifile_find(f, *sec, key)) {
         snprintf(err, errsz, "%s:%d: key '%s' appears twice in [%s]", f->path, lineno, key,
                  f->sections[*sec].name);
         return -EINVAL;
@@ -135,7 +135,7 @@ static int parse_line(IniFile *f, char *raw, int lineno, int *cont, int *sec, ch
     return add_entry(f, *sec, key, value, lineno);
 }
 
-int ini_parse(const char *text, const char *name, IniFile *out, char *err, size_t errsz)
+int inifile_parse(const char *text, const char *name, IniFile *out, char *err, size_t errsz)
 {
     memset(out, 0, sizeof *out);
     out->path = strdup(name);
@@ -145,7 +145,7 @@ int ini_parse(const char *text, const char *name, IniFile *out, char *err, size_
     char *copy = strdup(text);
     if (!out->path || !copy) {
         free(copy);
-        ini_free(out);
+        inifile_free(out);
         snprintf(err, errsz, "out of memory");
         return -ENOMEM;
     }
@@ -164,12 +164,12 @@ int ini_parse(const char *text, const char *name, IniFile *out, char *err, size_
     if (rc < 0) {
         if (rc == -ENOMEM)
             snprintf(err, errsz, "%s: out of memory", name);
-        ini_free(out);
+        inifile_free(out);
     }
     return rc;
 }
 
-int ini_load(const char *path, IniFile *out, char *err, size_t errsz)
+int inifile_load(const char *path, IniFile *out, char *err, size_t errsz)
 {
     memset(out, 0, sizeof *out);
     FILE *fp = fopen(path, "rb");
@@ -201,12 +201,12 @@ int ini_load(const char *path, IniFile *out, char *err, size_t errsz)
         snprintf(err, errsz, "%s: not a text file (NUL byte)", path);
         return -EINVAL;
     }
-    int rc = ini_parse(buf, path, out, err, errsz);
+    int rc = inifile_parse(buf, path, out, err, errsz);
     free(buf);
     return rc;
 }
 
-void ini_free(IniFile *f)
+void inifile_free(IniFile *f)
 {
     for (int i = 0; i < f->n_sections; i++)
         free(f->sections[i].name);
@@ -220,7 +220,7 @@ void ini_free(IniFile *f)
     memset(f, 0, sizeof *f);
 }
 
-int ini_find_section(const IniFile *f, const char *name)
+int inifile_find_section(const IniFile *f, const char *name)
 {
     for (int i = 0; i < f->n_sections; i++)
         if (!strcmp(f->sections[i].name, name))
@@ -228,7 +228,7 @@ int ini_find_section(const IniFile *f, const char *name)
     return -1;
 }
 
-IniEntry *ini_find(IniFile *f, int sec, const char *key)
+IniEntry *inifile_find(IniFile *f, int sec, const char *key)
 {
     for (int i = 0; i < f->n_entries; i++)
         if (f->entries[i].section == sec && !strcmp(f->entries[i].key, key))
@@ -236,12 +236,12 @@ IniEntry *ini_find(IniFile *f, int sec, const char *key)
     return NULL;
 }
 
-int ini_set(IniFile *f, const char *section, const char *key, const char *value)
+int inifile_set(IniFile *f, const char *section, const char *key, const char *value)
 {
-    int sec = ini_find_section(f, section);
+    int sec = inifile_find_section(f, section);
     if (sec < 0 && (sec = add_section(f, section, 0)) < 0)
         return sec;
-    IniEntry *e = ini_find(f, sec, key);
+    IniEntry *e = inifile_find(f, sec, key);
     if (!e)
         return add_entry(f, sec, key, value, 0);
     char *v = strdup(value);

@@ -4,7 +4,8 @@
  * #0072B2 survive); a line that follows a line ending in '\', or starts with whitespace and holds
  * no '=', continues the previous value. No line-length limit. (Debian's libinih reports no line
  * numbers to its handler and cuts lines at 200 characters, hence this reader.) A UTF-8
- * byte-order mark at the start of the text is skipped. */
+ * byte-order mark at the start of the text is skipped. Its functions carry the prefix inifile_
+ * (ini_parse, ini_load... are libinih's and other INI libraries' exported names). */
 #ifndef MECHANIM_INI_H
 #define MECHANIM_INI_H
 
@@ -23,9 +24,9 @@ typedef struct IniSection {
     int line;
 } IniSection;
 
-/* A parsed file: owns all strings; free with ini_free. */
+/* A parsed file: owns all strings; free with inifile_free. */
 typedef struct IniFile {
-    char *path; /* as given to ini_load / ini_parse */
+    char *path; /* as given to inifile_load / inifile_parse */
     IniSection *sections;
     int n_sections;
     IniEntry *entries;
@@ -33,21 +34,31 @@ typedef struct IniFile {
 } IniFile;
 
 /* Read and parse `path`. Errors ("scenes/x.scene:12: expected 'key = value'") go to err. */
-int ini_load(const char *path, IniFile *out, char *err, size_t errsz);
+int inifile_load(const char *path, IniFile *out, char *err, size_t errsz);
 
 /* Parse text held in memory; `name` is used as the path in messages. */
-int ini_parse(const char *text, const char *name, IniFile *out, char *err, size_t errsz);
+int inifile_parse(const char *text, const char *name, IniFile *out, char *err, size_t errsz);
 
 /* Free everything and zero the struct. */
-void ini_free(IniFile *f);
+void inifile_free(IniFile *f);
 
 /* The index of section `name`, or -1. */
-int ini_find_section(const IniFile *f, const char *name);
+int inifile_find_section(const IniFile *f, const char *name);
 
 /* The entry `key` of section index `sec`, or NULL. Does not mark it used. */
-IniEntry *ini_find(IniFile *f, int sec, const char *key);
+IniEntry *inifile_find(IniFile *f, int sec, const char *key);
 
 /* Set section.key to value (adding the section/entry when missing), line 0 = command line. */
-int ini_set(IniFile *f, const char *section, const char *key, const char *value);
+int inifile_set(IniFile *f, const char *section, const char *key, const char *value);
+
+/* The former names, for src/scene/scene.c only: it is being split into per-section loaders in
+ * parallel, and renaming its calls now would collide with that work. Preprocessor aliases, so
+ * the library exports only the inifile_ names. Remove once the split has landed and its callers
+ * use inifile_. */
+#define ini_load inifile_load
+#define ini_free inifile_free
+#define ini_find_section inifile_find_section
+#define ini_find inifile_find
+#define ini_set inifile_set
 
 #endif

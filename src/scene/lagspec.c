@@ -69,10 +69,10 @@ static int read_force(IniFile *f, IniEntry *e, LagrangeSpec *sp, char *err, size
 int lagspec_from_ini(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, size_t errsz)
 {
     memset(sp, 0, sizeof *sp);
-    int sec = ini_find_section(f, "lagrangian");
+    int sec = inifile_find_section(f, "lagrangian");
     if (sec < 0)
         return -ENOENT;
-    IniEntry *c = ini_find(f, sec, "coords");
+    IniEntry *c = inifile_find(f, sec, "coords");
     if (!c) {
         snprintf(err, errsz, "%s:%d: [lagrangian] needs 'coords'", f->path, f->sections[sec].line);
         return -EINVAL;
@@ -113,7 +113,7 @@ int lagspec_from_ini(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, s
                  f->sections[sec].line);
         rc = -EINVAL;
     }
-    int ps = ini_find_section(f, "params");
+    int ps = inifile_find_section(f, "params");
     for (int i = 0; !rc && ps >= 0 && i < f->n_entries; i++)
         if (f->entries[i].section == ps && sp->n_params < LAGRANGE_MAX_PARAMS)
             sp->params[sp->n_params++] = f->entries[i].key;

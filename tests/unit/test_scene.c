@@ -33,13 +33,13 @@ static int has(const char *msg, const char *want)
 /* The value of section.key in f, or "" when missing. */
 static const char *ini_value(IniFile *f, const char *section, const char *key)
 {
-    IniEntry *e = ini_find(f, ini_find_section(f, section), key);
+    IniEntry *e = inifile_find(f, inifile_find_section(f, section), key);
     return e ? e->value : "";
 }
 
 static int ini_line(IniFile *f, const char *section, const char *key)
 {
-    IniEntry *e = ini_find(f, ini_find_section(f, section), key);
+    IniEntry *e = inifile_find(f, inifile_find_section(f, section), key);
     return e ? e->line : -1;
 }
 
@@ -62,7 +62,7 @@ static void test_ini(void)
                        "[b.c]\n"
                        "  indented = 1\n"
                        "empty =\n";
-    int rc = ini_parse(text, "mem.ini", &f, err, sizeof err);
+    int rc = inifile_parse(text, "mem.ini", &f, err, sizeof err);
     CHECK("ini: parses", rc == 0);
     if (rc != 0) {
         printf("      %s\n", err);
@@ -85,31 +85,32 @@ static void test_ini(void)
     CHECK("ini: an indented first key of a section is a key",
           !strcmp(ini_value(&f, "b.c", "indented"), "1") && ini_line(&f, "b.c", "indented") == 14);
     CHECK("ini: an empty value",
-          ini_find(&f, 1, "empty") && !strcmp(ini_value(&f, "b.c", "empty"), ""));
+          inifile_find(&f, 1, "empty") && !strcmp(ini_value(&f, "b.c", "empty"), ""));
     CHECK("ini: entry count (comments are no entries)", f.n_entries == 8);
     CHECK("ini: entries start unused", f.entries[0].used == 0);
     CHECK("ini: find misses unknown keys and sections",
-          ini_find(&f, 0, "nope") == NULL && ini_find_section(&f, "zz") == -1);
+          inifile_find(&f, 0, "nope") == NULL && inifile_find_section(&f, "zz") == -1);
 
-    /* ini_set: replace (line 0) and add */
-    CHECK("ini_set: replace", ini_set(&f, "a", "end", "6") == 0 &&
-                                  !strcmp(ini_value(&f, "a", "end"), "6") &&
-                                  ini_line(&f, "a", "end") == 0);
-    CHECK("ini_set: new section and key", ini_set(&f, "new", "k", "v w") == 0 &&
-                                              !strcmp(ini_value(&f, "new", "k"), "v w") &&
-                                              f.n_sections == 3 && f.sections[2].line == 0);
-    ini_free(&f);
-    CHECK("ini_free: zeroes", f.n_entries == 0 && f.entries == NULL && f.path == NULL);
+    /* inifile_set: replace (line 0) and add */
+    CHECK("inifile_set: replace", inifile_set(&f, "a", "end", "6") == 0 &&
+                                      !strcmp(ini_value(&f, "a", "end"), "6") &&
+                                      ini_line(&f, "a", "end") == 0);
+    CHECK("inifile_set: new section and key", inifile_set(&f, "new", "k", "v w") == 0 &&
+                                                  !strcmp(ini_value(&f, "new", "k"), "v w") &&
+                                                  f.n_sections == 3 && f.sections[2].line == 0);
+    inifile_free(&f);
+    CHECK("inifile_free: zeroes", f.n_entries == 0 && f.entries == NULL && f.path == NULL);
 
     /* CRLF line endings */
-    rc = ini_parse("[s]\r\nk = v\r\nm = a \\\r\n  b\r\nn = 1\r\n", "crlf.ini", &f, err, sizeof err);
+    rc = inifile_parse("[s]\r\nk = v\r\nm = a \\\r\n  b\r\nn = 1\r\n", "crlf.ini", &f, err,
+                       sizeof err);
     CHECK("ini: CRLF parses", rc == 0);
     CHECK("ini: CRLF values carry no '\\r'", rc == 0 && !strcmp(ini_value(&f, "s", "k"), "v") &&
                                                  !strcmp(ini_value(&f, "s", "m"), "a b") &&
                                                  !strcmp(ini_value(&f, "s", "n"), "1") &&
                                                  ini_line(&f, "s", "n") == 5);
     if (rc == 0)
-        ini_free(&f);
+        inifile_free(&f);
 
     /* a 5000-character line (libinih would cut it at 200) */
     size_t n = 5000;
@@ -119,36 +120,37 @@ static void test_ini(void)
     for (size_t i = 0; i < n; i++)
         big[off + i] = (char)('a' + i % 26);
     strcpy(big + off + n, "\nafter = 1\n");
-    rc = ini_parse(big, "big.ini", &f, err, sizeof err);
+    rc = inifile_parse(big, "big.ini", &f, err, sizeof err);
     CHECK("ini: a 5000-character value is kept whole",
           rc == 0 && strlen(ini_value(&f, "s", "long")) == n &&
               ini_value(&f, "s", "long")[n - 1] == (char)('a' + (n - 1) % 26) &&
               !strcmp(ini_value(&f, "s", "after"), "1"));
     if (rc == 0)
-        ini_free(&f);
+        inifile_free(&f);
     free(big);
 
     /* errors with file:line */
-    rc = ini_parse("[s]\nk = 1\n\nk = 2\n", "dup.ini", &f, err, sizeof err);
+    rc = inifile_parse("[s]\nk = 1\n\nk = 2\n", "dup.ini", &f, err, sizeof err);
     CHECK("ini: duplicate key rejected with file:line",
           rc < 0 && has(err, "dup.ini:4:") && has(err, "'k' appears twice in [s]"));
-    rc = ini_parse("[s]\n[t]\nk = 1\n[s]\n", "dups.ini", &f, err, sizeof err);
+    rc = inifile_parse("[s]\n[t]\nk = 1\n[s]\n", "dups.ini", &f, err, sizeof err);
     CHECK("ini: duplicate section rejected with file:line",
           rc < 0 && has(err, "dups.ini:4:") && has(err, "[s] appears twice"));
-    rc = ini_parse("k = 1\n", "nosec.ini", &f, err, sizeof err);
+    rc = inifile_parse("k = 1\n", "nosec.ini", &f, err, sizeof err);
     CHECK("ini: a key outside any section", rc < 0 && has(err, "nosec.ini:1:"));
-    rc = ini_parse("[s]\nk = 1\njunk\n", "junk.ini", &f, err, sizeof err);
+    rc = inifile_parse("[s]\nk = 1\njunk\n", "junk.ini", &f, err, sizeof err);
     CHECK("ini: a line without '='", rc < 0 && has(err, "junk.ini:3: expected 'key = value'"));
-    rc = ini_parse("[s\n", "hdr.ini", &f, err, sizeof err);
+    rc = inifile_parse("[s\n", "hdr.ini", &f, err, sizeof err);
     CHECK("ini: an unclosed header", rc < 0 && has(err, "hdr.ini:1: expected '[section]'"));
-    rc = ini_parse("[s]\n = 3\n", "nokey.ini", &f, err, sizeof err);
+    rc = inifile_parse("[s]\n = 3\n", "nokey.ini", &f, err, sizeof err);
     CHECK("ini: '=' without a key", rc < 0 && has(err, "nokey.ini:2: missing key"));
-    rc = ini_parse("[s]\na = 1 \\\n\\\n\nb = 2\n", "bs.ini", &f, err, sizeof err);
+    rc = inifile_parse("[s]\na = 1 \\\n\\\n\nb = 2\n", "bs.ini", &f, err, sizeof err);
     CHECK("ini: line numbers count continued lines", rc == 0 && ini_line(&f, "s", "b") == 5);
     if (rc == 0)
-        ini_free(&f);
-    rc = ini_load("/nonexistent/x.scene", &f, err, sizeof err);
-    CHECK("ini_load: a missing file names the path", rc < 0 && has(err, "/nonexistent/x.scene"));
+        inifile_free(&f);
+    rc = inifile_load("/nonexistent/x.scene", &f, err, sizeof err);
+    CHECK("inifile_load: a missing file names the path",
+          rc < 0 && has(err, "/nonexistent/x.scene"));
 }
 
 /* ---- scope -------------------------------------------------------------------------------- */
