@@ -1,6 +1,9 @@
 /* golden.h - golden-image baselines: exact pixel digests per renderer, a compact downscaled
  * signature of the intended picture, a text baseline file, the exact-then-fuzzy comparison and
- * a diff image. Everything works on decoded RGBA pixels, never on encoded file bytes. */
+ * a diff image. Everything works on decoded RGBA pixels, never on encoded file bytes. One module
+ * in five files, by concern: golden.c (the baseline and its file), golden_digest.c,
+ * golden_sig.c, golden_compare.c and golden_report.c (the diff image); golden_int.h is what they
+ * share. */
 #ifndef MECHANIM_GOLDEN_H
 #define MECHANIM_GOLDEN_H
 
