@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 static const char help[] =
@@ -116,6 +117,35 @@ static int option(RenderArgs *r, int argc, char **argv, int *i)
     }
 }
 
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The progress bar on stderr, drawn from RenderJob.progress: it appears once the frames have
+ * taken a second, and ends with a newline at the last frame. */
+typedef struct ProgressBar {
+    double t_start; /* when the first frame began (s, monotonic clock) */
+} ProgressBar;
+
+static void progress_bar(void *user, int done, int total)
+{
+    ProgressBar *bar = user;
+    if (done == 0) {
+        bar->t_start = now();
+        return;
+    }
+    if (now() - bar->t_start < 1.0 && done < total)
+        return;
+    int w = 30, fill = (int)((long)w * done / total);
+    fprintf(stderr, "\r[%.*s%*s] %3d%%  frame %d/%d", fill,
+            "==============================", w - fill, "", 100 * done / total, done, total);
+    if (done == total)
+        fputc('\n', stderr);
+}
+
 static void join_sets(const SceneArgs *sa, char *buf, size_t n)
 {
     size_t k = 0;
@@ -164,7 +194,9 @@ int cmd_render(int argc, char **argv)
         return cli_error("%s", err), EXIT_ERROR;
     join_sets(&r.sa, meta, sizeof meta);
     r.job.extra_meta = meta[0] ? meta : NULL;
-    r.job.progress = !r.quiet && isatty(2);
+    ProgressBar bar = {0};
+    if (!r.quiet && isatty(2))
+        r.job.progress = progress_bar, r.job.progress_user = &bar;
     RenderStats st;
     int rc = pipeline_open(&p, r.backend, err, sizeof err);
     if (rc == 0)

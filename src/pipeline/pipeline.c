@@ -161,17 +161,6 @@ static int plan_frames(const Scene *s, const RenderJob *job, int still, FramePla
     return 0;
 }
 
-static void progress(int done, int total, double t_start)
-{
-    if (now() - t_start < 1.0 && done < total)
-        return;
-    int w = 30, fill = (int)((long)w * done / total);
-    fprintf(stderr, "\r[%.*s%*s] %3d%%  frame %d/%d", fill,
-            "==============================", w - fill, "", 100 * done / total, done, total);
-    if (done == total)
-        fputc('\n', stderr);
-}
-
 /* Output frames through a sink: PNG directly, everything else through the worker thread. */
 typedef struct Output {
     const SinkClass *cls;
@@ -242,7 +231,9 @@ static void frame_size(const Scene *s, const RenderJob *job, const SinkClass *cl
 static int render_frames(Pipeline *p, const Figure *fig, const FramePlan *fp, Output *o, Image *img,
                          const RenderJob *job, RenderStats *st, char *err, size_t errsz)
 {
-    double t_start = now();
+    int total = fp->last - fp->first;
+    if (job->progress)
+        job->progress(job->progress_user, 0, total);
     for (int k = fp->first; k < fp->last; k++) {
         double t0 = now();
         if (figure_frame(fig, fp->times[k], fp->still, &p->dl) < 0) {
@@ -261,7 +252,7 @@ static int render_frames(Pipeline *p, const Figure *fig, const FramePlan *fp, Ou
         st->draw += t1 - t0, st->render += t2 - t1, st->encode_wait += now() - t2;
         st->frames++;
         if (job->progress)
-            progress(k + 1 - fp->first, fp->last - fp->first, t_start);
+            job->progress(job->progress_user, k + 1 - fp->first, total);
     }
     return 0;
 }

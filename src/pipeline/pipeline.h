@@ -36,9 +36,13 @@ typedef struct RenderJob {
     double at;
     int frame_first; /* animation frames [frame_first, frame_last); 0, 0 = all */
     int frame_last;
-    int crf;                /* video quality, 0 = the sink's default */
-    const char *preset;     /* x264 preset, NULL = the sink's default */
-    int progress;           /* 1: draw a progress bar on stderr */
+    int crf;            /* video quality, 0 = the sink's default */
+    const char *preset; /* x264 preset, NULL = the sink's default */
+    /* Optional (NULL = none): called with done = 0 before the first frame, then after each
+     * frame with the frames done so far, out of `total` to render (the library prints
+     * nothing; the CLI draws its progress bar from this). Runs on the rendering thread. */
+    void (*progress)(void *user, int done, int total);
+    void *progress_user;    /* passed to progress; borrowed */
     const char *extra_meta; /* appended to the parameter text of the metadata (--set values) */
 } RenderJob;
 

@@ -64,3 +64,12 @@ expect_exit 0 "render frames 5:6 alone" $M render scenes/incline_projectile.scen
 a=$(ls "$TMP/seq" | sed -n 6p)
 b=$(ls "$TMP/one")
 check "frame 5 alone is frame 5 of the run" [ "$($M hash "$TMP/seq/$a" | cut -d' ' -f1)" = "$($M hash "$TMP/one/$b" | cut -d' ' -f1)" ]
+
+# the progress bar (drawn by the CLI from the pipeline's progress callback) shows on a terminal
+# only: script(1) gives the render a pseudo-terminal; the bar always shows its last frame
+script -qec "$M render scenes/pendulum_phase.scene --size 160x90 --duration 0.2 --fps 10 -o $TMP/bar.gif" /dev/null > "$TMP/tty.txt" 2>&1
+grep -q 'frame 2/2' "$TMP/tty.txt" && ok "progress bar on a terminal ends at frame 2/2" || bad "progress bar on a terminal ends at frame 2/2" "$(head -c 300 "$TMP/tty.txt")"
+script -qec "$M render scenes/pendulum_phase.scene --size 160x90 --duration 0.2 --fps 10 -o $TMP/bar2.gif --quiet" /dev/null > "$TMP/tty.txt" 2>&1
+grep -q 'frame' "$TMP/tty.txt" && bad "--quiet: no progress bar on a terminal" || ok "--quiet: no progress bar on a terminal"
+$M render scenes/pendulum_phase.scene --size 160x90 --duration 0.2 --fps 10 -o "$TMP/bar3.gif" 2> "$TMP/stderr"
+check "no progress bar when stderr is not a terminal" [ ! -s "$TMP/stderr" ]
