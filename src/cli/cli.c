@@ -1,4 +1,5 @@
-/* cli.c - option helpers shared by the subcommands. */
+/* cli.c - option helpers shared by the subcommands, and --help printed from their option
+ * tables. */
 #include "cli/cli.h"
 
 #include <ctype.h>
@@ -30,6 +31,90 @@ int cli_stdout_close(void)
         return -1;
     }
     return 0;
+}
+
+const CliOption *cli_option_find(const CliCommand *c, const char *arg)
+{
+    for (int i = 0; i < c->n_options; i++) {
+        const CliOption *o = &c->options[i];
+        if (!strcmp(arg, o->name) || (o->alias && !strcmp(arg, o->alias)))
+            return o;
+    }
+    return NULL;
+}
+
+#define HELP_WIDTH 96  /* columns of --help text */
+#define HELP_INDENT 28 /* column where an option's help text starts */
+
+/* Print the words of `text` from column `col`, wrapping at HELP_WIDTH to column `indent`. */
+static void print_wrapped(const char *text, int col, int indent)
+{
+    const char *p = text;
+    while (*p) {
+        size_t n = strcspn(p, " ");
+        if (col > indent && col + 1 + (int)n > HELP_WIDTH) {
+            printf("\n%*s", indent, "");
+            col = indent;
+        } else if (col > indent) {
+            putchar(' ');
+            col++;
+        }
+        printf("%.*s", (int)n, p);
+        col += (int)n;
+        p += n;
+        p += strspn(p, " ");
+    }
+}
+
+/* The usage line: the command, its operands, then "[NAME VALUE]" per option (not --help). */
+static void print_usage(const CliCommand *c)
+{
+    char lead[64], item[128];
+    snprintf(lead, sizeof lead, "usage: mechanim %s", c->name);
+    int indent = (int)strlen(lead) + 1;
+    printf("%s", lead);
+    int col = indent - 1;
+    for (int i = -1; i < c->n_options; i++) {
+        const CliOption *o = i >= 0 ? &c->options[i] : NULL;
+        if (o && o->id == CLI_OPT_HELP)
+            continue;
+        if (!o)
+            snprintf(item, sizeof item, "%s", c->operands);
+        else
+            snprintf(item, sizeof item, "[%s%s%s]%s", o->name, o->value ? " " : "",
+                     o->value ? o->value : "", o->repeat ? "..." : "");
+        if (!item[0])
+            continue;
+        if (col > indent && col + 1 + (int)strlen(item) > HELP_WIDTH) {
+            printf("\n%*s", indent - 1, "");
+            col = indent - 1;
+        }
+        col += printf(" %s", item);
+    }
+    putchar('\n');
+}
+
+void cli_help(const CliCommand *c)
+{
+    print_usage(c);
+    if (c->about)
+        printf("\n%s", c->about);
+    printf("\noptions:\n");
+    for (int i = 0; i < c->n_options; i++) {
+        const CliOption *o = &c->options[i];
+        char label[96], text[640];
+        snprintf(label, sizeof label, "%s%s%s%s%s", o->alias ? o->alias : "", o->alias ? ", " : "",
+                 o->name, o->value ? " " : "", o->value ? o->value : "");
+        snprintf(text, sizeof text, "%s%s%s%s%s", o->help, o->def ? " (default: " : "",
+                 o->def ? o->def : "", o->def ? ")" : "", o->repeat ? "; may be repeated" : "");
+        /* the label, then the text from HELP_INDENT, below a label too long to leave a gap */
+        if ((int)strlen(label) > HELP_INDENT - 4)
+            printf("  %s\n%*s", label, HELP_INDENT, "");
+        else
+            printf("  %-*s", HELP_INDENT - 2, label);
+        print_wrapped(text, HELP_INDENT, HELP_INDENT);
+        putchar('\n');
+    }
 }
 
 const char *cli_value(int argc, char **argv, int *i)
@@ -98,8 +183,9 @@ int cli_size(const char *opt, const char *s, int *w, int *h)
     const char *x = strchr(s, 'x');
     long a = 0, b = 0;
     if (!x || parse_long(s, (size_t)(x - s), &a) < 0 || parse_long(x + 1, strlen(x + 1), &b) < 0 ||
-        a < 16 || b < 16 || a > 16384 || b > 16384) {
-        cli_error("%s: expected WIDTHxHEIGHT between 16x16 and 16384x16384, not '%s'", opt, s);
+        a < CLI_SIZE_MIN || b < CLI_SIZE_MIN || a > CLI_SIZE_MAX || b > CLI_SIZE_MAX) {
+        cli_error("%s: expected WIDTHxHEIGHT between %dx%d and %dx%d, not '%s'", opt, CLI_SIZE_MIN,
+                  CLI_SIZE_MIN, CLI_SIZE_MAX, CLI_SIZE_MAX, s);
         return -1;
     }
     *w = (int)a, *h = (int)b;
@@ -137,15 +223,15 @@ int cli_scene_option(SceneArgs *a, int argc, char **argv, int *i)
     /* the text given to the scene is made from the parsed number, so it is never cut */
     if (k == 0) {
         int fps;
-        if (cli_int(opt, v, 1, 240, &fps) < 0)
+        if (cli_int(opt, v, 1, CLI_FPS_MAX, &fps) < 0)
             return -1;
         snprintf(a->owned[k], sizeof a->owned[k], "time.fps=%d", fps);
     } else {
         double x;
         if (cli_number(opt, v, &x) < 0)
             return -1;
-        if (!(x > 0 && x <= 3600))
-            return cli_error("--duration must be in (0, 3600] s, not %s", v), -1;
+        if (!(x > 0 && x <= CLI_DURATION_MAX))
+            return cli_error("--duration must be in (0, %d] s, not %s", CLI_DURATION_MAX, v), -1;
         snprintf(a->owned[k], sizeof a->owned[k], "time.duration=%.17g", x);
     }
     return add_set(a, a->owned[k]);

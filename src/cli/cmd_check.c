@@ -1,5 +1,6 @@
 /* cmd_check.c - `mechanim check` (golden-image tests of scenes) and `mechanim hash`. */
 #include "cli/cli.h"
+#include "core/countof.h"
 #include "output/golden.h"
 #include "output/pngio.h"
 #include "pipeline/pipeline.h"
@@ -12,21 +13,51 @@
 #include <string.h>
 #include <sys/stat.h>
 
-static const char help[] =
-    "usage: mechanim check [SCENE...] [--golden DIR] [--update] [--size WxH]\n"
-    "                      [--set SECTION.KEY=VALUE]... [--backend auto|osmesa|egl]\n"
-    "\n"
-    "Renders each scene's still at the test size (default 640x360) and compares its decoded\n"
-    "pixels with DIR/<scene>.txt (default tests/golden): an exact digest for this renderer\n"
-    "passes at once; otherwise a downscaled signature tolerates rasteriser differences and\n"
-    "fails real changes. A failure writes DIR/<scene>.actual.png and DIR/<scene>.diff.png.\n"
-    "Without SCENE every scenes/*.scene is checked. --update records the current pictures.\n"
-    "Exit status: 0 all pass, 1 a difference, 2 an error.\n";
+#define CHECK_GOLDEN_DIR "tests/golden" /* where the baselines are, --golden's default */
+#define CHECK_WIDTH 640                 /* the test size of every baseline (px) */
+#define CHECK_HEIGHT 360
 
-static const char hash_help[] =
-    "usage: mechanim hash FILE.png...\n"
-    "\n"
-    "Prints the digest of each file's decoded RGBA pixels (the digest golden baselines store).\n";
+/* The check options beyond the scene ones (CLI_OPT_SCENE) and --help. */
+enum { OPT_GOLDEN = 1, OPT_UPDATE, OPT_SIZE, OPT_BACKEND };
+
+static const CliOption options[] = {
+    {"--golden", NULL, "DIR", "where the baselines DIR/<scene>.txt are", CHECK_GOLDEN_DIR, 0,
+     OPT_GOLDEN},
+    {"--update", NULL, NULL, "record the current pictures as the baselines", NULL, 0, OPT_UPDATE},
+    {"--size", NULL, "WxH", "the size the scenes are rendered at",
+     CLI_STR(CHECK_WIDTH) "x" CLI_STR(CHECK_HEIGHT), 0, OPT_SIZE},
+    CLI_SCENE_OPTIONS,
+    {"--backend", NULL, "auto|osmesa|egl", "the OpenGL context",
+     "auto: osmesa when built with it, else egl", 0, OPT_BACKEND},
+    CLI_OPTION_HELP,
+};
+
+/* `mechanim check`: its usage and options, for the parser and --help. */
+const CliCommand cmd_check_spec = {
+    .name = "check",
+    .operands = "[SCENE...]",
+    .about =
+        "Renders each scene's still at the test size and compares its decoded pixels with\n"
+        "DIR/<scene>.txt: an exact digest for this renderer passes at once; otherwise a "
+        "downscaled\n"
+        "signature tolerates rasteriser differences and fails real changes. A failure writes\n"
+        "DIR/<scene>.actual.png and DIR/<scene>.diff.png. Without SCENE every scenes/*.scene is\n"
+        "checked. Exit status: 0 all pass, 1 a difference, 2 an error.\n",
+    .options = options,
+    .n_options = COUNT_OF(options),
+};
+
+static const CliOption hash_options[] = {CLI_OPTION_HELP};
+
+/* `mechanim hash`: its usage and options, for the parser and --help. */
+const CliCommand cmd_hash_spec = {
+    .name = "hash",
+    .operands = "FILE.png...",
+    .about = "Prints the digest of each file's decoded RGBA pixels (the digest golden baselines "
+             "store).\n",
+    .options = hash_options,
+    .n_options = COUNT_OF(hash_options),
+};
 
 typedef struct CheckArgs {
     const char *scenes[256];
@@ -124,19 +155,18 @@ static int parse(CheckArgs *c, int argc, char **argv)
 {
     for (int i = 1; i < argc; i++) {
         const char *o = argv[i], *v;
-        int rc = cli_scene_option(&c->sa, argc, argv, &i);
-        if (rc < 0)
-            return -1;
-        if (rc > 0)
-            continue;
-        if (!strcmp(o, "--update")) {
+        const CliOption *opt = cli_option_find(&cmd_check_spec, o);
+        if (opt && opt->id == CLI_OPT_SCENE) {
+            if (cli_scene_option(&c->sa, argc, argv, &i) < 0)
+                return -1;
+        } else if (opt && opt->id == OPT_UPDATE) {
             c->update = 1;
-        } else if (!strcmp(o, "--golden") || !strcmp(o, "--backend") || !strcmp(o, "--size")) {
+        } else if (opt && opt->id != CLI_OPT_HELP) {
             if (!(v = cli_value(argc, argv, &i)))
                 return -1;
-            if (o[2] == 'g')
+            if (opt->id == OPT_GOLDEN)
                 c->golden = v;
-            else if (o[2] == 'b')
+            else if (opt->id == OPT_BACKEND)
                 c->backend = v;
             else if (cli_size(o, v, &c->width, &c->height) < 0)
                 return -1;
@@ -151,10 +181,12 @@ static int parse(CheckArgs *c, int argc, char **argv)
 
 int cmd_check(int argc, char **argv)
 {
-    CheckArgs c = {.golden = "tests/golden", .width = 640, .height = 360};
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
-            return fputs(help, stdout), EXIT_OK;
+    CheckArgs c = {.golden = CHECK_GOLDEN_DIR, .width = CHECK_WIDTH, .height = CHECK_HEIGHT};
+    for (int i = 1; i < argc; i++) {
+        const CliOption *o = cli_option_find(&cmd_check_spec, argv[i]);
+        if (o && o->id == CLI_OPT_HELP)
+            return cli_help(&cmd_check_spec), EXIT_OK;
+    }
     if (parse(&c, argc, argv) < 0 || (c.n_scenes == 0 && all_scenes(&c) < 0))
         return EXIT_ERROR;
     char err[1024];
@@ -180,8 +212,9 @@ int cmd_hash(int argc, char **argv)
         return cli_error("hash: no files given (see --help)"), EXIT_ERROR;
     int rc = EXIT_OK;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
-            return fputs(hash_help, stdout), EXIT_OK;
+        const CliOption *o = cli_option_find(&cmd_hash_spec, argv[i]);
+        if (o && o->id == CLI_OPT_HELP)
+            return cli_help(&cmd_hash_spec), EXIT_OK;
         char err[1024], digest[33];
         Image img;
         if (pngio_read_file(argv[i], &img, NULL, NULL, err, sizeof err) < 0) {

@@ -1,6 +1,7 @@
 /* cmd_eom.c - `mechanim eom`: the equations of motion, momenta and energy function derived
  * from a scene's [lagrangian] section, as text or LaTeX for a slide. */
 #include "cli/cli.h"
+#include "core/countof.h"
 #include "core/exprfmt.h"
 #include "core/symbolic.h"
 #include "scene/lagspec.h"
@@ -11,12 +12,26 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char help[] =
-    "usage: mechanim eom SCENE [--latex]\n"
-    "\n"
-    "Derives the equations of motion d/dt(dL/dq') - dL/dq = Q (+ constraint forces) of the\n"
-    "scene's [lagrangian] section and prints one per coordinate, the generalized momenta and the\n"
-    "energy function h = sum q' dL/dq' - L. --latex prints LaTeX (dots over the coordinates).\n";
+enum { OPT_LATEX = 1 };
+
+static const CliOption options[] = {
+    {"--latex", NULL, NULL, "print LaTeX for a slide (an align block, dots over the coordinates)",
+     NULL, 0, OPT_LATEX},
+    CLI_OPTION_HELP,
+};
+
+/* `mechanim eom`: its usage and options, for the parser and --help. */
+const CliCommand cmd_eom_spec = {
+    .name = "eom",
+    .operands = "SCENE",
+    .about =
+        "Derives the equations of motion d/dt(dL/dq') - dL/dq = Q (+ constraint forces) of the\n"
+        "scene's [lagrangian] section and prints one per coordinate, the generalized momenta and "
+        "the\n"
+        "energy function h = sum q' dL/dq' - L.\n",
+    .options = options,
+    .n_options = COUNT_OF(options),
+};
 
 typedef size_t (*Fmt)(const Expr *, char *, size_t);
 
@@ -66,9 +81,10 @@ int cmd_eom(int argc, char **argv)
     const char *scene = NULL;
     int latex = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
-            return fputs(help, stdout), EXIT_OK;
-        if (!strcmp(argv[i], "--latex"))
+        const CliOption *o = cli_option_find(&cmd_eom_spec, argv[i]);
+        if (o && o->id == CLI_OPT_HELP)
+            return cli_help(&cmd_eom_spec), EXIT_OK;
+        if (o && o->id == OPT_LATEX)
             latex = 1;
         else if (argv[i][0] == '-')
             return cli_error("eom: unknown option '%s' (see --help)", argv[i]), EXIT_ERROR;

@@ -1,5 +1,6 @@
 /* cmd_list.c - `mechanim list`: the systems with their parameters, and the shipped scenes. */
 #include "cli/cli.h"
+#include "core/countof.h"
 #include "sim/system.h"
 
 #include <dirent.h>
@@ -7,12 +8,21 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char help[] =
-    "usage: mechanim list [SYSTEM]\n"
-    "\n"
-    "Without SYSTEM: every system (name, catalog entry, description) and the scenes in scenes/.\n"
-    "With SYSTEM: its parameters (unit, default, range, meaning), state, derived quantities and\n"
-    "events. Angles (unit rad) are written in scene files with 'deg', e.g. beta = 30*deg.\n";
+static const CliOption options[] = {CLI_OPTION_HELP};
+
+/* `mechanim list`: its usage and options, for the parser and --help. */
+const CliCommand cmd_list_spec = {
+    .name = "list",
+    .operands = "[SYSTEM]",
+    .about =
+        "Without SYSTEM: every system (name, catalog entry, description) and the scenes in "
+        "scenes/.\n"
+        "With SYSTEM: its parameters (unit, default, range, meaning), state, derived quantities "
+        "and\n"
+        "events. Angles (unit rad) are written in scene files with 'deg', e.g. beta = 30*deg.\n",
+    .options = options,
+    .n_options = COUNT_OF(options),
+};
 
 static void print_vars(const char *title, const SysVar *v, int n)
 {
@@ -72,8 +82,9 @@ static void print_scenes(void)
 
 int cmd_list(int argc, char **argv)
 {
-    if (argc > 1 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")))
-        return fputs(help, stdout), EXIT_OK;
+    const CliOption *o = argc > 1 ? cli_option_find(&cmd_list_spec, argv[1]) : NULL;
+    if (o && o->id == CLI_OPT_HELP)
+        return cli_help(&cmd_list_spec), EXIT_OK;
     if (argc > 2)
         return cli_error("list: at most one system name"), EXIT_ERROR;
     if (argc == 2) {

@@ -1,5 +1,6 @@
 /* cmd_render.c - `mechanim render`: a scene to a still, a frame sequence or a video. */
 #include "cli/cli.h"
+#include "core/countof.h"
 #include "output/sink.h"
 #include "pipeline/pipeline.h"
 
@@ -10,28 +11,76 @@
 #include <time.h>
 #include <unistd.h>
 
-static const char help[] =
-    "usage: mechanim render SCENE [-o FILE] [--format KIND] [--set SECTION.KEY=VALUE]...\n"
-    "                       [--size WxH] [--scale S] [--fps N] [--duration SECONDS] [--frames "
-    "A:B]\n"
-    "                       [--at T] [--crf N] [--preset NAME] [--backend auto|osmesa|egl]\n"
-    "                       [--quiet] [--stats]\n"
-    "\n"
-    "The output kind follows -o: NAME.png (one still: the final state, or the state at --at T),\n"
-    "DIR/ or NAME_%05d.png (a PNG frame sequence), NAME.mp4 (H.264), NAME.webm (VP9), NAME.gif.\n"
-    "Without -o the output is out/<scene>.<the scene's default kind>. -o - writes standard\n"
-    "output; a symlink is written through; a FIFO or device is written in place (MP4 then\n"
-    "fragmented, frames as one PNG after another).\n"
-    "  --format KIND  png, frames, mp4, webm or gif, when -o does not tell (default for -o -:\n"
-    "                 the scene's kind)\n"
-    "  --set S.K=V    override key K of section [S] (e.g. system.GM=2, family.fan.alpha=30*deg)\n"
-    "  --size WxH     picture size in px (default: the scene's [scene] size); the layout scales\n"
-    "  --scale S      multiply the size, and so every line width and font size, by S\n"
-    "  --fps N, --duration S   video frame rate and length (override [time])\n"
-    "  --frames A:B   render only frames A (included) to B (excluded) of the animation\n"
-    "  --crf N, --preset P     H.264/VP9 quality (default 18 / 32) and x264 preset (medium)\n"
-    "  --stats        print timings (simulate, draw, render, encode) on stderr\n"
-    "  --quiet        no progress bar\n";
+#define CRF_MIN 1 /* --crf range */
+#define CRF_MAX 63
+#define SCALE_MAX 16 /* --scale in (0, SCALE_MAX] */
+
+/* The render options beyond the scene ones (CLI_OPT_SCENE) and --help. */
+enum {
+    OPT_OUTPUT = 1,
+    OPT_FORMAT,
+    OPT_SIZE,
+    OPT_SCALE,
+    OPT_FRAMES,
+    OPT_AT,
+    OPT_CRF,
+    OPT_PRESET,
+    OPT_BACKEND,
+    OPT_QUIET,
+    OPT_STATS
+};
+
+static const CliOption options[] = {
+    {"-o", NULL, "FILE",
+     "NAME.png (one still: the final state, or the state at --at T), DIR/ or NAME_%05d.png (a PNG "
+     "frame sequence), NAME.mp4 (H.264), NAME.webm (VP9), NAME.gif; - writes standard output",
+     "out/<scene>.<the scene's kind>", 0, OPT_OUTPUT},
+    {"--format", NULL, "KIND",
+     "one of " SINK_NAMES ", where -o does not tell (-o -, a FIFO or a device)",
+     "the kind -o names; for -o -, the scene's kind", 0, OPT_FORMAT},
+    CLI_SCENE_OPTIONS,
+    {"--size", NULL, "WxH",
+     "picture size in px, " CLI_STR(CLI_SIZE_MIN) "x" CLI_STR(CLI_SIZE_MIN) " to " CLI_STR(
+         CLI_SIZE_MAX) "x" CLI_STR(CLI_SIZE_MAX) "; the layout scales with it",
+     "the scene's [scene] size", 0, OPT_SIZE},
+    {"--scale", NULL, "S",
+     "multiply the size, and so every line width and font size, by S, over 0 and at "
+     "most " CLI_STR(SCALE_MAX),
+     "1", 0, OPT_SCALE},
+    {"--frames", NULL, "A:B",
+     "render only frames A (included) to B (excluded) of the animation; A: and :B leave one "
+     "end open",
+     "all frames", 0, OPT_FRAMES},
+    {"--at", NULL, "T", "for a still: the state at simulated time T (s)", "the final state", 0,
+     OPT_AT},
+    {"--crf", NULL, "N",
+     "H.264/VP9 constant-quality factor, a whole number from " CLI_STR(CRF_MIN) " to " CLI_STR(
+         CRF_MAX) " (lower is better)",
+     CLI_STR(SINK_DEFAULT_CRF_MP4) " for H.264, " CLI_STR(SINK_DEFAULT_CRF_WEBM) " for VP9", 0,
+     OPT_CRF},
+    {"--preset", NULL, "NAME", "x264 preset (ultrafast ... veryslow)", SINK_DEFAULT_PRESET, 0,
+     OPT_PRESET},
+    {"--backend", NULL, "auto|osmesa|egl", "the OpenGL context",
+     "auto: osmesa when built with it, else egl", 0, OPT_BACKEND},
+    {"--quiet", NULL, NULL,
+     "no progress bar (it shows on stderr when that is a terminal, for renders over a second)",
+     NULL, 0, OPT_QUIET},
+    {"--stats", NULL, NULL, "print timings (simulate, draw, render, encode) on stderr", NULL, 0,
+     OPT_STATS},
+    CLI_OPTION_HELP,
+};
+
+/* `mechanim render`: its usage and options, for the parser and --help. */
+const CliCommand cmd_render_spec = {
+    .name = "render",
+    .operands = "SCENE",
+    .about =
+        "Renders a scene to a still, a PNG frame sequence or a video; the output kind follows\n"
+        "-o. A symlink is written through; a FIFO or device is written in place (MP4 then\n"
+        "fragmented, frames as one PNG after another).\n",
+    .options = options,
+    .n_options = COUNT_OF(options),
+};
 
 typedef struct RenderArgs {
     const char *scene;
@@ -67,48 +116,42 @@ static int parse_frames(const char *s, RenderJob *job)
 /* One option; returns 1 handled, 0 unknown, -1 bad. */
 static int option(RenderArgs *r, int argc, char **argv, int *i)
 {
+    const CliOption *opt = cli_option_find(&cmd_render_spec, argv[*i]);
     const char *o = argv[*i], *v;
     double x;
-    int rc = cli_scene_option(&r->sa, argc, argv, i);
-    if (rc)
-        return rc;
-    if (!strcmp(o, "--quiet"))
-        return r->quiet = 1;
-    if (!strcmp(o, "--stats"))
-        return r->stats = 1;
-    static const char *valued[] = {"-o",        "--size", "--scale",  "--frames", "--at",
-                                   "--backend", "--crf",  "--preset", "--format"};
-    int k = -1;
-    for (int j = 0; j < (int)(sizeof valued / sizeof valued[0]); j++)
-        if (!strcmp(o, valued[j]))
-            k = j;
-    if (k < 0)
+    if (!opt)
         return 0;
+    if (opt->id == CLI_OPT_SCENE)
+        return cli_scene_option(&r->sa, argc, argv, i);
+    if (opt->id == OPT_QUIET)
+        return r->quiet = 1;
+    if (opt->id == OPT_STATS)
+        return r->stats = 1;
     if (!(v = cli_value(argc, argv, i)))
         return -1;
-    switch (k) {
-    case 0: r->job.output = v; return 1;
-    case 1: return cli_size(o, v, &r->job.width, &r->job.height) < 0 ? -1 : 1;
-    case 2:
+    switch (opt->id) {
+    case OPT_OUTPUT: r->job.output = v; return 1;
+    case OPT_SIZE: return cli_size(o, v, &r->job.width, &r->job.height) < 0 ? -1 : 1;
+    case OPT_SCALE:
         if (cli_number(o, v, &x) < 0)
             return -1;
-        if (!(x > 0 && x <= 16))
-            return cli_error("--scale must be in (0, 16], not %s", v), -1;
+        if (!(x > 0 && x <= SCALE_MAX))
+            return cli_error("--scale must be in (0, %d], not %s", SCALE_MAX, v), -1;
         r->job.scale = x;
         return 1;
-    case 3: return parse_frames(v, &r->job) < 0 ? -1 : 1;
-    case 4:
+    case OPT_FRAMES: return parse_frames(v, &r->job) < 0 ? -1 : 1;
+    case OPT_AT:
         if (cli_number(o, v, &r->job.at) < 0)
             return -1;
         r->job.has_at = 1;
         return 1;
-    case 5:
+    case OPT_BACKEND:
         if (strcmp(v, "auto") && strcmp(v, "osmesa") && strcmp(v, "egl"))
             return cli_error("--backend: expected auto, osmesa or egl, not '%s'", v), -1;
         r->backend = v;
         return 1;
-    case 6: return cli_int(o, v, 1, 63, &r->job.crf) < 0 ? -1 : 1;
-    case 7: r->job.preset = v; return 1;
+    case OPT_CRF: return cli_int(o, v, CRF_MIN, CRF_MAX, &r->job.crf) < 0 ? -1 : 1;
+    case OPT_PRESET: r->job.preset = v; return 1;
     default:
         if (!sink_by_name(v))
             return cli_error("--format: expected one of " SINK_NAMES ", not '%s'", v), -1;
@@ -170,8 +213,9 @@ int cmd_render(int argc, char **argv)
 {
     RenderArgs r = {0};
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            fputs(help, stdout);
+        const CliOption *o = cli_option_find(&cmd_render_spec, argv[i]);
+        if (o && o->id == CLI_OPT_HELP) {
+            cli_help(&cmd_render_spec);
             return EXIT_OK;
         }
         int rc = argv[i][0] == '-' && argv[i][1] ? option(&r, argc, argv, &i) : 0;

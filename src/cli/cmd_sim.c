@@ -1,5 +1,6 @@
 /* cmd_sim.c - `mechanim sim`: the simulated trajectories of a scene as CSV, and its events. */
 #include "cli/cli.h"
+#include "core/countof.h"
 #include "output/outfile.h"
 #include "pipeline/runs.h"
 #include "scene/scene.h"
@@ -9,16 +10,40 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char help[] =
-    "usage: mechanim sim SCENE [-o FILE.csv] [--events FILE.csv] [--dt DT]\n"
-    "                    [--set SECTION.KEY=VALUE]...\n"
-    "\n"
-    "Writes a header row and one row per sample: the run (when the scene has several), t, every\n"
-    "state variable and every derived quantity (energy, ...). Samples are taken at exact times:\n"
-    "every DT seconds with --dt, else the scene's [time] samples. Without -o the CSV goes to\n"
-    "standard output (as with -o -). --events writes one row per located event: run, event, t,\n"
-    "state. A symlink is written through, a FIFO or device in place; any other file through a\n"
-    "temporary file renamed over it at the end.\n";
+#define MAX_ROWS 1e7 /* rows of --dt samples over all runs, all kept until the CSV is written */
+
+/* The sim options beyond the scene ones (CLI_OPT_SCENE) and --help. */
+enum { OPT_OUTPUT = 1, OPT_EVENTS, OPT_DT };
+
+static const CliOption options[] = {
+    {"-o", NULL, "FILE.csv", "where the samples go; - is standard output", "standard output", 0,
+     OPT_OUTPUT},
+    {"--events", NULL, "FILE.csv",
+     "also write one row per located event: run, event, t, state (- needs -o FILE)", NULL, 0,
+     OPT_EVENTS},
+    {"--dt", NULL, "DT",
+     "sample every DT seconds (> 0; at most " CLI_STR(MAX_ROWS) " rows over all runs)",
+     "the scene's [time] samples", 0, OPT_DT},
+    CLI_SCENE_OPTIONS,
+    CLI_OPTION_HELP,
+};
+
+/* `mechanim sim`: its usage and options, for the parser and --help. */
+const CliCommand cmd_sim_spec = {
+    .name = "sim",
+    .operands = "SCENE",
+    .about = "Writes a header row and one row per sample: the run (when the scene has several), t, "
+             "every\n"
+             "state variable and every derived quantity (energy, ...). Samples are taken at exact "
+             "times:\n"
+             "every DT seconds with --dt, else the scene's [time] samples. A symlink is written "
+             "through,\n"
+             "a FIFO or device in place; any other file through a temporary file renamed over it "
+             "at the\n"
+             "end.\n",
+    .options = options,
+    .n_options = COUNT_OF(options),
+};
 
 /* Header and rows of one table; `events` selects the event table. */
 static void write_header(FILE *fp, const Scene *s, int events)
@@ -95,19 +120,18 @@ int cmd_sim(int argc, char **argv)
     double dt = 0;
     for (int i = 1; i < argc; i++) {
         const char *o = argv[i];
-        if (!strcmp(o, "--help") || !strcmp(o, "-h"))
-            return fputs(help, stdout), EXIT_OK;
-        int rc = cli_scene_option(&sa, argc, argv, &i);
-        if (rc < 0)
-            return EXIT_ERROR;
-        if (rc > 0)
-            continue;
-        if (!strcmp(o, "-o") || !strcmp(o, "--events") || !strcmp(o, "--dt")) {
+        const CliOption *opt = cli_option_find(&cmd_sim_spec, o);
+        if (opt && opt->id == CLI_OPT_HELP)
+            return cli_help(&cmd_sim_spec), EXIT_OK;
+        if (opt && opt->id == CLI_OPT_SCENE) {
+            if (cli_scene_option(&sa, argc, argv, &i) < 0)
+                return EXIT_ERROR;
+        } else if (opt) {
             if (!(v = cli_value(argc, argv, &i)))
                 return EXIT_ERROR;
-            if (o[1] == 'o')
+            if (opt->id == OPT_OUTPUT)
                 out = v;
-            else if (o[2] == 'e')
+            else if (opt->id == OPT_EVENTS)
                 events = v;
             else if (cli_number(o, v, &dt) < 0)
                 return EXIT_ERROR;
@@ -133,8 +157,9 @@ int cmd_sim(int argc, char **argv)
         return cli_error("%s", err), EXIT_ERROR;
     /* every row of every run is kept until the CSV is written */
     double span = s->t1 - s->t0, rows = (span / dt + 1) * s->n_members;
-    if (dt > 0 && !(rows <= 1e7)) {
-        cli_error("--dt %g gives %.3g rows for %d run(s): at most 1e7", dt, rows, s->n_members);
+    if (dt > 0 && !(rows <= MAX_ROWS)) {
+        cli_error("--dt %g gives %.3g rows for %d run(s): at most " CLI_STR(MAX_ROWS), dt, rows,
+                  s->n_members);
         scene_free(&s);
         return EXIT_ERROR;
     }

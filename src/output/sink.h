@@ -18,8 +18,9 @@ typedef struct SinkOptions {
                             mp4 and webm need even sizes (yuv420p) and fail naming the size
                             otherwise; png, frames and gif take any size */
     int fps;             /* frames per second, 0 = 30. Frame k has presentation time k/fps */
-    int crf;             /* constant-quality factor, 0 = default: 18 for H.264 (line art stays
-                            crisp), 32 for VP9; ignored by png, frames, gif */
+    int crf;             /* constant-quality factor, 0 = default: SINK_DEFAULT_CRF_MP4 (18)
+                            for H.264 (line art stays crisp), SINK_DEFAULT_CRF_WEBM (32) for
+                            VP9; ignored by png, frames, gif */
     const char *preset;  /* x264 preset, NULL = SINK_DEFAULT_PRESET ("faster"); mp4 only */
     int threads;         /* encoder threads, 0 = all cores (x264's automatic count, 1.5 per
                             core). Output is byte-identical run to run for the same count,
@@ -36,6 +37,10 @@ typedef struct SinkOptions {
  * quicker), file +1.8-2.4 %, RGB PSNR 44.74 -> 44.47 dB. "faster" nearly halves the encode
  * time for a loss not visible on line art. */
 #define SINK_DEFAULT_PRESET "faster"
+
+/* Default constant-quality factors (SinkOptions.crf = 0) of the H.264 and VP9 encoders. */
+#define SINK_DEFAULT_CRF_MP4 18
+#define SINK_DEFAULT_CRF_WEBM 32
 
 /* A sink format. All slots are required. Calling sequence: open, write* (frames in
  * presentation order), then exactly one of finish or abort. Errors: 0 or a negative code

@@ -30,8 +30,10 @@ typedef struct VideoKind {
     int needs_even;  /* yuv420p needs even width and height */
 } VideoKind;
 
-static const VideoKind kind_mp4 = {"mp4", "mp4", "libx264", AV_PIX_FMT_YUV420P, 18, 1};
-static const VideoKind kind_webm = {"webm", "webm", "libvpx-vp9", AV_PIX_FMT_YUV420P, 32, 1};
+static const VideoKind kind_mp4 = {
+    "mp4", "mp4", "libx264", AV_PIX_FMT_YUV420P, SINK_DEFAULT_CRF_MP4, 1};
+static const VideoKind kind_webm = {
+    "webm", "webm", "libvpx-vp9", AV_PIX_FMT_YUV420P, SINK_DEFAULT_CRF_WEBM, 1};
 static const VideoKind kind_gif = {"gif", "gif", "gif", AV_PIX_FMT_PAL8, 0, 0};
 
 /* Direct-mapped cache size of the GIF colour lookup (entries, a power of two). */
