@@ -21,7 +21,7 @@ typedef enum DrawKind {
     DRAW_POLYGON,  /* filled convex polygon pts[first..first+count), antialiased edges */
     DRAW_DISC,     /* filled circle at center/radius, optional outline of `width` in `color2` */
     DRAW_ARROW,    /* stroke from pts[first] to pts[first+1] with a filled head at the end */
-    DRAW_TEXT,     /* label markup text+text_off at `center`, see ANCHOR_* */
+    DRAW_TEXT,     /* label markup text+text_off at `center`, see TextAnchor */
 } DrawKind;
 
 enum { FONT_REGULAR = 0, FONT_BOLD = 1 };
