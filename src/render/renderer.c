@@ -88,21 +88,6 @@ static const AttribDesc k_attribs[GEOM_NSTREAMS][6] = {
 static const int k_strides[GEOM_NSTREAMS] = {sizeof(GeomStrokeVert), sizeof(GeomShapeVert),
                                              sizeof(GeomTextVert)};
 
-const char *renderer_strerror(int code)
-{
-    switch (code) {
-    case 0: return "success";
-    case -EINVAL: return "invalid argument, draw list or shader";
-    case -ENOMEM: return "out of memory";
-    case -ENOTSUP: return "backend or GL version not supported";
-    case -ENOENT: return "shader file not found";
-    case -ENOSPC: return "glyph atlas full";
-    case -ENOSYS: return "GL entry point missing";
-    case -EIO: return "GL or context error";
-    default: return "unknown renderer error";
-    }
-}
-
 const char *renderer_backend_name(const Renderer *r)
 {
     return r->backend->name;

@@ -49,7 +49,4 @@ const char *renderer_backend_name(const Renderer *r);
 /* Free everything (GL objects, context) and set *r to NULL. Safe on NULL and *r == NULL. */
 void renderer_destroy(Renderer **r);
 
-/* A static description of a code returned by the renderer_* functions. */
-const char *renderer_strerror(int code);
-
 #endif

@@ -70,7 +70,7 @@ static int read_force(IniFile *f, IniEntry *e, LagrangeSpec *sp, char *err, size
 /* The [params] names, in file order, as the spec's parameter list. */
 static int read_params(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, size_t errsz)
 {
-    int ps = ini_find_section(f, "params"), n = 0;
+    int ps = inifile_find_section(f, "params"), n = 0;
     for (int i = 0; ps >= 0 && i < f->n_entries; i++)
         n += f->entries[i].section == ps;
     tx->params = calloc((size_t)n + 1, sizeof *tx->params);
@@ -95,10 +95,10 @@ int lagspec_from_ini(IniFile *f, LagrangeSpec *sp, LagSpecText *tx, char *err, s
 {
     memset(sp, 0, sizeof *sp);
     tx->params = NULL;
-    int sec = ini_find_section(f, "lagrangian");
+    int sec = inifile_find_section(f, "lagrangian");
     if (sec < 0)
         return -ENOENT;
-    IniEntry *c = ini_find(f, sec, "coords");
+    IniEntry *c = inifile_find(f, sec, "coords");
     if (!c) {
         snprintf(err, errsz, "%s:%d: [lagrangian] needs 'coords'", f->path, f->sections[sec].line);
         return -EINVAL;

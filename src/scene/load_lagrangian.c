@@ -17,9 +17,9 @@ int load_lagrangian(Loader *L)
     int rc = lagspec_from_ini(&L->ini, &spec, &text, msg, sizeof msg);
     if (rc == -ENOENT)
         return 0;
-    if (rc == 0 && ini_find_section(&L->ini, "system") >= 0) {
+    if (rc == 0 && inifile_find_section(&L->ini, "system") >= 0) {
         snprintf(L->err, L->errsz, "%s:%d: a scene has [system] or [lagrangian], not both",
-                 L->ini.path, L->ini.sections[ini_find_section(&L->ini, "system")].line);
+                 L->ini.path, L->ini.sections[inifile_find_section(&L->ini, "system")].line);
         lagspec_text_free(&text);
         return -EINVAL;
     }

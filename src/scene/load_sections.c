@@ -143,7 +143,7 @@ int load_overrides(Loader *L, const char *const *ov, int n)
             value++;
         for (char *p = eq - 1; p > key && *p == ' '; p--)
             *p = 0;
-        int rc = ini_set(&L->ini, buf, key, value);
+        int rc = inifile_set(&L->ini, buf, key, value);
         free(buf);
         if (rc < 0) {
             snprintf(L->err, L->errsz, "out of memory");

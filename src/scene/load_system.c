@@ -32,7 +32,7 @@ int load_system(Loader *L)
 {
     if (L->s->sys)
         return 0; /* built from [lagrangian]: its parameters are the [params] names */
-    int sec = ini_find_section(&L->ini, "system");
+    int sec = inifile_find_section(&L->ini, "system");
     IniEntry *e = loader_take(L, sec, "name");
     if (!e) {
         if (sec >= 0)
@@ -67,7 +67,7 @@ int load_system(Loader *L)
 
 int load_params(Loader *L)
 {
-    int sec = ini_find_section(&L->ini, "params");
+    int sec = inifile_find_section(&L->ini, "params");
     for (int i = 0; sec >= 0 && i < L->ini.n_entries; i++) {
         IniEntry *p = &L->ini.entries[i];
         if (p->section != sec)
@@ -89,7 +89,7 @@ int load_params(Loader *L)
 
 int load_initial(Loader *L)
 {
-    int sec = ini_find_section(&L->ini, "initial");
+    int sec = inifile_find_section(&L->ini, "initial");
     for (int i = 0; sec >= 0 && i < L->ini.n_entries; i++) {
         IniEntry *p = &L->ini.entries[i];
         if (p->section != sec)
@@ -118,7 +118,7 @@ int load_check_definitions(Loader *L)
         if (v < sp->min || v > sp->max)
             return loader_range_error(L, L->s->scope, sp, v);
     }
-    int sec = ini_find_section(&L->ini, "params");
+    int sec = inifile_find_section(&L->ini, "params");
     for (int i = 0; sec >= 0 && i < L->ini.n_entries; i++) {
         double v;
         IniEntry *e = &L->ini.entries[i];

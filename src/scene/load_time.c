@@ -12,7 +12,7 @@
 int load_integrator(Loader *L)
 {
     Scene *s = L->s;
-    int sec = ini_find_section(&L->ini, "integrator");
+    int sec = inifile_find_section(&L->ini, "integrator");
     strcpy(s->method, "dp45");
     IniEntry *e = loader_take(L, sec, "method");
     if (e) {
@@ -65,7 +65,7 @@ int load_integrator(Loader *L)
 int load_time(Loader *L)
 {
     Scene *s = L->s;
-    int sec = ini_find_section(&L->ini, "time");
+    int sec = inifile_find_section(&L->ini, "time");
     IniEntry *e1 = loader_take(L, sec, "t1"), *es = loader_take(L, sec, "speed"),
              *ed = loader_take(L, sec, "duration"), *e;
     if (!e1) {
@@ -120,7 +120,7 @@ int load_check_curve_points(Loader *L)
     const Scene *s = L->s;
     if ((long)s->samples * s->n_members <= SCENE_MAX_CURVE_POINTS)
         return 0;
-    int sec = ini_find_section(&L->ini, "time");
+    int sec = inifile_find_section(&L->ini, "time");
     IniEntry *e = loader_take(L, sec, "samples");
     char msg[200];
     snprintf(msg, sizeof msg,

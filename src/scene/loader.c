@@ -54,7 +54,7 @@ int loader_sec_fail(Loader *L, int sec, const char *fmt, ...)
 /* The entry `key` of section `sec` (index), marked used; NULL when absent. */
 IniEntry *loader_take(Loader *L, int sec, const char *key)
 {
-    IniEntry *e = sec >= 0 ? ini_find(&L->ini, sec, key) : NULL;
+    IniEntry *e = sec >= 0 ? inifile_find(&L->ini, sec, key) : NULL;
     if (e)
         e->used = 1;
     return e;

@@ -20,7 +20,7 @@ const char *const scene_legend_names[LEGEND_COUNT] = {"none", "upper right", "up
 static int load_scene_section(Loader *L)
 {
     Scene *s = L->s;
-    int sec = ini_find_section(&L->ini, "scene");
+    int sec = inifile_find_section(&L->ini, "scene");
     IniEntry *e = loader_take(L, sec, "size");
     s->width = 1280, s->height = 720;
     if (e && values_size(e->value, &s->width, &s->height) < 0)
@@ -149,7 +149,7 @@ static int load_sections(Loader *L, int model_only)
     if (!rc && !model_only)
         rc = load_integrator(L);
     if (!rc)
-        rc = model_only ? loader_num(L, ini_find_section(&L->ini, "time"), "t0", &L->s->t0)
+        rc = model_only ? loader_num(L, inifile_find_section(&L->ini, "time"), "t0", &L->s->t0)
                         : load_time(L);
     if (!rc)
         rc = load_families(L);
@@ -174,13 +174,13 @@ static int load_file(Scene **out, const char *path, const char *const *overrides
 {
     *out = NULL;
     Loader L = {.err = err, .errsz = errsz, .model_only = model_only};
-    int rc = ini_load(path, &L.ini, err, errsz);
+    int rc = inifile_load(path, &L.ini, err, errsz);
     if (rc < 0)
         return rc;
     L.s = calloc(1, sizeof(Scene));
     if (!L.s || !(L.s->scope = scope_new())) {
         free(L.s);
-        ini_free(&L.ini);
+        inifile_free(&L.ini);
         snprintf(err, errsz, "out of memory");
         return -ENOMEM;
     }
@@ -189,7 +189,7 @@ static int load_file(Scene **out, const char *path, const char *const *overrides
     rc = load_overrides(&L, overrides, n_overrides);
     if (!rc)
         rc = load_sections(&L, model_only);
-    ini_free(&L.ini);
+    inifile_free(&L.ini);
     if (rc < 0) {
         scene_free(&L.s);
         return rc;

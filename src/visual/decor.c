@@ -175,7 +175,7 @@ static void foucault_draw(const Figure *f, const PanelState *p, double t, int la
     float u = f->u;
     Vec2 o = panel_map(p, 0, 0);
     const Series *se = &p->series[0];
-    int i = series_index_at(se, t);
+    int i = figure_series_index_at(se, t);
     if (layer == 0) {
         compass(f, p, dl);
         /* the sense of precession: clockwise seen from above in the northern hemisphere */
@@ -220,7 +220,7 @@ static void pendulum_draw(const Figure *f, const PanelState *p, double t, int la
         segment(dl, (Vec2){x, o.y}, (Vec2){x + 6 * u, o.y - 6 * u}, stroke(MUTED, fmaxf(1, u), -1));
     for (int m = 0; m < f->s->n_members; m++) {
         const Series *se = &p->series[m];
-        int i = series_index_at(se, t);
+        int i = figure_series_index_at(se, t);
         if (i >= 0)
             segment(dl, o, panel_map(p, se->x[i], se->y[i]), stroke(INK, 1.5f * u, -1));
     }

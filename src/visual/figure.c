@@ -261,7 +261,7 @@ float figure_text_height(const Figure *f, const char *markup, float size)
     return h;
 }
 
-int series_index_at(const Series *s, double t)
+int figure_series_index_at(const Series *s, double t)
 {
     if (s->n == 0 || !(s->t[0] <= t))
         return isnan(t) ? s->n - 1 : -1;
@@ -290,10 +290,10 @@ static void emit_run(DrawList *dl, const PanelState *p, const Series *s, int a, 
     drawlist_polyline(dl, pts, fade > 0 ? alpha : NULL, n, st);
 }
 
-void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, double fade,
-                 Stroke st)
+void figure_series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, double fade,
+                        Stroke st)
 {
-    int last = isnan(t) ? s->n - 1 : series_index_at(s, t);
+    int last = isnan(t) ? s->n - 1 : figure_series_index_at(s, t);
     int first = 0;
     if (last < 1)
         return;
@@ -327,7 +327,7 @@ void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, d
     free(pts), free(alpha);
 }
 
-Stroke member_stroke(const Figure *f, int m, int clip)
+Stroke figure_member_stroke(const Figure *f, int m, int clip)
 {
     const Scene *s = f->s;
     const SceneStyle *st = &s->families[s->members[m].family].style;
@@ -338,12 +338,12 @@ Stroke member_stroke(const Figure *f, int m, int clip)
                     .clip = clip};
 }
 
-float mark_radius(const Figure *f, const SceneStyle *st)
+float figure_mark_radius(const Figure *f, const SceneStyle *st)
 {
     return fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
 }
 
-int mark_clip(const PanelState *p, Vec2 at, int clip)
+int figure_mark_clip(const PanelState *p, Vec2 at, int clip)
 {
     const float eps = 0.5f;
     int inside = at.x >= p->axes.x0 - eps && at.x <= p->axes.x1 + eps && at.y >= p->axes.y0 - eps &&
@@ -351,33 +351,34 @@ int mark_clip(const PanelState *p, Vec2 at, int clip)
     return inside ? -1 : clip;
 }
 
-void event_marks_draw(const Figure *f, const PanelState *p, int m, double t, int clip, DrawList *dl)
+void figure_event_marks(const Figure *f, const PanelState *p, int m, double t, int clip,
+                        DrawList *dl)
 {
     const Scene *s = f->s;
     const Series *se = &p->series[m];
     const SceneStyle *st = &s->families[s->members[m].family].style;
-    Color c = member_stroke(f, m, clip).color;
+    Color c = figure_member_stroke(f, m, clip).color;
     for (int e = 0; st->mark_events && e < se->n_events; e++) {
         if (se->ev_t[e] > t || !s->sys->event_defs[se->ev_which[e]].terminal)
             continue;
         Vec2 at = panel_map(p, se->ev_x[e], se->ev_y[e]);
-        drawlist_disc(dl, at, mark_radius(f, st), c, (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u),
-                      mark_clip(p, at, clip));
+        drawlist_disc(dl, at, figure_mark_radius(f, st), c, (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u),
+                      figure_mark_clip(p, at, clip));
     }
 }
 
-void overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl)
+void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl)
 {
     const Scene *s = f->s;
     for (int k = 0; k < s->n_overlays; k++) {
         const SceneStyle *st = &s->overlays[k].style;
         if (p->overlay[k].n && s->overlays[k].above == above)
-            series_draw(dl, p, &p->overlay[k], NAN, 0,
-                        (Stroke){.color = color_alpha(st->color, st->alpha),
-                                 .width = st->width * f->u,
-                                 .dash_on = st->dash_on * f->u,
-                                 .dash_off = st->dash_off * f->u,
-                                 .clip = clip});
+            figure_series_draw(dl, p, &p->overlay[k], NAN, 0,
+                               (Stroke){.color = color_alpha(st->color, st->alpha),
+                                        .width = st->width * f->u,
+                                        .dash_on = st->dash_on * f->u,
+                                        .dash_off = st->dash_off * f->u,
+                                        .clip = clip});
     }
 }
 

@@ -58,13 +58,13 @@ float figure_text_width(const Figure *f, const char *markup, float size);
 float figure_text_height(const Figure *f, const char *markup, float size);
 
 /* Index of the last sample of s at or before time t (-1 when none). */
-int series_index_at(const Series *s, double t);
+int figure_series_index_at(const Series *s, double t);
 
 /* Draw the visible part (samples up to time t, or all when t is NAN) of series s as a polyline
  * in panel p, breaking it where x wraps (when the panel wraps x). fade > 0: a trail whose alpha
  * ramps from 0 at t - fade to 1 at t. */
-void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, double fade,
-                 Stroke st);
+void figure_series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, double fade,
+                        Stroke st);
 
 /* Draw order inside a panel, the same for every scene ("semantic order"): system decorations
  * (layer 0), overlays with above = no, the mechanism ([shape.*]), the runs' paths, the
@@ -74,18 +74,18 @@ void series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, d
  * drawn whole. */
 
 /* The stroke of member m's curve: its colour at the family's opacity, width and dashes. */
-Stroke member_stroke(const Figure *f, int m, int clip);
+Stroke figure_member_stroke(const Figure *f, int m, int clip);
 /* The radius of event marks and moving markers for a family of style st. */
-float mark_radius(const Figure *f, const SceneStyle *st);
+float figure_mark_radius(const Figure *f, const SceneStyle *st);
 /* The clip for a mark centred at `at`: none when the centre is inside the axes (half a pixel
  * of slack for a point on the frame), else `clip`. */
-int mark_clip(const PanelState *p, Vec2 at, int clip);
+int figure_mark_clip(const PanelState *p, Vec2 at, int clip);
 /* Member m's terminal-event marks up to time t. */
-void event_marks_draw(const Figure *f, const PanelState *p, int m, double t, int clip,
-                      DrawList *dl);
+void figure_event_marks(const Figure *f, const PanelState *p, int m, double t, int clip,
+                        DrawList *dl);
 
 /* Draw the overlays of panel p that go under (above = 0) or over (above = 1) the runs. */
-void overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl);
+void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl);
 
 /* Painters. */
 void plot_layout(Figure *f, PanelState *p);

@@ -167,7 +167,7 @@ static void draw_curves(const Figure *f, const PanelState *p, double t, int clip
 {
     for (int m = 0; m < f->s->n_members; m++)
         if (p->series[m].n)
-            series_draw(dl, p, &p->series[m], t, 0, member_stroke(f, m, clip));
+            figure_series_draw(dl, p, &p->series[m], t, 0, figure_member_stroke(f, m, clip));
 }
 
 /* Every member's event marks and (in animations) its moving marker, drawn whole where their
@@ -181,12 +181,12 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int still
         const SceneStyle *st = &s->families[s->members[m].family].style;
         if (se->n == 0)
             continue;
-        event_marks_draw(f, p, m, t, clip, dl);
-        int i = series_index_at(se, t);
+        figure_event_marks(f, p, m, t, clip, dl);
+        int i = figure_series_index_at(se, t);
         if (!still && st->marker && i >= 0) {
             Vec2 at = panel_map(p, se->x[i], se->y[i]);
-            drawlist_disc(dl, at, mark_radius(f, st), member_stroke(f, m, clip).color,
-                          (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u), mark_clip(p, at, clip));
+            drawlist_disc(dl, at, figure_mark_radius(f, st), figure_member_stroke(f, m, clip).color,
+                          (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u), figure_mark_clip(p, at, clip));
         }
     }
 }
@@ -198,9 +198,9 @@ void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawLi
         draw_grid(f, p, dl);
     /* semantic order: closed forms over the runs, marks over both and over the frame
      * (figure_int.h) */
-    overlays_draw(f, p, 0, clip, dl);
+    figure_overlays_draw(f, p, 0, clip, dl);
     draw_curves(f, p, t, clip, dl);
-    overlays_draw(f, p, 1, clip, dl);
+    figure_overlays_draw(f, p, 1, clip, dl);
     draw_axes(f, p, dl);
     draw_marks(f, p, t, still, clip, dl);
 }

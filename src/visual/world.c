@@ -60,14 +60,14 @@ static void draw_traces(const Figure *f, const PanelState *p, double t, int clip
         const Series *se = &p->series[m];
         if (se->n == 0)
             continue;
-        Stroke k = member_stroke(f, m, clip);
+        Stroke k = figure_member_stroke(f, m, clip);
         if (sp->show_path && sp->trail > 0) {
             Stroke faint = k;
             faint.color = color_alpha(k.color, 0.22f);
             faint.width = fmaxf(1.0f, 0.6f * k.width);
-            series_draw(dl, p, se, NAN, 0, faint);
+            figure_series_draw(dl, p, se, NAN, 0, faint);
         }
-        series_draw(dl, p, se, t, sp->trail, k);
+        figure_series_draw(dl, p, se, t, sp->trail, k);
     }
 }
 
@@ -81,13 +81,13 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int clip,
         const Series *se = &p->series[m];
         if (se->n == 0)
             continue;
-        Color c = member_stroke(f, m, clip).color;
-        event_marks_draw(f, p, m, t, clip, dl);
-        int i = series_index_at(se, t);
+        Color c = figure_member_stroke(f, m, clip).color;
+        figure_event_marks(f, p, m, t, clip, dl);
+        int i = figure_series_index_at(se, t);
         if (i >= 0 && sp->body_radius > 0) {
             Vec2 at = panel_map(p, se->x[i], se->y[i]);
             drawlist_disc(dl, at, sp->body_radius * f->u, c, color_alpha(INK, 0.9f),
-                          fmaxf(1.0f, 1.2f * f->u), mark_clip(p, at, clip));
+                          fmaxf(1.0f, 1.2f * f->u), figure_mark_clip(p, at, clip));
         }
     }
 }
@@ -111,10 +111,10 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
     /* semantic order: the mechanism under the paths it makes, the closed forms over the runs,
      * the marks over everything that is data (figure_int.h) */
     decor_draw(f, p, t, 0, dl);
-    overlays_draw(f, p, 0, clip, dl);
+    figure_overlays_draw(f, p, 0, clip, dl);
     shapes_draw(f, p, t, clip, dl);
     draw_traces(f, p, t, clip, dl);
-    overlays_draw(f, p, 1, clip, dl);
+    figure_overlays_draw(f, p, 1, clip, dl);
     draw_marks(f, p, t, clip, dl);
     decor_draw(f, p, t, 1, dl);
     if (p->spec->scalebar > 0)
