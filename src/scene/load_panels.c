@@ -145,13 +145,14 @@ static int load_panel(Loader *L, int sec)
         return loader_fail(L, e, "body_radius must be in [0, 100] px");
     p->trail = trail, p->body_radius = (float)body;
     if ((e = loader_take(L, sec, "legend"))) {
-        int pos = -1;
+        int pos = !strcmp(e->value, "yes") ? LEGEND_BEST : -1;
         for (int i = 0; i < LEGEND_COUNT; i++)
             if (!strcmp(e->value, scene_legend_names[i]))
                 pos = i;
         if (pos < 0)
             return loader_fail(L, e,
-                               "expected none, upper right, upper left, lower right or lower left");
+                               "expected best (or yes), none, upper right, upper left, lower "
+                               "right or lower left");
         p->legend = (LegendPos)pos;
     }
     return 0;

@@ -15,7 +15,7 @@
 #include <string.h>
 
 const char *const scene_legend_names[LEGEND_COUNT] = {"none", "upper right", "upper left",
-                                                      "lower right", "lower left"};
+                                                      "lower right", "lower left", "best"};
 
 static int load_scene_section(Loader *L)
 {

@@ -67,6 +67,7 @@ typedef enum LegendPos {
     LEGEND_UPPER_LEFT,
     LEGEND_LOWER_RIGHT,
     LEGEND_LOWER_LEFT,
+    LEGEND_BEST, /* the place with the least data under it ("best", or "yes") */
     LEGEND_COUNT
 } LegendPos;
 

@@ -296,8 +296,11 @@ void decor_draw(const Figure *f, const PanelState *p, double t, int layer, DrawL
         if (f->s->shapes[i].panel == p->index)
             return;
     const Decor *d = find(f);
+    DrawRole was = dl->role;
+    drawlist_set_role(dl, ROLE_DECOR);
     if (d)
         d->draw(f, p, t, layer, dl);
+    drawlist_set_role(dl, was);
 }
 
 void decor_extent(const Figure *f, double *xmin, double *xmax, double *ymin, double *ymax)

@@ -48,6 +48,7 @@ void drawlist_clear(DrawList *dl)
 {
     dl->n_items = dl->n_pts = dl->n_alphas = dl->n_text = dl->n_clips = dl->n_glyphs = 0;
     dl->oom = 0;
+    dl->role = ROLE_OTHER;
 }
 
 int drawlist_add_clip(DrawList *dl, Rect r)
@@ -70,9 +71,23 @@ static DrawItem *new_item(DrawList *dl, DrawKind kind, int clip)
     DrawItem *it = &dl->items[dl->n_items++];
     memset(it, 0, sizeof *it);
     it->kind = kind;
+    it->role = dl->role;
     it->clip = clip;
     it->alpha_first = -1;
     return it;
+}
+
+void drawlist_set_role(DrawList *dl, DrawRole role)
+{
+    dl->role = role;
+}
+
+const char *drawlist_role_name(DrawRole role)
+{
+    static const char *const names[ROLE_COUNT] = {
+        "other", "frame", "grid", "data", "overlay", "mark", "shape", "decoration",
+        "legend", "label", "title"};
+    return role >= 0 && role < ROLE_COUNT ? names[role] : "?";
 }
 
 /* Copy n points into the point pool; returns the first index or -1. */

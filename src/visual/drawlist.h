@@ -53,9 +53,28 @@ typedef struct TextBox {
     Rect bounds;   /* the axis-aligned device-px hull of the (turned) box */
 } TextBox;
 
+/* What an item is in the figure, so that placement (legend = best) and the layout lint can
+ * tell data ink from the frame, a label from a tick. Painters set the list's current role
+ * (drawlist_set_role) before they add items; every item takes it. */
+typedef enum DrawRole {
+    ROLE_OTHER,   /* not classified */
+    ROLE_FRAME,   /* axes frame, ticks, tick labels, axis labels, scale bar */
+    ROLE_GRID,    /* grid lines */
+    ROLE_DATA,    /* the runs' curves and paths */
+    ROLE_OVERLAY, /* closed-form and reference curves ([overlay.*]) */
+    ROLE_MARK,    /* event marks, moving markers, bodies */
+    ROLE_SHAPE,   /* the mechanism ([shape.*]) */
+    ROLE_DECOR,   /* a system's stock decorations (the Sun, an incline, a pivot) */
+    ROLE_LEGEND,  /* a legend's box, samples and texts */
+    ROLE_LABEL,   /* free labels ([label.*]) */
+    ROLE_TITLE,   /* the figure's and the panels' titles */
+    ROLE_COUNT
+} DrawRole;
+
 /* One item. Fields a kind does not use are zero. */
 typedef struct DrawItem {
     DrawKind kind;
+    DrawRole role;   /* what it is (the list's role when it was added) */
     int clip;        /* index into DrawList.clips, or -1 for no clipping */
     Color color;     /* stroke colour (polyline, arrow, text), fill colour (polygon, disc) */
     Color color2;    /* disc outline colour */
@@ -97,7 +116,8 @@ typedef struct DrawList {
     int n_clips, cap_clips;
     DrawGlyph *glyphs; /* the glyphs of all text items, each item's a contiguous run */
     int n_glyphs, cap_glyphs;
-    int oom; /* set when an allocation failed; later adds are ignored */
+    int oom;       /* set when an allocation failed; later adds are ignored */
+    DrawRole role; /* the role the next items take (drawlist_set_role); cleared to OTHER */
 } DrawList;
 
 /* Start an empty list for a width x height picture. */
@@ -106,6 +126,11 @@ void drawlist_init(DrawList *dl, int width, int height, Color background);
 void drawlist_free(DrawList *dl);
 /* Drop all items but keep the allocations (for the next frame). */
 void drawlist_clear(DrawList *dl);
+
+/* Set the role of the items added from now on. */
+void drawlist_set_role(DrawList *dl, DrawRole role);
+/* The name of a role ("data", "legend", ...), for dumps and lint messages. */
+const char *drawlist_role_name(DrawRole role);
 
 /* Register a clip rectangle; returns its index for DrawItem.clip. */
 int drawlist_add_clip(DrawList *dl, Rect r);

@@ -194,6 +194,11 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
             return rc;
         }
     }
+    if (place_legends(f) < 0) {
+        snprintf(err, errsz, "out of memory");
+        figure_free(&f);
+        return -ENOMEM;
+    }
     *out = f;
     return 0;
 }
@@ -227,12 +232,14 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
     dl->background = s->background;
     for (int i = 0; i < f->n_panels; i++) {
         const PanelState *p = &f->panels[i];
+        drawlist_set_role(dl, ROLE_FRAME);
         if (p->spec->kind == PANEL_PLOT)
             plot_draw(f, p, t, still, dl);
         else
             world_draw(f, p, t, still, dl);
         legend_draw(f, p, t, dl);
     }
+    drawlist_set_role(dl, ROLE_TITLE);
     if (s->title[0])
         drawlist_text(dl, f->font, s->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1.2f * f->fs,
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD, 0, (Color){0.1f, 0.1f, 0.1f, 1}, -1);
@@ -369,6 +376,8 @@ void figure_event_marks(const Figure *f, const PanelState *p, int m, double t, i
 
 void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl)
 {
+    DrawRole was = dl->role;
+    drawlist_set_role(dl, ROLE_OVERLAY);
     const Scene *s = f->s;
     for (int k = 0; k < s->n_overlays; k++) {
         const SceneStyle *st = &s->overlays[k].style;
@@ -380,6 +389,7 @@ void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int c
                                         .dash_off = st->dash_off * f->u,
                                         .clip = clip});
     }
+    drawlist_set_role(dl, was);
 }
 
 void figure_env_at(const Figure *f, int member, double t, VarEnv *env)

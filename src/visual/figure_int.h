@@ -26,6 +26,8 @@ typedef struct PanelState {
     TickSet xt, yt;
     Series *series;  /* one per scene member (n = 0 when its family is not drawn here) */
     Series *overlay; /* one per scene overlay (n = 0 when it belongs to another panel) */
+    int has_legend;  /* 1: the legend is drawn, at `legend` (place_legends) */
+    Rect legend;
 } PanelState;
 
 typedef struct ShapeRun ShapeRun; /* a [shape.*] compiled for one run (shapes.c) */
@@ -94,6 +96,16 @@ void world_layout(Figure *f, PanelState *p);
 void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 /* The legend of panel p and its labels at time t. */
 void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
+/* The size of panel p's legend (0 x 0 when it has no entries). */
+void legend_size_of(const Figure *f, const PanelState *p, float *w, float *h);
+/* The box of p's legend at the fixed position its panel names (a corner). */
+Rect legend_fixed_box(const Figure *f, const PanelState *p);
+/* The candidate boxes of p's legend for 'best', in the order ties go; returns how many (at
+ * most 8; 0 when the legend has no entries). */
+int legend_candidates(const Figure *f, const PanelState *p, Rect *out);
+/* Fix every panel's legend box: the named corner, or for 'best' the candidate with the least
+ * of the still's ink under it (place.c). Called once the figure is prepared; 0 or -ENOMEM. */
+int place_legends(Figure *f);
 
 /* Check that the stock decorations of system sys (if it has any) read parameters and state
  * variables the system has, under the names and at the indices they assume. 0 or -EINVAL with

@@ -1,5 +1,6 @@
 /* legend.c - a panel's legend (one entry per labelled family, member or overlay, in a box in a
- * corner of the data area) and its free text labels. */
+ * corner or at the side of the data area, where 'best' puts it with the least data under it:
+ * see place.c) and its free text labels. */
 #include "visual/figure_int.h"
 
 #include <math.h>
@@ -40,22 +41,87 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
     return n;
 }
 
-void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
+/* The legend's size for entries e[0..n). */
+static void legend_size(const Figure *f, const Entry *e, int n, float *w, float *h)
 {
-    Entry e[MAX_ENTRIES];
-    int n = p->spec->legend != LEGEND_NONE ? collect(f, p, e) : 0;
     float tfs = 0.85f * f->fs, swatch = 1.8f * f->fs, pad = 0.45f * f->fs, row = 1.35f * tfs;
     float tw = 0;
     for (int i = 0; i < n; i++)
         tw = fmaxf(tw, figure_text_width(f, e[i].label, tfs));
+    *w = pad + swatch + 0.5f * f->fs + tw + pad, *h = 2 * pad + n * row - 0.2f * tfs;
+}
+
+/* The candidate places of a legend of size w x h in panel p, in the order ties go (as
+ * matplotlib's 'best'): upper right, upper left, lower left, lower right, centre right,
+ * centre left, lower centre, upper centre. Returns how many; top-left corners in at[]. The
+ * legend stays 0.5 em inside the axes and 0.6 em inside the canvas. */
+static int candidates(const Figure *f, const PanelState *p, float w, float h, Vec2 *at)
+{
+    float m = 0.5f * f->fs, x0 = p->axes.x0 + m, x1 = p->axes.x1 - m - w;
+    float y0 = p->axes.y0 + m, y1 = p->axes.y1 - m - h;
+    float xc = 0.5f * (x0 + x1), yc = 0.5f * (y0 + y1);
+    Vec2 c[8] = {{x1, y0}, {x0, y0}, {x0, y1}, {x1, y1}, {x1, yc}, {x0, yc}, {xc, y1}, {xc, y0}};
+    float e = 0.6f * f->fs;
+    for (int i = 0; i < 8; i++) {
+        at[i].x = fmaxf(e, fminf(c[i].x, (float)f->width - e - w));
+        at[i].y = fmaxf(e, fminf(c[i].y, (float)f->height - e - h));
+    }
+    return 8;
+}
+
+/* The legend's top-left corner for a fixed position. */
+static Vec2 fixed_place(const Figure *f, const PanelState *p, LegendPos pos, float w, float h)
+{
+    Vec2 at[8];
+    candidates(f, p, w, h, at);
+    switch (pos) {
+    case LEGEND_UPPER_LEFT: return at[1];
+    case LEGEND_LOWER_LEFT: return at[2];
+    case LEGEND_LOWER_RIGHT: return at[3];
+    default: return at[0];
+    }
+}
+
+void legend_size_of(const Figure *f, const PanelState *p, float *w, float *h)
+{
+    Entry e[MAX_ENTRIES];
+    int n = collect(f, p, e);
+    if (n == 0) {
+        *w = *h = 0;
+        return;
+    }
+    legend_size(f, e, n, w, h);
+}
+
+Rect legend_fixed_box(const Figure *f, const PanelState *p)
+{
+    float w, h;
+    legend_size_of(f, p, &w, &h);
+    Vec2 at = fixed_place(f, p, p->spec->legend, w, h);
+    return (Rect){at.x, at.y, at.x + w, at.y + h};
+}
+
+int legend_candidates(const Figure *f, const PanelState *p, Rect *out)
+{
+    float w, h;
+    Vec2 at[8];
+    legend_size_of(f, p, &w, &h);
+    if (w <= 0)
+        return 0;
+    int n = candidates(f, p, w, h, at);
+    for (int i = 0; i < n; i++)
+        out[i] = (Rect){at[i].x, at[i].y, at[i].x + w, at[i].y + h};
+    return n;
+}
+
+void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
+{
+    Entry e[MAX_ENTRIES];
+    int n = p->has_legend ? collect(f, p, e) : 0;
+    float tfs = 0.85f * f->fs, swatch = 1.8f * f->fs, pad = 0.45f * f->fs, row = 1.35f * tfs;
+    drawlist_set_role(dl, ROLE_LEGEND);
     if (n > 0) {
-        float w = pad + swatch + 0.5f * f->fs + tw + pad, h = 2 * pad + n * row - 0.2f * tfs;
-        float m = 0.5f * f->fs;
-        LegendPos pos = p->spec->legend;
-        int right = pos == LEGEND_UPPER_RIGHT || pos == LEGEND_LOWER_RIGHT;
-        int upper = pos == LEGEND_UPPER_RIGHT || pos == LEGEND_UPPER_LEFT;
-        float x0 = right ? p->axes.x1 - m - w : p->axes.x0 + m;
-        float y0 = upper ? p->axes.y0 + m : p->axes.y1 - m - h;
+        float x0 = p->legend.x0, y0 = p->legend.y0, w = p->legend.x1 - x0, h = p->legend.y1 - y0;
         Vec2 box[4] = {{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}};
         drawlist_polygon(dl, box, 4, (Color){1, 1, 1, 0.88f}, -1);
         Vec2 frame[5] = {box[0], box[1], box[2], box[3], box[0]};
@@ -75,6 +141,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
                           ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK, -1);
         }
     }
+    drawlist_set_role(dl, ROLE_LABEL);
     for (int i = 0; i < f->s->n_labels; i++) {
         const SceneLabel *lb = &f->s->labels[i];
         if (lb->panel != p->index)

@@ -155,6 +155,7 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
         drawlist_text(dl, f->font, sp->ylabel,
                       (Vec2){a.x0 - tick - 0.65f * fs - yw, 0.5f * (a.y0 + a.y1)}, fs,
                       ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 90, INK, -1);
+    drawlist_set_role(dl, ROLE_TITLE);
     if (sp->title[0])
         drawlist_text(
             dl, f->font, sp->title,
@@ -194,13 +195,17 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int still
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
 {
     int clip = drawlist_add_clip(dl, p->axes);
+    drawlist_set_role(dl, ROLE_GRID);
     if (p->spec->grid)
         draw_grid(f, p, dl);
     /* semantic order: closed forms over the runs, marks over both and over the frame
      * (figure_int.h) */
     figure_overlays_draw(f, p, 0, clip, dl);
+    drawlist_set_role(dl, ROLE_DATA);
     draw_curves(f, p, t, clip, dl);
     figure_overlays_draw(f, p, 1, clip, dl);
+    drawlist_set_role(dl, ROLE_FRAME);
     draw_axes(f, p, dl);
+    drawlist_set_role(dl, ROLE_MARK);
     draw_marks(f, p, t, still, clip, dl);
 }

@@ -112,13 +112,18 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
      * the marks over everything that is data (figure_int.h) */
     decor_draw(f, p, t, 0, dl);
     figure_overlays_draw(f, p, 0, clip, dl);
+    drawlist_set_role(dl, ROLE_SHAPE);
     shapes_draw(f, p, t, clip, dl);
+    drawlist_set_role(dl, ROLE_DATA);
     draw_traces(f, p, t, clip, dl);
     figure_overlays_draw(f, p, 1, clip, dl);
+    drawlist_set_role(dl, ROLE_MARK);
     draw_marks(f, p, t, clip, dl);
     decor_draw(f, p, t, 1, dl);
+    drawlist_set_role(dl, ROLE_FRAME);
     if (p->spec->scalebar > 0)
         scale_bar(f, p, dl);
+    drawlist_set_role(dl, ROLE_TITLE);
     if (p->spec->title[0])
         drawlist_text(dl, f->font, p->spec->title,
                       (Vec2){0.5f * (p->axes.x0 + p->axes.x1), p->axes.y0 - 0.5f * f->fs},

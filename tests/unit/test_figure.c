@@ -9,6 +9,7 @@
 #include "visual/figure.h"
 #include "visual/figure_int.h" /* decor_check */
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -478,9 +479,76 @@ static void test_draw_order(void)
     fixture_close(&fx);
 }
 
+/* Data and overlay segments of dl that cross the legend box of the panel whose legend is
+ * the k-th ROLE_LEGEND polygon; -1 when there is no such legend. */
+static int ink_under_legend(const DrawList *dl, int k)
+{
+    const DrawItem *box = NULL;
+    for (int i = 0; i < dl->n_items && !box; i++)
+        if (dl->items[i].role == ROLE_LEGEND && dl->items[i].kind == DRAW_POLYGON && k-- == 0)
+            box = &dl->items[i];
+    if (!box)
+        return -1;
+    Rect r = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (int j = 0; j < box->count; j++) {
+        Vec2 v = dl->pts[box->first + j];
+        r.x0 = fminf(r.x0, v.x), r.y0 = fminf(r.y0, v.y), r.x1 = fmaxf(r.x1, v.x),
+        r.y1 = fmaxf(r.y1, v.y);
+    }
+    int n = 0;
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->kind != DRAW_POLYLINE || (it->role != ROLE_DATA && it->role != ROLE_OVERLAY))
+            continue;
+        for (int j = 0; j < it->count; j++) {
+            Vec2 v = dl->pts[it->first + j];
+            n += v.x >= r.x0 && v.x <= r.x1 && v.y >= r.y0 && v.y <= r.y1;
+        }
+    }
+    return n;
+}
+
+/* legend = best puts the legend where no curve runs (the review's incline_block and
+ * kepler_conics, whose corner legends covered a curve), and keeps it there in every frame. */
+static void test_legend_best(void)
+{
+    static const char *scenes[] = {"incline_block", "kepler_conics", "drag_fall"};
+    for (int k = 0; k < 3; k++) {
+        char path[256], name[160];
+        snprintf(path, sizeof path, MECHANIM_ROOT "/scenes/%s.scene", scenes[k]);
+        Fixture fx;
+        DrawList still, early;
+        if (fixture_open(&fx, path, NULL, 0) != 0)
+            continue;
+        int rc = frame(&fx, fx.s->t1, 1, &still);
+        rc |= frame(&fx, fx.s->t0 + 0.3 * (fx.s->t1 - fx.s->t0), 0, &early);
+        snprintf(name, sizeof name, "%s: legend = best leaves no curve under the legend",
+                 scenes[k]);
+        CHECK(name, rc == 0 && ink_under_legend(&still, 0) == 0);
+        int same = 1;
+        for (int i = 0, j = 0; i < still.n_items && j < early.n_items; i++, j++) {
+            while (i < still.n_items &&
+                   !(still.items[i].role == ROLE_LEGEND && still.items[i].kind == DRAW_POLYGON))
+                i++;
+            while (j < early.n_items &&
+                   !(early.items[j].role == ROLE_LEGEND && early.items[j].kind == DRAW_POLYGON))
+                j++;
+            if (i < still.n_items && j < early.n_items)
+                same &= !memcmp(&still.pts[still.items[i].first], &early.pts[early.items[j].first],
+                                4 * sizeof(Vec2));
+        }
+        snprintf(name, sizeof name, "%s: the legend does not move during the animation", scenes[k]);
+        CHECK(name, same);
+        drawlist_free(&still);
+        drawlist_free(&early);
+        fixture_close(&fx);
+    }
+}
+
 int main(void)
 {
     test_decor_names();
+    test_legend_best();
     test_draw_order();
     char err[256];
     if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {

@@ -1,0 +1,134 @@
+/* place.c - where 'legend = best' puts a legend: at the candidate place (legend.c) with the
+ * least ink of the still under it, as matplotlib's 'best' does, but scored on the figure's
+ * own draw list by role: data and overlay curves by how many of their segments cross the box,
+ * marks and texts (labels, decorations, the scale bar) heavily, fills by area. The place is
+ * chosen once, from the still at the end of the runs, so an animation's legend never moves. */
+#include "visual/figure_int.h"
+
+#include <math.h>
+
+/* Whether segment ab crosses or touches rectangle r (Liang-Barsky). */
+static int segment_hits(Vec2 a, Vec2 b, Rect r)
+{
+    float t0 = 0, t1 = 1, dx = b.x - a.x, dy = b.y - a.y;
+    float p[4] = {-dx, dx, -dy, dy}, q[4] = {a.x - r.x0, r.x1 - a.x, a.y - r.y0, r.y1 - a.y};
+    for (int i = 0; i < 4; i++) {
+        if (p[i] == 0) {
+            if (q[i] < 0)
+                return 0;
+            continue;
+        }
+        float u = q[i] / p[i];
+        if (p[i] < 0)
+            t0 = fmaxf(t0, u);
+        else
+            t1 = fminf(t1, u);
+        if (t0 > t1)
+            return 0;
+    }
+    return 1;
+}
+
+/* Area of the intersection of two rectangles. */
+static float overlap(Rect a, Rect b)
+{
+    float w = fminf(a.x1, b.x1) - fmaxf(a.x0, b.x0), h = fminf(a.y1, b.y1) - fmaxf(a.y0, b.y0);
+    return w > 0 && h > 0 ? w * h : 0;
+}
+
+/* The bounding box of an item's points. */
+static Rect points_box(const DrawList *dl, const DrawItem *it)
+{
+    Rect b = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (int k = 0; k < it->count; k++) {
+        Vec2 v = dl->pts[it->first + k];
+        b.x0 = fminf(b.x0, v.x), b.y0 = fminf(b.y0, v.y);
+        b.x1 = fmaxf(b.x1, v.x), b.y1 = fmaxf(b.y1, v.y);
+    }
+    return b;
+}
+
+/* How much of the still's ink a legend at r would cover (0: none). em is the font size. */
+static double score(const DrawList *dl, Rect r, float em)
+{
+    double s = 0, em2 = (double)em * em;
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->role == ROLE_GRID || it->role == ROLE_TITLE || it->role == ROLE_LEGEND ||
+            (it->role == ROLE_FRAME && it->kind != DRAW_TEXT))
+            continue;
+        switch (it->kind) {
+        case DRAW_POLYLINE:
+        case DRAW_ARROW:
+            for (int k = 0; k + 1 < it->count; k++)
+                s += segment_hits(dl->pts[it->first + k], dl->pts[it->first + k + 1], r) *
+                     (it->kind == DRAW_ARROW ? 5.0 : 1.0);
+            break;
+        case DRAW_POLYGON: s += overlap(points_box(dl, it), r) / em2; break;
+        case DRAW_DISC: {
+            Rect d = {it->center.x - it->radius, it->center.y - it->radius,
+                      it->center.x + it->radius, it->center.y + it->radius};
+            s += overlap(d, r) > 0 ? 20 : 0;
+            break;
+        }
+        case DRAW_TEXT: s += 40 * overlap(it->box.bounds, r) / em2; break;
+        }
+    }
+    return s;
+}
+
+/* Choose among the candidates of panel p the one with the least ink under it (the first of
+ * equal ones). */
+static Rect best_place(const Figure *f, const PanelState *p, const DrawList *dl)
+{
+    Rect c[8];
+    int n = legend_candidates(f, p, c);
+    int best = 0;
+    double best_score = INFINITY;
+    for (int i = 0; i < n; i++) {
+        /* a little room around the box counts too: a curve flush against it reads as under */
+        float g = 0.3f * f->fs;
+        Rect grown = {c[i].x0 - g, c[i].y0 - g, c[i].x1 + g, c[i].y1 + g};
+        double sc = score(dl, grown, f->fs);
+        if (sc < best_score)
+            best_score = sc, best = i;
+    }
+    return c[best];
+}
+
+int place_legends(Figure *f)
+{
+    int any_best = 0;
+    for (int i = 0; i < f->n_panels; i++) {
+        PanelState *p = &f->panels[i];
+        float w, h;
+        legend_size_of(f, p, &w, &h);
+        LegendPos pos = p->spec->legend;
+        p->has_legend = 0;
+        if (pos == LEGEND_NONE || w <= 0)
+            continue;
+        if (pos == LEGEND_BEST) {
+            any_best = 1;
+            continue;
+        }
+        p->legend = legend_fixed_box(f, p);
+        p->has_legend = 1;
+    }
+    if (!any_best)
+        return 0;
+    /* the still without the legends still to place, labels and fixed legends included */
+    DrawList dl;
+    drawlist_init(&dl, f->width, f->height, f->s->background);
+    int rc = figure_frame(f, f->s->t1, 1, &dl);
+    for (int i = 0; rc == 0 && i < f->n_panels; i++) {
+        PanelState *p = &f->panels[i];
+        float w, h;
+        legend_size_of(f, p, &w, &h);
+        if (p->spec->legend != LEGEND_BEST || w <= 0)
+            continue;
+        p->legend = best_place(f, p, &dl);
+        p->has_legend = 1;
+    }
+    drawlist_free(&dl);
+    return rc;
+}
