@@ -119,6 +119,7 @@ extern const CliCommand cmd_check_spec;
 extern const CliCommand cmd_hash_spec;
 extern const CliCommand cmd_list_spec;
 extern const CliCommand cmd_eom_spec;
+extern const CliCommand cmd_lint_spec;
 
 /* The subcommands: each gets argv after the subcommand name (argv[0] is the subcommand). */
 int cmd_render(int argc, char **argv);
@@ -127,5 +128,6 @@ int cmd_check(int argc, char **argv);
 int cmd_hash(int argc, char **argv);
 int cmd_list(int argc, char **argv);
 int cmd_eom(int argc, char **argv);
+int cmd_lint(int argc, char **argv);
 
 #endif

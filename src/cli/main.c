@@ -17,17 +17,19 @@ static const char usage[] =
     "  hash FILE.png  print the pixel digest of PNG files\n"
     "  list [SYSTEM]  list the systems, their parameters, and the shipped scenes\n"
     "  eom SCENE      print the equations of motion derived from a [lagrangian] section\n"
+    "  lint SCENE...  check each scene's layout: collisions, clipping, text size, colours\n"
     "\n"
     "Run 'mechanim <command> --help' for a command's options; 'mechanim --version'.\n"
-    "Exit status: 0 success, 1 check found a difference, 2 bad input or another error.\n";
+    "Exit status: 0 success, 1 check found a difference or lint a fault, 2 bad input or another\n"
+    "error.\n";
 
 int main(int argc, char **argv)
 {
     static const struct {
         const char *name;
         int (*run)(int, char **);
-    } cmds[] = {{"render", cmd_render}, {"sim", cmd_sim},   {"check", cmd_check},
-                {"hash", cmd_hash},     {"list", cmd_list}, {"eom", cmd_eom}};
+    } cmds[] = {{"render", cmd_render}, {"sim", cmd_sim}, {"check", cmd_check}, {"hash", cmd_hash},
+                {"list", cmd_list},     {"eom", cmd_eom}, {"lint", cmd_lint}};
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
         fputs(usage, argc < 2 ? stderr : stdout);
         return argc < 2 || cli_stdout_close() < 0 ? EXIT_ERROR : EXIT_OK;

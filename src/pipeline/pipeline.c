@@ -106,6 +106,28 @@ int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t,
     return rc;
 }
 
+int pipeline_drawlist(const Scene *s, Font *font, int width, int height, double t, DrawList *out,
+                      char *err, size_t errsz)
+{
+    if (isnan(t))
+        t = s->t1;
+    SceneRuns runs;
+    Figure *fig = NULL;
+    drawlist_init(out, width, height, s->background);
+    int rc = runs_simulate(s, &t, 1, &runs, err, errsz);
+    if (!rc)
+        rc = figure_prepare(&fig, s, runs.r, font, width, height, err, errsz);
+    if (!rc && figure_frame(fig, t, 1, out) < 0) {
+        snprintf(err, errsz, "out of memory building the draw list");
+        rc = -ENOMEM;
+    }
+    if (rc < 0)
+        drawlist_free(out);
+    figure_free(&fig);
+    runs_free(&runs);
+    return rc;
+}
+
 void pipeline_default_output(const Scene *s, char *buf, size_t n)
 {
     if (!strcmp(s->output, "frames"))

@@ -9,6 +9,8 @@
 
 #include "core/image.h"
 #include "scene/scene.h"
+#include "text/font.h"
+#include "visual/drawlist.h"
 
 typedef struct Pipeline Pipeline; /* opaque */
 
@@ -23,6 +25,12 @@ const char *pipeline_fingerprint(const Pipeline *p);
  * `out` (allocated here; caller frees with image_free). */
 int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t, Image *out,
                    char *err, size_t errsz);
+
+/* The draw list of the still of scene s at time t (NAN = the end of the runs) at width x height
+ * px, laid out with `font` (borrowed), into *out (initialised here; free with drawlist_free).
+ * No GL: for the layout lint and tests. Returns 0 or a negative code with a message. */
+int pipeline_drawlist(const Scene *s, Font *font, int width, int height, double t, DrawList *out,
+                      char *err, size_t errsz);
 
 /* What to render and where. Zero means default for every field. */
 typedef struct RenderJob {

@@ -5,7 +5,7 @@
 
 expect_exit 0 "--version exits 0" $M --version
 grep -q '^mechanim [0-9].*GL backends: .*egl' "$TMP/stdout" && ok "--version prints the version" || bad "--version prints the version"
-for c in render sim check hash list eom; do
+for c in render sim check hash list eom lint; do
     expect_exit 0 "$c --help exits 0" $M $c --help
     grep -q "usage: mechanim $c" "$TMP/stdout" && ok "$c --help prints usage" || bad "$c --help prints usage"
 done

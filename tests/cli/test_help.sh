@@ -9,7 +9,7 @@ help_options() {
         on && /^  -/ { sub(/^  /, ""); sub(/,/, ""); print $1; if ($2 ~ /^--/) print $2 }'
 }
 
-for c in render sim check hash list eom; do
+for c in render sim check hash list eom lint; do
     opts=$(help_options $c)
     check "$c --help lists --help" sh -c "printf '%s\n' \"\$1\" | grep -qx -- --help" - "$opts"
     for o in $opts; do

@@ -1,0 +1,52 @@
+/* lint.h - the layout lint: what is wrong with a figure, read from its draw list alone (no
+ * pixels): texts that overlap texts, texts and legends over data ink, elements outside the
+ * canvas or cut by a panel's frame, text below the minimum size, legend entries whose colours
+ * cannot be told apart (also under deuteranopia and protanopia) or whose curve is not in the
+ * plot, and closed-form overlays hidden by later ink. It works from the measured text boxes and
+ * the item roles the draw list carries. */
+#ifndef MECHANIM_LINT_H
+#define MECHANIM_LINT_H
+
+#include <stddef.h>
+
+#include "visual/drawlist.h"
+
+/* Settings; zero means default for every field. */
+typedef struct LintOptions {
+    float min_text_px;      /* smallest glyph size allowed, px; 0 = 9. Applied only when
+                               check_min_size is set (the rule holds from 960x540 up) */
+    int check_min_size;     /* 1: report glyphs below min_text_px */
+    double min_delta_e;     /* smallest CIEDE2000 difference between the colours of two legend
+                               entries in normal vision; 0 = LINT_MIN_DELTA_E */
+    double min_delta_e_cvd; /* ... as a deuteranope or a protanope sees them (simulated);
+                               0 = LINT_MIN_DELTA_E_CVD */
+} LintOptions;
+
+/* The default colour thresholds, set on the Okabe-Ito palette (CIEDE2000 in normal vision /
+ * deuteranopia / protanopia): orange-vermillion 22.2 / 12.5 / 18.2 and sky-blue 22.3 / 22.5 /
+ * 20.7, the pairs the figure review could not tell apart, fall below them, and so do
+ * orange-yellow 21.7 / 11.6 / 15.2 and blue-purple 41.1 / 25.2 / 12.2; the next closest,
+ * purple-sky 45.5 / 15.7 / 14.0 and green-purple 63.4 / 15.9 / 27.9, pass. */
+#define LINT_MIN_DELTA_E 25.0
+#define LINT_MIN_DELTA_E_CVD 13.0
+
+/* One finding. */
+typedef struct LintFinding {
+    int panel;      /* the panel (clip index) it is in, or -1 for the figure */
+    DrawRole role;  /* the role of the element at fault */
+    float x, y;     /* where, device px */
+    char what[240]; /* e.g. "label 'g/2' overlaps the data (7 segments)" */
+} LintFinding;
+
+/* Check dl. Appends findings to *out (malloc'd, *n of them; caller frees *out with free()).
+ * Returns the number of findings, or -ENOMEM. */
+int lint_drawlist(const DrawList *dl, const LintOptions *opt, LintFinding **out, int *n);
+
+/* The CIEDE2000 colour difference of two sRGB colours (alpha ignored). */
+double lint_delta_e(Color a, Color b);
+
+/* c as a dichromat sees it (Machado, Oliveira and Fernandes 2009, severity 1): kind 'd'
+ * deuteranopia, 'p' protanopia. */
+Color lint_simulate_cvd(Color c, char kind);
+
+#endif

@@ -1,0 +1,232 @@
+/* test_lint.c - the layout lint (src/visual/lint.c) on purpose-made draw lists, one defect class
+ * each, next to the same list without the defect (so no check passes by finding nothing or
+ * everything), and its colour arithmetic against known values. */
+#include "check.h"
+#include "text/font.h"
+#include "visual/lint.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define W 640
+#define H 360
+
+static Font *font;
+static const Color INK = {0.1f, 0.1f, 0.1f, 1};
+
+static Color hex(unsigned v)
+{
+    return (Color){((v >> 16) & 255) / 255.0f, ((v >> 8) & 255) / 255.0f, (v & 255) / 255.0f, 1};
+}
+
+/* A panel (clip 0) over most of the canvas. */
+static int panel(DrawList *dl)
+{
+    drawlist_init(dl, W, H, (Color){1, 1, 1, 1});
+    return drawlist_add_clip(dl, (Rect){40, 30, 600, 320});
+}
+
+/* A data curve across the panel at height y. */
+static void curve(DrawList *dl, int clip, float y, Color c, float width, DrawRole role)
+{
+    Vec2 pts[50];
+    for (int i = 0; i < 50; i++)
+        pts[i] = (Vec2){50 + 10.0f * i, y};
+    drawlist_set_role(dl, role);
+    drawlist_polyline(dl, pts, NULL, 50, (Stroke){.color = c, .width = width, .clip = clip});
+}
+
+static void label(DrawList *dl, const char *text, float x, float y, float size)
+{
+    drawlist_set_role(dl, ROLE_LABEL);
+    drawlist_text(dl, font, text, (Vec2){x, y}, size, ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0,
+                  INK, -1);
+}
+
+/* A legend box at (x, y) with entries of the given colours. */
+static void legend(DrawList *dl, float x, float y, const Color *c, const char *const *names, int n)
+{
+    drawlist_set_role(dl, ROLE_LEGEND);
+    Vec2 box[4] = {{x, y}, {x + 150, y}, {x + 150, y + 20.0f * n + 8}, {x, y + 20.0f * n + 8}};
+    drawlist_polygon(dl, box, 4, (Color){1, 1, 1, 0.9f}, -1);
+    for (int i = 0; i < n; i++) {
+        Vec2 seg[2] = {{x + 6, y + 14 + 20.0f * i}, {x + 30, y + 14 + 20.0f * i}};
+        drawlist_polyline(dl, seg, NULL, 2, (Stroke){.color = c[i], .width = 2, .clip = -1});
+        drawlist_text(dl, font, names[i], (Vec2){x + 36, y + 14 + 20.0f * i}, 12,
+                      ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK, -1);
+    }
+}
+
+/* Lint dl; 1 when a finding's text holds `what` (and *n gets the number of findings). */
+static int finds(const DrawList *dl, const LintOptions *opt, const char *what, int *n)
+{
+    LintFinding *f = NULL;
+    int count = 0, hit = 0;
+    if (lint_drawlist(dl, opt, &f, &count) < 0)
+        return -1;
+    for (int i = 0; i < count; i++)
+        hit |= strstr(f[i].what, what) != NULL;
+    free(f);
+    if (n)
+        *n = count;
+    return hit;
+}
+
+static void test_clean(void)
+{
+    DrawList dl;
+    int clip = panel(&dl), n = -1;
+    curve(&dl, clip, 250, hex(0x0072B2), 2, ROLE_DATA);
+    label(&dl, "a label above the curve", 60, 80, 14);
+    Color c[2] = {hex(0x0072B2), hex(0xE69F00)};
+    curve(&dl, clip, 200, c[1], 2, ROLE_DATA);
+    const char *names[2] = {"blue run", "orange run"};
+    legend(&dl, 420, 40, c, names, 2);
+    CHECK("a clean figure has no finding", finds(&dl, NULL, "", &n) == 0 && n == 0);
+    drawlist_free(&dl);
+}
+
+static void test_text_overlap(void)
+{
+    DrawList dl;
+    panel(&dl);
+    label(&dl, "first label", 100, 100, 14);
+    label(&dl, "second label", 130, 102, 14);
+    CHECK("two labels on top of each other: found", finds(&dl, NULL, "overlaps label", NULL) == 1);
+    drawlist_free(&dl);
+    panel(&dl);
+    label(&dl, "first label", 100, 100, 14);
+    label(&dl, "second label", 100, 140, 14);
+    CHECK("two labels apart: nothing found", finds(&dl, NULL, "overlaps", NULL) == 0);
+    drawlist_free(&dl);
+}
+
+static void test_over_data(void)
+{
+    DrawList dl;
+    int clip = panel(&dl);
+    curve(&dl, clip, 150, hex(0x0072B2), 2, ROLE_DATA);
+    label(&dl, "a label on the curve", 200, 150, 14);
+    CHECK("a label on a curve: found", finds(&dl, NULL, "covers the data", NULL) == 1);
+    drawlist_free(&dl);
+    clip = panel(&dl);
+    curve(&dl, clip, 150, hex(0x0072B2), 2, ROLE_DATA);
+    Color c[1] = {hex(0x0072B2)};
+    const char *names[1] = {"run"};
+    legend(&dl, 200, 130, c, names, 1);
+    CHECK("a legend on a curve: found", finds(&dl, NULL, "the legend covers the data", NULL) == 1);
+    drawlist_free(&dl);
+    clip = panel(&dl);
+    curve(&dl, clip, 150, hex(0x0072B2), 2, ROLE_GRID);
+    label(&dl, "a label on a grid line", 200, 150, 14);
+    CHECK("a label on a grid line: nothing found", finds(&dl, NULL, "covers", NULL) == 0);
+    drawlist_free(&dl);
+}
+
+static void test_bounds(void)
+{
+    DrawList dl;
+    int clip = panel(&dl);
+    label(&dl, "a label past the right edge", 560, 100, 14);
+    CHECK("a label off the canvas: found", finds(&dl, NULL, "runs off the canvas", NULL) == 1);
+    drawlist_free(&dl);
+    clip = panel(&dl);
+    drawlist_set_role(&dl, ROLE_MARK);
+    drawlist_disc(&dl, (Vec2){300, 320}, 5, INK, INK, 0, clip);
+    CHECK("a mark cut by the frame: found",
+          finds(&dl, NULL, "cut by the panel's frame", NULL) == 1);
+    drawlist_free(&dl);
+    panel(&dl);
+    drawlist_set_role(&dl, ROLE_MARK);
+    drawlist_disc(&dl, (Vec2){300, 320}, 5, INK, INK, 0, -1);
+    CHECK("a mark drawn whole on the frame: nothing found", finds(&dl, NULL, "cut by", NULL) == 0);
+    drawlist_free(&dl);
+}
+
+static void test_min_size(void)
+{
+    DrawList dl;
+    panel(&dl);
+    label(&dl, "small print", 100, 100, 7);
+    LintOptions on = {.check_min_size = 1}, off = {0};
+    CHECK("7 px text: found", finds(&dl, &on, "glyphs of 7 px", NULL) == 1);
+    CHECK("7 px text where the size rule is off: nothing found",
+          finds(&dl, &off, "glyphs of", NULL) == 0);
+    drawlist_free(&dl);
+}
+
+static void test_colours(void)
+{
+    /* values of the header comment, to a tenth */
+    Color orange = hex(0xE69F00), vermillion = hex(0xD55E00), blue = hex(0x0072B2);
+    Color sky = hex(0x56B4E9), green = hex(0x009E73);
+    CHECK_NEAR("CIEDE2000 orange-vermillion", lint_delta_e(orange, vermillion), 22.2, 0.05);
+    CHECK_NEAR("orange-vermillion as a deuteranope sees them",
+               lint_delta_e(lint_simulate_cvd(orange, 'd'), lint_simulate_cvd(vermillion, 'd')),
+               12.5, 0.05);
+    CHECK_NEAR("CIEDE2000 of a colour with itself", lint_delta_e(blue, blue), 0, 1e-9);
+    CHECK_NEAR("CIEDE2000 is symmetric", lint_delta_e(blue, sky) - lint_delta_e(sky, blue), 0,
+               1e-9);
+    /* Sharma, Wu and Dalal's test data pair 1 in sRGB is not given; black and white are 100 */
+    CHECK_NEAR("CIEDE2000 black-white", lint_delta_e((Color){0, 0, 0, 1}, (Color){1, 1, 1, 1}), 100,
+               0.01);
+    Color grey = lint_simulate_cvd((Color){0.5f, 0.5f, 0.5f, 1}, 'p');
+    CHECK_NEAR("a grey stays grey for a protanope", grey.r - grey.g, 0, 0.01);
+
+    DrawList dl;
+    int clip = panel(&dl);
+    Color c[2] = {orange, vermillion};
+    curve(&dl, clip, 200, orange, 2, ROLE_DATA);
+    curve(&dl, clip, 250, vermillion, 2, ROLE_DATA);
+    const char *names[2] = {"orange run", "vermillion run"};
+    legend(&dl, 420, 40, c, names, 2);
+    CHECK("orange and vermillion entries: found", finds(&dl, NULL, "too close", NULL) == 1);
+    drawlist_free(&dl);
+    clip = panel(&dl);
+    Color d[2] = {blue, green};
+    curve(&dl, clip, 200, blue, 2, ROLE_DATA);
+    curve(&dl, clip, 250, green, 2, ROLE_DATA);
+    legend(&dl, 420, 40, d, names, 2);
+    CHECK("blue and green entries: nothing found", finds(&dl, NULL, "too close", NULL) == 0);
+    drawlist_free(&dl);
+    clip = panel(&dl);
+    Color e[1] = {sky};
+    legend(&dl, 420, 40, e, names, 1);
+    CHECK("a legend entry whose colour no curve has: found",
+          finds(&dl, NULL, "has no curve of its colour", NULL) == 1);
+    drawlist_free(&dl);
+}
+
+static void test_hidden_overlay(void)
+{
+    DrawList dl;
+    int clip = panel(&dl);
+    curve(&dl, clip, 150, hex(0x000000), 1.5f, ROLE_OVERLAY);
+    curve(&dl, clip, 150, hex(0x009E73), 3, ROLE_DATA);
+    CHECK("an overlay under a wider run: found", finds(&dl, NULL, "hidden", NULL) == 1);
+    drawlist_free(&dl);
+    clip = panel(&dl);
+    curve(&dl, clip, 150, hex(0x009E73), 3, ROLE_DATA);
+    curve(&dl, clip, 150, hex(0x000000), 1.5f, ROLE_OVERLAY);
+    CHECK("the same overlay drawn over the run: nothing found",
+          finds(&dl, NULL, "hidden", NULL) == 0);
+    drawlist_free(&dl);
+}
+
+int main(void)
+{
+    char err[256];
+    if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
+        printf("      %s\n", err);
+        return check_exit();
+    }
+    test_clean();
+    test_text_overlap();
+    test_over_data();
+    test_bounds();
+    test_min_size();
+    test_colours();
+    test_hidden_overlay();
+    font_close(&font);
+    return check_exit();
+}
