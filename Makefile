@@ -15,7 +15,8 @@ endif
 
 # The Debian packages the build and the tests need (make deps installs them).
 DEB_PKGS := build-essential pkg-config libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 \
-            libgl1-mesa-dri libpng-dev libfreetype-dev fonts-dejavu-core libavcodec-dev \
+            libgl1-mesa-dri libpng-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra \
+            fonts-lmodern libavcodec-dev \
             libavformat-dev libavutil-dev libswscale-dev ffmpeg python3
 
 PKGS := egl libpng freetype2 libavcodec libavformat libavutil libswscale

@@ -9,7 +9,7 @@
 
 struct AtlasSlot {
     int used;
-    int face, pixel_size;
+    int face, pixel_size; /* pixel_size: px * FONT_SUBPX + phase */
     unsigned glyph;
     AtlasGlyph g;
 };
@@ -30,7 +30,18 @@ int atlas_init(Atlas *a, int width, int height, int max_height)
     a->height = height;
     a->max_height = max_height;
     a->resized = 1;
+    /* one fully covered texel for rules, inside a 1-texel zero border */
+    a->pixels[(size_t)width + 1] = 255;
+    a->shelf_x = 3;
+    a->shelf_h = 3;
     return 0;
+}
+
+void atlas_solid_texel(const Atlas *a, int *x, int *y)
+{
+    (void)a;
+    *x = 1;
+    *y = 1;
 }
 
 void atlas_free(Atlas *a)
@@ -139,11 +150,12 @@ static void blit(Atlas *a, const GlyphBitmap *bm, int x, int y)
     }
 }
 
-/* Rasterise a glyph and pack it into g. */
-static int add_glyph(Atlas *a, Font *font, int face, unsigned glyph, int px, AtlasGlyph *g)
+/* Rasterise a glyph at phase sub and pack it into g. */
+static int add_glyph(Atlas *a, Font *font, int face, unsigned glyph, int px, int sub,
+                     AtlasGlyph *g)
 {
     GlyphBitmap bm;
-    int rc = font_glyph(font, face, glyph, px, &bm);
+    int rc = font_glyph_at(font, face, glyph, px, sub, &bm);
     if (rc < 0)
         return rc;
     memset(g, 0, sizeof *g);
@@ -163,9 +175,14 @@ static int add_glyph(Atlas *a, Font *font, int face, unsigned glyph, int px, Atl
     return 0;
 }
 
-int atlas_get(Atlas *a, Font *font, int face, unsigned glyph, int pixel_size, AtlasGlyph *out)
+int atlas_get(Atlas *a, Font *font, int face, unsigned glyph, int pixel_size, int sub,
+              AtlasGlyph *out)
 {
-    AtlasSlot *s = slot_find(a->slots, a->n_slots, face, glyph, pixel_size);
+    if (sub < 0 || sub >= FONT_SUBPX)
+        return -EINVAL;
+    /* the key's size carries the phase */
+    int key = pixel_size * FONT_SUBPX + sub;
+    AtlasSlot *s = slot_find(a->slots, a->n_slots, face, glyph, key);
     if (s->used) {
         *out = s->g;
         return 0;
@@ -173,14 +190,14 @@ int atlas_get(Atlas *a, Font *font, int face, unsigned glyph, int pixel_size, At
     int rc = table_grow(a);
     if (rc < 0)
         return rc;
-    s = slot_find(a->slots, a->n_slots, face, glyph, pixel_size);
-    rc = add_glyph(a, font, face, glyph, pixel_size, &s->g);
+    s = slot_find(a->slots, a->n_slots, face, glyph, key);
+    rc = add_glyph(a, font, face, glyph, pixel_size, sub, &s->g);
     if (rc < 0)
         return rc;
     s->used = 1;
     s->face = face;
     s->glyph = glyph;
-    s->pixel_size = pixel_size;
+    s->pixel_size = key;
     a->n_used++;
     *out = s->g;
     return 0;

@@ -36,10 +36,15 @@ int atlas_init(Atlas *a, int width, int height, int max_height);
 /* Free the pixels and the table and zero the struct. Safe on a zeroed struct. */
 void atlas_free(Atlas *a);
 
-/* Find glyph (face, glyph, pixel_size) or rasterise it with font_glyph and pack it (with a
- * 1-texel zero border). Returns 0, a font_glyph error, -ENOMEM, or -ENOSPC when the atlas cannot
- * grow any further. */
-int atlas_get(Atlas *a, Font *font, int face, unsigned glyph, int pixel_size, AtlasGlyph *out);
+/* Find glyph (face, glyph, pixel_size, sub-pixel phase sub) or rasterise it with font_glyph_at
+ * and pack it (with a 1-texel zero border). Returns 0, a font_glyph_at error, -ENOMEM, or
+ * -ENOSPC when the atlas cannot grow any further. */
+int atlas_get(Atlas *a, Font *font, int face, unsigned glyph, int pixel_size, int sub,
+              AtlasGlyph *out);
+
+/* The atlas texel that is always fully covered (rules are drawn with it), reserved by
+ * atlas_init: its top-left corner. */
+void atlas_solid_texel(const Atlas *a, int *x, int *y);
 
 /* Forget the dirty rows and the resized flag (after an upload). */
 void atlas_mark_clean(Atlas *a);

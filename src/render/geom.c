@@ -423,6 +423,43 @@ static int push_glyph(GeomFrame *f, const TextFrame *fr, const AtlasGlyph *g, fl
     return 0;
 }
 
+/* A rule quad, every pixel sampling the atlas's covered texel; snapped text gets whole-pixel
+ * edges (crisp, like hinted stems). Returns 1 (a quad), 0 (empty) or -ENOMEM. */
+static int push_rule(GeomFrame *f, const TextFrame *fr, const Atlas *atlas, const DrawRule *r,
+                     const float color[4])
+{
+    int tx, ty;
+    atlas_solid_texel(atlas, &tx, &ty);
+    float x0 = r->x, y0 = r->y, x1 = r->x + r->w, y1 = r->y + r->h;
+    if (fr->snap) {
+        /* round the device edges, then come back to the frame */
+        Vec2 a = frame_point(fr, x0, y0), b = frame_point(fr, x1, y1);
+        Vec2 d0 = {floorf(a.x + 0.5f) - a.x, floorf(a.y + 0.5f) - a.y};
+        Vec2 d1 = {floorf(b.x + 0.5f) - b.x, floorf(b.y + 0.5f) - b.y};
+        x0 += d0.x * fr->ex.x + d0.y * fr->ex.y, y0 += d0.x * fr->ey.x + d0.y * fr->ey.y;
+        x1 += d1.x * fr->ex.x + d1.y * fr->ex.y, y1 += d1.x * fr->ey.x + d1.y * fr->ey.y;
+    }
+    if (!(x1 > x0 && y1 > y0))
+        return 0;
+    GeomTextVert *v = buf_push(&f->streams[GEOM_S_TEXT], 4 * sizeof *v);
+    if (!v)
+        return -ENOMEM;
+    Vec2 o = frame_point(fr, x0, y0);
+    float w = x1 - x0, h = y1 - y0;
+    for (int k = 0; k < 4; k++) {
+        float du = (k & 1) ? w : 0.0f, dv = (k & 2) ? h : 0.0f;
+        GeomTextVert *t = &v[k];
+        t->pos[0] = o.x + du * fr->ex.x + dv * fr->ey.x;
+        t->pos[1] = o.y + du * fr->ex.y + dv * fr->ey.y;
+        t->uv[0] = (float)tx + 0.5f;
+        t->uv[1] = (float)ty + 0.5f;
+        memcpy(t->color, color, sizeof t->color);
+        t->snap = (float)fr->snap;
+        t->pad = 0.0f;
+    }
+    return 1;
+}
+
 /* Quads for the glyphs the visual stage placed (pens relative to the anchor point, in the
  * label frame); blank glyphs draw nothing. */
 static int text_glyphs(GeomFrame *f, const DrawList *dl, const DrawItem *it, Font *font,
@@ -433,16 +470,28 @@ static int text_glyphs(GeomFrame *f, const DrawList *dl, const DrawItem *it, Fon
     color4(color, it->color);
     for (int i = 0; i < it->glyph_count; i++) {
         const DrawGlyph *gp = &dl->glyphs[it->glyph_first + i];
+        /* the whole pixel left of the pen and the sub-pixel phase the bitmap is rendered at */
+        float q = floorf(gp->x * FONT_SUBPX + 0.5f);
+        float whole = floorf(q / FONT_SUBPX);
+        int sub = (int)(q - whole * FONT_SUBPX);
         AtlasGlyph g;
-        int rc = atlas_get(atlas, font, gp->face, gp->glyph, gp->pixel_size, &g);
+        int rc = atlas_get(atlas, font, gp->face, gp->glyph, gp->pixel_size, sub, &g);
         if (rc < 0)
             return rc;
         if (g.w <= 0 || g.h <= 0)
             continue;
-        rc = push_glyph(f, &fr, &g, gp->x + (float)g.left, gp->y - (float)g.top, color);
+        rc = push_glyph(f, &fr, &g, whole + (float)g.left, gp->y - (float)g.top, color);
         if (rc < 0)
             return rc;
         (*n_quads)++;
+    }
+    int rules_ok = it->rule_first >= 0 && it->rule_count >= 0 &&
+                   it->rule_first <= dl->n_rules - it->rule_count;
+    for (int i = 0; rules_ok && i < it->rule_count; i++) {
+        int rc = push_rule(f, &fr, atlas, &dl->rules[it->rule_first + i], color);
+        if (rc < 0)
+            return rc;
+        *n_quads += rc;
     }
     return 0;
 }

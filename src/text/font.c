@@ -1,6 +1,6 @@
-/* font.c - FreeType text: label markup -> placed glyphs (with kerning and scripts), and a cache
- * of 8-bit coverage bitmaps keyed by (face, glyph, pixel size). Pen positions are kept in 26.6
- * fixed point and each glyph is placed on a whole pixel, so layout is exact and repeatable. */
+/* font.c - FreeType faces (DejaVu Sans and Latin Modern Roman, upright/italic, regular/bold),
+ * glyph metrics, kerning, and a cache of 8-bit coverage bitmaps keyed by (face, glyph, pixel
+ * size, quarter-pixel phase). The markup typesetter lives in font_layout.c. */
 #include "text/font.h"
 
 #include <errno.h>
@@ -9,21 +9,31 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <math.h> /* tan: italic slant */
+
 #include <ft2build.h> /* FreeType's include-path bootstrap */
 #include FT_FREETYPE_H
+#include FT_OUTLINE_H   /* FT_Outline_Translate: sub-pixel phases */
+#include FT_TRUETYPE_TABLES_H /* the post table: italic angle */
 
 /* Hinting: FreeType's auto-hinter in light mode. It snaps stems and the x-height/baseline to the
  * pixel grid vertically only, so 10-20 px labels get crisp baselines and evenly dark horizontal
  * strokes without the horizontal distortion (and changed spacing) of full hinting; unhinted
  * outlines look noticeably blurrier at these sizes. Forcing the auto-hinter makes the choice
- * independent of the font's own bytecode. Advances come from the unhinted outline. */
+ * independent of the font's own bytecode. Advances come from the unhinted outline
+ * (linearHoriAdvance), and since light hinting leaves x alone, glyphs can sit at fractional pen
+ * positions: each bitmap is rendered at one of FONT_SUBPX phases (quarter pixels). */
 #define FONT_LOAD_FLAGS (FT_LOAD_TARGET_LIGHT | FT_LOAD_FORCE_AUTOHINT | FT_LOAD_NO_BITMAP)
-#define FONT_LOAD_FLAGS_NAME "light-autohint"
+#define FONT_LOAD_FLAGS_NAME "light-autohint subpx4"
 #define FONT_DEFAULT_DIR "/usr/share/fonts/truetype/dejavu"
+#define FONT_SERIF_DIR "/usr/share/texmf/fonts/opentype/public/lm" /* Debian's fonts-lmodern */
 #define FONT_MAX_PX 2048 /* largest em size accepted, px */
-#define FONT_MAX_DEPTH 2 /* scripts, plus scripts inside scripts; deeper is an error */
 
-static const char *const font_file_names[2] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf"};
+/* The files of the faces, by face index (FONT_FACE_* bits); the first four are required. */
+static const char *const font_file_names[FONT_NFACES] = {
+    "DejaVuSans.ttf",        "DejaVuSans-Bold.ttf",      "DejaVuSans-Oblique.ttf",
+    "DejaVuSans-BoldOblique.ttf", "lmroman10-regular.otf", "lmroman10-bold.otf",
+    "lmroman10-italic.otf",  "lmroman10-bolditalic.otf"};
 
 /* One cached glyph: key, unhinted advance and the coverage bitmap (pixels owned). */
 typedef struct CacheEntry {
@@ -31,6 +41,7 @@ typedef struct CacheEntry {
     int face;
     unsigned glyph;
     int px;
+    int sub;    /* phase: the outline was moved right by sub / FONT_SUBPX px */
     long adv26; /* advance in 26.6 px */
     GlyphBitmap bm;
     unsigned char *pixels;
@@ -38,13 +49,13 @@ typedef struct CacheEntry {
 
 struct Font {
     FT_Library lib;
-    FT_Face face[2];
-    unsigned char *data[2]; /* font file bytes, must outlive the faces */
-    size_t data_size[2];
-    int cur_px[2];     /* pixel size currently set on each face, 0 = none */
+    FT_Face face[FONT_NFACES]; /* NULL for a serif face whose file is not installed */
+    unsigned char *data[FONT_NFACES]; /* font file bytes, must outlive the faces */
+    size_t data_size[FONT_NFACES];
+    int cur_px[FONT_NFACES]; /* pixel size currently set on each face, 0 = none */
     CacheEntry *slots; /* open-addressing hash table, cap a power of two */
     size_t cap, count;
-    char fingerprint[256];
+    char fingerprint[640];
 };
 
 /* A non-NULL buffer for empty bitmaps (space), so callers never see NULL. */
@@ -112,15 +123,41 @@ static int open_face(Font *f, int i, const char *dir, char *err, size_t errsz)
     return 0;
 }
 
-/* Fill f->fingerprint from the FreeType version, the load flags and the file digests. */
+/* Fill f->fingerprint from the FreeType version, the load flags and every file's digest. */
 static void make_fingerprint(Font *f)
 {
     FT_Int major = 0, minor = 0, patch = 0;
     FT_Library_Version(f->lib, &major, &minor, &patch);
-    snprintf(f->fingerprint, sizeof f->fingerprint, "freetype %d.%d.%d %s; %s %016llx; %s %016llx",
-             (int)major, (int)minor, (int)patch, FONT_LOAD_FLAGS_NAME, font_file_names[0],
-             (unsigned long long)fnv1a64(f->data[0], f->data_size[0]), font_file_names[1],
-             (unsigned long long)fnv1a64(f->data[1], f->data_size[1]));
+    size_t n = (size_t)snprintf(f->fingerprint, sizeof f->fingerprint, "freetype %d.%d.%d %s",
+                                (int)major, (int)minor, (int)patch, FONT_LOAD_FLAGS_NAME);
+    for (int i = 0; i < FONT_NFACES && n < sizeof f->fingerprint; i++) {
+        if (f->face[i])
+            n += (size_t)snprintf(f->fingerprint + n, sizeof f->fingerprint - n, "; %s %016llx",
+                                  font_file_names[i],
+                                  (unsigned long long)fnv1a64(f->data[i], f->data_size[i]));
+        else
+            n += (size_t)snprintf(f->fingerprint + n, sizeof f->fingerprint - n, "; %s absent",
+                                  font_file_names[i]);
+    }
+}
+
+/* Open the optional serif faces from $MECHANIM_SERIF_FONT_DIR or FONT_SERIF_DIR; a face whose
+ * file cannot be read stays NULL (serif text then fails with -ENOENT). */
+static void open_serif(Font *f)
+{
+    const char *dir = getenv("MECHANIM_SERIF_FONT_DIR");
+    if (!dir || !*dir)
+        dir = FONT_SERIF_DIR;
+    char ignored[256];
+    for (int i = FONT_FACE_SERIF; i < FONT_NFACES; i++) {
+        if (open_face(f, i, dir, ignored, sizeof ignored) < 0) {
+            if (f->face[i])
+                FT_Done_Face(f->face[i]);
+            f->face[i] = NULL;
+            free(f->data[i]);
+            f->data[i] = NULL;
+        }
+    }
 }
 
 int font_open(Font **out, const char *dir, char *err, size_t errsz)
@@ -147,10 +184,11 @@ int font_open(Font **out, const char *dir, char *err, size_t errsz)
         rc = -EIO;
         goto error;
     }
-    for (int i = 0; i < 2 && rc == 0; i++)
+    for (int i = 0; i < FONT_FACE_SERIF && rc == 0; i++)
         rc = open_face(f, i, dir, err, errsz);
     if (rc < 0)
         goto error;
+    open_serif(f);
     make_fingerprint(f);
     *out = f;
     return 0;
@@ -167,7 +205,7 @@ void font_close(Font **pf)
     for (size_t i = 0; i < f->cap; i++)
         free(f->slots[i].pixels);
     free(f->slots);
-    for (int i = 0; i < 2; i++) {
+    for (int i = 0; i < FONT_NFACES; i++) {
         if (f->face[i])
             FT_Done_Face(f->face[i]);
         free(f->data[i]);
@@ -185,19 +223,20 @@ const char *font_fingerprint(const Font *f)
 
 /* ---- the glyph cache -------------------------------------------------------------------- */
 
-/* Hash of a cache key (FNV-1a over the three fields). */
+/* Hash of a cache key (FNV-1a over the fields; px carries the phase as px * FONT_SUBPX + sub). */
 static size_t key_hash(int face, unsigned glyph, int px)
 {
     uint32_t k[3] = {(uint32_t)face, (uint32_t)glyph, (uint32_t)px};
     return (size_t)fnv1a64((const unsigned char *)k, sizeof k);
 }
 
-/* The slot holding the key, or the empty slot where it belongs. cap must be > count. */
+/* The slot holding the key (px: pixel size * FONT_SUBPX + phase), or the empty slot where it
+ * belongs. cap must be > count. */
 static CacheEntry *cache_slot(CacheEntry *slots, size_t cap, int face, unsigned glyph, int px)
 {
     size_t i = key_hash(face, glyph, px) & (cap - 1);
-    while (slots[i].used &&
-           !(slots[i].face == face && slots[i].glyph == glyph && slots[i].px == px))
+    while (slots[i].used && !(slots[i].face == face && slots[i].glyph == glyph &&
+                              slots[i].px * FONT_SUBPX + slots[i].sub == px))
         i = (i + 1) & (cap - 1);
     return &slots[i];
 }
@@ -214,7 +253,7 @@ static int cache_reserve(Font *f)
     for (size_t i = 0; i < f->cap; i++) {
         const CacheEntry *e = &f->slots[i];
         if (e->used)
-            *cache_slot(ns, ncap, e->face, e->glyph, e->px) = *e;
+            *cache_slot(ns, ncap, e->face, e->glyph, e->px * FONT_SUBPX + e->sub) = *e;
     }
     free(f->slots);
     f->slots = ns;
@@ -261,15 +300,18 @@ static int copy_bitmap(const FT_GlyphSlot slot, CacheEntry *e)
     return 0;
 }
 
-/* Rasterise one glyph into a fresh entry. */
-static int load_entry(Font *f, int face, unsigned glyph, int px, CacheEntry *e)
+/* Rasterise one glyph, its outline moved right by sub / FONT_SUBPX px, into a fresh entry. */
+static int load_entry(Font *f, int face, unsigned glyph, int px, int sub, CacheEntry *e)
 {
     memset(e, 0, sizeof *e);
     if (set_px(f, face, px) < 0)
         return -EIO;
     FT_Face fc = f->face[face];
-    if (FT_Load_Glyph(fc, glyph, FONT_LOAD_FLAGS) ||
-        FT_Render_Glyph(fc->glyph, FT_RENDER_MODE_LIGHT))
+    if (FT_Load_Glyph(fc, glyph, FONT_LOAD_FLAGS))
+        return -EIO;
+    if (sub && fc->glyph->format == FT_GLYPH_FORMAT_OUTLINE)
+        FT_Outline_Translate(&fc->glyph->outline, 64 * sub / FONT_SUBPX, 0);
+    if (FT_Render_Glyph(fc->glyph, FT_RENDER_MODE_LIGHT))
         return -EIO;
     /* linearHoriAdvance is the unhinted advance in 16.16 px; keep 26.6 */
     e->adv26 = (long)((fc->glyph->linearHoriAdvance + 512) >> 10);
@@ -277,18 +319,19 @@ static int load_entry(Font *f, int face, unsigned glyph, int px, CacheEntry *e)
     e->face = face;
     e->glyph = glyph;
     e->px = px;
+    e->sub = sub;
     return copy_bitmap(fc->glyph, e);
 }
 
 /* Find or create the cache entry of a glyph. The pointer is valid until the next call. */
-static int cache_get(Font *f, int face, unsigned glyph, int px, const CacheEntry **out)
+static int cache_get(Font *f, int face, unsigned glyph, int px, int sub, const CacheEntry **out)
 {
     if (cache_reserve(f) < 0)
         return -ENOMEM;
-    CacheEntry *slot = cache_slot(f->slots, f->cap, face, glyph, px);
+    CacheEntry *slot = cache_slot(f->slots, f->cap, face, glyph, px * FONT_SUBPX + sub);
     if (!slot->used) {
         CacheEntry e;
-        int rc = load_entry(f, face, glyph, px, &e);
+        int rc = load_entry(f, face, glyph, px, sub, &e);
         if (rc < 0) {
             free(e.pixels);
             return rc;
@@ -300,338 +343,90 @@ static int cache_get(Font *f, int face, unsigned glyph, int px, const CacheEntry
     return 0;
 }
 
-int font_glyph(Font *f, int face, unsigned glyph, int pixel_size, GlyphBitmap *out)
+/* Is (face, glyph, px) a valid key? */
+static int valid_key(const Font *f, int face, unsigned glyph, int px)
 {
-    if (!f || !out || face < 0 || face > 1 || pixel_size < 1 || pixel_size > FONT_MAX_PX ||
-        glyph >= (unsigned)f->face[face]->num_glyphs)
+    return f && face >= 0 && face < FONT_NFACES && f->face[face] && px >= 1 &&
+           px <= FONT_MAX_PX && glyph < (unsigned)f->face[face]->num_glyphs;
+}
+
+int font_glyph_at(Font *f, int face, unsigned glyph, int pixel_size, int sub, GlyphBitmap *out)
+{
+    if (!out || !valid_key(f, face, glyph, pixel_size) || sub < 0 || sub >= FONT_SUBPX)
         return -EINVAL;
     const CacheEntry *e;
-    int rc = cache_get(f, face, glyph, pixel_size, &e);
+    int rc = cache_get(f, face, glyph, pixel_size, sub, &e);
     if (rc < 0)
         return rc;
     *out = e->bm;
     return 0;
 }
 
-/* ---- markup ----------------------------------------------------------------------------- */
-
-typedef struct Escape {
-    const char *name;
-    uint32_t cp;
-} Escape;
-
-/* TeX control words and their code points (TeX's shapes: \phi is U+03D5, \varphi U+03C6). */
-static const Escape escapes[] = {
-    {"alpha", 0x3B1},      {"beta", 0x3B2},       {"gamma", 0x3B3},    {"delta", 0x3B4},
-    {"epsilon", 0x3F5},    {"varepsilon", 0x3B5}, {"zeta", 0x3B6},     {"eta", 0x3B7},
-    {"theta", 0x3B8},      {"vartheta", 0x3D1},   {"iota", 0x3B9},     {"kappa", 0x3BA},
-    {"lambda", 0x3BB},     {"mu", 0x3BC},         {"nu", 0x3BD},       {"xi", 0x3BE},
-    {"omicron", 0x3BF},    {"pi", 0x3C0},         {"varpi", 0x3D6},    {"rho", 0x3C1},
-    {"varrho", 0x3F1},     {"sigma", 0x3C3},      {"varsigma", 0x3C2}, {"tau", 0x3C4},
-    {"upsilon", 0x3C5},    {"phi", 0x3D5},        {"varphi", 0x3C6},   {"chi", 0x3C7},
-    {"psi", 0x3C8},        {"omega", 0x3C9},      {"Gamma", 0x393},    {"Delta", 0x394},
-    {"Theta", 0x398},      {"Lambda", 0x39B},     {"Xi", 0x39E},       {"Pi", 0x3A0},
-    {"Sigma", 0x3A3},      {"Upsilon", 0x3A5},    {"Phi", 0x3A6},      {"Psi", 0x3A8},
-    {"Omega", 0x3A9},      {"cdot", 0x22C5},      {"times", 0xD7},     {"deg", 0xB0},
-    {"pm", 0xB1},          {"mp", 0x2213},        {"approx", 0x2248},  {"infty", 0x221E},
-    {"partial", 0x2202},   {"sqrt", 0x221A},      {"nabla", 0x2207},   {"hbar", 0x210F},
-    {"leq", 0x2264},       {"le", 0x2264},        {"geq", 0x2265},     {"ge", 0x2265},
-    {"neq", 0x2260},       {"ne", 0x2260},        {"to", 0x2192},      {"rightarrow", 0x2192},
-    {"leftarrow", 0x2190}, {"propto", 0x221D},    {"sim", 0x223C},     {"ldots", 0x2026},
-    {"prime", 0x2032},     {"minus", 0x2212},
-};
-
-/* Decode one UTF-8 sequence (strict: no overlongs, surrogates or values past U+10FFFF). */
-static int utf8_next(const char **s, uint32_t *cp)
+int font_glyph(Font *f, int face, unsigned glyph, int pixel_size, GlyphBitmap *out)
 {
-    const unsigned char *p = (const unsigned char *)*s;
-    int n = p[0] < 0x80   ? 0
-            : p[0] < 0xC2 ? -1
-            : p[0] < 0xE0 ? 1
-            : p[0] < 0xF0 ? 2
-            : p[0] < 0xF5 ? 3
-                          : -1;
-    if (n < 0)
-        return -EINVAL;
-    uint32_t c = n == 0 ? p[0] : (uint32_t)(p[0] & (0x3F >> n));
-    for (int i = 1; i <= n; i++) {
-        if ((p[i] & 0xC0) != 0x80)
-            return -EINVAL;
-        c = (c << 6) | (p[i] & 0x3F);
-    }
-    static const uint32_t min_cp[4] = {0, 0x80, 0x800, 0x10000};
-    if (c < min_cp[n] || c > 0x10FFFF || (c >= 0xD800 && c <= 0xDFFF))
-        return -EINVAL;
-    *s += n + 1;
-    *cp = c;
+    return font_glyph_at(f, face, glyph, pixel_size, 0, out);
+}
+
+/* ---- metrics for the typesetter ---------------------------------------------------------- */
+
+int font_has_face(const Font *f, int face)
+{
+    return f && face >= 0 && face < FONT_NFACES && f->face[face] != NULL;
+}
+
+int font_char_index(const Font *f, int face, uint32_t cp, unsigned *glyph)
+{
+    if (!font_has_face(f, face))
+        return -ENOENT;
+    FT_UInt gi = FT_Get_Char_Index(f->face[face], cp);
+    if (!gi)
+        return -ENOENT;
+    *glyph = gi;
     return 0;
 }
 
-/* Parse the escape after a backslash (at *s) into a code point. */
-static int read_escape(const char **s, uint32_t *cp)
+int font_glyph_metrics(Font *f, int face, unsigned glyph, int pixel_size, FontGlyphMetrics *out)
 {
-    const char *p = *s;
-    size_t n = 0;
-    while ((p[n] >= 'a' && p[n] <= 'z') || (p[n] >= 'A' && p[n] <= 'Z'))
-        n++;
-    if (n == 0) {
-        /* a control symbol: one literal punctuation character */
-        if (!*p || !strchr("\\{}_^ ", *p))
-            return -EINVAL;
-        *cp = (unsigned char)*p;
-        *s = p + 1;
-        return 0;
-    }
-    for (size_t i = 0; i < sizeof escapes / sizeof escapes[0]; i++) {
-        if (strlen(escapes[i].name) == n && memcmp(escapes[i].name, p, n) == 0) {
-            *cp = escapes[i].cp;
-            *s = p + n;
-            return 0;
-        }
-    }
-    return -EINVAL;
-}
-
-/* `prev` values that are no character: the start of a group, the start of a script group. */
-enum { PREV_GROUP_START = 0, PREV_SCRIPT_START = 1 };
-
-/* The true-minus rule for a '-' at s: it starts a number after `prev` (a group start, space,
- * '(', '=', '[' or ','), it stands alone between spaces, or it opens a script group ("e^{-x}"). */
-static int is_true_minus(uint32_t prev, const char *s)
-{
-    char next = s[1];
-    if (prev == PREV_SCRIPT_START)
-        return 1;
-    int starts_number = (next >= '0' && next <= '9') || next == '.';
-    if (starts_number && (prev == 0 || (prev < 0x80 && strchr(" (=[,", (int)prev))))
-        return 1;
-    return prev == ' ' && next == ' ';
-}
-
-/* ---- layout ----------------------------------------------------------------------------- */
-
-/* The state of one font_layout call. */
-typedef struct Lay {
-    Font *f;
-    int face; /* requested face */
-    GlyphPlacement *g;
-    int n, cap;
-    long pen;  /* pen x, 26.6 px */
-    int khave; /* a previous glyph is there to kern against */
-    int kface, kpx;
-    unsigned kglyph;
-    int ink;             /* some glyph had ink */
-    int ascent, descent; /* px, from the bitmaps */
-} Lay;
-
-/* Round a 26.6 value to whole pixels (half up, also for negative values). */
-static long round26(long v)
-{
-    long q = v / 64, r = v % 64;
-    if (r < 0) {
-        q--;
-        r += 64;
-    }
-    return q + (r >= 32);
-}
-
-/* The glyph for cp: the requested face, else the other one; -ENOENT when neither has it. */
-static int find_glyph(const Font *f, int want, uint32_t cp, int *face, unsigned *glyph)
-{
-    for (int k = 0; k < 2; k++) {
-        int i = k ? 1 - want : want;
-        FT_UInt gi = FT_Get_Char_Index(f->face[i], cp);
-        if (gi) {
-            *face = i;
-            *glyph = gi;
-            return 0;
-        }
-    }
-    return -ENOENT;
-}
-
-/* Kerning between the previous glyph and `glyph` (26.6 px), 0 where there is none. */
-static long kern26(Lay *L, int face, unsigned glyph, int px)
-{
-    FT_Face fc = L->f->face[face];
-    if (!L->khave || L->kface != face || L->kpx != px || !FT_HAS_KERNING(fc))
-        return 0;
-    FT_Vector k = {0, 0};
-    if (set_px(L->f, face, px) < 0 || FT_Get_Kerning(fc, L->kglyph, glyph, FT_KERNING_UNFITTED, &k))
-        return 0;
-    return (long)k.x;
-}
-
-/* Append one placement. */
-static int push_glyph(Lay *L, GlyphPlacement gp)
-{
-    if (L->n == L->cap) {
-        int ncap = L->cap ? L->cap * 2 : 16;
-        GlyphPlacement *ng = realloc(L->g, (size_t)ncap * sizeof *ng);
-        if (!ng)
-            return -ENOMEM;
-        L->g = ng;
-        L->cap = ncap;
-    }
-    L->g[L->n++] = gp;
-    return 0;
-}
-
-/* Set code point cp at em size px on baseline y (px, y down) at the pen, and advance. */
-static int place(Lay *L, uint32_t cp, int px, int y)
-{
-    int face;
-    unsigned gi;
-    int rc = find_glyph(L->f, L->face, cp, &face, &gi);
+    if (!out || !valid_key(f, face, glyph, pixel_size))
+        return -EINVAL;
     const CacheEntry *e;
-    if (rc < 0 || (rc = cache_get(L->f, face, gi, px, &e)) < 0)
+    int rc = cache_get(f, face, glyph, pixel_size, 0, &e);
+    if (rc < 0)
         return rc;
-    long adv = e->adv26;
-    GlyphBitmap bm = e->bm;
-    L->pen += kern26(L, face, gi, px);
-    long x = round26(L->pen);
-    GlyphPlacement gp = {
-        .cp = cp, .face = face, .glyph = gi, .pixel_size = px, .x = (float)x, .y = (float)y};
-    if ((rc = push_glyph(L, gp)) < 0)
-        return rc;
-    L->pen += adv;
-    L->khave = 1;
-    L->kface = face;
-    L->kpx = px;
-    L->kglyph = gi;
-    /* the ink box, from the bitmap that the renderer will draw */
-    if (bm.width > 0 && bm.rows > 0) {
-        int top = bm.top - y, bottom = bm.rows - bm.top + y;
-        L->ascent = L->ink && L->ascent > top ? L->ascent : top;
-        L->descent = L->ink && L->descent > bottom ? L->descent : bottom;
-        L->ink = 1;
-    }
+    out->advance = (float)e->adv26 / 64.0f;
+    out->ink = e->bm.width > 0 && e->bm.rows > 0;
+    out->x0 = (float)e->bm.left;
+    out->x1 = (float)(e->bm.left + e->bm.width);
+    out->top = (float)e->bm.top;
+    out->bottom = (float)(e->bm.top - e->bm.rows);
     return 0;
 }
 
-static int parse_seq(Lay *L, const char **s, int depth, int px, int y, int braced, uint32_t prev);
-
-/* Read one atom (escape, '-' or UTF-8 character) at *s into a code point. */
-static int read_atom(const char **s, uint32_t prev, int lone_script, uint32_t *cp)
+float font_kerning(Font *f, int face, unsigned left, unsigned right, int pixel_size)
 {
-    const char *p = *s;
-    if (*p == '\\') {
-        *s = p + 1;
-        return read_escape(s, cp);
-    }
-    if (*p == '-') {
-        *cp = lone_script || is_true_minus(prev, p) ? 0x2212 : '-';
-        *s = p + 1;
-        return 0;
-    }
-    if ((unsigned char)*p < 0x20 || *p == 0x7F)
-        return -EINVAL; /* control characters (newline, tab) are not supported */
-    return utf8_next(s, cp);
+    if (!valid_key(f, face, left, pixel_size) || !FT_HAS_KERNING(f->face[face]))
+        return 0.0f;
+    FT_Vector k = {0, 0};
+    if (set_px(f, face, pixel_size) < 0 ||
+        FT_Get_Kerning(f->face[face], left, right, FT_KERNING_UNFITTED, &k))
+        return 0.0f;
+    return (float)k.x / 64.0f;
 }
 
-/* The argument of _ or ^: a braced group or one atom, at depth `depth`. */
-static int parse_script_arg(Lay *L, const char **s, int depth, int px, int y)
+int font_face_metrics(const Font *f, int face, float size_px, FontFaceMetrics *out)
 {
-    if (**s == '{') {
-        (*s)++;
-        return parse_seq(L, s, depth, px, y, 1, PREV_SCRIPT_START);
-    }
-    if (!**s || strchr("}_^", **s))
+    if (!out || !font_has_face(f, face))
         return -EINVAL;
-    uint32_t cp;
-    int rc = read_atom(s, 0, 1, &cp);
-    return rc < 0 ? rc : place(L, cp, px, y);
-}
-
-/* A subscript, a superscript, or a pair of them stacked at the same x, after a base. */
-static int parse_scripts(Lay *L, const char **s, int depth, int px, int y)
-{
-    if (depth >= FONT_MAX_DEPTH)
-        return -EINVAL;
-    int spx = (px * 7 + 5) / 10 > 0 ? (px * 7 + 5) / 10 : 1;
-    long start = L->pen, end = L->pen;
-    int seen[2] = {0, 0};
-    while (**s == '_' || **s == '^') {
-        int sup = **s == '^';
-        if (seen[sup]++)
-            return -EINVAL; /* a double subscript or superscript */
-        (*s)++;
-        /* subscript 0.2 em down, superscript 0.4 em up, in the base's em, whole pixels */
-        int sy = sup ? y - (px * 4 + 5) / 10 : y + (px * 2 + 5) / 10;
-        L->pen = start;
-        L->khave = 0;
-        int rc = parse_script_arg(L, s, depth + 1, spx, sy);
-        if (rc < 0)
-            return rc;
-        end = L->pen > end ? L->pen : end;
-    }
-    L->pen = end;
-    L->khave = 0;
+    FT_Face fc = f->face[face];
+    float em = (float)fc->units_per_EM;
+    out->ascender = size_px * (float)fc->ascender / em;
+    out->descender = -size_px * (float)fc->descender / em;
+    float t = size_px * (float)fc->underline_thickness / em;
+    out->rule = t > 0.0f ? t : 0.05f * size_px;
+    /* the post table's italic angle is in degrees (16.16), negative for a rightward lean */
+    const TT_Postscript *post = FT_Get_Sfnt_Table(fc, FT_SFNT_POST);
+    double deg = post ? -(double)post->italicAngle / 65536.0 : 0.0;
+    out->slant = (float)tan(deg * 3.14159265358979323846 / 180.0);
     return 0;
 }
 
-/* Lay out a sequence up to the end of the string, or up to its '}' when braced. `prev` is the
- * previous source character as the minus rule sees it, PREV_* at the start of a group. */
-static int parse_seq(Lay *L, const char **s, int depth, int px, int y, int braced, uint32_t prev)
-{
-    for (;;) {
-        char c = **s;
-        int rc = 0;
-        if (c == '\0' || c == '}') {
-            if ((c == '}') != (braced != 0))
-                return -EINVAL; /* unbalanced braces */
-            *s += c == '}';
-            return 0;
-        }
-        if (c == '{') {
-            (*s)++;
-            rc = parse_seq(L, s, depth, px, y, 1, PREV_GROUP_START);
-            prev = '}';
-        } else if (c == '_' || c == '^') {
-            rc = parse_scripts(L, s, depth, px, y);
-            prev = (uint32_t)c;
-        } else {
-            uint32_t cp = 0;
-            rc = read_atom(s, prev, 0, &cp);
-            if (rc == 0)
-                rc = place(L, cp, px, y);
-            prev = c == '\\' ? cp : (uint32_t)(unsigned char)c;
-        }
-        if (rc < 0)
-            return rc;
-    }
-}
-
-int font_layout(Font *f, const char *markup, float size_px, int face, TextLayout *out)
-{
-    if (!out)
-        return -EINVAL;
-    memset(out, 0, sizeof *out);
-    if (!f || !markup || face < 0 || face > 1 || !(size_px >= 0.5f && size_px <= FONT_MAX_PX))
-        return -EINVAL;
-    Lay L;
-    memset(&L, 0, sizeof L);
-    L.f = f;
-    L.face = face;
-    int px = (int)(size_px + 0.5f);
-    const char *s = markup;
-    int rc = parse_seq(&L, &s, 0, px, 0, 0, PREV_GROUP_START);
-    if (rc < 0) {
-        free(L.g);
-        return rc;
-    }
-    out->glyphs = L.g;
-    out->n = L.n;
-    out->width = (float)round26(L.pen);
-    out->ascent = L.ascent > 0 ? (float)L.ascent : 0.0f;
-    out->descent = L.descent > 0 ? (float)L.descent : 0.0f;
-    return 0;
-}
-
-void font_layout_free(TextLayout *l)
-{
-    if (!l)
-        return;
-    free(l->glyphs);
-    memset(l, 0, sizeof *l);
-}

@@ -2,7 +2,7 @@
  * here, through text/font.h, as they are added. */
 #include "visual/drawlist.h"
 
-#include "text/font.h" /* font_layout */
+#include "text/font_layout.h" /* font_layout */
 
 #include <errno.h>
 #include <math.h>
@@ -41,12 +41,14 @@ void drawlist_free(DrawList *dl)
     free(dl->text);
     free(dl->clips);
     free(dl->glyphs);
+    free(dl->rules);
     memset(dl, 0, sizeof *dl);
 }
 
 void drawlist_clear(DrawList *dl)
 {
     dl->n_items = dl->n_pts = dl->n_alphas = dl->n_text = dl->n_clips = dl->n_glyphs = 0;
+    dl->n_rules = 0;
     dl->oom = 0;
 }
 
@@ -183,9 +185,11 @@ static Vec2 anchor_offset(int anchor, const TextLayout *lay)
 {
     int h = anchor & 3, vpart = anchor & 12;
     float ox = h == ANCHOR_HCENTER ? -0.5f * lay->width : h == ANCHOR_RIGHT ? -lay->width : 0.0f;
-    float oy = vpart == ANCHOR_TOP       ? lay->ascent
-               : vpart == ANCHOR_VCENTER ? 0.5f * (lay->ascent - lay->descent)
-               : vpart == ANCHOR_BOTTOM  ? -lay->descent
+    /* the line box, not the ink: "-\pi" and "-3\pi/4" anchored alike share a baseline */
+    float asc = lay->line_ascent, desc = lay->line_descent;
+    float oy = vpart == ANCHOR_TOP       ? asc
+               : vpart == ANCHOR_VCENTER ? floorf(0.5f * (asc - desc) + 0.5f)
+               : vpart == ANCHOR_BOTTOM  ? -desc
                                          : 0.0f;
     return (Vec2){ox, oy};
 }
@@ -201,7 +205,11 @@ static TextBox text_box(const DrawItem *it, const TextLayout *lay, Vec2 o)
 {
     Vec2 ex, ey;
     drawlist_text_axes(it->angle, &ex, &ey);
-    TextBox b = {.width = lay->width, .ascent = lay->ascent, .descent = lay->descent};
+    TextBox b = {.width = lay->width,
+                 .ascent = lay->ascent,
+                 .descent = lay->descent,
+                 .line_ascent = lay->line_ascent,
+                 .line_descent = lay->line_descent};
     b.baseline = frame_point(it->center, ex, ey, o.x, o.y);
     b.top_left = frame_point(it->center, ex, ey, o.x, o.y - lay->ascent);
     b.bounds = (Rect){b.top_left.x, b.top_left.y, b.top_left.x, b.top_left.y};
@@ -232,6 +240,14 @@ static int push_glyphs(DrawList *dl, DrawItem *it, const TextLayout *lay, Vec2 o
                                                  .x = o.x + g->x,
                                                  .y = o.y + g->y};
     }
+    if (grow((void **)&dl->rules, &dl->cap_rules, dl->n_rules + lay->n_rules, sizeof(DrawRule)))
+        return -ENOMEM;
+    it->rule_first = dl->n_rules;
+    it->rule_count = lay->n_rules;
+    for (int i = 0; i < lay->n_rules; i++) {
+        const RulePlacement *r = &lay->rules[i];
+        dl->rules[dl->n_rules++] = (DrawRule){o.x + r->x, o.y + r->y, r->w, r->h};
+    }
     return 0;
 }
 
@@ -241,8 +257,9 @@ static int measure_text(DrawList *dl, DrawItem *it, Font *font, const char *mark
     TextLayout lay;
     memset(&lay, 0, sizeof lay);
     it->glyph_first = dl->n_glyphs;
+    it->rule_first = dl->n_rules;
     if (font && it->size > 0.0f)
-        it->text_error = font_layout(font, markup, it->size, it->font == FONT_BOLD ? 1 : 0, &lay);
+        it->text_error = font_layout(font, markup, it->size, it->font, &lay);
     if (it->text_error == -ENOMEM)
         return -ENOMEM;
     Vec2 o = anchor_offset(it->anchor, &lay);
@@ -269,7 +286,7 @@ int drawlist_text(DrawList *dl, Font *font, const char *markup, Vec2 at, float s
     it->center = at;
     it->size = size_px;
     it->anchor = anchor;
-    it->font = face;
+    it->font = (face & FONT_BOLD) | dl->font_family;
     it->angle = angle_deg;
     it->color = color;
     if (measure_text(dl, it, font, dl->text + it->text_off) < 0) {
@@ -294,9 +311,10 @@ void drawlist_dump(const DrawList *dl, FILE *out)
                 it->clip, it->color.r, it->color.g, it->color.b, it->color.a, it->width);
         if (it->kind == DRAW_TEXT)
             fprintf(out,
-                    " at=(%.1f %.1f) size=%.1f box=(%.1f %.1f %.1f %.1f) glyphs=%d err=%d \"%s\"",
+                    " at=(%.1f %.1f) size=%.1f box=(%.1f %.1f %.1f %.1f) glyphs=%d rules=%d err=%d \"%s\"",
                     it->center.x, it->center.y, it->size, it->box.bounds.x0, it->box.bounds.y0,
-                    it->box.bounds.x1, it->box.bounds.y1, it->glyph_count, it->text_error,
+                    it->box.bounds.x1, it->box.bounds.y1, it->glyph_count, it->rule_count,
+                    it->text_error,
                     dl->text + it->text_off);
         else if (it->kind == DRAW_DISC)
             fprintf(out, " c=(%.1f %.1f) r=%.2f", it->center.x, it->center.y, it->radius);
@@ -331,5 +349,6 @@ uint64_t drawlist_digest(const DrawList *dl)
     h = fnv(h, dl->text, (size_t)dl->n_text);
     h = fnv(h, dl->clips, (size_t)dl->n_clips * sizeof(Rect));
     h = fnv(h, dl->glyphs, (size_t)dl->n_glyphs * sizeof(DrawGlyph));
+    h = fnv(h, dl->rules, (size_t)dl->n_rules * sizeof(DrawRule));
     return h;
 }

@@ -42,7 +42,9 @@ enum {
     ANCHOR_BOTTOM = 12,
 };
 
-enum { FONT_REGULAR = 0, FONT_BOLD = 1 };
+/* Text styles: FONT_REGULAR or FONT_BOLD, optionally | FONT_SERIF (Latin Modern instead of
+ * DejaVu Sans); the same bits as text/font.h's FONT_FACE_*. Italics come from the markup. */
+enum { FONT_REGULAR = 0, FONT_BOLD = 1, FONT_SERIF = 4 };
 
 /* Text is laid out when it is added (drawlist_text), so the list carries measured text: a box per
  * item and positioned glyphs the renderer only rasterises. Both are in the text frame or derived
@@ -54,18 +56,27 @@ enum { FONT_REGULAR = 0, FONT_BOLD = 1 };
 typedef struct DrawGlyph {
     uint32_t cp;    /* the code point it sets (markup resolved: \theta gives U+03B8) */
     unsigned glyph; /* glyph index in `face` */
-    int face;       /* FONT_REGULAR or FONT_BOLD: the face that had the glyph */
+    int face;       /* the face that had the glyph: FONT_FACE_* bits of text/font.h */
     int pixel_size; /* em size it is rasterised at, px (sub/superscripts are smaller) */
     float x, y;     /* pen position (the glyph's origin on its baseline) in the text frame, px:
-                       relative to the anchor point, with the anchor applied */
+                       relative to the anchor point, with the anchor applied; x is sub-pixel
+                       (the renderer draws the glyph's bitmap at the matching phase) */
 } DrawGlyph;
 
+/* A filled rectangle of a text item (fraction rule, vinculum) in the text frame, px. */
+typedef struct DrawRule {
+    float x, y; /* top-left corner relative to the anchor point, with the anchor applied */
+    float w, h;
+} DrawRule;
+
 /* The measured box of a text item: advance width by ink ascent + descent around the main
- * baseline. A text that was not laid out has zero extents and every point at its anchor point. */
+ * baseline. Vertical anchors use the line box instead (the face's ascender and descender, or the
+ * ink where it reaches further), so labels of one row share a baseline whatever their ink. A text that was not laid out has zero extents and every point at its anchor point. */
 typedef struct TextBox {
     float width;   /* advance width along the reading direction, px */
     float ascent;  /* ink above the main baseline, px (>= 0) */
     float descent; /* ink below the main baseline, px (>= 0) */
+    float line_ascent, line_descent; /* the line box the vertical anchors use, px (>= ink) */
     Vec2 baseline; /* the left end of the main baseline, device px */
     Vec2 top_left; /* the box's top-left corner (ascent above that end), device px */
     Rect bounds;   /* the axis-aligned device-px hull of the (turned) box */
@@ -89,10 +100,12 @@ typedef struct DrawItem {
     int text_off;    /* offset of the NUL-terminated label markup in DrawList.text */
     float size;      /* text size in px (the em size) */
     int anchor;      /* text: ANCHOR_* horizontal | vertical */
-    int font;        /* text: FONT_REGULAR or FONT_BOLD */
+    int font;        /* text: FONT_REGULAR or FONT_BOLD, | FONT_SERIF */
     float angle;     /* text rotation in degrees, counter-clockwise on screen (90 = reads up) */
     int glyph_first; /* text: first glyph in DrawList.glyphs */
     int glyph_count; /* text: number of glyphs (blanks such as spaces included) */
+    int rule_first;  /* text: first rule in DrawList.rules */
+    int rule_count;  /* text: number of rules */
     int text_error;  /* text: 0, or font_layout's negative code (bad markup -EINVAL, a character
                         no face has -ENOENT); such a text has no glyphs and a zero box */
     TextBox box;     /* text: the measured box */
@@ -115,6 +128,9 @@ typedef struct DrawList {
     int n_clips, cap_clips;
     DrawGlyph *glyphs; /* the glyphs of all text items, each item's a contiguous run */
     int n_glyphs, cap_glyphs;
+    DrawRule *rules; /* the rules of all text items, each item's a contiguous run */
+    int n_rules, cap_rules;
+    int font_family; /* 0 (sans) or FONT_SERIF: added to the face of every text item */
     int oom; /* set when an allocation failed; later adds are ignored */
 } DrawList;
 
@@ -149,9 +165,9 @@ int drawlist_disc(DrawList *dl, Vec2 c, float radius, Color fill, Color outline,
 int drawlist_arrow(DrawList *dl, Vec2 a, Vec2 b, float head_px, Stroke s);
 typedef struct Font Font; /* text/font.h: what drawlist_text lays text out with */
 
-/* Append a label: the markup (see text/font.h) is copied, laid out once with `font` (borrowed,
- * only during the call) at em size size_px in face FONT_REGULAR or FONT_BOLD, and its glyphs and
- * box are stored with `anchor` (ANCHOR_*) placing the box at `at`. A NULL font, or a size that is
+/* Append a label: the markup (see text/font_layout.h) is copied, laid out once with `font`
+ * (borrowed, only during the call) at em size size_px in face FONT_REGULAR or FONT_BOLD (with
+ * dl->font_family added), and its glyphs, rules and box are stored with `anchor` (ANCHOR_*) placing the box at `at`. A NULL font, or a size that is
  * not positive, leaves the text unmeasured (no glyphs, zero box); markup that does not lay out is
  * kept with its code in DrawItem.text_error. Returns the item index or -1 (out of memory). */
 int drawlist_text(DrawList *dl, Font *font, const char *markup, Vec2 at, float size_px, int anchor,

@@ -225,6 +225,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
     t = fmax(s->t0, fmin(t, s->t1));
     dl->width = f->width, dl->height = f->height;
     dl->background = s->background;
+    dl->font_family = s->serif ? FONT_SERIF : 0;
     for (int i = 0; i < f->n_panels; i++) {
         const PanelState *p = &f->panels[i];
         if (p->spec->kind == PANEL_PLOT)
@@ -244,7 +245,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
 float figure_text_width(const Figure *f, const char *markup, float size)
 {
     TextLayout l;
-    if (!f->font || !markup[0] || font_layout(f->font, markup, size, 0, &l) < 0)
+    if (!f->font || !markup[0] || font_layout(f->font, markup, size, f->s->serif ? FONT_SERIF : 0, &l) < 0)
         return 0;
     float w = l.width;
     font_layout_free(&l);
@@ -254,7 +255,7 @@ float figure_text_width(const Figure *f, const char *markup, float size)
 float figure_text_height(const Figure *f, const char *markup, float size)
 {
     TextLayout l;
-    if (!f->font || !markup[0] || font_layout(f->font, markup, size, 0, &l) < 0)
+    if (!f->font || !markup[0] || font_layout(f->font, markup, size, f->s->serif ? FONT_SERIF : 0, &l) < 0)
         return 0;
     float h = l.ascent + l.descent;
     font_layout_free(&l);

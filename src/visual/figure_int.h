@@ -5,6 +5,7 @@
 #include "visual/figure.h"
 #include "visual/ticks.h"
 #include "visual/varenv.h"
+#include "text/font_layout.h" /* figure_text_width: font_layout */
 
 /* One curve in data coordinates, sampled at times t (NULL for overlays). */
 typedef struct Series {

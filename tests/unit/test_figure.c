@@ -5,7 +5,7 @@
 #include "check.h"
 #include "pipeline/runs.h"
 #include "scene/scene.h"
-#include "text/font.h"
+#include "text/font_layout.h"
 #include "visual/figure.h"
 #include "visual/figure_int.h" /* decor_check */
 

@@ -1,9 +1,10 @@
 /* test_font.c - text layout and glyph cache of src/text/font.c: markup, scripts, the minus rule,
  * kerning, faces, errors and determinism. Glyph indices are checked against FreeType directly. */
 #include "check.h"
-#include "text/font.h"
+#include "text/font_layout.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -77,7 +78,7 @@ static void test_escapes(Font *f)
     TextLayout l = lay(f, "\\theta"), u = lay(f, "\xce\xb8");
     CHECK("\\theta: one glyph", l.n == 1);
     CHECK("\\theta: the glyph of U+03B8",
-          l.n == 1 && l.glyphs[0].glyph == oracle_glyph(0x3B8) && l.glyphs[0].face == 0);
+          l.n == 1 && l.glyphs[0].cp == 0x3B8 && l.glyphs[0].face == FONT_FACE_ITALIC);
     CHECK("\\theta: same as literal UTF-8",
           u.n == 1 && l.n == 1 && u.glyphs[0].glyph == l.glyphs[0].glyph);
     font_layout_free(&l);
@@ -124,18 +125,21 @@ static void test_scripts(Font *f)
     font_layout_free(&l);
 
     l = lay(f, "x_0^2");
-    CHECK("x_0^2: scripts stacked at the same x",
-          l.n == 3 && l.glyphs[1].x == l.glyphs[2].x && l.glyphs[1].y > 0 && l.glyphs[2].y < 0);
+    /* the superscript starts past the italic x's overhang (italic correction: its slant, 0.2,
+       times its height, about 9 px, so under 2.5 px) */
+    CHECK("x_0^2: scripts stacked, the superscript after the italic correction",
+          l.n == 3 && l.glyphs[2].x >= l.glyphs[1].x && l.glyphs[2].x <= l.glyphs[1].x + 2.5f &&
+              l.glyphs[1].y > 0 && l.glyphs[2].y < 0);
     font_layout_free(&l);
     CHECK("x_0^2: advance is the wider script",
-          width_of(f, "x_0^2", 16, 0) == width_of(f, "x_0", 16, 0));
+          width_of(f, "x_0^2", 16, 0) <= width_of(f, "x_0", 16, 0) + 2.5f);
     CHECK("x^{22}_0: wider superscript sets the advance",
           width_of(f, "x^{22}_0", 16, 0) == width_of(f, "x^{22}", 16, 0));
 
     l = lay(f, "e^{x_0}");
-    /* nested: 16 -> 11 -> 8 px; the inner subscript is 0.2 * 11 = 2 px below the superscript */
-    CHECK("e^{x_0}: nested script",
-          l.n == 3 && l.glyphs[2].pixel_size == 8 && l.glyphs[2].y == l.glyphs[1].y + 2.0f);
+    /* nested: 16 -> 11 -> max(8, 9) px; the inner subscript is 0.2 * 11 = 2 px below */
+    CHECK("e^{x_0}: nested script, never below the minimum size",
+          l.n == 3 && l.glyphs[2].pixel_size == FONT_MIN_SCRIPT_PX && l.glyphs[2].y == l.glyphs[1].y + 2.0f);
     font_layout_free(&l);
 }
 
@@ -151,14 +155,17 @@ static int glyph_is(Font *f, const char *m, int i, unsigned long cp)
 static void test_minus(Font *f)
 {
     CHECK("minus: \"-1\" starts with U+2212", glyph_is(f, "-1", 0, 0x2212));
-    CHECK("minus: \"a-b\" keeps the hyphen", glyph_is(f, "a-b", 1, '-'));
+    CHECK("minus: \"a-b\" between operands", glyph_is(f, "a-b", 1, 0x2212));
+    CHECK("minus: \"first-order\" keeps the hyphen", glyph_is(f, "first-order", 5, '-'));
+    CHECK("minus: \"e.g. x-ray\" keeps the hyphen", glyph_is(f, "x-ray", 1, '-'));
     CHECK("minus: \"E - E_0\"", glyph_is(f, "E - E_0", 2, 0x2212));
     CHECK("minus: \"(-2\" and \"x=-.5\"",
           glyph_is(f, "(-2", 1, 0x2212) && glyph_is(f, "x=-.5", 2, 0x2212));
     CHECK("minus: \"10^{-3}\"", glyph_is(f, "10^{-3}", 2, 0x2212));
     CHECK("minus: \"e^{-x}\" opens a script group", glyph_is(f, "e^{-x}", 1, 0x2212));
-    CHECK("minus: \"x-1\" keeps the hyphen", glyph_is(f, "x-1", 1, '-'));
-    CHECK("minus: \"-x\" keeps the hyphen", glyph_is(f, "-x", 0, '-'));
+    CHECK("minus: \"x-1\" between operands", glyph_is(f, "x-1", 1, 0x2212));
+    CHECK("minus: \"-x\" is a sign", glyph_is(f, "-x", 0, 0x2212));
+    CHECK("minus: \"--\" stays hyphens", glyph_is(f, "a --", 2, '-'));
     CHECK("minus: literal U+2212 accepted", glyph_is(f,
                                                      "\xe2\x88\x92"
                                                      "1",
@@ -219,10 +226,11 @@ static void test_determinism(Font *f)
           l1.n > 20 && l1.n == l2.n && l1.width == l2.width && l1.ascent == l2.ascent &&
               l1.descent == l2.descent &&
               memcmp(l1.glyphs, l2.glyphs, (size_t)l1.n * sizeof *l1.glyphs) == 0);
-    int whole = 1;
+    int quarter = 1;
     for (int i = 0; i < l1.n; i++)
-        whole &= l1.glyphs[i].x == (float)(int)l1.glyphs[i].x;
-    CHECK("layout: glyphs sit on whole pixels", whole);
+        quarter &= l1.glyphs[i].x * FONT_SUBPX == floorf(l1.glyphs[i].x * FONT_SUBPX) &&
+                   l1.glyphs[i].y == floorf(l1.glyphs[i].y);
+    CHECK("layout: pens on the sub-pixel grid in x, whole pixels in y", quarter);
     font_layout_free(&l1);
     CHECK("layout_free: zeroes", l1.glyphs == NULL && l1.n == 0);
     font_layout_free(&l2);

@@ -13,7 +13,7 @@
 #include "check.h"
 #include "core/image.h"
 #include "render/renderer.h"
-#include "text/font.h"
+#include "text/font_layout.h"
 #include "visual/drawlist.h"
 
 static const Color WHITE = {1, 1, 1, 1}, RED = {1, 0, 0, 1}, BLUE = {0, 0, 1, 1},
@@ -317,7 +317,11 @@ static void test_text(Renderer *r)
     ink_box(&im, b);
     /* ink vs advance box: side bearings of 'F' and 'y' are about 1-2 px at 20 px */
     CHECK_NEAR("text centred: ink centre x", 0.5 * (b[0] + b[2] + 1), 100, 2.0);
-    CHECK_NEAR("text centred: ink centre y", 0.5 * (b[1] + b[3] + 1), 50, 1.0);
+    /* vertically the line box (ascender..descender) is centred: the baseline sits at 50 plus
+       half its height above the baseline, rounded, and the ink around that baseline */
+    double base = 50 + floor(0.5 * (lay.line_ascent - lay.line_descent) + 0.5);
+    CHECK_NEAR("text centred: ink centre y", 0.5 * (b[1] + b[3] + 1),
+               base - 0.5 * (lay.ascent - lay.descent), 1.0);
     image_free(&im);
     /* the same label rotated 90 degrees about a TOP|RIGHT anchor: reads upward */
     drawlist_clear(&dl);
@@ -330,8 +334,9 @@ static void test_text(Renderer *r)
     printf("      90 deg ink x %d..%d y %d..%d\n", b[0], b[2], b[1], b[3]);
     /* top of the ink box at the anchor: the ascent side faces left, so x >= 100; right end of
      * the text (reading up) at the anchor, so the text spans y from 60 up to 60 + width */
+    float gap = lb.line_ascent - lb.ascent; /* the line box's top is at the anchor */
     CHECK("text90: ink right of the anchor, as wide as the ink box",
-          b[0] >= 99 && b[0] <= 101 && b[2] <= 100 + lb.ascent + lb.descent + 1);
+          b[0] >= 99 + gap && b[0] <= 101 + gap && b[2] <= 100 + gap + lb.ascent + lb.descent + 1);
     CHECK("text90: reads upward from the anchor",
           b[1] >= 59 && b[3] <= 60 + lb.width + 1 && b[3] > 60 + lb.width / 2);
     /* 'F' is at the reading start: bottom end, its stem on the left=top side of the glyphs */

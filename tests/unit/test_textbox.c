@@ -4,7 +4,7 @@
  * anchor, upright, vertical and tilted. Oracles: font_layout, FreeType's own advances and glyph
  * indices, and the coverage bitmaps the renderer will draw (font_glyph). */
 #include "check.h"
-#include "text/font.h"
+#include "text/font_layout.h"
 #include "visual/drawlist.h"
 
 #include <math.h>
@@ -16,7 +16,7 @@
 
 static Font *font;
 static FT_Library oracle_lib;
-static FT_Face oracle_face[2]; /* DejaVu Sans, DejaVu Sans Bold */
+static FT_Face oracle_face[4]; /* DejaVu Sans, Bold, Oblique, Bold Oblique: face indices 0-3 */
 
 /* A label with what is known about it. */
 typedef struct Sample {
@@ -52,12 +52,13 @@ static Vec2 baseline_offset(const DrawList *dl, const DrawItem *it)
 /* The plain string's width from FreeType: unhinted advances plus unfitted kerning, in px. */
 static double oracle_width(const Sample *s, const DrawList *dl, const DrawItem *it)
 {
-    FT_Face fc = oracle_face[s->face];
-    FT_Set_Pixel_Sizes(fc, 0, (FT_UInt)(s->size + 0.5f));
     double pen = 0;
     for (int i = 0; i < it->glyph_count; i++) {
+        /* each glyph in its own face (italic letters are in the oblique one) */
+        FT_Face fc = oracle_face[dl->glyphs[it->glyph_first + i].face & 3];
+        FT_Set_Pixel_Sizes(fc, 0, (FT_UInt)(s->size + 0.5f));
         const DrawGlyph *g = &dl->glyphs[it->glyph_first + i];
-        if (i > 0) {
+        if (i > 0 && dl->glyphs[it->glyph_first + i - 1].face == g->face) {
             FT_Vector k = {0, 0};
             FT_Get_Kerning(fc, dl->glyphs[it->glyph_first + i - 1].glyph, g->glyph,
                            FT_KERNING_UNFITTED, &k);
@@ -146,9 +147,10 @@ static Vec2 anchor_in_box(int anchor, const TextBox *b)
 {
     int h = anchor & 3, v = anchor & 12;
     float u = h == ANCHOR_HCENTER ? 0.5f * b->width : h == ANCHOR_RIGHT ? b->width : 0.0f;
-    float w = v == ANCHOR_TOP       ? 0.0f
-              : v == ANCHOR_VCENTER ? 0.5f * (b->ascent + b->descent)
-              : v == ANCHOR_BOTTOM  ? b->ascent + b->descent
+    /* vertical anchors use the line box: the face's ascender and descender (or the ink) */
+    float w = v == ANCHOR_TOP       ? b->ascent - b->line_ascent
+              : v == ANCHOR_VCENTER ? b->ascent - floorf(0.5f * (b->line_ascent - b->line_descent) + 0.5f)
+              : v == ANCHOR_BOTTOM  ? b->ascent + b->line_descent
                                     : b->ascent;
     return (Vec2){u, w};
 }
@@ -227,13 +229,14 @@ static void test_anchors(void)
     drawlist_text(&dl, font, "x_{max}^2", (Vec2){50, 40}, 16, ANCHOR_HCENTER | ANCHOR_TOP,
                   FONT_REGULAR, 0, (Color){0, 0, 0, 1}, -1);
     const TextBox *a = &dl.items[0].box, *b = &dl.items[1].box;
-    CHECK("RIGHT|BOTTOM: the box's bottom-right corner is the anchor point",
-          a->bounds.x1 == 50 && a->bounds.y1 == 40 && a->top_left.x == a->bounds.x0 &&
+    CHECK("RIGHT|BOTTOM: the line box's bottom-right corner is the anchor point",
+          a->bounds.x1 == 50 && a->bounds.y1 == 40 - a->line_descent + a->descent &&
+              a->top_left.x == a->bounds.x0 &&
               a->bounds.y1 - a->bounds.y0 == a->ascent + a->descent &&
-              a->baseline.y == 40 - a->descent);
-    CHECK("HCENTER|TOP: the box hangs from the anchor, centred on it",
-          b->bounds.y0 == 40 && b->bounds.x0 + 0.5f * b->width == 50 &&
-              b->baseline.y == 40 + b->ascent && b->bounds.x1 - b->bounds.x0 == b->width);
+              a->baseline.y == 40 - a->line_descent);
+    CHECK("HCENTER|TOP: the line box hangs from the anchor, centred on it",
+          b->bounds.y0 == 40 + b->line_ascent - b->ascent && b->bounds.x0 + 0.5f * b->width == 50 &&
+              b->baseline.y == 40 + b->line_ascent && b->bounds.x1 - b->bounds.x0 == b->width);
     drawlist_free(&dl);
 }
 
@@ -244,11 +247,12 @@ int main(void)
         printf("      %s\n", err);
         return check_exit();
     }
-    static const char *files[2] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf"};
+    static const char *files[4] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf",
+                                   "DejaVuSans-Oblique.ttf", "DejaVuSans-BoldOblique.ttf"};
     const char *dir = getenv("MECHANIM_FONT_DIR");
     char path[1024];
     int ok = FT_Init_FreeType(&oracle_lib) == 0;
-    for (int i = 0; ok && i < 2; i++) {
+    for (int i = 0; ok && i < 4; i++) {
         snprintf(path, sizeof path, "%s/%s", dir && *dir ? dir : "/usr/share/fonts/truetype/dejavu",
                  files[i]);
         ok = FT_New_Face(oracle_lib, path, 0, &oracle_face[i]) == 0;
@@ -258,7 +262,7 @@ int main(void)
             check_sample(&samples[s]);
         test_anchors();
     }
-    for (int i = 0; i < 2; i++)
+    for (int i = 0; i < 4; i++)
         if (oracle_face[i])
             FT_Done_Face(oracle_face[i]);
     if (oracle_lib)
