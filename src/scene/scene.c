@@ -46,6 +46,11 @@ static int load_scene_section(Loader *L)
     if (!rc && (e = loader_take(L, sec, "font_size")) && (fs < 4 || fs > 200))
         return loader_fail(L, e, "font size %g px is out of range [4, 200]", fs);
     s->font_size = (float)fs;
+    if (!rc && (e = loader_take(L, sec, "font"))) {
+        s->serif = !strcmp(e->value, "serif");
+        if (!s->serif && strcmp(e->value, "sans"))
+            return loader_fail(L, e, "expected sans or serif, not '%s'", e->value);
+    }
     return rc;
 }
 

@@ -166,6 +166,7 @@ typedef struct Scene {
     char output[16];   /* default output kind: png, mp4, webm, gif, frames */
     Color background;
     float font_size; /* design px, default 16 */
+    int serif;       /* [scene] font: 0 sans (DejaVu Sans, default), 1 serif (Latin Modern) */
     const SystemClass *sys;
     const SystemClass *sys_owned; /* a system built from [lagrangian], freed with the scene */
     SimOptions sim;
