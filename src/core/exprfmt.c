@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h> /* strtol: exponents */
 #include <string.h>
 
 /* An output buffer that counts what it would have needed. */
@@ -260,4 +261,24 @@ int exprfmt_number_spec(const char *fmt, char *spec, size_t specsz, char *why, s
         return -EINVAL;
     }
     return 0;
+}
+
+size_t exprfmt_number(double v, const char *spec, char *buf, size_t n)
+{
+    char num[96];
+    /* spec comes from exprfmt_number_spec: one conversion of one double */
+    int k = snprintf(num, sizeof num, spec, v);
+    if (k < 0)
+        num[0] = 0;
+    char *e = isfinite(v) ? strpbrk(num, "eE") : NULL;
+    if (!e)
+        return (size_t)snprintf(buf, n, "%s", num);
+    /* mantissa and exponent: "7.3e-05" -> "7.3", -5 */
+    *e = 0;
+    long ex = strtol(e + 1, NULL, 10);
+    const char *mant = num;
+    int sign = *mant == '-';
+    if (!strcmp(mant + sign, "1"))
+        return (size_t)snprintf(buf, n, "%s10^{%ld}", sign ? "-" : "", ex);
+    return (size_t)snprintf(buf, n, "%s\\times10^{%ld}", mant, ex);
 }

@@ -2,7 +2,7 @@
  * "E = {E:.4f} J"): compiled once, filled in for each frame from the first run's state. */
 #include "visual/figure_int.h"
 
-#include "core/exprfmt.h" /* exprfmt_number_spec */
+#include "core/exprfmt.h" /* exprfmt_number_spec, exprfmt_number */
 
 #include <errno.h>
 #include <stdio.h>
@@ -39,7 +39,7 @@ static int compile_label(Figure *f, const SceneLabel *lb, struct LabelRun *r, ch
         char src[300];
         snprintf(src, sizeof src, "%.*s", (int)(close - p - 1), p + 1);
         char *colon = strrchr(src, ':'), why[96];
-        if (exprfmt_number_spec(colon ? colon + 1 : ".4g", r->fmt[r->n], sizeof r->fmt[0], why,
+        if (exprfmt_number_spec(colon ? colon + 1 : EXPRFMT_DEFAULT_FORMAT, r->fmt[r->n], sizeof r->fmt[0], why,
                                 sizeof why) < 0) {
             snprintf(err, errsz, "%s: bad format in {%s} (%s)", what, src, why);
             rc = -EINVAL;
@@ -87,7 +87,7 @@ void labels_text(const Figure *f, int i, double t, char *buf, size_t n)
         len += (size_t)snprintf(buf + len, n - len, "%s", r->lit[k]);
         if (k < r->n && len < n) {
             char num[64];
-            snprintf(num, sizeof num, r->fmt[k], expr_eval(r->field[k], r->env.slots));
+            exprfmt_number(expr_eval(r->field[k], r->env.slots), r->fmt[k], num, sizeof num);
             len += (size_t)snprintf(buf + len, n - len, "%s", num);
         }
     }
