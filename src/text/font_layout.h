@@ -1,5 +1,19 @@
 /* font_layout.h - the label markup typesetter: markup -> placed glyphs and rules.
- * Markup is UTF-8 text read as math by default, with TeX conventions (see font_layout). */
+ * Markup is UTF-8 text read as math by default, with TeX's conventions (the README's Scene files
+ * section has the table):
+ *   letters: a single letter (v_t; also letters right after a digit, 2gt, and two-letter runs in
+ *     scripts, e^{-ct}) and lowercase Greek are italic; words of 2+ letters, digits, units (a run
+ *     after "<number> ", a [m/s] group without spaces, a (rad/s) group of unit symbols), function
+ *     names and Greek capitals are upright; \mathrm{..} / \text{..} force upright, \mathit{..}
+ *     italic;
+ *   x_0, x^2, x_{max}, x_0^2: scripts at max(70 %, FONT_MIN_SCRIPT_PX) of their parent, 2 levels;
+ *   x' x'' X_1'': primes U+2032/U+2033 after a letter, group or script (else ' is U+2019);
+ *   \dot \ddot \vec \hat{..}: accents; \sqrt{..}: radical and vinculum; \frac{a}{b}: stacked;
+ *   symbols \alpha..\omega \Gamma..\Omega \approx \le(q) \ge(q) \times \cdot \propto \infty
+ *     \partial \nabla \to \rightarrow \ne(q) \pm \mp \deg \prime \hbar \ell \sim \ldots;
+ *   '-': a minus U+2212 as a sign, between spaces, opening a script or between operands (a-b,
+ *     x-1); a hyphen between letters where a word touches it (first-order);
+ *   \, thin space; \\ \{ \} \_ \^ \<space> literal characters. */
 #ifndef MECHANIM_FONT_LAYOUT_H
 #define MECHANIM_FONT_LAYOUT_H
 
