@@ -326,6 +326,10 @@ static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
         return c->mode == MODE_ITALIC;
     if (L->unit)
         return 0;
+    /* abbreviations: "e.g.", "i.e." */
+    if (run == 1 && ((p[1] == '.' && is_latin(p[2])) ||
+                     (p - L->start >= 2 && p[-1] == '.' && is_latin(p[-2]))))
+        return 0;
     if (run == 1)
         return 1;
     if (p > L->start && is_digit(p[-1]))
@@ -339,7 +343,9 @@ static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
  * ("2 m_1"). */
 static int unit_starts(const Lay *L, const char *p, int run)
 {
-    return p - L->start >= 2 && p[-1] == ' ' && is_digit(p[-2]) && p[run] != '_' &&
+    /* not after a script's digit ("\\omega^2 x") */
+    int scripted = p - L->start >= 3 && (p[-3] == '^' || p[-3] == '_');
+    return p - L->start >= 2 && p[-1] == ' ' && is_digit(p[-2]) && !scripted && p[run] != '_' &&
            p[run] != '\'';
 }
 
@@ -425,6 +431,9 @@ static int parse_arg(Lay *L, const char **s, const Ctx *c)
 {
     if (c->nest >= MAX_NEST)
         return -EINVAL;
+    /* as in TeX, spaces before an argument are skipped: "\\vec v", "\\frac 1 2" */
+    while (**s == ' ')
+        (*s)++;
     if (**s == '{') {
         (*s)++;
         return parse_seq(L, s, c, 1);
@@ -698,6 +707,9 @@ static int parse_command(Lay *L, const char **s, const Ctx *c)
             }
             L->prev = (uint32_t)(unsigned char)p[n - 1];
             L->prev_run = (int)n;
+            /* a thin space before an argument that follows directly: \\sin\\theta */
+            if (**s == '\\' || is_latin(**s) || (unsigned char)**s >= 0x80)
+                L->pen += c->px / 6.0, L->khave = 0;
             return 0;
         }
     uint32_t cp = escape_cp(p, n);
