@@ -16,8 +16,8 @@ expect_exit 2 "lint of a missing scene: exit 2" $M lint "$TMP/none.scene"
 one_line "lint of a missing scene: one line"
 expect_exit 2 "lint with no scene: exit 2" $M lint
 expect_exit 2 "lint with a bad --size: exit 2" $M lint scenes/kepler_orbit.scene --size 0x0
-# the minimum text size applies from 960x540 up: drag_fall's footnote subscript is 7 px there
-$M lint scenes/drag_fall.scene --size 960x540 > "$TMP/big" 2>&1
-$M lint scenes/drag_fall.scene --size 640x360 > "$TMP/small" 2>&1
+# the minimum text size applies from 960x540 up: at font_size 8 the texts are 6 px there
+$M lint scenes/kepler_orbit.scene --set scene.font_size=8 --size 960x540 > "$TMP/big" 2>&1
+$M lint scenes/kepler_orbit.scene --set scene.font_size=8 --size 640x360 > "$TMP/small" 2>&1
 grep -q "glyphs of" "$TMP/big" && ok "lint at 960x540 reports text below 9 px" || bad "lint at 960x540 reports small text" "$(head -c 300 "$TMP/big")"
 grep -q "glyphs of" "$TMP/small" && bad "lint at 640x360 leaves the size rule out" || ok "lint at 640x360 leaves the size rule out"
