@@ -43,7 +43,7 @@ static int label_fields(Loader *L, IniEntry *e, int *dynamic)
 {
     FieldScan fs = {L->s->sys, 0};
     for (const char *p = e->value; *p; p++) {
-        if (*p != '{' || (p > e->value && (p[-1] == '_' || p[-1] == '^')))
+        if (!scene_is_field(e->value, p))
             continue;
         const char *close = strchr(p, '}');
         if (!close)

@@ -9,13 +9,14 @@
 #include "scene/values.h"
 #include "sim/lagsys.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-const char *const scene_legend_names[LEGEND_COUNT] = {"none", "upper right", "upper left",
-                                                      "lower right", "lower left", "best"};
+const char *const scene_legend_names[LEGEND_COUNT] = {"none",        "upper right", "upper left",
+                                                      "lower right", "lower left",  "best"};
 
 static int load_scene_section(Loader *L)
 {
@@ -267,12 +268,35 @@ static int format_field(Scope *scope, const char *field, const char *where, char
     return 0;
 }
 
+int scene_is_field(const char *text, const char *p)
+{
+    if (*p != '{')
+        return 0;
+    if (p > text && (p[-1] == '_' || p[-1] == '^'))
+        return 0;
+    const char *q = p;
+    /* step back over the argument groups before it: \frac{a}{b} has two */
+    while (q > text && q[-1] == '}') {
+        int depth = 0;
+        do {
+            q--;
+            depth += *q == '}' ? 1 : *q == '{' ? -1 : 0;
+        } while (q > text && depth > 0);
+        if (depth > 0)
+            return 1;
+    }
+    const char *w = q;
+    while (w > text && isalpha((unsigned char)w[-1]))
+        w--;
+    return !(w < q && w > text && w[-1] == '\\');
+}
+
 int scene_format(Scope *scope, const char *tmpl, const char *where, char *out, size_t outsz,
                  char *err, size_t errsz)
 {
     size_t n = 0;
     for (const char *p = tmpl; *p; p++) {
-        if (*p == '{' && !(p > tmpl && (p[-1] == '_' || p[-1] == '^'))) {
+        if (scene_is_field(tmpl, p)) {
             const char *close = strchr(p, '}');
             if (!close) {
                 snprintf(err, errsz, "%s: unclosed '{' in '%s'", where, tmpl);

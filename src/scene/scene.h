@@ -211,6 +211,11 @@ void scene_free(Scene **s);
 int scene_load_model(Scene **out, const char *path, const char *const *overrides, int n_overrides,
                      char *err, size_t errsz);
 
+/* Whether the '{' at p in label text `text` opens an {expr} field rather than a markup group:
+ * groups follow '_' or '^' (x_{max}) or are the arguments of a command (\sqrt{x},
+ * \frac{a}{b}, \dot{x}). */
+int scene_is_field(const char *text, const char *p);
+
 /* Replace every {expr} or {expr:fmt} field of `tmpl` (fmt a printf conversion like .3g or .1f)
  * evaluated in `scope`. */
 int scene_format(Scope *scope, const char *tmpl, const char *where, char *out, size_t outsz,

@@ -29,7 +29,7 @@ static int compile_label(Figure *f, const SceneLabel *lb, struct LabelRun *r, ch
     int rc = varenv_init(&r->env, f->s->sys, f->s->members[0].scope, NULL);
     size_t k = 0;
     for (const char *p = lb->text; !rc && *p; p++) {
-        int field = *p == '{' && !(p > lb->text && (p[-1] == '_' || p[-1] == '^'));
+        int field = scene_is_field(lb->text, p);
         const char *close = field ? strchr(p, '}') : NULL;
         if (!close || r->n == MAX_FIELDS) {
             if (k + 1 < sizeof r->lit[0])

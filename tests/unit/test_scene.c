@@ -757,8 +757,26 @@ static void test_limits(void)
           rc < 0 && !s && has(err, "the mass matrix is singular in coordinate(s) x"));
 }
 
+/* Label fields against markup groups: a '{' after _ or ^ or a command's argument is markup. */
+static void test_field_rule(void)
+{
+    static const struct {
+        const char *text;
+        int at, field;
+    } cases[] = {{"{t:.2f} s", 0, 1},           {"x_{max}", 2, 0},      {"v^{-1}", 2, 0},
+                 {"\\sqrt{2 g R}", 5, 0},       {"\\frac{a}{b}", 5, 0}, {"\\frac{a}{b}", 8, 0},
+                 {"\\dot{x} = {v:.3g}", 10, 1}, {"{a}{b}", 3, 1},       {"\\theta {t}", 7, 1}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char name[120];
+        snprintf(name, sizeof name, "'%s' at %d is %s", cases[i].text, cases[i].at,
+                 cases[i].field ? "a field" : "markup");
+        CHECK(name, scene_is_field(cases[i].text, cases[i].text + cases[i].at) == cases[i].field);
+    }
+}
+
 int main(void)
 {
+    test_field_rule();
     snprintf(tmpdir, sizeof tmpdir, "/tmp/mechanim_test_scene_XXXXXX");
     if (!mkdtemp(tmpdir)) {
         CHECK("mkdtemp", 0);
