@@ -19,12 +19,12 @@ enum { MODE_AUTO, MODE_UPRIGHT, MODE_ITALIC };
 
 /* The context of one group: size, baseline, script depth and letter mode. */
 typedef struct Ctx {
-    int px;      /* em size, px */
-    float y;     /* baseline, px, y down */
-    int sdepth;  /* script nesting */
-    int nest;    /* group nesting */
-    int mode;    /* MODE_* */
-    int script;  /* 1 inside a sub- or superscript */
+    int px;     /* em size, px */
+    float y;    /* baseline, px, y down */
+    int sdepth; /* script nesting */
+    int nest;   /* group nesting */
+    int mode;   /* MODE_* */
+    int script; /* 1 inside a sub- or superscript */
 } Ctx;
 
 /* The state of one font_layout call. */
@@ -58,29 +58,29 @@ typedef struct Escape {
 
 /* TeX control words and their code points (TeX's shapes: \phi is U+03D5, \varphi U+03C6). */
 static const Escape escapes[] = {
-    {"alpha", 0x3B1},      {"beta", 0x3B2},       {"gamma", 0x3B3},    {"delta", 0x3B4},
-    {"epsilon", 0x3F5},    {"varepsilon", 0x3B5}, {"zeta", 0x3B6},     {"eta", 0x3B7},
-    {"theta", 0x3B8},      {"vartheta", 0x3D1},   {"iota", 0x3B9},     {"kappa", 0x3BA},
-    {"lambda", 0x3BB},     {"mu", 0x3BC},         {"nu", 0x3BD},       {"xi", 0x3BE},
-    {"omicron", 0x3BF},    {"pi", 0x3C0},         {"varpi", 0x3D6},    {"rho", 0x3C1},
-    {"varrho", 0x3F1},     {"sigma", 0x3C3},      {"varsigma", 0x3C2}, {"tau", 0x3C4},
-    {"upsilon", 0x3C5},    {"phi", 0x3D5},        {"varphi", 0x3C6},   {"chi", 0x3C7},
-    {"psi", 0x3C8},        {"omega", 0x3C9},      {"Gamma", 0x393},    {"Delta", 0x394},
-    {"Theta", 0x398},      {"Lambda", 0x39B},     {"Xi", 0x39E},       {"Pi", 0x3A0},
-    {"Sigma", 0x3A3},      {"Upsilon", 0x3A5},    {"Phi", 0x3A6},      {"Psi", 0x3A8},
-    {"Omega", 0x3A9},      {"cdot", 0x22C5},      {"times", 0xD7},     {"deg", 0xB0},
-    {"pm", 0xB1},          {"mp", 0x2213},        {"approx", 0x2248},  {"infty", 0x221E},
-    {"partial", 0x2202},   {"nabla", 0x2207},     {"hbar", 0x210F},    {"leq", 0x2264},
-    {"le", 0x2264},        {"geq", 0x2265},       {"ge", 0x2265},      {"neq", 0x2260},
-    {"ne", 0x2260},        {"to", 0x2192},        {"rightarrow", 0x2192}, {"leftarrow", 0x2190},
-    {"propto", 0x221D},    {"sim", 0x223C},       {"ldots", 0x2026},   {"prime", 0x2032},
-    {"minus", 0x2212},     {"ell", 0x2113},
+    {"alpha", 0x3B1},    {"beta", 0x3B2},       {"gamma", 0x3B3},       {"delta", 0x3B4},
+    {"epsilon", 0x3F5},  {"varepsilon", 0x3B5}, {"zeta", 0x3B6},        {"eta", 0x3B7},
+    {"theta", 0x3B8},    {"vartheta", 0x3D1},   {"iota", 0x3B9},        {"kappa", 0x3BA},
+    {"lambda", 0x3BB},   {"mu", 0x3BC},         {"nu", 0x3BD},          {"xi", 0x3BE},
+    {"omicron", 0x3BF},  {"pi", 0x3C0},         {"varpi", 0x3D6},       {"rho", 0x3C1},
+    {"varrho", 0x3F1},   {"sigma", 0x3C3},      {"varsigma", 0x3C2},    {"tau", 0x3C4},
+    {"upsilon", 0x3C5},  {"phi", 0x3D5},        {"varphi", 0x3C6},      {"chi", 0x3C7},
+    {"psi", 0x3C8},      {"omega", 0x3C9},      {"Gamma", 0x393},       {"Delta", 0x394},
+    {"Theta", 0x398},    {"Lambda", 0x39B},     {"Xi", 0x39E},          {"Pi", 0x3A0},
+    {"Sigma", 0x3A3},    {"Upsilon", 0x3A5},    {"Phi", 0x3A6},         {"Psi", 0x3A8},
+    {"Omega", 0x3A9},    {"cdot", 0x22C5},      {"times", 0xD7},        {"deg", 0xB0},
+    {"pm", 0xB1},        {"mp", 0x2213},        {"approx", 0x2248},     {"infty", 0x221E},
+    {"partial", 0x2202}, {"nabla", 0x2207},     {"hbar", 0x210F},       {"leq", 0x2264},
+    {"le", 0x2264},      {"geq", 0x2265},       {"ge", 0x2265},         {"neq", 0x2260},
+    {"ne", 0x2260},      {"to", 0x2192},        {"rightarrow", 0x2192}, {"leftarrow", 0x2190},
+    {"propto", 0x221D},  {"sim", 0x223C},       {"ldots", 0x2026},      {"prime", 0x2032},
+    {"minus", 0x2212},   {"ell", 0x2113},
 };
 
 /* Function names set upright as words (\sin x). */
-static const char *const functions[] = {"sin", "cos", "tan", "cot", "sinh", "cosh", "tanh",
-                                        "arcsin", "arccos", "arctan", "ln", "log", "exp",
-                                        "min", "max", "det", "lim"};
+static const char *const functions[] = {"sin",  "cos",    "tan",    "cot",    "sinh", "cosh",
+                                        "tanh", "arcsin", "arccos", "arctan", "ln",   "log",
+                                        "exp",  "min",    "max",    "det",    "lim"};
 
 /* ---- characters ---------------------------------------------------------------------------- */
 
@@ -171,8 +171,8 @@ static int push_rule(Lay *L, RulePlacement r)
 /* The glyph for cp in face `want`, else its upright, sans or regular relatives. */
 static int find_glyph(const Font *f, int want, uint32_t cp, int *face, unsigned *glyph)
 {
-    int order[5] = {want, want & ~FONT_FACE_ITALIC, want & ~FONT_FACE_SERIF,
-                    want & FONT_FACE_BOLD, 0};
+    int order[5] = {want, want & ~FONT_FACE_ITALIC, want & ~FONT_FACE_SERIF, want & FONT_FACE_BOLD,
+                    0};
     for (int k = 0; k < 5; k++)
         if (font_char_index(f, order[k], cp, glyph) == 0) {
             *face = order[k];
@@ -196,8 +196,8 @@ static int put_at(Lay *L, uint32_t cp, int italic, int px, double x, float y, Fo
     int rc = find_glyph(L->f, L->style | (italic ? FONT_FACE_ITALIC : 0), cp, &face, &gi);
     if (rc < 0 || (rc = font_glyph_metrics(L->f, face, gi, px, m)) < 0)
         return rc;
-    GlyphPlacement gp = {.cp = cp, .face = face, .glyph = gi, .pixel_size = px,
-                         .x = quantise_x(x), .y = y};
+    GlyphPlacement gp = {
+        .cp = cp, .face = face, .glyph = gi, .pixel_size = px, .x = quantise_x(x), .y = y};
     if (face_out)
         *face_out = face, *glyph_out = gi;
     return push_glyph(L, gp);
@@ -214,8 +214,12 @@ static int place(Lay *L, const Ctx *c, uint32_t cp, int italic)
         return rc;
     if (L->khave && L->kface == face && L->kpx == c->px)
         L->pen += font_kerning(L->f, face, L->kglyph, gi, c->px);
-    GlyphPlacement gp = {.cp = cp, .face = face, .glyph = gi, .pixel_size = c->px,
-                         .x = quantise_x(L->pen), .y = c->y};
+    GlyphPlacement gp = {.cp = cp,
+                         .face = face,
+                         .glyph = gi,
+                         .pixel_size = c->px,
+                         .x = quantise_x(L->pen),
+                         .y = c->y};
     if ((rc = push_glyph(L, gp)) < 0)
         return rc;
     L->last_ink_right = m.ink ? (float)L->pen + m.x1 : (float)(L->pen + m.advance);
@@ -317,6 +321,23 @@ static uint32_t escape_cp(const char *p, size_t n)
     return 0;
 }
 
+/* Is the letter at p the English article "a" (or "A") of prose: a word of its own, followed by
+ * a space and a word of 2+ letters that is not a function name ("at a focus", but "a cos x")? */
+static int is_article(const Lay *L, const char *p)
+{
+    if ((p[0] != 'a' && p[0] != 'A') || (p > L->start && p[-1] != ' ') || p[1] != ' ')
+        return 0;
+    size_t n = 0;
+    while (is_latin(p[2 + n]))
+        n++;
+    if (n < 2)
+        return 0;
+    for (size_t i = 0; i < sizeof functions / sizeof functions[0]; i++)
+        if (strlen(functions[i]) == n && !memcmp(p + 2, functions[i], n))
+            return 0;
+    return 1;
+}
+
 /* Is a letter at p italic? The group's mode decides, else: units and words (2+ letters) are
  * upright, single letters italic; a run right after a digit ("2gt") and, inside scripts, a run
  * of two ("e^{-ct}") are products of single-letter variables. */
@@ -327,11 +348,11 @@ static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
     if (L->unit)
         return 0;
     /* abbreviations: "e.g.", "i.e." */
-    if (run == 1 && ((p[1] == '.' && is_latin(p[2])) ||
-                     (p - L->start >= 2 && p[-1] == '.' && is_latin(p[-2]))))
+    if (run == 1 &&
+        ((p[1] == '.' && is_latin(p[2])) || (p - L->start >= 2 && p[-1] == '.' && is_latin(p[-2]))))
         return 0;
     if (run == 1)
-        return 1;
+        return !(!c->script && is_article(L, p));
     if (p > L->start && is_digit(p[-1]))
         return 1;
     if (c->script && run == 2 && !(p[0] == 'l' && (p[1] == 'n' || p[1] == 'g')))
@@ -406,8 +427,8 @@ static int parse_quote(Lay *L, const char **s, const Ctx *c)
     int k = 0;
     while (p[k] == '\'')
         k++;
-    int after_base = L->prev == PREV_SCRIPT || L->prev == PREV_PRIME || L->prev == '}' ||
-                     (L->prev_run == 1);
+    int after_base =
+        L->prev == PREV_SCRIPT || L->prev == PREV_PRIME || L->prev == '}' || (L->prev_run == 1);
     if (!after_base || is_latin(p[k])) {
         *s = p + 1;
         L->prev = 0x2019;
@@ -630,8 +651,8 @@ static int parse_frac(Lay *L, const char **s, const Ctx *c)
     float dy1 = k[1].any ? rule_top + th + gap - k[1].top : 0.0f;
     shift(L, g[0], g[1], r[0], r[1], pad + 0.5 * (wide - w[0]), floorf(dy0 + 0.5f));
     shift(L, g[1], g[2], r[1], r[2], pad + 0.5 * (wide - w[1]), floorf(dy1 + 0.5f));
-    int rc = push_rule(L, (RulePlacement){(float)(pen0 + 0.5 * pad), rule_top,
-                                          (float)(wide + pad), th});
+    int rc =
+        push_rule(L, (RulePlacement){(float)(pen0 + 0.5 * pad), rule_top, (float)(wide + pad), th});
     L->pen = pen0 + wide + 2.0 * pad;
     L->khave = 0;
     L->last_italic = 0;
@@ -717,8 +738,8 @@ static int parse_command(Lay *L, const char **s, const Ctx *c)
 }
 
 /* Unit symbols that make a parenthesised group such as "(rad/s)" a unit group. */
-static const char *const unit_names[] = {"m", "s", "kg", "N", "J", "W", "Hz", "rad", "km", "cm",
-                                         "mm", "h", "K", "Pa", "deg", "min"};
+static const char *const unit_names[] = {"m",  "s",  "kg", "N", "J", "W",  "Hz",  "rad",
+                                         "km", "cm", "mm", "h", "K", "Pa", "deg", "min"};
 
 static int is_unit_name(const char *p, size_t n)
 {

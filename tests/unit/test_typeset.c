@@ -46,6 +46,11 @@ static void test_italics(void)
         {"2 m_1", "uiu"},
         {"(rad/s)", "uuuuuuu"},
         {"(l/2)", "uiuuu"},
+        /* the article of prose is a word, the variable before a function is not */
+        {"at a focus", "uuuuuuuu"},
+        {"A ball", "uuuuu"},
+        {"a cos x", "iuuui"},
+        {"v = a t", "iuii"},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
         char got[64], name[128];
@@ -194,8 +199,11 @@ static void test_tick_baseline(void)
     /* tick labels as the plot draws them: HCENTER | TOP at one y */
     drawlist_text(&dl, font, "\xe2\x88\x92\xcf\x80", (Vec2){100, 40.3f}, 14,
                   ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, (Color){0, 0, 0, 1}, -1);
-    drawlist_text(&dl, font, "\xe2\x88\x92" "3\xcf\x80/4", (Vec2){200, 40.3f}, 14,
-                  ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, (Color){0, 0, 0, 1}, -1);
+    drawlist_text(&dl, font,
+                  "\xe2\x88\x92"
+                  "3\xcf\x80/4",
+                  (Vec2){200, 40.3f}, 14, ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0,
+                  (Color){0, 0, 0, 1}, -1);
     CHECK("ticks: -pi and -3pi/4 have different ink tops",
           dl.items[0].box.ascent != dl.items[1].box.ascent);
     CHECK("ticks: -pi and -3pi/4 share a baseline",
@@ -215,8 +223,8 @@ static void number(double v, const char *spec, const char *want)
 static void test_numbers(void)
 {
     char spec[16], why[64];
-    CHECK("number: the default spec", exprfmt_number_spec(EXPRFMT_DEFAULT_FORMAT, spec,
-                                                          sizeof spec, why, sizeof why) == 0);
+    CHECK("number: the default spec",
+          exprfmt_number_spec(EXPRFMT_DEFAULT_FORMAT, spec, sizeof spec, why, sizeof why) == 0);
     number(7.3e-05, spec, "7.3\\times10^{-5}");
     number(1234.5678, spec, "1235");
     number(0.5, spec, "0.5");
