@@ -351,8 +351,15 @@ static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
     if (run == 1 &&
         ((p[1] == '.' && is_latin(p[2])) || (p - L->start >= 2 && p[-1] == '.' && is_latin(p[-2]))))
         return 0;
+    /* the possessive of prose: Earth's, Lagrange's (the apostrophe follows a letter) */
+    if (run == 1 && p - L->start >= 2 && p[-1] == '\'' && is_latin(p[-2]))
+        return 0;
     if (run == 1)
         return !(!c->script && is_article(L, p));
+    /* a function name stays upright, also right after a digit ("3cos^2 \alpha") */
+    for (size_t i = 0; i < sizeof functions / sizeof functions[0]; i++)
+        if (strlen(functions[i]) == (size_t)run && !memcmp(p, functions[i], (size_t)run))
+            return 0;
     if (p > L->start && is_digit(p[-1]))
         return 1;
     if (c->script && run == 2 && !(p[0] == 'l' && (p[1] == 'n' || p[1] == 'g')))

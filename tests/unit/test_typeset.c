@@ -51,6 +51,9 @@ static void test_italics(void)
         {"A ball", "uuuuu"},
         {"a cos x", "iuuui"},
         {"v = a t", "iuii"},
+        /* a possessive s is prose; a function name after a digit stays upright */
+        {"Earth's", "uuuuuuu"},
+        {"3cos x", "uuuui"},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
         char got[64], name[128];
