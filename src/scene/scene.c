@@ -237,7 +237,7 @@ void scene_free(Scene **sp)
 static int format_field(Scope *scope, const char *field, const char *where, char *out, size_t outsz,
                         char *err, size_t errsz)
 {
-    char expr[256], fmt[16] = ".4g";
+    char expr[256], fmt[16] = EXPRFMT_DEFAULT_FORMAT;
     const char *colon = strrchr(field, ':');
     size_t n = colon ? (size_t)(colon - field) : strlen(field);
     if (n >= sizeof expr || (colon && strlen(colon + 1) >= sizeof fmt - 2)) {
@@ -257,9 +257,10 @@ static int format_field(Scope *scope, const char *field, const char *where, char
     int rc = scope_eval(scope, expr, where, &v, err, errsz);
     if (rc < 0)
         return rc;
-    char num[64];
-    snprintf(num, sizeof num, spec, v);
-    /* a leading '-' becomes the markup's minus sign through the font's minus rule */
+    char num[96];
+    /* as label fields do: 7.3\times10^{-5}, never 7.3e-05; a leading '-' becomes the
+     * markup's minus sign through the font's minus rule */
+    exprfmt_number(v, spec, num, sizeof num);
     if (strlen(num) >= outsz) {
         snprintf(err, errsz, "%s: text too long", where);
         return -EINVAL;

@@ -77,21 +77,29 @@ static double score(const DrawList *dl, Rect r, float em)
     return s;
 }
 
-/* Choose among the candidates of panel p the one with the least ink under it (the first of
- * equal ones). */
+/* r grown by g on every side. */
+static Rect grow(Rect r, float g)
+{
+    return (Rect){r.x0 - g, r.y0 - g, r.x1 + g, r.y1 + g};
+}
+
+/* Choose among the candidates of panel p the one with the least ink under it, counting a
+ * little room around the box (0.3 em: a curve flush against it reads as under it); between
+ * equal ones, the one with the least ink in a wider margin (1.5 em: clear of the curves
+ * nearby), then the first. */
 static Rect best_place(const Figure *f, const PanelState *p, const DrawList *dl)
 {
     Rect c[8];
     int n = legend_candidates(f, p, c);
     int best = 0;
-    double best_score = INFINITY;
+    double best_near = INFINITY, best_far = INFINITY;
     for (int i = 0; i < n; i++) {
-        /* a little room around the box counts too: a curve flush against it reads as under */
-        float g = 0.3f * f->fs;
-        Rect grown = {c[i].x0 - g, c[i].y0 - g, c[i].x1 + g, c[i].y1 + g};
-        double sc = score(dl, grown, f->fs);
-        if (sc < best_score)
-            best_score = sc, best = i;
+        double near = score(dl, grow(c[i], 0.3f * f->fs), f->fs);
+        if (near > best_near)
+            continue;
+        double far = score(dl, grow(c[i], 1.5f * f->fs), f->fs);
+        if (near < best_near || far < best_far)
+            best_near = near, best_far = far, best = i;
     }
     return c[best];
 }

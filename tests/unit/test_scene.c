@@ -659,7 +659,9 @@ static void test_format(void)
     CHECK("format: braces after _ or ^ are markup",
           rc == 0 && !strcmp(out, "x_{max} = 6.28, v^{2}, E_{0} = -0.5"));
     rc = scene_format(s, "{a:.3e} {a:g} {a:5.1f}", "w", out, sizeof out, err, sizeof err);
-    CHECK("format: e, g and width forms", rc == 0 && !strcmp(out, "3.142e+00 3.14159   3.1"));
+    /* an exponent is a power of ten in markup, as in label fields: never 3.142e+00 */
+    CHECK("format: e, g and width forms",
+          rc == 0 && !strcmp(out, "3.142\\times10^{0} 3.14159   3.1"));
     rc = scene_format(s, "plain text", "w", out, sizeof out, err, sizeof err);
     CHECK("format: text without fields is copied", rc == 0 && !strcmp(out, "plain text"));
     rc = scene_format(s, "{a:abc}", "where1", out, sizeof out, err, sizeof err);
