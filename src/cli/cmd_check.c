@@ -31,6 +31,8 @@ static const char hash_help[] =
 typedef struct CheckArgs {
     const char *scenes[256];
     int n_scenes;
+    char *owned[256]; /* the names all_scenes allocated; freed by check_args_free */
+    int n_owned;
     const char *golden, *backend;
     int update, width, height;
     SceneArgs sa;
@@ -41,7 +43,7 @@ static int cmp_str(const void *a, const void *b)
     return strcmp(*(char *const *)a, *(char *const *)b);
 }
 
-/* Every .scene file of scenes/, sorted. The names are leaked deliberately: they live until exit. */
+/* Every .scene file of scenes/, sorted (the names are owned by c: check_args_free). */
 static int all_scenes(CheckArgs *c)
 {
     DIR *d = opendir("scenes");
@@ -55,7 +57,7 @@ static int all_scenes(CheckArgs *c)
             if (!p)
                 break;
             snprintf(p, n + 8, "scenes/%s", e->d_name);
-            c->scenes[c->n_scenes++] = p;
+            c->scenes[c->n_scenes++] = c->owned[c->n_owned++] = p;
         }
     }
     closedir(d);
@@ -149,6 +151,13 @@ static int parse(CheckArgs *c, int argc, char **argv)
     return 0;
 }
 
+static void check_args_free(CheckArgs *c)
+{
+    for (int i = 0; i < c->n_owned; i++)
+        free(c->owned[i]);
+    c->n_owned = 0;
+}
+
 int cmd_check(int argc, char **argv)
 {
     CheckArgs c = {.golden = "tests/golden", .width = 640, .height = 360};
@@ -156,11 +165,11 @@ int cmd_check(int argc, char **argv)
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
             return fputs(help, stdout), EXIT_OK;
     if (parse(&c, argc, argv) < 0 || (c.n_scenes == 0 && all_scenes(&c) < 0))
-        return EXIT_ERROR;
+        return check_args_free(&c), EXIT_ERROR;
     char err[1024];
     Pipeline *p = NULL;
     if (pipeline_open(&p, c.backend, err, sizeof err) < 0)
-        return cli_error("%s", err), EXIT_ERROR;
+        return cli_error("%s", err), check_args_free(&c), EXIT_ERROR;
     if (c.update)
         mkdir(c.golden, 0777);
     int failed = 0, errors = 0;
@@ -169,6 +178,7 @@ int cmd_check(int argc, char **argv)
         failed += rc == 1, errors += rc < 0;
     }
     pipeline_close(&p);
+    check_args_free(&c);
     if (!c.update)
         printf("%d of %d scenes match their baselines\n", c.n_scenes - failed - errors, c.n_scenes);
     return errors ? EXIT_ERROR : failed ? EXIT_DIFFERENT : EXIT_OK;
