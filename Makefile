@@ -106,3 +106,27 @@ clean:
 golden-update: all
 	@for cfg in osmesa:llvmpipe osmesa:softpipe egl:llvmpipe egl:softpipe; do \
 	  GALLIUM_DRIVER=$${cfg#*:} ./mechanim check --update --backend $${cfg%%:*} || exit 1; done
+
+# ---- make sanitize: the whole test suite under AddressSanitizer and UBSan -------------------
+# A separate build (build-san/, its CLI build-san/mechanim) so it never mixes with the normal one.
+# LSan suppressions (tests/lsan.supp) name only third-party libraries (Mesa, LLVM, ffmpeg).
+SAN_BUILD  := build-san
+SAN_CFLAGS := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
+# EGL's eglTerminate dlcloses Mesa's driver, which makes the blocks its globals still point to
+# look leaked and unnamed: preloading the driver keeps it mapped (ASan then needs
+# verify_asan_link_order=0, as its runtime is no longer first in the library list).
+SAN_DRI    := $(firstword $(wildcard /usr/lib/*/dri/swrast_dri.so /usr/lib/dri/swrast_dri.so))
+SAN_ENV    := ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0 \
+              LSAN_OPTIONS=suppressions=$(ROOT)/tests/lsan.supp:print_suppressions=0 \
+              UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+              $(if $(SAN_DRI),LD_PRELOAD=$(SAN_DRI))
+.PHONY: sanitize san-build
+sanitize: check-deps
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS="$(SAN_CFLAGS)" san-build
+	@$(SAN_ENV) MECHANIM=./$(SAN_BUILD)/mechanim MECHANIM_LOG=$(SAN_BUILD)/test-log.txt \
+	  sh tests/run.sh $(TESTS:$(BUILD)/%=$(SAN_BUILD)/%)
+
+san-build: $(BUILD)/mechanim $(TESTS)
+
+$(BUILD)/mechanim: $(CLI_OBJ) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIB) $(LDLIBS)

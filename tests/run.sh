@@ -2,12 +2,15 @@
 # tests/run.sh - the test runner of `make test`: every unit-test binary (argument list), the
 # renderer tests per backend and Mesa driver, then the shell suites in tests/cli/. Each test
 # prints "PASS: name" or "FAIL: name"; a program that exits non-zero without a FAIL line counts
-# as one failure. The last line is "N passed, N failed".
+# as one failure. The last line is "N passed, N failed". MECHANIM names the CLI binary (default
+# ./mechanim) and MECHANIM_LOG the log (default build/test-log.txt): `make sanitize` sets both.
 cd "$(dirname "$0")/.." || exit 2
 pass=0
 fail=0
-log=build/test-log.txt
-mkdir -p build
+MECHANIM=${MECHANIM:-./mechanim}
+export MECHANIM
+log=${MECHANIM_LOG:-build/test-log.txt}
+mkdir -p "$(dirname "$log")"
 : > "$log"
 
 # run LABEL COMMAND...: run one test program and count its PASS/FAIL lines.
@@ -30,7 +33,7 @@ run() {
 }
 
 # a build without OSMesa (Mesa >= 25.1) tests the EGL backend only, and says so
-if ./mechanim --version | grep -q osmesa; then
+if "$MECHANIM" --version | grep -q osmesa; then
     backends="osmesa egl"
 else
     backends="egl"

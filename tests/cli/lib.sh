@@ -1,6 +1,6 @@
 # tests/cli/lib.sh - helpers for the shell test suites: one "PASS: name" / "FAIL: name" line per
 # check, as tests/run.sh counts them. Sourced, not run.
-M=./mechanim
+M=${MECHANIM:-./mechanim} # tests/run.sh exports MECHANIM (make sanitize: build-san/mechanim)
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/mechanim-test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 
