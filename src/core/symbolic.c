@@ -469,8 +469,10 @@ static int rank(const Expr *e)
     if (e->op == OP_CALL)
         return 1;
     int r = 0;
-    for (int i = 0; i < e->nkids; i++)
-        r = r > rank(e->kid[i]) ? r : rank(e->kid[i]);
+    for (int i = 0; i < e->nkids; i++) { /* once per kid: twice made it 2^depth */
+        int k = rank(e->kid[i]);
+        r = r > k ? r : k;
+    }
     return r;
 }
 
@@ -588,8 +590,10 @@ static int order_of(const Expr *e)
         return q ? (q[1] == '\'' ? 2 : 1) : 0;
     }
     int r = 0;
-    for (int i = 0; i < e->nkids; i++)
-        r = r > order_of(e->kid[i]) ? r : order_of(e->kid[i]);
+    for (int i = 0; i < e->nkids; i++) { /* once per kid: twice made it 2^depth */
+        int k = order_of(e->kid[i]);
+        r = r > k ? r : k;
+    }
     return r;
 }
 
