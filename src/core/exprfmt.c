@@ -62,10 +62,10 @@ static const char *const greek[] = {"alpha", "beta",  "gamma", "delta",  "epsilo
 /* A LaTeX name: primes as dots, a Greek stem as its letter, a trailing part as subscript. */
 static void latex_name(Out *o, const char *name)
 {
-    char stem[64];
+    char stem[64 + 2]; /* a stem of at most 63 characters, and room to open the subscript */
     size_t n = strcspn(name, "'");
     int primes = (int)strlen(name + n);
-    snprintf(stem, sizeof stem, "%.*s", (int)n, name);
+    snprintf(stem, sizeof stem - 2, "%.*s", (int)n, name);
     char *us = strchr(stem, '_'), *sub = NULL;
     if (us)
         *us = 0, sub = us + 1;
