@@ -130,3 +130,63 @@ san-build: $(BUILD)/mechanim $(TESTS)
 
 $(BUILD)/mechanim: $(CLI_OBJ) $(LIB)
 	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIB) $(LDLIBS)
+
+# ---- make fuzz: libFuzzer harnesses of tests/fuzz/ (no GL context needed) -------------------
+# Each harness runs FUZZ_TIME seconds (default 60) from a corpus seeded with scenes/*.scene,
+# tests/fuzz/expr.seeds and the scenes' own values; crashes land in build/fuzz/crash-NAME-*.
+# The library is compiled again with clang, ASan, UBSan and coverage into build/fuzz/obj/.
+FUZZ_TIME     ?= 60
+FUZZ_BUILD    := build/fuzz
+FUZZ_CC       := clang
+FUZZ_DEB_PKGS := clang libclang-rt-14-dev libclang-common-14-dev
+FUZZ_SAN      := -fsanitize=address,undefined -fno-sanitize-recover=undefined -O1 -g \
+                 -fno-omit-frame-pointer
+FUZZ_NAMES    := ini expr scene set
+FUZZ_MAXLEN_ini := 65536
+FUZZ_MAXLEN_expr := 300000
+FUZZ_MAXLEN_scene := 65536
+FUZZ_MAXLEN_set := 4096
+FUZZ_LIB_OBJ  := $(LIB_SRC:%.c=$(FUZZ_BUILD)/obj/%.o)
+FUZZERS       := $(FUZZ_NAMES:%=$(FUZZ_BUILD)/fuzz_%)
+# short allocation stacks and a small quarantine: scene loads allocate a lot, and this doubles
+# the executions per second; a crash found is rerun on its input for the full report
+FUZZ_ENV      := ASAN_OPTIONS=malloc_context_size=2:quarantine_size_mb=16
+.PHONY: fuzz fuzz-build fuzz-deps fuzz-corpus
+
+fuzz-deps:
+	@$(MAKE) --no-print-directory -s check-deps DEB_PKGS="$(DEB_PKGS) $(FUZZ_DEB_PKGS)"
+
+$(FUZZ_BUILD)/obj/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(WARN) $(FUZZ_SAN) -fsanitize=fuzzer-no-link $(CPPFLAGS) -c $< -o $@
+
+$(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIB_OBJ)
+	$(FUZZ_CC) $(WARN) $(FUZZ_SAN) -fsanitize=fuzzer $(CPPFLAGS) -Itests/fuzz $< \
+	  $(FUZZ_LIB_OBJ) -o $@ $(LDLIBS)
+
+fuzz-build: fuzz-deps $(FUZZERS)
+
+# Seed corpora: scene files for the INI and scene harnesses, one expression per file for the
+# expression harness, one "section.key=value" per file (after a scene-choosing byte) for --set.
+fuzz-corpus:
+	@for n in $(FUZZ_NAMES); do mkdir -p $(FUZZ_BUILD)/corpus-$$n; done
+	@cp scenes/*.scene $(FUZZ_BUILD)/corpus-ini/
+	@cp scenes/*.scene $(FUZZ_BUILD)/corpus-scene/
+	@i=0; { cat tests/fuzz/expr.seeds; sed -n 's/^[A-Za-z_][A-Za-z0-9_.]* *= *//p' scenes/*.scene; } | \
+	  sort -u | while IFS= read -r line; do i=$$((i + 1)); \
+	  printf '%s' "$$line" > $(FUZZ_BUILD)/corpus-expr/seed$$i; done
+	@i=0; while IFS= read -r line; do i=$$((i + 1)); \
+	  printf '\000%s\n' "$$line" > $(FUZZ_BUILD)/corpus-set/base$$i-0; \
+	  printf '\001%s\n' "$$line" > $(FUZZ_BUILD)/corpus-set/base$$i-1; done < tests/fuzz/set.seeds
+	@for f in scenes/*.scene; do awk '/^\[/ { s = substr($$0, 2, length($$0) - 2); next } \
+	  /^[A-Za-z_].*=/ && s != "" { k = $$0; sub(/ *=.*/, "", k); v = $$0; sub(/^[^=]*= */, "", v); \
+	  print s "." k "=" v }' $$f; done | sort -u | head -400 | while IFS= read -r line; do \
+	  i=$$((i + 1)); printf '\001%s\n' "$$line" > $(FUZZ_BUILD)/corpus-set/seed$$i; done
+
+fuzz: fuzz-build fuzz-corpus
+	@$(foreach n,$(FUZZ_NAMES),echo "fuzz_$(n): $(FUZZ_TIME) s, log $(FUZZ_BUILD)/fuzz_$(n).log" && \
+	  { $(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_$(n) -max_total_time=$(FUZZ_TIME) -max_len=$(FUZZ_MAXLEN_$(n)) \
+	    -timeout=60 -rss_limit_mb=4096 -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_BUILD)/crash-$(n)- $(FUZZ_BUILD)/corpus-$(n) \
+	    > $(FUZZ_BUILD)/fuzz_$(n).log 2>&1 || { tail -40 $(FUZZ_BUILD)/fuzz_$(n).log; exit 1; }; } && \
+	  grep -E '^stat::number_of_executed_units' $(FUZZ_BUILD)/fuzz_$(n).log;)
