@@ -140,7 +140,7 @@ FUZZ_BUILD    := build/fuzz
 FUZZ_CC       := clang
 FUZZ_DEB_PKGS := clang libclang-rt-14-dev libclang-common-14-dev
 FUZZ_SAN      := -fsanitize=address,undefined -fno-sanitize-recover=undefined -O1 -g \
-                 -fno-omit-frame-pointer
+                 -fno-omit-frame-pointer -DSYM_MAX_WORK=200000L
 FUZZ_NAMES    := ini expr scene set
 FUZZ_MAXLEN_ini := 65536
 FUZZ_MAXLEN_expr := 300000

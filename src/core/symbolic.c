@@ -26,9 +26,13 @@ typedef struct Sym {
 } Sym;
 
 /* Every shipped Lagrangian scene and test derives within 10^5 steps per operation; 2 x 10^6
- * leaves a wide margin and keeps a hopeless input to about a tenth of a second. */
+ * leaves a wide margin and keeps a hopeless input to about a tenth of a second. The fuzz
+ * build (make fuzz) lowers the work budget so that hopeless inputs, which it makes often and
+ * runs 10-50x slower under ASan, give up sooner; the code paths are the same. */
 #define SYM_MAX_RECURSION (2 * EXPR_TREE_MAX_DEPTH)
+#ifndef SYM_MAX_WORK
 #define SYM_MAX_WORK 2000000L
+#endif
 
 static Sym sym_budget(void)
 {
