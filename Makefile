@@ -152,6 +152,7 @@ FUZZERS       := $(FUZZ_NAMES:%=$(FUZZ_BUILD)/fuzz_%)
 # the executions per second; a crash found is rerun on its input for the full report
 FUZZ_ENV      := ASAN_OPTIONS=malloc_context_size=2:quarantine_size_mb=16
 .PHONY: fuzz fuzz-build fuzz-deps fuzz-corpus
+.SECONDARY: $(FUZZ_LIB_OBJ) # reached only through the fuzz_% pattern: keep them between runs
 
 fuzz-deps:
 	@$(MAKE) --no-print-directory -s check-deps DEB_PKGS="$(DEB_PKGS) $(FUZZ_DEB_PKGS)"
