@@ -25,8 +25,14 @@ typedef struct Sym {
     int failed; /* a limit was passed */
 } Sym;
 
+/* Every shipped Lagrangian scene and test derives within 10^5 steps per operation; 2 x 10^6
+ * leaves a wide margin and keeps a hopeless input to about a tenth of a second. The fuzz
+ * build (make fuzz) lowers the work budget so that hopeless inputs, which it makes often and
+ * runs 10-50x slower under ASan, give up sooner; the code paths are the same. */
 #define SYM_MAX_RECURSION (2 * EXPR_TREE_MAX_DEPTH)
-#define SYM_MAX_WORK 20000000L
+#ifndef SYM_MAX_WORK
+#define SYM_MAX_WORK 2000000L
+#endif
 
 static Sym sym_budget(void)
 {
@@ -467,8 +473,10 @@ static int rank(const Expr *e)
     if (e->op == OP_CALL)
         return 1;
     int r = 0;
-    for (int i = 0; i < e->nkids; i++)
-        r = r > rank(e->kid[i]) ? r : rank(e->kid[i]);
+    for (int i = 0; i < e->nkids; i++) { /* once per kid: twice made it 2^depth */
+        int k = rank(e->kid[i]);
+        r = r > k ? r : k;
+    }
     return r;
 }
 
@@ -586,8 +594,10 @@ static int order_of(const Expr *e)
         return q ? (q[1] == '\'' ? 2 : 1) : 0;
     }
     int r = 0;
-    for (int i = 0; i < e->nkids; i++)
-        r = r > order_of(e->kid[i]) ? r : order_of(e->kid[i]);
+    for (int i = 0; i < e->nkids; i++) { /* once per kid: twice made it 2^depth */
+        int k = order_of(e->kid[i]);
+        r = r > k ? r : k;
+    }
     return r;
 }
 
