@@ -3,6 +3,8 @@
  * from beside them. */
 #include "visual/lint.h"
 
+#include "visual/boxes.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -40,12 +42,6 @@ static void add(Out *o, int panel, DrawRole role, Vec2 at, const char *fmt, ...)
 
 /* ---- geometry ---- */
 
-static float overlap_area(Rect a, Rect b)
-{
-    float w = fminf(a.x1, b.x1) - fmaxf(a.x0, b.x0), h = fminf(a.y1, b.y1) - fmaxf(a.y0, b.y0);
-    return w > 0 && h > 0 ? w * h : 0;
-}
-
 static float area(Rect r)
 {
     return fmaxf(0, r.x1 - r.x0) * fmaxf(0, r.y1 - r.y0);
@@ -61,28 +57,6 @@ static int inside(Rect r, Vec2 p)
     return p.x >= r.x0 && p.x <= r.x1 && p.y >= r.y0 && p.y <= r.y1;
 }
 
-/* Whether segment ab crosses rectangle r (Liang-Barsky). */
-static int segment_hits(Vec2 a, Vec2 b, Rect r)
-{
-    float t0 = 0, t1 = 1, dx = b.x - a.x, dy = b.y - a.y;
-    float p[4] = {-dx, dx, -dy, dy}, q[4] = {a.x - r.x0, r.x1 - a.x, a.y - r.y0, r.y1 - a.y};
-    for (int i = 0; i < 4; i++) {
-        if (p[i] == 0) {
-            if (q[i] < 0)
-                return 0;
-            continue;
-        }
-        float u = q[i] / p[i];
-        if (p[i] < 0)
-            t0 = fmaxf(t0, u);
-        else
-            t1 = fminf(t1, u);
-        if (t0 > t1)
-            return 0;
-    }
-    return 1;
-}
-
 /* Distance from p to segment ab. */
 static float segment_distance(Vec2 p, Vec2 a, Vec2 b)
 {
@@ -90,17 +64,6 @@ static float segment_distance(Vec2 p, Vec2 a, Vec2 b)
     float t = l2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / l2 : 0;
     t = fmaxf(0, fminf(1, t));
     return hypotf(p.x - a.x - t * dx, p.y - a.y - t * dy);
-}
-
-static Rect points_box(const DrawList *dl, const DrawItem *it)
-{
-    Rect b = {INFINITY, INFINITY, -INFINITY, -INFINITY};
-    for (int k = 0; k < it->count; k++) {
-        Vec2 v = dl->pts[it->first + k];
-        b.x0 = fminf(b.x0, v.x), b.y0 = fminf(b.y0, v.y);
-        b.x1 = fmaxf(b.x1, v.x), b.y1 = fmaxf(b.y1, v.y);
-    }
-    return b;
 }
 
 /* The box an item covers (its ink, roughly: stroke width added). */
@@ -112,7 +75,7 @@ static Rect item_box(const DrawList *dl, const DrawItem *it)
         float r = it->radius + 0.5f * it->width;
         return (Rect){it->center.x - r, it->center.y - r, it->center.x + r, it->center.y + r};
     }
-    Rect b = points_box(dl, it);
+    Rect b = boxes_of_points(dl, it);
     float h = 0.5f * it->width;
     return (Rect){b.x0 - h, b.y0 - h, b.x1 + h, b.y1 + h};
 }
@@ -151,8 +114,8 @@ static int ink_hits(const DrawList *dl, Rect r)
             continue;
         if (it->kind == DRAW_POLYLINE || it->kind == DRAW_ARROW) {
             for (int k = 0; k + 1 < it->count; k++)
-                n += segment_hits(dl->pts[it->first + k], dl->pts[it->first + k + 1], r);
-        } else if (it->kind == DRAW_DISC && overlap_area(item_box(dl, it), r) > 0) {
+                n += boxes_segment_hits(dl->pts[it->first + k], dl->pts[it->first + k + 1], r);
+        } else if (it->kind == DRAW_DISC && boxes_overlap(item_box(dl, it), r) > 0) {
             n += 3;
         }
     }
@@ -172,7 +135,7 @@ static void check_text_overlaps(const DrawList *dl, Out *o)
             const DrawItem *b = &dl->items[j];
             if (b->kind != DRAW_TEXT || !b->glyph_count)
                 continue;
-            float ov = overlap_area(a->box.bounds, b->box.bounds);
+            float ov = boxes_overlap(a->box.bounds, b->box.bounds);
             if (ov > 0.1f * fminf(area(a->box.bounds), area(b->box.bounds)))
                 add(o, panel_of(dl, b), b->role, b->center, "%s '%s' overlaps %s '%s'",
                     drawlist_role_name(b->role), text_of(dl, b), drawlist_role_name(a->role),
@@ -195,7 +158,7 @@ static void check_over_ink(const DrawList *dl, Out *o)
                      inside(dl->clips[panel_of(dl, it)], it->center)));
         if (!legend_box && !text)
             continue;
-        Rect r = legend_box ? points_box(dl, it) : shrink(it->box.bounds, 0.125f * it->size);
+        Rect r = legend_box ? boxes_of_points(dl, it) : shrink(it->box.bounds, 0.125f * it->size);
         int hits = ink_hits(dl, r);
         Vec2 at = legend_box ? (Vec2){0.5f * (r.x0 + r.x1), 0.5f * (r.y0 + r.y1)} : it->center;
         if (hits > 0)

@@ -5,48 +5,9 @@
  * chosen once, from the still at the end of the runs, so an animation's legend never moves. */
 #include "visual/figure_int.h"
 
+#include "visual/boxes.h"
+
 #include <math.h>
-
-/* Whether segment ab crosses or touches rectangle r (Liang-Barsky). */
-static int segment_hits(Vec2 a, Vec2 b, Rect r)
-{
-    float t0 = 0, t1 = 1, dx = b.x - a.x, dy = b.y - a.y;
-    float p[4] = {-dx, dx, -dy, dy}, q[4] = {a.x - r.x0, r.x1 - a.x, a.y - r.y0, r.y1 - a.y};
-    for (int i = 0; i < 4; i++) {
-        if (p[i] == 0) {
-            if (q[i] < 0)
-                return 0;
-            continue;
-        }
-        float u = q[i] / p[i];
-        if (p[i] < 0)
-            t0 = fmaxf(t0, u);
-        else
-            t1 = fminf(t1, u);
-        if (t0 > t1)
-            return 0;
-    }
-    return 1;
-}
-
-/* Area of the intersection of two rectangles. */
-static float overlap(Rect a, Rect b)
-{
-    float w = fminf(a.x1, b.x1) - fmaxf(a.x0, b.x0), h = fminf(a.y1, b.y1) - fmaxf(a.y0, b.y0);
-    return w > 0 && h > 0 ? w * h : 0;
-}
-
-/* The bounding box of an item's points. */
-static Rect points_box(const DrawList *dl, const DrawItem *it)
-{
-    Rect b = {INFINITY, INFINITY, -INFINITY, -INFINITY};
-    for (int k = 0; k < it->count; k++) {
-        Vec2 v = dl->pts[it->first + k];
-        b.x0 = fminf(b.x0, v.x), b.y0 = fminf(b.y0, v.y);
-        b.x1 = fmaxf(b.x1, v.x), b.y1 = fmaxf(b.y1, v.y);
-    }
-    return b;
-}
 
 /* How much of the still's ink a legend at r would cover (0: none). em is the font size. */
 static double score(const DrawList *dl, Rect r, float em)
@@ -61,17 +22,17 @@ static double score(const DrawList *dl, Rect r, float em)
         case DRAW_POLYLINE:
         case DRAW_ARROW:
             for (int k = 0; k + 1 < it->count; k++)
-                s += segment_hits(dl->pts[it->first + k], dl->pts[it->first + k + 1], r) *
+                s += boxes_segment_hits(dl->pts[it->first + k], dl->pts[it->first + k + 1], r) *
                      (it->kind == DRAW_ARROW ? 5.0 : 1.0);
             break;
-        case DRAW_POLYGON: s += overlap(points_box(dl, it), r) / em2; break;
+        case DRAW_POLYGON: s += boxes_overlap(boxes_of_points(dl, it), r) / em2; break;
         case DRAW_DISC: {
             Rect d = {it->center.x - it->radius, it->center.y - it->radius,
                       it->center.x + it->radius, it->center.y + it->radius};
-            s += overlap(d, r) > 0 ? 20 : 0;
+            s += boxes_overlap(d, r) > 0 ? 20 : 0;
             break;
         }
-        case DRAW_TEXT: s += 40 * overlap(it->box.bounds, r) / em2; break;
+        case DRAW_TEXT: s += 40 * boxes_overlap(it->box.bounds, r) / em2; break;
         }
     }
     return s;

@@ -1,0 +1,18 @@
+/* boxes.h - rectangle geometry over draw-list items, shared by legend placement (place.c)
+ * and the layout lint (lint.c): whether a segment crosses a box, how much two boxes overlap,
+ * the box of an item's points. */
+#ifndef MECHANIM_BOXES_H
+#define MECHANIM_BOXES_H
+
+#include "visual/drawlist.h"
+
+/* Whether segment ab crosses or touches rectangle r (Liang-Barsky clipping). */
+int boxes_segment_hits(Vec2 a, Vec2 b, Rect r);
+
+/* The area of the intersection of a and b (0 when they do not meet). */
+float boxes_overlap(Rect a, Rect b);
+
+/* The bounding box of item it's points in dl (polylines, polygons, arrows). */
+Rect boxes_of_points(const DrawList *dl, const DrawItem *it);
+
+#endif
