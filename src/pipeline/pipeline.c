@@ -82,18 +82,32 @@ static int draw_frame(Pipeline *p, const Figure *fig, double t, int still, Image
     return rc;
 }
 
+/* The runs and the prepared figure of the still of s at *t (NAN: the end of the runs, which
+ * *t becomes). On failure both are freed. */
+static int prepare_still(const Scene *s, Font *font, int width, int height, double *t,
+                         SceneRuns *runs, Figure **fig, char *err, size_t errsz)
+{
+    if (isnan(*t))
+        *t = s->t1;
+    *fig = NULL;
+    int rc = runs_simulate(s, t, 1, runs, err, errsz);
+    if (!rc)
+        rc = figure_prepare(fig, s, runs->r, font, width, height, err, errsz);
+    if (rc < 0)
+        runs_free(runs);
+    return rc;
+}
+
 int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t, Image *out,
                    char *err, size_t errsz)
 {
-    if (isnan(t))
-        t = s->t1;
     SceneRuns runs;
     Figure *fig = NULL;
     memset(out, 0, sizeof *out);
-    int rc = runs_simulate(s, &t, 1, &runs, err, errsz);
-    if (!rc)
-        rc = figure_prepare(&fig, s, runs.r, p->font, width, height, err, errsz);
-    if (!rc && image_alloc(out, width, height) < 0) {
+    int rc = prepare_still(s, p->font, width, height, &t, &runs, &fig, err, errsz);
+    if (rc < 0)
+        return rc;
+    if (image_alloc(out, width, height) < 0) {
         snprintf(err, errsz, "out of memory");
         rc = -ENOMEM;
     }
@@ -109,20 +123,19 @@ int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t,
 int pipeline_drawlist(const Scene *s, Font *font, int width, int height, double t, DrawList *out,
                       char *err, size_t errsz)
 {
-    if (isnan(t))
-        t = s->t1;
     SceneRuns runs;
     Figure *fig = NULL;
     drawlist_init(out, width, height, s->background);
-    int rc = runs_simulate(s, &t, 1, &runs, err, errsz);
-    if (!rc)
-        rc = figure_prepare(&fig, s, runs.r, font, width, height, err, errsz);
-    if (!rc && figure_frame(fig, t, 1, out) < 0) {
+    int rc = prepare_still(s, font, width, height, &t, &runs, &fig, err, errsz);
+    if (rc < 0) {
+        drawlist_free(out);
+        return rc;
+    }
+    if (figure_frame(fig, t, 1, out) < 0) {
         snprintf(err, errsz, "out of memory building the draw list");
+        drawlist_free(out);
         rc = -ENOMEM;
     }
-    if (rc < 0)
-        drawlist_free(out);
     figure_free(&fig);
     runs_free(&runs);
     return rc;

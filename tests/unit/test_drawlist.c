@@ -3,6 +3,7 @@
  * every field and only the content, and the dump names every item. Text is laid out with the
  * real font (its measurements are checked in test_textbox.c). */
 #include "check.h"
+#include "fonttest.h"
 #include "text/font.h"
 #include "visual/drawlist.h"
 
@@ -532,11 +533,8 @@ static void test_dump(void)
 
 int main(void)
 {
-    char err[256];
-    if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
-        printf("      %s\n", err);
+    if (!fonttest_open(&font))
         return check_exit();
-    }
     test_adds();
     test_clear();
     test_digest();

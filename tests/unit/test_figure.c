@@ -3,6 +3,7 @@
  * moving markers, geometry inside the image, phase-portrait wrap breaks, determinism, and
  * labels that the font accepts. No GL: everything is checked on the draw list. */
 #include "check.h"
+#include "fonttest.h"
 #include "pipeline/runs.h"
 #include "scene/scene.h"
 #include "text/font_layout.h"
@@ -550,11 +551,8 @@ int main(void)
     test_decor_names();
     test_legend_best();
     test_draw_order();
-    char err[256];
-    if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
-        printf("      %s\n", err);
+    if (!fonttest_open(&font))
         return check_exit();
-    }
     test_kepler();
     test_pendulum();
     test_wrapped_events();

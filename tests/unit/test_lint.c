@@ -2,6 +2,7 @@
  * each, next to the same list without the defect (so no check passes by finding nothing or
  * everything), and its colour arithmetic against known values. */
 #include "check.h"
+#include "fonttest.h"
 #include "text/font.h"
 #include "visual/lint.h"
 
@@ -215,11 +216,8 @@ static void test_hidden_overlay(void)
 
 int main(void)
 {
-    char err[256];
-    if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
-        printf("      %s\n", err);
+    if (!fonttest_open(&font))
         return check_exit();
-    }
     test_clean();
     test_text_overlap();
     test_over_data();

@@ -4,6 +4,7 @@
  * anchor, upright, vertical and tilted. Oracles: font_layout, FreeType's own advances and glyph
  * indices, and the coverage bitmaps the renderer will draw (font_glyph). */
 #include "check.h"
+#include "fonttest.h"
 #include "text/font_layout.h"
 #include "visual/drawlist.h"
 
@@ -242,11 +243,8 @@ static void test_anchors(void)
 
 int main(void)
 {
-    char err[256];
-    if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
-        printf("      %s\n", err);
+    if (!fonttest_open(&font))
         return check_exit();
-    }
     static const char *files[4] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf",
                                    "DejaVuSans-Oblique.ttf", "DejaVuSans-BoldOblique.ttf"};
     const char *dir = getenv("MECHANIM_FONT_DIR");

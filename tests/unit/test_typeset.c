@@ -2,6 +2,7 @@
  * upright), primes, accents over the base's ink, \sqrt and \frac rules, the minimum script size,
  * sub-pixel advances at small sizes, tick labels on one baseline, and the field number format. */
 #include "check.h"
+#include "fonttest.h"
 #include "core/exprfmt.h"
 #include "text/font_layout.h"
 #include "visual/drawlist.h"
@@ -263,11 +264,8 @@ static void test_serif(void)
 
 int main(void)
 {
-    char err[256];
-    if (!CHECK("font opens", font_open(&font, NULL, err, sizeof err) == 0)) {
-        printf("      %s\n", err);
+    if (!fonttest_open(&font))
         return check_exit();
-    }
     test_italics();
     test_primes();
     test_accents();
