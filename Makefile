@@ -43,6 +43,9 @@ BENCH_SRC:= $(sort $(wildcard tests/bench/bench_*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ  := $(CLI_SRC:%.c=$(BUILD)/%.o)
 TESTS    := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+FUZZ_NAMES := ini expr scene set
+# each fuzz harness built with $(CC) and tests/fuzz/replay.c: runs its regression inputs and seeds
+REPLAYS  := $(FUZZ_NAMES:%=$(BUILD)/tests/fuzz_%_replay)
 BENCHES  := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
 LIB      := $(BUILD)/libmechanim.a
 
@@ -79,12 +82,17 @@ $(BUILD)/tests/%: tests/unit/%.c $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -Itests/unit $< -o $@ $(LIB) $(LDLIBS)
 
+$(BUILD)/tests/fuzz_%_replay: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -Itests/fuzz -DFUZZ_NAME='"$*"' $< tests/fuzz/replay.c \
+	  -o $@ $(LIB) $(LDLIBS)
+
 $(BUILD)/bench/%: tests/bench/%.c $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -Itests/unit $< -o $@ $(LIB) $(LDLIBS)
 
-test: all $(TESTS)
-	@sh tests/run.sh $(TESTS)
+test: all $(TESTS) $(REPLAYS)
+	@sh tests/run.sh $(TESTS) $(REPLAYS)
 
 demo: all
 	@sh tests/demo.sh
@@ -125,9 +133,9 @@ SAN_ENV    := ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0 \
 sanitize: check-deps
 	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS="$(SAN_CFLAGS)" san-build
 	@$(SAN_ENV) MECHANIM=./$(SAN_BUILD)/mechanim MECHANIM_LOG=$(SAN_BUILD)/test-log.txt \
-	  sh tests/run.sh $(TESTS:$(BUILD)/%=$(SAN_BUILD)/%)
+	  sh tests/run.sh $(TESTS:$(BUILD)/%=$(SAN_BUILD)/%) $(REPLAYS:$(BUILD)/%=$(SAN_BUILD)/%)
 
-san-build: $(BUILD)/mechanim $(TESTS)
+san-build: $(BUILD)/mechanim $(TESTS) $(REPLAYS)
 
 $(BUILD)/mechanim: $(CLI_OBJ) $(LIB)
 	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIB) $(LDLIBS)
@@ -142,7 +150,6 @@ FUZZ_CC       := clang
 FUZZ_DEB_PKGS := clang libclang-rt-14-dev libclang-common-14-dev
 FUZZ_SAN      := -fsanitize=address,undefined -fno-sanitize-recover=undefined -O1 -g \
                  -fno-omit-frame-pointer -DSYM_MAX_WORK=200000L
-FUZZ_NAMES    := ini expr scene set
 FUZZ_MAXLEN_ini := 65536
 FUZZ_MAXLEN_expr := 300000
 FUZZ_MAXLEN_scene := 65536

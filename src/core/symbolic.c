@@ -28,15 +28,25 @@ typedef struct Sym {
 /* Every shipped Lagrangian scene and test derives within 10^5 steps per operation; 2 x 10^6
  * leaves a wide margin and keeps a hopeless input to about a tenth of a second. The fuzz
  * build (make fuzz) lowers the work budget so that hopeless inputs, which it makes often and
- * runs 10-50x slower under ASan, give up sooner; the code paths are the same. */
+ * runs 10-50x slower under ASan, give up sooner; the code paths are the same. The expression
+ * harness lowers it further at run time (sym_set_work_limit). */
 #define SYM_MAX_RECURSION (2 * EXPR_TREE_MAX_DEPTH)
 #ifndef SYM_MAX_WORK
 #define SYM_MAX_WORK 2000000L
 #endif
 
+static long work_limit = SYM_MAX_WORK;
+
+long sym_set_work_limit(long steps)
+{
+    long previous = work_limit;
+    work_limit = steps > 0 ? steps : SYM_MAX_WORK;
+    return previous;
+}
+
 static Sym sym_budget(void)
 {
-    return (Sym){.depth = 0, .work = SYM_MAX_WORK, .failed = 0};
+    return (Sym){.depth = 0, .work = work_limit, .failed = 0};
 }
 
 /* Enter one level of a walk: 0 (and failed) once a limit is passed. */

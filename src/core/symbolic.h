@@ -11,6 +11,12 @@
 /* A deep copy (names unbound). */
 Expr *sym_clone(const Expr *e);
 
+/* The work budget of one sym_diff, sym_simplify or sym_expand, in steps (the default, SYM_MAX_WORK
+ * of symbolic.c, is 2 x 10^6); past it the operation returns NULL. The previous limit is
+ * returned. For test and fuzz harnesses that want hopeless inputs to give up sooner; 0 or less
+ * restores the default. Not thread-safe: set it before any symbolic work starts. */
+long sym_set_work_limit(long steps);
+
 /* Leaf and operator builders; the operator builders take ownership of their arguments (and
  * free them when out of memory). */
 Expr *sym_number(double v);

@@ -15,6 +15,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 #define N_SLOTS 16
 
+/* The work budget of each symbolic operation here: 2 x 10^4 steps. The budget's code paths are
+ * the same at any size, and an input that spends it (a tower of powers expanded, say) costs
+ * about 30 ms under ASan instead of the 300 ms of the fuzz build's 2 x 10^5. */
+#define FUZZ_SYM_WORK 20000L
+
+/* The symbolic operations run only on inputs up to this size. Their walks are bounded by depth
+ * (SYM_MAX_RECURSION) and work (SYM_MAX_WORK); a tree as deep as the parser allows fits in a
+ * few kilobytes, so both bounds are still reached, while the long flat inputs that only spend
+ * the work budget (10-50 ms each under ASan) no longer hold the harness to ~200 runs/s. Parse,
+ * bind, evaluate, print and compile see every input. */
+#define SYMBOLIC_MAX_INPUT 16384
+
 /* Names get slots in order of first request; past N_SLOTS they are unknown. */
 typedef struct Names {
     char name[N_SLOTS][64];
@@ -57,6 +69,15 @@ static void exercise(Expr *e, const double *slots)
     }
 }
 
+int LLVMFuzzerInitialize(int *argc, char ***argv);
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    (void)argc, (void)argv;
+    sym_set_work_limit(FUZZ_SYM_WORK);
+    return 0;
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char *text = malloc(size + 1);
@@ -75,6 +96,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         expr_names(e, note_name, &var); /* the last name it holds */
         expr_is_constant(e);
         exercise(e, slots);
+        if (size > SYMBOLIC_MAX_INPUT) {
+            expr_free(&e);
+            free(text);
+            return 0;
+        }
         Expr *d = sym_diff(e, var);
         exercise(d, slots);
         Expr *dd = d ? sym_diff(d, var) : NULL;

@@ -17,17 +17,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     text[size] = 0;
     IniFile f;
     char err[512];
-    if (ini_parse(text, "fuzz.scene", &f, err, sizeof err) == 0) {
+    if (inifile_parse(text, "fuzz.scene", &f, err, sizeof err) == 0) {
         /* every section and key it reports must be found again */
         for (int i = 0; i < f.n_entries; i++) {
             IniEntry *e = &f.entries[i];
-            if (ini_find_section(&f, f.sections[e->section].name) < 0 ||
-                !ini_find(&f, e->section, e->key))
+            if (inifile_find_section(&f, f.sections[e->section].name) < 0 ||
+                !inifile_find(&f, e->section, e->key))
                 abort();
         }
-        ini_set(&f, "scene", "title", "fuzz");
-        ini_set(&f, f.n_sections ? f.sections[0].name : "x", "new", "1");
-        ini_free(&f);
+        inifile_set(&f, "scene", "title", "fuzz");
+        inifile_set(&f, f.n_sections ? f.sections[0].name : "x", "new", "1");
+        inifile_free(&f);
     }
     free(text);
     return 0;
