@@ -66,6 +66,15 @@ Color values_palette(int i)
     return from_rgb(named[i].rgb, 1);
 }
 
+Color values_cycle(int i)
+{
+    static const int order[8] = {0, 1, 2, 4, 7, 3, 5, 6}; /* indices into named[] */
+    i %= 8;
+    if (i < 0)
+        i += 8;
+    return from_rgb(named[order[i]].rgb, 1);
+}
+
 int values_color(const char *s, Color *c)
 {
     for (size_t i = 0; i < sizeof named / sizeof named[0]; i++)

@@ -28,4 +28,10 @@ int values_anchor(const char *s, int *anchor);
  * yellow, black (index modulo 8). */
 Color values_palette(int i);
 
+/* The order in which families without a colour, and the runs of `color = cycle`, take the
+ * palette: blue, orange, green, purple, black, vermillion, sky, yellow (index modulo 8). Its
+ * first five are told apart by the layout lint's thresholds (visual/lint.h) in normal vision and
+ * as dichromats see them; vermillion, sky and yellow each come after a colour too close to them. */
+Color values_cycle(int i);
+
 #endif

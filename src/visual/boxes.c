@@ -40,3 +40,16 @@ Rect boxes_of_points(const DrawList *dl, const DrawItem *it)
     }
     return b;
 }
+
+int boxes_disc_hits(const DrawItem *d, Rect r)
+{
+    Vec2 c = d->center;
+    float nx = fmaxf(r.x0, fminf(c.x, r.x1)) - c.x, ny = fmaxf(r.y0, fminf(c.y, r.y1)) - c.y;
+    float fx = fmaxf(fabsf(r.x0 - c.x), fabsf(r.x1 - c.x));
+    float fy = fmaxf(fabsf(r.y0 - c.y), fabsf(r.y1 - c.y));
+    float near = sqrtf(nx * nx + ny * ny), far = sqrtf(fx * fx + fy * fy);
+    float half = 0.5f * d->width;
+    if (d->color.a >= 0.25f && near <= d->radius + half)
+        return 1;
+    return d->width > 0 && d->color2.a > 0 && near <= d->radius + half && far >= d->radius - half;
+}

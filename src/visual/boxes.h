@@ -1,6 +1,6 @@
 /* boxes.h - rectangle geometry over draw-list items, shared by legend placement (place.c)
- * and the layout lint (lint.c): whether a segment crosses a box, how much two boxes overlap,
- * the box of an item's points. */
+ * and the layout lint (lint.c): whether a segment crosses a box or a box a disc's ink, how much
+ * two boxes overlap, the box of an item's points. */
 #ifndef MECHANIM_BOXES_H
 #define MECHANIM_BOXES_H
 
@@ -14,5 +14,9 @@ float boxes_overlap(Rect a, Rect b);
 
 /* The bounding box of item it's points in dl (polylines, polygons, arrows). */
 Rect boxes_of_points(const DrawList *dl, const DrawItem *it);
+
+/* Whether rectangle r meets the ink of disc item d: its outline ring, and its inside when the
+ * fill is at least a quarter opaque (a paler tint is a background that text reads on). */
+int boxes_disc_hits(const DrawItem *d, Rect r);
 
 #endif

@@ -100,7 +100,8 @@ static void kepler_draw(const Figure *f, const PanelState *p, double t, int laye
     }
     drawlist_disc(dl, sun, 10 * u, (Color){0.95f, 0.68f, 0.05f, 1}, (Color){0.75f, 0.45f, 0, 1},
                   1.5f * u, -1);
-    drawlist_text(dl, f->font, "Sun (focus)", (Vec2){sun.x, sun.y + 13 * u}, fs,
+    Vec2 name = place_text_shift(f, p, "Sun (focus)");
+    drawlist_text(dl, f->font, "Sun (focus)", (Vec2){sun.x + name.x, sun.y + 13 * u + name.y}, fs,
                   ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
 }
 

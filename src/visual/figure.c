@@ -153,11 +153,16 @@ static int prepare_panel(Figure *f, int i, char *err, size_t errsz)
     }
     const float *r = p->spec->rect;
     p->box = (Rect){r[0] * f->width, r[1] * f->height, r[2] * f->width, r[3] * f->height};
+    figure_panel_layout(f, p);
+    return 0;
+}
+
+void figure_panel_layout(Figure *f, PanelState *p)
+{
     if (p->spec->kind == PANEL_PLOT)
         plot_layout(f, p);
     else
         world_layout(f, p);
-    return 0;
 }
 
 int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *font, int width,

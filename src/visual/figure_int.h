@@ -29,7 +29,12 @@ typedef struct PanelState {
     Series *overlay; /* one per scene overlay (n = 0 when it belongs to another panel) */
     int has_legend;  /* 1: the legend is drawn, at `legend` (place_legends) */
     Rect legend;
+    double headroom; /* automatic y limits: the data range is widened upwards by this fraction
+                        to make room for a legend that had none (place_legends) */
 } PanelState;
+
+/* How many decoration and scale-bar texts of a figure place.c may move. */
+#define FIGURE_MAX_TEXT_SHIFTS 16
 
 typedef struct ShapeRun ShapeRun; /* a [shape.*] compiled for one run (shapes.c) */
 
@@ -45,6 +50,13 @@ struct Figure {
     ShapeRun *shape_runs;
     int n_shape_runs;
     struct LabelRun *label_runs; /* one per scene label (labels.c) */
+    Vec2 label_shift[SCENE_MAX_LABELS]; /* px each label is moved from its `at` (place.c) */
+    int n_text_shifts;                  /* decorations' and scale bars' texts moved (place.c) */
+    struct {
+        int panel;
+        char text[64];
+        Vec2 shift;
+    } text_shift[FIGURE_MAX_TEXT_SHIFTS];
 };
 
 /* Data -> pixel mapping of a panel (y up in data, down in px). */
@@ -90,7 +102,8 @@ void figure_event_marks(const Figure *f, const PanelState *p, int m, double t, i
 /* Draw the overlays of panel p that go under (above = 0) or over (above = 1) the runs. */
 void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl);
 
-/* Painters. */
+/* Painters. figure_panel_layout is plot_layout or world_layout by the panel's kind. */
+void figure_panel_layout(Figure *f, PanelState *p);
 void plot_layout(Figure *f, PanelState *p);
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 void world_layout(Figure *f, PanelState *p);
@@ -104,9 +117,15 @@ Rect legend_fixed_box(const Figure *f, const PanelState *p);
 /* The candidate boxes of p's legend for 'best', in the order ties go; returns how many (at
  * most 8; 0 when the legend has no entries). */
 int legend_candidates(const Figure *f, const PanelState *p, Rect *out);
-/* Fix every panel's legend box: the named corner, or for 'best' the candidate with the least
- * of the still's ink under it (place.c). Called once the figure is prepared; 0 or -ENOMEM. */
+/* Fix every panel's legend box (the named corner, or for 'best' the candidate with the least of
+ * the still's ink under it), then move each label that covers ink or other text to the nearest
+ * clear place (place.c). Called once the figure is prepared; 0 or -ENOMEM. */
 int place_legends(Figure *f);
+/* Where label i is drawn: its `at` in panel p plus its shift. */
+Vec2 place_label_anchor(const Figure *f, const PanelState *p, int i);
+/* How far place.c moved the decoration or scale-bar text `text` of panel p (px; 0, 0 when it
+ * stays): its painter adds it to the text and to what goes with it (the bar of a scale bar). */
+Vec2 place_text_shift(const Figure *f, const PanelState *p, const char *text);
 
 /* Check that the stock decorations of system sys (if it has any) read parameters and state
  * variables the system has, under the names and at the indices they assume. 0 or -EINVAL with

@@ -148,9 +148,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
             continue;
         char text[512];
         labels_text(f, i, t, text, sizeof text);
-        Vec2 at = {p->axes.x0 + lb->at[0] * (p->axes.x1 - p->axes.x0),
-                   p->axes.y0 + lb->at[1] * (p->axes.y1 - p->axes.y0)};
-        drawlist_text(dl, f->font, text, at, lb->size * f->u, lb->anchor, FONT_REGULAR, 0,
-                      lb->color, -1);
+        drawlist_text(dl, f->font, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor,
+                      FONT_REGULAR, 0, lb->color, -1);
     }
 }

@@ -115,7 +115,7 @@ static int ink_hits(const DrawList *dl, Rect r)
         if (it->kind == DRAW_POLYLINE || it->kind == DRAW_ARROW) {
             for (int k = 0; k + 1 < it->count; k++)
                 n += boxes_segment_hits(dl->pts[it->first + k], dl->pts[it->first + k + 1], r);
-        } else if (it->kind == DRAW_DISC && boxes_overlap(item_box(dl, it), r) > 0) {
+        } else if (it->kind == DRAW_DISC && boxes_disc_hits(it, r)) {
             n += 3;
         }
     }
@@ -313,6 +313,14 @@ static int legend_entries(const DrawList *dl, int from, Entry *e, int max, int *
     return n;
 }
 
+/* c as it shows over bg: blended by its alpha in sRGB values, as the renderer blends. A wide
+ * translucent run reads as its light tint, which is what must differ from its neighbours. */
+static Color seen(Color c, Color bg)
+{
+    return (Color){c.a * c.r + (1 - c.a) * bg.r, c.a * c.g + (1 - c.a) * bg.g,
+                   c.a * c.b + (1 - c.a) * bg.b, 1};
+}
+
 /* Two entries of one legend whose colours are too close (in any of three visions), and
  * entries whose colour no curve of the plot has. */
 static void check_legends(const DrawList *dl, double min_de, double min_cvd, Out *o)
@@ -338,14 +346,14 @@ static void check_legends(const DrawList *dl, double min_de, double min_cvd, Out
                     "legend entry '%s' has no curve of its colour in the figure",
                     text_of(dl, e[a].text));
             for (int b = a + 1; b < n; b++) {
-                Color cb = e[b].sample->color;
                 /* the same colour with another dash pattern is told apart by the dashes */
                 if (e[a].sample->dash_on != e[b].sample->dash_on)
                     continue;
+                Color sa = seen(ca, dl->background), cb = seen(e[b].sample->color, dl->background);
                 double d[3] = {
-                    lint_delta_e(ca, cb),
-                    lint_delta_e(lint_simulate_cvd(ca, 'd'), lint_simulate_cvd(cb, 'd')),
-                    lint_delta_e(lint_simulate_cvd(ca, 'p'), lint_simulate_cvd(cb, 'p'))};
+                    lint_delta_e(sa, cb),
+                    lint_delta_e(lint_simulate_cvd(sa, 'd'), lint_simulate_cvd(cb, 'd')),
+                    lint_delta_e(lint_simulate_cvd(sa, 'p'), lint_simulate_cvd(cb, 'p'))};
                 if (d[0] < min_de || fmin(d[1], d[2]) < min_cvd)
                     add(o, panel, ROLE_LEGEND, e[b].text->center,
                         "legend entries '%s' and '%s' have colours too close to tell apart "

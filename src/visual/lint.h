@@ -23,12 +23,15 @@ typedef struct LintOptions {
 } LintOptions;
 
 /* The default colour thresholds, set on the Okabe-Ito palette (CIEDE2000 in normal vision /
- * deuteranopia / protanopia): orange-vermillion 22.2 / 12.5 / 18.2 and sky-blue 22.3 / 22.5 /
- * 20.7, the pairs the figure review could not tell apart, fall below them, and so do
- * orange-yellow 21.7 / 11.6 / 15.2 and blue-purple 41.1 / 25.2 / 12.2; the next closest,
- * purple-sky 45.5 / 15.7 / 14.0 and green-purple 63.4 / 15.9 / 27.9, pass. */
+ * deuteranopia / protanopia). In normal vision orange-vermillion 22.2 and sky-blue 22.3, the
+ * pairs the figure review could not tell apart, fall below 25, and so do orange-yellow 21.7 and
+ * the palette's grey against blue 22.8 or sky 24.9. Okabe and Ito chose the palette so that
+ * dichromats tell its colours apart; the weakest such pair under simulation, blue-purple
+ * (41.1 / 25.2 / 12.2), sets the dichromat threshold just below it, at 12: grey against green
+ * (8.1) or purple (10.5) falls below it. Colours are compared as they show, blended by their
+ * alpha over the background. */
 #define LINT_MIN_DELTA_E 25.0
-#define LINT_MIN_DELTA_E_CVD 13.0
+#define LINT_MIN_DELTA_E_CVD 12.0
 
 /* One finding. */
 typedef struct LintFinding {

@@ -1,13 +1,27 @@
-/* place.c - where 'legend = best' puts a legend: at the candidate place (legend.c) with the
- * least ink of the still under it, as matplotlib's 'best' does, but scored on the figure's
- * own draw list by role: data and overlay curves by how many of their segments cross the box,
- * marks and texts (labels, decorations, the scale bar) heavily, fills by area. The place is
- * chosen once, from the still at the end of the runs, so an animation's legend never moves. */
+/* place.c - where legends and labels go, chosen once from the still at the end of the runs (so
+ * in an animation they never move) and scored on the figure's own draw list by role.
+ * 'legend = best' puts a legend at the candidate place (legend.c) with the least ink under it,
+ * as matplotlib's 'best' does: data and overlay curves by how many of their segments cross the
+ * box, marks and texts (labels, decorations, the scale bar) heavily, fills by area.
+ * A label ([label.*]) that covers data, overlay, mark or mechanism ink, or another text or a
+ * legend, moves to the nearest place within its panel's axes that covers none (or the least),
+ * searched on a grid of half an em up to LABEL_REACH em away. Labels one under another at the
+ * same x with the same anchor (a block of lines) move together, so the block still reads in
+ * order. A system decoration's text ("Sun (focus)") or a scale bar that covers ink moves the
+ * same way (its painter asks place_text_shift). */
 #include "visual/figure_int.h"
 
 #include "visual/boxes.h"
 
+#include <errno.h>
 #include <math.h>
+#include <stdlib.h>
+#include <stdio.h>
+#include <string.h>
+
+/* How far a label may move, in em each way, and the grid it moves on (em). */
+#define LABEL_REACH 12.0f
+#define LABEL_STEP 0.5f
 
 /* How much of the still's ink a legend at r would cover (0: none). em is the font size. */
 static double score(const DrawList *dl, Rect r, float em)
@@ -26,12 +40,7 @@ static double score(const DrawList *dl, Rect r, float em)
                      (it->kind == DRAW_ARROW ? 5.0 : 1.0);
             break;
         case DRAW_POLYGON: s += boxes_overlap(boxes_of_points(dl, it), r) / em2; break;
-        case DRAW_DISC: {
-            Rect d = {it->center.x - it->radius, it->center.y - it->radius,
-                      it->center.x + it->radius, it->center.y + it->radius};
-            s += boxes_overlap(d, r) > 0 ? 20 : 0;
-            break;
-        }
+        case DRAW_DISC: s += boxes_disc_hits(it, r) ? 20 : 0; break;
         case DRAW_TEXT: s += 40 * boxes_overlap(it->box.bounds, r) / em2; break;
         }
     }
@@ -48,7 +57,7 @@ static Rect grow(Rect r, float g)
  * little room around the box (0.3 em: a curve flush against it reads as under it); between
  * equal ones, the one with the least ink in a wider margin (1.5 em: clear of the curves
  * nearby), then the first. */
-static Rect best_place(const Figure *f, const PanelState *p, const DrawList *dl)
+static Rect best_place(const Figure *f, const PanelState *p, const DrawList *dl, double *score_near)
 {
     Rect c[8];
     int n = legend_candidates(f, p, c);
@@ -62,7 +71,296 @@ static Rect best_place(const Figure *f, const PanelState *p, const DrawList *dl)
         if (near < best_near || far < best_far)
             best_near = near, best_far = far, best = i;
     }
+    *score_near = best_near;
     return c[best];
+}
+
+/* ---- labels ---- */
+
+/* An obstacle a label must not cover: a segment of ink, or a box (texts, legends, discs). */
+typedef struct Obstacles {
+    Vec2 *seg; /* pairs a, b */
+    int n_seg, cap_seg;
+    const DrawItem **disc; /* discs of the still (into its draw list) */
+    int n_disc, cap_disc;
+    Rect *box;
+    int n_box, cap_box;
+} Obstacles;
+
+static int push_seg(Obstacles *o, Vec2 a, Vec2 b)
+{
+    if (o->n_seg == o->cap_seg) {
+        int cap = o->cap_seg ? 2 * o->cap_seg : 1024;
+        Vec2 *grown = realloc(o->seg, 2 * (size_t)cap * sizeof *grown);
+        if (!grown)
+            return -ENOMEM;
+        o->seg = grown, o->cap_seg = cap;
+    }
+    o->seg[2 * o->n_seg] = a, o->seg[2 * o->n_seg + 1] = b, o->n_seg++;
+    return 0;
+}
+
+static int push_disc(Obstacles *o, const DrawItem *d)
+{
+    if (o->n_disc == o->cap_disc) {
+        int cap = o->cap_disc ? 2 * o->cap_disc : 64;
+        const DrawItem **grown = realloc(o->disc, (size_t)cap * sizeof *grown);
+        if (!grown)
+            return -ENOMEM;
+        o->disc = grown, o->cap_disc = cap;
+    }
+    o->disc[o->n_disc++] = d;
+    return 0;
+}
+
+static int push_box(Obstacles *o, Rect r)
+{
+    if (o->n_box == o->cap_box) {
+        int cap = o->cap_box ? 2 * o->cap_box : 64;
+        Rect *grown = realloc(o->box, (size_t)cap * sizeof *grown);
+        if (!grown)
+            return -ENOMEM;
+        o->box = grown, o->cap_box = cap;
+    }
+    o->box[o->n_box++] = r;
+    return 0;
+}
+
+static int meets(Rect a, Rect b)
+{
+    return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
+}
+
+/* The obstacles of dl that lie in region: ink segments (data, overlays, marks, the mechanism),
+ * discs, and every text and legend box but the labels' own and items skip0..skip1. */
+static int gather(const DrawList *dl, Rect region, int skip0, int skip1, Obstacles *o)
+{
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (i >= skip0 && i <= skip1)
+            continue;
+        int ink = it->role == ROLE_DATA || it->role == ROLE_OVERLAY || it->role == ROLE_MARK ||
+                  it->role == ROLE_SHAPE;
+        int rc = 0;
+        if (it->kind == DRAW_TEXT && it->glyph_count && it->role != ROLE_LABEL) {
+            if (meets(it->box.bounds, region))
+                rc = push_box(o, it->box.bounds);
+        } else if (it->role == ROLE_LEGEND && it->kind == DRAW_POLYGON) {
+            Rect r = boxes_of_points(dl, it);
+            if (meets(r, region))
+                rc = push_box(o, r);
+        } else if (ink && it->kind == DRAW_DISC) {
+            if (boxes_disc_hits(it, region))
+                rc = push_disc(o, it);
+        } else if (ink && (it->kind == DRAW_POLYLINE || it->kind == DRAW_ARROW)) {
+            for (int k = 0; rc == 0 && k + 1 < it->count; k++) {
+                Vec2 a = dl->pts[it->first + k], b = dl->pts[it->first + k + 1];
+                if (boxes_segment_hits(a, b, region))
+                    rc = push_seg(o, a, b);
+            }
+        }
+        if (rc < 0)
+            return rc;
+    }
+    return 0;
+}
+
+/* What a label block at r covers: segments crossing it, and boxes meeting it (heavier). */
+static int covered(const Obstacles *o, Rect r)
+{
+    int n = 0;
+    for (int i = 0; i < o->n_seg; i++)
+        n += boxes_segment_hits(o->seg[2 * i], o->seg[2 * i + 1], r);
+    for (int i = 0; i < o->n_box; i++)
+        n += boxes_overlap(o->box[i], r) > 0 ? 20 : 0;
+    for (int i = 0; i < o->n_disc; i++)
+        n += boxes_disc_hits(o->disc[i], r) ? 3 : 0;
+    return n;
+}
+
+static Rect shifted(Rect r, float dx, float dy)
+{
+    return (Rect){r.x0 + dx, r.y0 + dy, r.x1 + dx, r.y1 + dy};
+}
+
+static Rect united(Rect a, Rect b)
+{
+    return (Rect){fminf(a.x0, b.x0), fminf(a.y0, b.y0), fmaxf(a.x1, b.x1), fmaxf(a.y1, b.y1)};
+}
+
+Vec2 place_label_anchor(const Figure *f, const PanelState *p, int i)
+{
+    const SceneLabel *lb = &f->s->labels[i];
+    return (Vec2){p->axes.x0 + lb->at[0] * (p->axes.x1 - p->axes.x0) + f->label_shift[i].x,
+                  p->axes.y0 + lb->at[1] * (p->axes.y1 - p->axes.y0) + f->label_shift[i].y};
+}
+
+/* The ink box of label i as the still shows it (unshifted); 0 when it has no glyphs. */
+static int label_box(const Figure *f, const PanelState *p, int i, Rect *out)
+{
+    const SceneLabel *lb = &f->s->labels[i];
+    char text[512];
+    labels_text(f, i, f->s->t1, text, sizeof text);
+    DrawList one;
+    drawlist_init(&one, f->width, f->height, f->s->background);
+    int ok = drawlist_text(&one, f->font, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor,
+                           FONT_REGULAR, 0, lb->color, -1) == 0 &&
+             one.n_items == 1 && one.items[0].glyph_count > 0;
+    if (ok)
+        *out = one.items[0].box.bounds;
+    drawlist_free(&one);
+    return ok;
+}
+
+/* Labels i.. that form a block with label i: the next labels of the same panel, each with the
+ * same x and anchor and starting within two of its lines below the one before. Their count. */
+static int label_block(const Figure *f, int i, const Rect *box, const int *has)
+{
+    const SceneLabel *a = &f->s->labels[i];
+    int n = 1;
+    for (int j = i + 1; j < f->s->n_labels && has[j]; j++) {
+        const SceneLabel *b = &f->s->labels[j];
+        float gap = box[j].y0 - box[j - 1].y1, line = box[j - 1].y1 - box[j - 1].y0;
+        if (b->panel != a->panel || b->at[0] != a->at[0] || b->anchor != a->anchor ||
+            gap < -0.5f || gap > 2 * line)
+            break;
+        n++;
+    }
+    return n;
+}
+
+/* The shift that moves r (an ink box in panel p) to the nearest place that covers nothing of
+ * dl but items skip0..skip1, else the least; the box placed is added to o. */
+static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, Rect r, int skip0,
+                 int skip1, Obstacles *o, Vec2 *shift)
+{
+    float step = LABEL_STEP * f->fs, reach = LABEL_REACH * f->fs, pad = 0.25f * f->fs;
+    Rect region = {r.x0 - reach - pad, r.y0 - reach - pad, r.x1 + reach + pad, r.y1 + reach + pad};
+    int keep_seg = o->n_seg, keep_box = o->n_box, keep_disc = o->n_disc;
+    int rc = gather(dl, region, skip0, skip1, o);
+    if (rc < 0)
+        return rc;
+    Rect room = {p->axes.x0 + pad, p->axes.y0 + pad, p->axes.x1 - pad, p->axes.y1 - pad};
+    /* ranked by what the box covers with a quarter em around it, then whether it is clear by
+     * a whole em (so it does not sit flush against a curve), then by the distance moved */
+    int best = covered(o, grow(r, pad)), best_wide = covered(o, grow(r, 4 * pad)) > 0;
+    float best_dx = 0, best_dy = 0, best_d2 = 0;
+    int steps = (int)(LABEL_REACH / LABEL_STEP);
+    int moving = best > 0; /* a clear text stays put */
+    for (int iy = -steps; moving && iy <= steps; iy++)
+        for (int ix = -steps; ix <= steps; ix++) {
+            float dx = ix * step, dy = iy * step, d2 = dx * dx + dy * dy;
+            Rect c = shifted(r, dx, dy);
+            if (c.x0 < room.x0 || c.y0 < room.y0 || c.x1 > room.x1 || c.y1 > room.y1)
+                continue;
+            int hits = covered(o, grow(c, pad));
+            if (hits > best)
+                continue;
+            int wide = covered(o, grow(c, 4 * pad)) > 0;
+            if (hits < best || wide < best_wide || (wide == best_wide && d2 < best_d2))
+                best = hits, best_wide = wide, best_dx = dx, best_dy = dy, best_d2 = d2;
+        }
+    *shift = (Vec2){best_dx, best_dy};
+    /* the region's ink goes; the placed box stays */
+    o->n_seg = keep_seg, o->n_box = keep_box, o->n_disc = keep_disc;
+    return push_box(o, shifted(r, best_dx, best_dy));
+}
+
+Vec2 place_text_shift(const Figure *f, const PanelState *p, const char *text)
+{
+    for (int i = 0; i < f->n_text_shifts; i++)
+        if (f->text_shift[i].panel == p->index && !strcmp(f->text_shift[i].text, text))
+            return f->text_shift[i].shift;
+    return (Vec2){0, 0};
+}
+
+/* Decorations' texts and scale bars (a frame text inside a panel's axes, drawn after its bar)
+ * that cover ink: moved, bar and all. */
+static int place_texts(Figure *f, const DrawList *dl, Obstacles *o)
+{
+    f->n_text_shifts = 0;
+    for (int i = 0; i < dl->n_items && f->n_text_shifts < FIGURE_MAX_TEXT_SHIFTS; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->kind != DRAW_TEXT || !it->glyph_count || it->clip >= 0 ||
+            (it->role != ROLE_DECOR && it->role != ROLE_FRAME))
+            continue;
+        int panel = -1;
+        for (int k = 0; k < f->n_panels && panel < 0; k++) {
+            Rect a = f->panels[k].axes;
+            if (it->center.x > a.x0 && it->center.x < a.x1 && it->center.y > a.y0 &&
+                it->center.y < a.y1)
+                panel = k;
+        }
+        const char *text = dl->text + it->text_off;
+        if (panel < 0 || strlen(text) >= sizeof f->text_shift[0].text)
+            continue;
+        Rect r = it->box.bounds;
+        int first = i;
+        const DrawItem *bar = i > 0 ? &dl->items[i - 1] : NULL;
+        if (it->role == ROLE_FRAME && bar && bar->role == ROLE_FRAME &&
+            bar->kind == DRAW_POLYLINE && bar->clip < 0)
+            r = united(r, boxes_of_points(dl, bar)), first = i - 1;
+        const PanelState *p = &f->panels[panel];
+        float pad = 0.25f * f->fs;
+        Obstacles here = *o; /* what r covers where it is (its own items skipped) */
+        int keep_seg = o->n_seg, keep_box = o->n_box, keep_disc = o->n_disc;
+        int rc = gather(dl, r, first, i, &here);
+        if (rc < 0)
+            return rc;
+        int hits = covered(&here, (Rect){r.x0 - pad, r.y0 - pad, r.x1 + pad, r.y1 + pad});
+        *o = here, o->n_seg = keep_seg, o->n_box = keep_box, o->n_disc = keep_disc;
+        if (hits == 0)
+            continue;
+        Vec2 shift;
+        if ((rc = nudge(f, p, dl, r, first, i, o, &shift)) < 0)
+            return rc;
+        f->text_shift[f->n_text_shifts].panel = panel;
+        snprintf(f->text_shift[f->n_text_shifts].text, sizeof f->text_shift[0].text, "%s", text);
+        f->text_shift[f->n_text_shifts++].shift = shift;
+    }
+    return 0;
+}
+
+static int place_labels(Figure *f, const DrawList *dl)
+{
+    Rect box[SCENE_MAX_LABELS];
+    int has[SCENE_MAX_LABELS] = {0};
+    memset(f->label_shift, 0, sizeof f->label_shift);
+    for (int i = 0; i < f->s->n_labels; i++)
+        has[i] = label_box(f, &f->panels[f->s->labels[i].panel], i, &box[i]);
+    Obstacles o = {0};
+    int rc = 0;
+    /* the legends of 'best', placed but not yet in the still */
+    for (int i = 0; rc == 0 && i < f->n_panels; i++)
+        if (f->panels[i].has_legend && f->panels[i].spec->legend == LEGEND_BEST)
+            rc = push_box(&o, f->panels[i].legend);
+    for (int i = 0; rc == 0 && i < f->s->n_labels;) {
+        if (!has[i]) {
+            i++;
+            continue;
+        }
+        int n = label_block(f, i, box, has);
+        Rect r = box[i];
+        for (int k = i + 1; k < i + n; k++)
+            r = united(r, box[k]);
+        Vec2 shift;
+        rc = nudge(f, &f->panels[f->s->labels[i].panel], dl, r, -1, -1, &o, &shift);
+        for (int k = i; k < i + n; k++)
+            f->label_shift[k] = shift;
+        i += n;
+    }
+    if (rc == 0)
+        rc = place_texts(f, dl, &o);
+    free(o.seg);
+    free(o.box);
+    free(o.disc);
+    return rc;
+}
+
+/* Whether panel p's y limits are the data's (so a legend may widen them). */
+static int auto_y(const PanelState *p)
+{
+    return !p->spec->has_ylim && !p->spec->has_ywrap;
 }
 
 int place_legends(Figure *f)
@@ -83,21 +381,41 @@ int place_legends(Figure *f)
         p->legend = legend_fixed_box(f, p);
         p->has_legend = 1;
     }
-    if (!any_best)
+    if (!any_best && f->s->n_labels == 0)
         return 0;
-    /* the still without the legends still to place, labels and fixed legends included */
+    /* The still without the legends still to place, labels and fixed legends included. When a
+     * 'best' legend finds no clear place in a panel whose y limits are automatic, the panel is
+     * laid out again with headroom above the data for the legend's height, and the still is
+     * drawn again: one more pass. */
     DrawList dl;
     drawlist_init(&dl, f->width, f->height, f->s->background);
-    int rc = figure_frame(f, f->s->t1, 1, &dl);
-    for (int i = 0; rc == 0 && i < f->n_panels; i++) {
-        PanelState *p = &f->panels[i];
-        float w, h;
-        legend_size_of(f, p, &w, &h);
-        if (p->spec->legend != LEGEND_BEST || w <= 0)
-            continue;
-        p->legend = best_place(f, p, &dl);
-        p->has_legend = 1;
+    int rc = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        drawlist_clear(&dl);
+        rc = figure_frame(f, f->s->t1, 1, &dl);
+        int again = 0;
+        for (int i = 0; rc == 0 && i < f->n_panels; i++) {
+            PanelState *p = &f->panels[i];
+            float w, h;
+            legend_size_of(f, p, &w, &h);
+            if (p->spec->legend != LEGEND_BEST || w <= 0)
+                continue;
+            double near;
+            p->legend = best_place(f, p, &dl, &near);
+            p->has_legend = 1;
+            float axes_h = p->axes.y1 - p->axes.y0, need = h + 1.5f * f->fs;
+            if (pass == 0 && near > 0 && auto_y(p) && need < 0.5f * axes_h) {
+                p->headroom = need / (axes_h - need);
+                p->has_legend = 0;
+                figure_panel_layout(f, p);
+                again = 1;
+            }
+        }
+        if (rc || !again)
+            break;
     }
+    if (rc == 0)
+        rc = place_labels(f, &dl);
     drawlist_free(&dl);
     return rc;
 }

@@ -47,7 +47,8 @@ static void choose(const Figure *f, double lo, double hi, float px, int vertical
         memset(out, 0, sizeof *out);
 }
 
-/* Axis limits: fixed by the scene, or the data range with a margin. */
+/* Axis limits: fixed by the scene, or the data range with a margin (and the legend's headroom
+ * above it, when place_legends asked for one). */
 static void limits(const Figure *f, PanelState *p)
 {
     const ScenePanel *sp = p->spec;
@@ -66,7 +67,7 @@ static void limits(const Figure *f, PanelState *p)
         p->ylo = sp->ywrap[0], p->yhi = sp->ywrap[1];
     } else {
         data_range(f, p, 1, &lo, &hi);
-        ticks_auto_limits(lo, hi, 0.05, &p->ylo, &p->yhi);
+        ticks_auto_limits(lo, hi + p->headroom * (hi - lo), 0.05, &p->ylo, &p->yhi);
     }
 }
 

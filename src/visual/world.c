@@ -34,6 +34,7 @@ void world_layout(Figure *f, PanelState *p)
         b[2] = -1, b[3] = 1;
     double mx = 0.06 * fmax(b[1] - b[0], b[3] - b[2]) + 1e-12;
     b[0] -= mx, b[1] += mx, b[2] -= mx, b[3] += mx;
+    b[3] += p->headroom * (b[3] - b[2]); /* a legend's room (place_legends) */
     if (sp->has_xlim)
         b[0] = sp->xlim[0], b[1] = sp->xlim[1];
     if (sp->has_ylim)
@@ -97,7 +98,8 @@ static void scale_bar(const Figure *f, const PanelState *p, DrawList *dl)
 {
     const ScenePanel *sp = p->spec;
     float u = f->u, len = (float)(sp->scalebar / (p->xhi - p->xlo) * (p->axes.x1 - p->axes.x0));
-    float x0 = p->axes.x0 + 8 * u, y = p->axes.y1 - 8 * u, tick = 4 * u;
+    Vec2 shift = place_text_shift(f, p, sp->scalebar_label);
+    float x0 = p->axes.x0 + 8 * u + shift.x, y = p->axes.y1 - 8 * u + shift.y, tick = 4 * u;
     Vec2 bar[4] = {{x0, y - tick}, {x0, y}, {x0 + len, y}, {x0 + len, y - tick}};
     drawlist_polyline(dl, bar, NULL, 4, (Stroke){.color = INK, .width = 1.5f * u, .clip = -1});
     drawlist_text(dl, f->font, sp->scalebar_label, (Vec2){x0 + 0.5f * len, y - 3 * u},

@@ -5,13 +5,30 @@
 
 expect_exit 0 "lint of a clean scene: exit 0" $M lint scenes/kepler_orbit.scene
 check "lint of a clean scene prints nothing" test ! -s "$TMP/stdout"
-# the review's kepler_conics: the Sun's label is overprinted by the orbits
-expect_exit 1 "lint of kepler_conics: exit 1" $M lint scenes/kepler_conics.scene
-grep -q "^scenes/kepler_conics.scene: panel 1: decoration: decoration 'Sun (focus)' covers the data" "$TMP/stdout" &&
-    ok "lint names the overprinted Sun label with scene, panel and role" ||
-    bad "lint names the overprinted Sun label" "$(head -c 300 "$TMP/stdout")"
+# kepler_conics with its circle in sky blue beside the blue ellipse: the pair the review could
+# not tell apart
+SKY="--set family.circle.color=sky"
+expect_exit 1 "lint of kepler_conics with a sky circle: exit 1" $M lint scenes/kepler_conics.scene $SKY
+grep -q "^scenes/kepler_conics.scene: panel 2: legend: legend entries 'e = 0: circle' and 'e = 0.4: ellipse.*too close" "$TMP/stdout" &&
+    ok "lint names the too-close pair with scene, panel and role" ||
+    bad "lint names the too-close pair" "$(head -c 300 "$TMP/stdout")"
 expect_exit 1 "lint of several scenes: exit 1 when one has a finding" \
-    $M lint scenes/kepler_orbit.scene scenes/kepler_conics.scene
+    $M lint scenes/kepler_orbit.scene scenes/kepler_conics.scene $SKY
+# labels put over the data are moved clear of it (visual/place.c): oscillator_forced's two
+# labels set at 10 %, 45-50 % of the x(t) panel lie on the transient's swings
+OVER="--set label.phase.at=0.1,0.45 --set label.transient.at=0.1,0.5"
+for size in 1280x720 960x540 640x360; do
+    expect_exit 0 "labels set over the data are moved clear of it at $size" \
+        $M lint scenes/oscillator_forced.scene $OVER --size $size
+done
+# Every scene is lint-clean at the slide sizes 1280x720 and 960x540, and at 640x360 (the
+# golden-test size, where the minimum-size rule does not apply).
+for size in 1280x720 960x540 640x360; do
+    $M lint --size $size scenes/*.scene > "$TMP/all" 2>&1
+    rc=$?
+    [ $rc -eq 0 ] && [ ! -s "$TMP/all" ] && ok "every scene is lint-clean at $size" ||
+        bad "every scene is lint-clean at $size (exit $rc)" "$(head -c 600 "$TMP/all")"
+done
 expect_exit 2 "lint of a missing scene: exit 2" $M lint "$TMP/none.scene"
 one_line "lint of a missing scene: one line"
 expect_exit 2 "lint with no scene: exit 2" $M lint

@@ -4,8 +4,10 @@
 #include "check.h"
 #include "fonttest.h"
 #include "text/font.h"
+#include "scene/values.h"
 #include "visual/lint.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -190,12 +192,55 @@ static void test_colours(void)
     legend(&dl, 420, 40, d, names, 2);
     CHECK("blue and green entries: nothing found", finds(&dl, NULL, "too close", NULL) == 0);
     drawlist_free(&dl);
+    /* a wide translucent run shows as its tint: blue at 30 % over white is close to sky */
+    clip = panel(&dl);
+    Color tint[2] = {{blue.r, blue.g, blue.b, 0.3f}, hex(0xA0A0A0)};
+    curve(&dl, clip, 200, tint[0], 8, ROLE_DATA);
+    curve(&dl, clip, 250, tint[1], 2, ROLE_DATA);
+    legend(&dl, 420, 40, tint, names, 2);
+    CHECK("a 30 % blue tint and a light grey: found", finds(&dl, NULL, "too close", NULL) == 1);
+    drawlist_free(&dl);
     clip = panel(&dl);
     Color e[1] = {sky};
     legend(&dl, 420, 40, e, names, 1);
     CHECK("a legend entry whose colour no curve has: found",
           finds(&dl, NULL, "has no curve of its colour", NULL) == 1);
     drawlist_free(&dl);
+}
+
+/* A large outlined disc (a bowl's rim, a sphere) is ink along its ring, not over its square:
+ * a label inside the ring or in the corner outside it covers nothing; one across it does. */
+static void test_disc_ink(void)
+{
+    DrawList dl;
+    int clip = panel(&dl);
+    drawlist_set_role(&dl, ROLE_SHAPE);
+    drawlist_disc(&dl, (Vec2){320, 180}, 140, (Color){0.3f, 0.7f, 0.9f, 0.08f}, INK, 2, clip);
+    label(&dl, "inside the rim", 320, 180, 14);
+    label(&dl, "in the corner", 110, 50, 14);
+    CHECK("texts inside a ring and in its corner: nothing over the data",
+          finds(&dl, NULL, "covers the data", NULL) == 0);
+    label(&dl, "on the rim", 320, 40, 14);
+    CHECK("a text across the ring: found", finds(&dl, NULL, "covers the data", NULL) == 1);
+    drawlist_free(&dl);
+}
+
+/* The first five colours that families take by default are told apart by the lint itself. */
+static void test_cycle(void)
+{
+    int close = 0;
+    for (int a = 0; a < 5; a++)
+        for (int b = a + 1; b < 5; b++) {
+            Color ca = values_cycle(a), cb = values_cycle(b);
+            double d = lint_delta_e(ca, cb);
+            double dd = lint_delta_e(lint_simulate_cvd(ca, 'd'), lint_simulate_cvd(cb, 'd'));
+            double dp = lint_delta_e(lint_simulate_cvd(ca, 'p'), lint_simulate_cvd(cb, 'p'));
+            close += d < LINT_MIN_DELTA_E || fmin(dd, dp) < LINT_MIN_DELTA_E_CVD;
+        }
+    CHECK("the first five cycle colours: no pair too close", close == 0);
+    Color c5 = values_cycle(5);
+    CHECK("the sixth (vermillion) is too close to the second (orange)",
+          lint_delta_e(values_cycle(1), c5) < LINT_MIN_DELTA_E);
 }
 
 static void test_hidden_overlay(void)
@@ -224,6 +269,8 @@ int main(void)
     test_bounds();
     test_min_size();
     test_colours();
+    test_cycle();
+    test_disc_ink();
     test_hidden_overlay();
     font_close(&font);
     return check_exit();
