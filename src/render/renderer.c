@@ -41,7 +41,8 @@ struct Renderer {
     GlCtx *ctx;
     GlFuncs gl;
     Font *font;
-    char *fingerprint;
+    char *gl_id;       /* "backend; vendor; renderer; version; GLSL x", made at set-up */
+    char *fingerprint; /* gl_id and the font's fingerprint, made when first asked for */
     char err[512];
     GLuint progs[N_PROGS];
     ProgLocs locs[N_PROGS];
@@ -93,9 +94,19 @@ const char *renderer_backend_name(const Renderer *r)
     return r->backend->name;
 }
 
-const char *renderer_fingerprint(const Renderer *r)
+/* The font's part is made on first use: digesting the font files takes milliseconds that a
+ * render which never asks (all but `check`) need not spend. */
+const char *renderer_fingerprint(const Renderer *cr)
 {
-    return r->fingerprint;
+    Renderer *r = (Renderer *)cr; /* the full string is a cache */
+    if (!r->fingerprint && r->font) {
+        const char *font = font_fingerprint(r->font);
+        size_t n = strlen(r->gl_id) + 2 + strlen(font) + 1;
+        r->fingerprint = malloc(n);
+        if (r->fingerprint)
+            snprintf(r->fingerprint, n, "%s; %s", r->gl_id, font);
+    }
+    return r->fingerprint ? r->fingerprint : r->gl_id;
 }
 
 const char *renderer_last_error(const Renderer *r)
@@ -103,8 +114,8 @@ const char *renderer_last_error(const Renderer *r)
     return r->err;
 }
 
-/* "backend; vendor; renderer; version; GLSL x[; font]" into a malloc'd string. */
-static int make_fingerprint(Renderer *r)
+/* "backend; vendor; renderer; version; GLSL x" into a malloc'd string. */
+static int make_gl_id(Renderer *r)
 {
     const GlFuncs *gl = &r->gl;
     const char *s[4] = {(const char *)gl->GetString(GL_VENDOR),
@@ -113,15 +124,12 @@ static int make_fingerprint(Renderer *r)
                         (const char *)gl->GetString(GL_SHADING_LANGUAGE_VERSION)};
     for (int i = 0; i < 4; i++)
         s[i] = s[i] ? s[i] : "?";
-    const char *font = r->font ? font_fingerprint(r->font) : NULL;
-    const char *fmt = "%s; %s; %s; %s; GLSL %s%s%s";
-    int n = snprintf(NULL, 0, fmt, r->backend->name, s[0], s[1], s[2], s[3], font ? "; " : "",
-                     font ? font : "");
-    r->fingerprint = malloc((size_t)n + 1);
-    if (!r->fingerprint)
+    const char *fmt = "%s; %s; %s; %s; GLSL %s";
+    int n = snprintf(NULL, 0, fmt, r->backend->name, s[0], s[1], s[2], s[3]);
+    r->gl_id = malloc((size_t)n + 1);
+    if (!r->gl_id)
         return -ENOMEM;
-    snprintf(r->fingerprint, (size_t)n + 1, fmt, r->backend->name, s[0], s[1], s[2], s[3],
-             font ? "; " : "", font ? font : "");
+    snprintf(r->gl_id, (size_t)n + 1, fmt, r->backend->name, s[0], s[1], s[2], s[3]);
     return 0;
 }
 
@@ -196,7 +204,7 @@ static int setup_gl(Renderer *r, const RendererConfig *cfg, char *err, size_t er
     int rc = glfuncs_load(&r->gl, r->backend, r->ctx, err, errsz);
     if (rc < 0)
         return rc;
-    if (make_fingerprint(r) < 0 || atlas_init(&r->atlas, ATLAS_W, ATLAS_H, ATLAS_MAX_H) < 0) {
+    if (make_gl_id(r) < 0 || atlas_init(&r->atlas, ATLAS_W, ATLAS_H, ATLAS_MAX_H) < 0) {
         snprintf(err, errsz, "render: out of memory");
         return -ENOMEM;
     }
@@ -207,7 +215,7 @@ static int setup_gl(Renderer *r, const RendererConfig *cfg, char *err, size_t er
     GLenum e = r->gl.GetError();
     if (e != GL_NO_ERROR) {
         snprintf(err, errsz, "render: GL error 0x%x while setting up (%s)", (unsigned)e,
-                 r->fingerprint);
+                 r->gl_id);
         return -EIO;
     }
     return 0;
@@ -270,6 +278,7 @@ void renderer_destroy(Renderer **pr)
     geom_free(&r->frame);
     atlas_free(&r->atlas);
     free(r->fingerprint);
+    free(r->gl_id);
     free(r->indices);
     free(r->readback);
     free(r->unpremul);

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h> /* access */
 
 #include <math.h> /* tan: italic slant */
 
@@ -47,9 +48,15 @@ typedef struct CacheEntry {
     unsigned char *pixels;
 } CacheEntry;
 
+/* Only the upright faces are opened with the font; the italic and serif faces are opened the
+ * first time text asks for them (most figures use two or three of the eight), and the
+ * fingerprint, which digests every file, is made the first time it is asked for. Both are
+ * caches, not part of the font's value: the const functions below may fill them. */
 struct Font {
     FT_Library lib;
-    FT_Face face[FONT_NFACES]; /* NULL for a serif face whose file is not installed */
+    char dir[1024];            /* where the DejaVu faces are */
+    int tried[FONT_NFACES];    /* 1: face i was opened, or its file could not be */
+    FT_Face face[FONT_NFACES]; /* NULL for a face not opened or whose file is not installed */
     unsigned char *data[FONT_NFACES]; /* font file bytes, must outlive the faces */
     size_t data_size[FONT_NFACES];
     int cur_px[FONT_NFACES]; /* pixel size currently set on each face, 0 = none */
@@ -141,23 +148,36 @@ static void make_fingerprint(Font *f)
     }
 }
 
-/* Open the optional serif faces from $MECHANIM_SERIF_FONT_DIR or FONT_SERIF_DIR; a face whose
- * file cannot be read stays NULL (serif text then fails with -ENOENT). */
-static void open_serif(Font *f)
+/* Open face i (once): the DejaVu faces from f->dir, the serif ones from
+ * $MECHANIM_SERIF_FONT_DIR or FONT_SERIF_DIR. A face whose file cannot be read stays NULL
+ * (text in it then fails with -ENOENT). */
+static void load_face(Font *f, int i)
 {
-    const char *dir = getenv("MECHANIM_SERIF_FONT_DIR");
-    if (!dir || !*dir)
-        dir = FONT_SERIF_DIR;
-    char ignored[256];
-    for (int i = FONT_FACE_SERIF; i < FONT_NFACES; i++) {
-        if (open_face(f, i, dir, ignored, sizeof ignored) < 0) {
-            if (f->face[i])
-                FT_Done_Face(f->face[i]);
-            f->face[i] = NULL;
-            free(f->data[i]);
-            f->data[i] = NULL;
-        }
+    if (f->tried[i])
+        return;
+    f->tried[i] = 1;
+    const char *dir = f->dir;
+    if (i >= FONT_FACE_SERIF) {
+        dir = getenv("MECHANIM_SERIF_FONT_DIR");
+        if (!dir || !*dir)
+            dir = FONT_SERIF_DIR;
     }
+    char ignored[256];
+    if (open_face(f, i, dir, ignored, sizeof ignored) < 0) {
+        if (f->face[i])
+            FT_Done_Face(f->face[i]);
+        f->face[i] = NULL;
+        free(f->data[i]);
+        f->data[i] = NULL;
+    }
+}
+
+/* Face i, opened on first use (see struct Font); NULL when it is not installed. */
+static FT_Face face_of(const Font *cf, int i)
+{
+    Font *f = (Font *)cf; /* the face table is a cache (struct Font) */
+    load_face(f, i);
+    return f->face[i];
 }
 
 int font_open(Font **out, const char *dir, char *err, size_t errsz)
@@ -184,12 +204,26 @@ int font_open(Font **out, const char *dir, char *err, size_t errsz)
         rc = -EIO;
         goto error;
     }
-    for (int i = 0; i < FONT_FACE_SERIF && rc == 0; i++)
+    if (snprintf(f->dir, sizeof f->dir, "%s", dir) >= (int)sizeof f->dir) {
+        snprintf(err, errsz, "font: directory name too long: %s", dir);
+        rc = -ENAMETOOLONG;
+        goto error;
+    }
+    /* the upright faces now; the italic ones are required too, but opened on first use */
+    for (int i = 0; i < FONT_FACE_ITALIC && rc == 0; i++) {
         rc = open_face(f, i, dir, err, errsz);
+        f->tried[i] = 1;
+    }
+    for (int i = FONT_FACE_ITALIC; i < FONT_FACE_SERIF && rc == 0; i++) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/%s", dir, font_file_names[i]);
+        if (access(path, R_OK) < 0) {
+            rc = -errno;
+            snprintf(err, errsz, "font: cannot read %s: %s", path, strerror(errno));
+        }
+    }
     if (rc < 0)
         goto error;
-    open_serif(f);
-    make_fingerprint(f);
     *out = f;
     return 0;
 error:
@@ -216,9 +250,17 @@ void font_close(Font **pf)
     *pf = NULL;
 }
 
-const char *font_fingerprint(const Font *f)
+const char *font_fingerprint(const Font *cf)
 {
-    return f ? f->fingerprint : "";
+    if (!cf)
+        return "";
+    Font *f = (Font *)cf; /* the fingerprint is a cache (struct Font) */
+    if (!f->fingerprint[0]) {
+        for (int i = 0; i < FONT_NFACES; i++)
+            load_face(f, i);
+        make_fingerprint(f);
+    }
+    return f->fingerprint;
 }
 
 /* ---- the glyph cache -------------------------------------------------------------------- */
@@ -266,7 +308,7 @@ static int set_px(Font *f, int i, int px)
 {
     if (f->cur_px[i] == px)
         return 0;
-    if (FT_Set_Pixel_Sizes(f->face[i], 0, (FT_UInt)px))
+    if (FT_Set_Pixel_Sizes(face_of(f, i), 0, (FT_UInt)px))
         return -EIO;
     f->cur_px[i] = px;
     return 0;
@@ -306,7 +348,7 @@ static int load_entry(Font *f, int face, unsigned glyph, int px, int sub, CacheE
     memset(e, 0, sizeof *e);
     if (set_px(f, face, px) < 0)
         return -EIO;
-    FT_Face fc = f->face[face];
+    FT_Face fc = face_of(f, face);
     if (FT_Load_Glyph(fc, glyph, FONT_LOAD_FLAGS))
         return -EIO;
     if (sub && fc->glyph->format == FT_GLYPH_FORMAT_OUTLINE)
@@ -346,7 +388,7 @@ static int cache_get(Font *f, int face, unsigned glyph, int px, int sub, const C
 /* Is (face, glyph, px) a valid key? */
 static int valid_key(const Font *f, int face, unsigned glyph, int px)
 {
-    return f && face >= 0 && face < FONT_NFACES && f->face[face] && px >= 1 &&
+    return f && face >= 0 && face < FONT_NFACES && face_of(f, face) && px >= 1 &&
            px <= FONT_MAX_PX && glyph < (unsigned)f->face[face]->num_glyphs;
 }
 
@@ -371,7 +413,7 @@ int font_glyph(Font *f, int face, unsigned glyph, int pixel_size, GlyphBitmap *o
 
 int font_has_face(const Font *f, int face)
 {
-    return f && face >= 0 && face < FONT_NFACES && f->face[face] != NULL;
+    return f && face >= 0 && face < FONT_NFACES && face_of(f, face) != NULL;
 }
 
 int font_char_index(const Font *f, int face, uint32_t cp, unsigned *glyph)
@@ -417,7 +459,7 @@ int font_face_metrics(const Font *f, int face, float size_px, FontFaceMetrics *o
 {
     if (!out || !font_has_face(f, face))
         return -EINVAL;
-    FT_Face fc = f->face[face];
+    FT_Face fc = face_of(f, face);
     float em = (float)fc->units_per_EM;
     out->ascender = size_px * (float)fc->ascender / em;
     out->descender = -size_px * (float)fc->descender / em;
