@@ -2,6 +2,8 @@
  * decorations. */
 #include "scene/loader.h"
 
+#include "core/countof.h"
+
 #include "scene/values.h"
 
 #include <errno.h>
@@ -98,6 +100,7 @@ static int load_panel(Loader *L, int sec)
         return loader_sec_fail(L, sec, "needs 'kind = world' or 'kind = plot'");
     }
     p->kind = strcmp(e->value, "world") ? PANEL_PLOT : PANEL_WORLD;
+    e = NULL;
     double rect[4] = {0, 0, 1, 1}, trail = 0, body = 7;
     int has_rect, rc = loader_numbers(L, sec, "rect", rect, 4, &has_rect);
     if (!rc && has_rect &&
@@ -108,6 +111,32 @@ static int load_panel(Loader *L, int sec)
                            "and 0 <= y0 < y1 <= 1");
     for (int i = 0; i < 4; i++)
         p->rect[i] = (float)rect[i];
+    double weight = 1;
+    if (!rc)
+        rc = loader_num(L, sec, "weight", &weight);
+    if (!rc && (e = loader_take(L, sec, "weight")) && !(weight > 0 && weight <= 10))
+        return loader_fail(L, e, "weight must be in (0, 10]");
+    p->weight = (float)weight;
+    p->has_rect = has_rect;
+    L->panel_sec[L->s->n_panels - 1] = sec;
+    if (!rc && (e = loader_take(L, sec, "share"))) {
+        static const struct {
+            const char *name;
+            int bits;
+        } shares[] = {{"none", 0}, {"x", SHARE_X}, {"y", SHARE_Y}, {"xy", SHARE_X | SHARE_Y},
+                      {"scale", SHARE_SCALE}};
+        int found = -1;
+        for (int i = 0; i < COUNT_OF(shares); i++)
+            if (!strcmp(e->value, shares[i].name))
+                found = i;
+        if (found < 0)
+            return loader_fail(L, e, "expected none, x, y, xy or scale, not '%s'", e->value);
+        if (shares[found].bits == SHARE_SCALE && p->kind != PANEL_WORLD)
+            return loader_fail(L, e, "share = scale is for world panels (plots share x or y)");
+        if ((shares[found].bits & (SHARE_X | SHARE_Y)) && p->kind != PANEL_PLOT)
+            return loader_fail(L, e, "a world panel shares its scale (share = scale), not x or y");
+        p->share = shares[found].bits;
+    }
     p->legend = LEGEND_NONE;
     p->show_path = 1;
     p->trace = 1;
@@ -158,6 +187,69 @@ static int load_panel(Loader *L, int sec)
     return 0;
 }
 
+/* Rows or columns: panels from..from+n-1 share the box [x0, x1] x [y0, y1] along one axis in
+ * proportion to their weights. */
+static void split(Scene *s, int from, int n, int columns, float x0, float y0, float x1, float y1)
+{
+    float total = 0, at = 0;
+    for (int i = from; i < from + n; i++)
+        total += s->panels[i].weight;
+    for (int i = from; i < from + n; i++) {
+        float a = at / total, b = (at + s->panels[i].weight) / total;
+        at += s->panels[i].weight;
+        float *r = s->panels[i].rect;
+        if (columns)
+            r[0] = x0 + a * (x1 - x0), r[2] = x0 + b * (x1 - x0), r[1] = y0, r[3] = y1;
+        else
+            r[0] = x0, r[2] = x1, r[1] = y0 + a * (y1 - y0), r[3] = y0 + b * (y1 - y0);
+    }
+}
+
+/* The automatic layout, when no panel has a `rect` ([scene] layout = auto, the default):
+ * one panel fills the figure; two sit side by side; three put the first (the mechanism, as a
+ * rule) in the left column and stack the others on the right; four make a 2 x 2 grid, more a
+ * grid of ceil(n/2) columns. `layout = columns` or `rows` puts them all in one row or column.
+ * Weights size the columns (rows in a column). */
+static int auto_layout(Loader *L)
+{
+    Scene *s = L->s;
+    int sec = inifile_find_section(&L->ini, "scene");
+    IniEntry *e = sec >= 0 ? loader_take(L, sec, "layout") : NULL;
+    const char *how = e ? e->value : "auto";
+    if (strcmp(how, "auto") && strcmp(how, "columns") && strcmp(how, "rows"))
+        return loader_fail(L, e, "expected auto, columns or rows, not '%s'", how);
+    int n_rects = 0, bare = -1;
+    for (int i = 0; i < s->n_panels; i++)
+        if (s->panels[i].has_rect)
+            n_rects++;
+        else if (bare < 0)
+            bare = i;
+    if (n_rects == s->n_panels && !e)
+        return 0;
+    if (n_rects > 0 && bare >= 0)
+        return loader_sec_fail(L, L->panel_sec[bare],
+                               "has no rect while other panels have one: give every panel a "
+                               "rect, or none for the automatic layout");
+    if (n_rects > 0)
+        return loader_fail(L, e, "layout = %s is for panels without rect", how);
+    int n = s->n_panels;
+    if (!strcmp(how, "columns") || (!strcmp(how, "auto") && n == 2))
+        split(s, 0, n, 1, 0, 0, 1, 1);
+    else if (!strcmp(how, "rows") || n == 1)
+        split(s, 0, n, 0, 0, 0, 1, 1);
+    else if (n == 3) {
+        float w0 = s->panels[0].weight, w1 = 0.5f * (s->panels[1].weight + s->panels[2].weight);
+        float x = w0 / (w0 + w1);
+        split(s, 0, 1, 1, 0, 0, x, 1);
+        split(s, 1, 2, 0, x, 0, 1, 1);
+    } else {
+        int cols = (n + 1) / 2;
+        split(s, 0, cols, 1, 0, 0, 1, 0.5f);
+        split(s, cols, n - cols, 1, 0, 0.5f, 1, 1);
+    }
+    return 0;
+}
+
 int load_panels(Loader *L)
 {
     for (int sec = 0; sec < L->ini.n_sections; sec++) {
@@ -175,5 +267,5 @@ int load_panels(Loader *L)
                  L->ini.path);
         return -EINVAL;
     }
-    return 0;
+    return auto_layout(L);
 }

@@ -19,6 +19,7 @@
 typedef struct Loader {
     IniFile ini;
     Scene *s;
+    int panel_sec[SCENE_MAX_PANELS]; /* the section of each panel (load_panels.c) */
     char *err;
     size_t errsz;
     int model_only; /* scene_load_model: a missing initial value is no error... */

@@ -78,10 +78,18 @@ typedef enum PanelKind { PANEL_WORLD, PANEL_PLOT } PanelKind;
 
 /* A panel: a rectangle of the figure holding a world view or a plot. Expression texts are kept
  * as text; the visual stage compiles them against each member's variables. */
+/* What a panel shares with the other panels that name it ([panel] share = x, y, xy, scale):
+ * plots the union of their x or y ranges, world panels one scale (px per data unit). */
+enum { SHARE_X = 1, SHARE_Y = 2, SHARE_SCALE = 4 };
+
 typedef struct ScenePanel {
     char name[32];
     PanelKind kind;
-    float rect[4]; /* x0, y0, x1, y1 as fractions of the figure, origin top-left */
+    float rect[4]; /* x0, y0, x1, y1 as fractions of the figure, origin top-left: the scene's
+                      `rect`, or the automatic layout's place (load_panels.c) */
+    int has_rect;  /* 1: the scene gave `rect` */
+    float weight;  /* automatic layout: its share of a row or column, default 1 */
+    int share;     /* SHARE_* bits: limits or scale shared with the panels of the same bit */
     char title[160];
     char x[256], y[256]; /* plot: axis expressions; world: position expressions */
     char xlabel[160], ylabel[160];

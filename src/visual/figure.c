@@ -165,6 +165,37 @@ void figure_panel_layout(Figure *f, PanelState *p)
         world_layout(f, p);
 }
 
+/* [panel] share (figure_int.h): plots of a share = x (y) group take the union of their x (y) limits; world
+ * panels of the share = scale group take the smallest scale (px per data unit) of the group,
+ * each keeping its window's centre, so the same length is as long in each. */
+void figure_share_panels(Figure *f)
+{
+    double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY, k = INFINITY;
+    for (int i = 0; i < f->n_panels; i++) {
+        const PanelState *p = &f->panels[i];
+        int share = p->spec->share;
+        if (share & SHARE_X)
+            xlo = fmin(xlo, p->xlo), xhi = fmax(xhi, p->xhi);
+        if (share & SHARE_Y)
+            ylo = fmin(ylo, p->ylo), yhi = fmax(yhi, p->yhi);
+        if (share & SHARE_SCALE)
+            k = fmin(k, (p->axes.x1 - p->axes.x0) / (p->xhi - p->xlo));
+    }
+    for (int i = 0; i < f->n_panels; i++) {
+        PanelState *p = &f->panels[i];
+        int share = p->spec->share;
+        if (share & (SHARE_X | SHARE_Y)) {
+            p->shared_x = (share & SHARE_X) != 0, p->shared_y = (share & SHARE_Y) != 0;
+            p->share_x[0] = xlo, p->share_x[1] = xhi, p->share_y[0] = ylo, p->share_y[1] = yhi;
+            figure_panel_layout(f, p);
+        } else if (share & SHARE_SCALE) {
+            double cx = 0.5 * (p->xlo + p->xhi), cy = 0.5 * (p->ylo + p->yhi);
+            double hw = 0.5 * (p->axes.x1 - p->axes.x0) / k, hh = 0.5 * (p->axes.y1 - p->axes.y0) / k;
+            p->xlo = cx - hw, p->xhi = cx + hw, p->ylo = cy - hh, p->yhi = cy + hh;
+        }
+    }
+}
+
 int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *font, int width,
                    int height, char *err, size_t errsz)
 {
@@ -199,6 +230,7 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
             return rc;
         }
     }
+    figure_share_panels(f);
     if (place_legends(f) < 0) {
         snprintf(err, errsz, "out of memory");
         figure_free(&f);

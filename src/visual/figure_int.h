@@ -29,6 +29,8 @@ typedef struct PanelState {
     Series *overlay; /* one per scene overlay (n = 0 when it belongs to another panel) */
     int has_legend;  /* 1: the legend is drawn, at `legend` (place_legends) */
     Rect legend;
+    int shared_x, shared_y; /* 1: limits fixed to the union of a share = x / y group */
+    double share_x[2], share_y[2];
     double headroom; /* automatic y limits: the data range is widened upwards by this fraction
                         to make room for a legend that had none (place_legends) */
 } PanelState;
@@ -104,6 +106,9 @@ void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int c
 
 /* Painters. figure_panel_layout is plot_layout or world_layout by the panel's kind. */
 void figure_panel_layout(Figure *f, PanelState *p);
+/* Apply [panel] share across the laid-out panels: the union of a share = x / y group's limits,
+ * the smallest scale of the share = scale group (figure.c). Again after any re-layout. */
+void figure_share_panels(Figure *f);
 void plot_layout(Figure *f, PanelState *p);
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 void world_layout(Figure *f, PanelState *p);

@@ -413,6 +413,7 @@ int place_legends(Figure *f)
         }
         if (rc || !again)
             break;
+        figure_share_panels(f);
     }
     if (rc == 0)
         rc = place_labels(f, &dl);

@@ -47,13 +47,15 @@ static void choose(const Figure *f, double lo, double hi, float px, int vertical
         memset(out, 0, sizeof *out);
 }
 
-/* Axis limits: fixed by the scene, or the data range with a margin (and the legend's headroom
- * above it, when place_legends asked for one). */
+/* Axis limits: shared with a share = x / y group, fixed by the scene, or the data range with a
+ * margin (and the legend's headroom above it, when place_legends asked for one). */
 static void limits(const Figure *f, PanelState *p)
 {
     const ScenePanel *sp = p->spec;
     double lo, hi;
-    if (sp->has_xlim) {
+    if (p->shared_x) {
+        p->xlo = p->share_x[0], p->xhi = p->share_x[1];
+    } else if (sp->has_xlim) {
         p->xlo = sp->xlim[0], p->xhi = sp->xlim[1];
     } else if (sp->has_xwrap) {
         p->xlo = sp->xwrap[0], p->xhi = sp->xwrap[1];
@@ -61,7 +63,9 @@ static void limits(const Figure *f, PanelState *p)
         data_range(f, p, 0, &lo, &hi);
         ticks_auto_limits(lo, hi, 0.05, &p->xlo, &p->xhi);
     }
-    if (sp->has_ylim) {
+    if (p->shared_y) {
+        p->ylo = p->share_y[0], p->yhi = p->share_y[1];
+    } else if (sp->has_ylim) {
         p->ylo = sp->ylim[0], p->yhi = sp->ylim[1];
     } else if (sp->has_ywrap) {
         p->ylo = sp->ywrap[0], p->yhi = sp->ywrap[1];

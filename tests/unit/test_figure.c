@@ -546,6 +546,44 @@ static void test_legend_best(void)
     }
 }
 
+/* two_body's world panels share one scale (share = scale): a data unit spans the same px in
+ * both, and without the key it would not (the CM frame's orbits are smaller). */
+static void test_share_scale(void)
+{
+    const char *path = MECHANIM_ROOT "/scenes/two_body.scene";
+    double times[1] = {1};
+    Fixture fx;
+    if (!CHECK("two_body: load, simulate, prepare", fixture_open(&fx, path, times, 1) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    const PanelState *a = &fx.fig->panels[0], *b = &fx.fig->panels[1];
+    double ka = (a->axes.x1 - a->axes.x0) / (a->xhi - a->xlo);
+    double kb = (b->axes.x1 - b->axes.x0) / (b->xhi - b->xlo);
+    double kby = (b->axes.y1 - b->axes.y0) / (b->yhi - b->ylo);
+    CHECK_NEAR("two_body: one px per metre in both panels", kb / ka, 1, 1e-12);
+    CHECK_NEAR("two_body: the shared scale keeps the aspect equal", kby / kb, 1, 1e-12);
+    fixture_close(&fx);
+    /* the same scene without share: the CM frame zooms in */
+    Scene *s = NULL;
+    char err[512];
+    const char *ov[2] = {"panel.lab.share=none", "panel.cmframe.share=none"};
+    SceneRuns runs = {0};
+    Figure *fig = NULL;
+    int ok = scene_load(&s, path, ov, 2, err, sizeof err) == 0 &&
+             runs_simulate(s, times, 1, &runs, err, sizeof err) == 0 &&
+             figure_prepare(&fig, s, runs.r, font, W, H, err, sizeof err) == 0;
+    if (ok) {
+        a = &fig->panels[0], b = &fig->panels[1];
+        ka = (a->axes.x1 - a->axes.x0) / (a->xhi - a->xlo);
+        kb = (b->axes.x1 - b->axes.x0) / (b->xhi - b->xlo);
+    }
+    CHECK("two_body without share: the scales differ by over 10 %", ok && kb / ka > 1.1);
+    figure_free(&fig);
+    runs_free(&runs);
+    scene_free(&s);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -556,6 +594,7 @@ int main(void)
     test_kepler();
     test_pendulum();
     test_wrapped_events();
+    test_share_scale();
     font_close(&font);
     return check_exit();
 }

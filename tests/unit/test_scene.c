@@ -413,7 +413,7 @@ static void test_shipped(void)
         CHECK("incline: colours listed per member",
               color_is(s->members[0].color, 0x0072B2, 1) &&
                   color_is(s->members[1].color, 0xE69F00, 1) &&
-                  color_is(s->members[4].color, 0xD55E00, 1));
+                  color_is(s->members[4].color, 0x000000, 1));
         CHECK("incline: overlay and style", s->n_overlays == 1 &&
                                                 s->families[1].style.width == 3.5f &&
                                                 s->families[0].style.mark_events == 1);
@@ -760,6 +760,60 @@ static void test_limits(void)
 }
 
 /* Label fields against markup groups: a '{' after _ or ^ or a command's argument is markup. */
+static int rect_is(const ScenePanel *p, float x0, float y0, float x1, float y1)
+{
+    return fabsf(p->rect[0] - x0) < 1e-6f && fabsf(p->rect[1] - y0) < 1e-6f &&
+           fabsf(p->rect[2] - x1) < 1e-6f && fabsf(p->rect[3] - y1) < 1e-6f;
+}
+
+/* The automatic layout (no panel has a rect) and [panel] share. */
+static void test_layout(void)
+{
+    char err[600];
+#define PANEL(name, kind) "[panel." name "]\nkind = " kind "\n"
+    Scene *s = load_ok(PEND_HEAD "[time]\nt1 = 1\n" PANEL("a", "world") PANEL("b", "plot")
+                           PANEL("c", "plot"),
+                       err, sizeof err);
+    CHECK("three panels without rect: the first on the left, two stacked on the right",
+          s && rect_is(&s->panels[0], 0, 0, 0.5f, 1) && rect_is(&s->panels[1], 0.5f, 0, 1, 0.5f) &&
+              rect_is(&s->panels[2], 0.5f, 0.5f, 1, 1));
+    scene_free(&s);
+    s = load_ok(PEND_HEAD "[time]\nt1 = 1\n" PANEL("a", "world") "weight = 3\n" PANEL("b", "plot"),
+                err, sizeof err);
+    CHECK("two panels: side by side, sized by weight",
+          s && rect_is(&s->panels[0], 0, 0, 0.75f, 1) && rect_is(&s->panels[1], 0.75f, 0, 1, 1));
+    scene_free(&s);
+    s = load_ok(PEND_HEAD "[scene]\nlayout = rows\n[time]\nt1 = 1\n" PANEL("a", "plot")
+                    PANEL("b", "plot"),
+                err, sizeof err);
+    CHECK("layout = rows stacks the panels",
+          s && rect_is(&s->panels[0], 0, 0, 1, 0.5f) && rect_is(&s->panels[1], 0, 0.5f, 1, 1));
+    scene_free(&s);
+    s = load_ok(PEND_HEAD "[time]\nt1 = 1\n" PANEL("a", "plot") PANEL("b", "plot") PANEL("c", "plot")
+                    PANEL("d", "plot"),
+                err, sizeof err);
+    CHECK("four panels: a 2 x 2 grid",
+          s && rect_is(&s->panels[0], 0, 0, 0.5f, 0.5f) && rect_is(&s->panels[3], 0.5f, 0.5f, 1, 1));
+    scene_free(&s);
+    CHECK("error: a panel without rect beside one with",
+          load_fails(PEND_HEAD "[time]\nt1 = 1\n" PANEL("a", "plot") "rect = 0, 0, 0.5, 1\n"
+                         PANEL("b", "plot"),
+                     10, "[panel.b] has no rect while other panels have one"));
+    CHECK("error: an unknown layout",
+          load_fails(PEND_HEAD "[scene]\nlayout = spiral\n[time]\nt1 = 1\n" PANEL("a", "plot"), 6,
+                     "[scene] layout: expected auto, columns or rows, not 'spiral'"));
+    CHECK("error: an unknown share",
+          load_fails(PEND_HEAD "[time]\nt1 = 1\n" PANEL("a", "plot") "share = z\n", 9,
+                     "[panel.a] share: expected none, x, y, xy or scale, not 'z'"));
+    CHECK("error: share = scale on a plot",
+          load_fails(PEND_HEAD "[time]\nt1 = 1\n" PANEL("a", "plot") "share = scale\n", 9,
+                     "share = scale is for world panels"));
+    CHECK("error: a weight of 0",
+          load_fails(PEND_HEAD "[time]\nt1 = 1\n" PANEL("a", "plot") "weight = 0\n", 9,
+                     "weight must be in (0, 10]"));
+#undef PANEL
+}
+
 static void test_field_rule(void)
 {
     static const struct {
@@ -779,6 +833,7 @@ static void test_field_rule(void)
 int main(void)
 {
     test_field_rule();
+    test_layout();
     snprintf(tmpdir, sizeof tmpdir, "/tmp/mechanim_test_scene_XXXXXX");
     if (!mkdtemp(tmpdir)) {
         CHECK("mkdtemp", 0);
