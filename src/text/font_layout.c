@@ -339,8 +339,9 @@ static int is_article(const Lay *L, const char *p)
 }
 
 /* Is a letter at p italic? The group's mode decides, else: units and words (2+ letters) are
- * upright, single letters italic; a run right after a digit ("2gt") and, inside scripts, a run
- * of two ("e^{-ct}") are products of single-letter variables. */
+ * upright, single letters italic; a run right after a digit ("2gt"), a differential beside a
+ * slash ("dv/dt") and, inside scripts, a run of two ("e^{-ct}") are products of single-letter
+ * variables. */
 static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
 {
     if (c->mode != MODE_AUTO)
@@ -361,6 +362,9 @@ static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
         if (strlen(functions[i]) == (size_t)run && !memcmp(p, functions[i], (size_t)run))
             return 0;
     if (p > L->start && is_digit(p[-1]))
+        return 1;
+    /* a differential beside a fraction slash is two variables: dv/dt, dx/ds */
+    if (run == 2 && p[0] == 'd' && (p[2] == '/' || (p > L->start && p[-1] == '/')))
         return 1;
     if (c->script && run == 2 && !(p[0] == 'l' && (p[1] == 'n' || p[1] == 'g')))
         return 1;

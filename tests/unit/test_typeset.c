@@ -55,6 +55,10 @@ static void test_italics(void)
         /* a possessive s is prose; a function name after a digit stays upright */
         {"Earth's", "uuuuuuu"},
         {"3cos x", "uuuui"},
+        /* a derivative's differentials are variables, a word before a slash is not */
+        {"(dv/dt)", "uiiuiiu"},
+        {"dx/ds", "iiuii"},
+        {"and/or", "uuuuuu"},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
         char got[64], name[128];
