@@ -33,8 +33,9 @@ const CliCommand cmd_lint_spec = {
         "overlapping texts, labels and legends over the data, elements off the canvas or cut\n"
         "by a panel's frame, text below 9 px (from 960x540 up), legend entries whose\n"
         "colours cannot be told apart (CIEDE2000, also under deuteranopia and protanopia)\n"
-        "or have no curve, overlays hidden under later ink. One line per finding:\n"
-        "SCENE: panel N: ROLE: what (at x, y). Exit status 1 when there is any finding.\n",
+        "or have no curve, overlays hidden under later ink, numbers printed to more than 4\n"
+        "significant figures. One line per finding: SCENE: panel N: ROLE: what (at x, y).\n"
+        "Exit status 1 when there is any finding.\n",
     .options = options,
     .n_options = COUNT_OF(options),
 };

@@ -399,6 +399,71 @@ static void check_hidden_overlays(const DrawList *dl, Out *o)
     }
 }
 
+/* The significant figures of the number that starts at p (digits with at most one decimal
+ * point; leading zeros do not count, nor an integer's trailing zeros: 6400 has 2); its end
+ * goes to *end. */
+static int significant(const char *p, const char **end)
+{
+    int sig = 0, zeros = 0, started = 0, point = 0;
+    for (; (*p >= '0' && *p <= '9') || (*p == '.' && !point && p[1] >= '0' && p[1] <= '9'); p++) {
+        if (*p == '.') {
+            point = 1;
+            sig += started ? zeros : 0, zeros = 0;
+            continue;
+        }
+        if (*p == '0' && !started)
+            continue;
+        if (*p == '0') {
+            zeros++;
+            continue;
+        }
+        started = 1, sig += zeros + 1, zeros = 0;
+    }
+    if (point)
+        sig += started ? zeros : 0;
+    *end = p;
+    return sig;
+}
+
+/* Texts that print a number to more than LINT_MAX_FIGURES significant figures (a slide is
+ * not a log: "25.689956 N"). Tick labels are the tick chooser's and are left out, as are
+ * numbers in a script (10^{-11}) or glued to letters (an equation number or a name: S-78). */
+static void check_precision(const DrawList *dl, Out *o)
+{
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->kind != DRAW_TEXT || !it->glyph_count || it->role == ROLE_FRAME ||
+            it->role == ROLE_GRID)
+            continue;
+        const char *t = text_of(dl, it);
+        for (const char *p = t; *p;) {
+            int lead = p == t || !((p[-1] >= 'A' && p[-1] <= 'Z') || (p[-1] >= 'a' && p[-1] <= 'z') ||
+                                   p[-1] == '-' || p[-1] == '_' || p[-1] == '^' || p[-1] == '{');
+            if (*p < '0' || *p > '9') {
+                p++;
+                continue;
+            }
+            if (!lead) { /* the rest of this number is not one either */
+                while ((*p >= '0' && *p <= '9') || *p == '.')
+                    p++;
+                continue;
+            }
+            const char *end;
+            int sig = significant(p, &end);
+            if (sig > LINT_MAX_FIGURES) {
+                add(o, panel_of(dl, it), it->role, it->center,
+                    "%s '%s' prints %.*s with %d significant figures (at most %d read on a "
+                    "slide)",
+                    drawlist_role_name(it->role), t, (int)(end - p), p, sig, LINT_MAX_FIGURES);
+                break;
+            }
+            while (*end >= '0' && *end <= '9')
+                end++;
+            p = end;
+        }
+    }
+}
+
 int lint_drawlist(const DrawList *dl, const LintOptions *opt, LintFinding **out, int *n)
 {
     LintOptions d = {0};
@@ -414,6 +479,7 @@ int lint_drawlist(const DrawList *dl, const LintOptions *opt, LintFinding **out,
     check_legends(dl, opt->min_delta_e > 0 ? opt->min_delta_e : LINT_MIN_DELTA_E,
                   opt->min_delta_e_cvd > 0 ? opt->min_delta_e_cvd : LINT_MIN_DELTA_E_CVD, &o);
     check_hidden_overlays(dl, &o);
+    check_precision(dl, &o);
     *out = o.v, *n = o.n;
     return o.oom ? -ENOMEM : o.n - before;
 }

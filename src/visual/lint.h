@@ -2,7 +2,8 @@
  * pixels): texts that overlap texts, texts and legends over data ink, elements outside the
  * canvas or cut by a panel's frame, text below the minimum size, legend entries whose colours
  * cannot be told apart (also under deuteranopia and protanopia) or whose curve is not in the
- * plot, and closed-form overlays hidden by later ink. It works from the measured text boxes and
+ * plot, closed-form overlays hidden by later ink, and numbers printed to more significant
+ * figures than a slide can use. It works from the measured text boxes and
  * the item roles the draw list carries. */
 #ifndef MECHANIM_LINT_H
 #define MECHANIM_LINT_H
@@ -32,6 +33,10 @@ typedef struct LintOptions {
  * alpha over the background. */
 #define LINT_MIN_DELTA_E 25.0
 #define LINT_MIN_DELTA_E_CVD 12.0
+
+/* The most significant figures a label, legend, title or decoration may print in a number;
+ * the default field format prints 4 (core/exprfmt.h), tick labels are left out. */
+#define LINT_MAX_FIGURES 4
 
 /* One finding. */
 typedef struct LintFinding {

@@ -225,6 +225,25 @@ static void test_disc_ink(void)
     drawlist_free(&dl);
 }
 
+/* Numbers past four significant figures in labels; tick labels, scripts and names are not
+ * numbers of the figure's. */
+static void test_precision(void)
+{
+    DrawList dl;
+    panel(&dl);
+    label(&dl, "T = 1.0728 s", 60, 60, 14);
+    CHECK("a label printing 1.0728: found", finds(&dl, NULL, "1.0728 with 5 significant", NULL) == 1);
+    drawlist_free(&dl);
+    panel(&dl);
+    label(&dl, "T = 1.073 s, R = 6400 km, 0.00731 rad, 10^{-11}, S-7812345", 60, 60, 14);
+    drawlist_set_role(&dl, ROLE_FRAME);
+    drawlist_text(&dl, font, "0.12345", (Vec2){300, 300}, 12, ANCHOR_LEFT | ANCHOR_VCENTER,
+                  FONT_REGULAR, 0, INK, -1);
+    CHECK("4 figures, trailing zeros, leading zeros, a script, a name, a tick: nothing found",
+          finds(&dl, NULL, "significant figures", NULL) == 0);
+    drawlist_free(&dl);
+}
+
 /* The first five colours that families take by default are told apart by the lint itself. */
 static void test_cycle(void)
 {
@@ -271,6 +290,7 @@ int main(void)
     test_colours();
     test_cycle();
     test_disc_ink();
+    test_precision();
     test_hidden_overlay();
     font_close(&font);
     return check_exit();
