@@ -839,6 +839,61 @@ static int parse_seq(Lay *L, const char **s, const Ctx *c, int braced)
     }
 }
 
+/* The ASCII a Unicode super- or subscript character at p stands for, and its kind ('^', '_'),
+ * with its length in *len; 0 when p starts none. */
+static char script_char(const unsigned char *p, int *kind, int *len)
+{
+    *len = 2;
+    if (p[0] == 0xC2 && (p[1] == 0xB2 || p[1] == 0xB3 || p[1] == 0xB9)) {
+        *kind = '^';
+        return p[1] == 0xB2 ? '2' : p[1] == 0xB3 ? '3' : '1';
+    }
+    *len = 3;
+    if (p[0] == 0xE2 && p[1] == 0x81 && (p[2] == 0xB0 || (p[2] >= 0xB4 && p[2] <= 0xBB) ||
+                                         p[2] == 0xBF)) {
+        *kind = '^';
+        return p[2] == 0xB0 ? '0' : p[2] <= 0xB9 ? (char)('4' + p[2] - 0xB4)
+               : p[2] == 0xBA ? '+' : p[2] == 0xBB ? '-' : 'n';
+    }
+    if (p[0] == 0xE2 && p[1] == 0x82 && p[2] >= 0x80 && p[2] <= 0x8B) {
+        *kind = '_';
+        return p[2] <= 0x89 ? (char)('0' + p[2] - 0x80) : p[2] == 0x8A ? '+' : '-';
+    }
+    return 0;
+}
+
+/* markup with each run of Unicode superscripts (m/s², 10⁻¹¹) or subscripts (x₁) written as a
+ * script group (m/s^{2}, 10^{-11}, x_{1}), so both spellings set alike; malloc'd, or NULL when
+ * markup has none (or out of memory: then it is set as it is). */
+static char *scripts_from_unicode(const char *markup)
+{
+    const unsigned char *m = (const unsigned char *)markup;
+    int kind, len, any = 0;
+    for (size_t i = 0; m[i] && !any; i++)
+        any = script_char(m + i, &kind, &len) != 0;
+    if (!any)
+        return NULL;
+    size_t n = strlen(markup);
+    char *out = malloc(3 * n + 1); /* each 2-3 byte character becomes at most 4 bytes */
+    if (!out)
+        return NULL;
+    size_t o = 0;
+    for (size_t i = 0; m[i];) {
+        char c = script_char(m + i, &kind, &len);
+        if (!c) {
+            out[o++] = (char)m[i++];
+            continue;
+        }
+        int group = kind;
+        out[o++] = (char)group, out[o++] = '{';
+        while ((c = script_char(m + i, &kind, &len)) && kind == group)
+            out[o++] = c, i += (size_t)len;
+        out[o++] = '}';
+    }
+    out[o] = 0;
+    return out;
+}
+
 int font_layout(Font *f, const char *markup, float size_px, int style, TextLayout *out)
 {
     if (!out)
@@ -849,6 +904,9 @@ int font_layout(Font *f, const char *markup, float size_px, int style, TextLayou
         return -EINVAL;
     if (!font_has_face(f, style))
         return -ENOENT;
+    char *scripted = scripts_from_unicode(markup);
+    if (scripted)
+        markup = scripted;
     Lay L;
     memset(&L, 0, sizeof L);
     L.f = f;
@@ -858,6 +916,7 @@ int font_layout(Font *f, const char *markup, float size_px, int style, TextLayou
     Ctx c = {.px = L.base_px, .y = 0.0f, .mode = MODE_AUTO};
     const char *s = markup;
     int rc = parse_seq(&L, &s, &c, 0);
+    free(scripted);
     if (rc < 0) {
         free(L.g);
         free(L.r);

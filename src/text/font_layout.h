@@ -7,6 +7,7 @@
  *     names and Greek capitals are upright; \mathrm{..} / \text{..} force upright, \mathit{..}
  *     italic;
  *   x_0, x^2, x_{max}, x_0^2: scripts at max(70 %, FONT_MIN_SCRIPT_PX) of their parent, 2 levels;
+ *     Unicode super- and subscripts (m/s², 10⁻¹¹, x₁) are set as these scripts;
  *   x' x'' X_1'': primes U+2032/U+2033 after a letter, group or script (else ' is U+2019);
  *   \dot \ddot \vec \hat{..}: accents; \sqrt{..}: radical and vinculum; \frac{a}{b}: stacked;
  *   symbols \alpha..\omega \Gamma..\Omega \approx \le(q) \ge(q) \times \cdot \propto \infty

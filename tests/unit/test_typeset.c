@@ -266,11 +266,37 @@ static void test_serif(void)
               strstr(font_fingerprint(font), "DejaVuSans-Oblique.ttf ") != NULL);
 }
 
+/* 1 when a and b lay out to the same glyphs at the same places. */
+static int same_layout(const char *a, const char *b)
+{
+    TextLayout la, lb;
+    int ok = font_layout(font, a, 16, 0, &la) == 0 && font_layout(font, b, 16, 0, &lb) == 0 &&
+             la.n == lb.n;
+    for (int i = 0; ok && i < la.n; i++)
+        ok = la.glyphs[i].cp == lb.glyphs[i].cp && la.glyphs[i].pixel_size == lb.glyphs[i].pixel_size &&
+             la.glyphs[i].x == lb.glyphs[i].x && la.glyphs[i].y == lb.glyphs[i].y;
+    font_layout_free(&la);
+    font_layout_free(&lb);
+    return ok;
+}
+
+/* Unicode super- and subscripts set as the markup's scripts, so a label mixing both reads as
+ * one (the review's "r² = r_0^2"). */
+static void test_unicode_scripts(void)
+{
+    CHECK("m/s² sets as m/s^2", same_layout("g = 9.8 m/s²", "g = 9.8 m/s^2"));
+    CHECK("10⁻¹¹ sets as 10^{-11}", same_layout("10⁻¹¹", "10^{-11}"));
+    CHECK("x₁² sets as x_1^2", same_layout("x₁²", "x_{1}^{2}"));
+    CHECK("r³ beside r_0^3", same_layout("r³ = r_0^3", "r^{3} = r_0^3"));
+    CHECK("a ² after markup is no parse error", same_layout("(m²)", "(m^2)"));
+}
+
 int main(void)
 {
     if (!fonttest_open(&font))
         return check_exit();
     test_italics();
+    test_unicode_scripts();
     test_primes();
     test_accents();
     test_rules();
