@@ -41,14 +41,24 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
     return n;
 }
 
+/* The height of entry e's row: 1.35 em of the legend's text, or more when its ink is taller
+ * (a script on a script, a stacked fraction), so that rows never touch. */
+static float legend_row(const Figure *f, const Entry *e)
+{
+    float tfs = 0.85f * f->fs;
+    return fmaxf(1.35f * tfs, figure_text_height(f, e->label, tfs) + 0.3f * tfs);
+}
+
 /* The legend's size for entries e[0..n). */
 static void legend_size(const Figure *f, const Entry *e, int n, float *w, float *h)
 {
-    float tfs = 0.85f * f->fs, swatch = 1.8f * f->fs, pad = 0.45f * f->fs, row = 1.35f * tfs;
+    float tfs = 0.85f * f->fs, swatch = 1.8f * f->fs, pad = 0.45f * f->fs, rows = 0;
     float tw = 0;
-    for (int i = 0; i < n; i++)
+    for (int i = 0; i < n; i++) {
         tw = fmaxf(tw, figure_text_width(f, e[i].label, tfs));
-    *w = pad + swatch + 0.5f * f->fs + tw + pad, *h = 2 * pad + n * row - 0.2f * tfs;
+        rows += legend_row(f, &e[i]);
+    }
+    *w = pad + swatch + 0.5f * f->fs + tw + pad, *h = 2 * pad + rows - 0.2f * tfs;
 }
 
 /* The candidate places of a legend of size w x h in panel p, in the order ties go (as
@@ -118,7 +128,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
 {
     Entry e[MAX_ENTRIES];
     int n = p->has_legend ? collect(f, p, e) : 0;
-    float tfs = 0.85f * f->fs, swatch = 1.8f * f->fs, pad = 0.45f * f->fs, row = 1.35f * tfs;
+    float tfs = 0.85f * f->fs, swatch = 1.8f * f->fs, pad = 0.45f * f->fs, top = 0;
     drawlist_set_role(dl, ROLE_LEGEND);
     if (n > 0) {
         float x0 = p->legend.x0, y0 = p->legend.y0, w = p->legend.x1 - x0, h = p->legend.y1 - y0;
@@ -129,7 +139,9 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
             dl, frame, NULL, 5,
             (Stroke){.color = {0.8f, 0.8f, 0.8f, 1}, .width = fmaxf(1, f->u), .clip = -1});
         for (int i = 0; i < n; i++) {
-            float y = y0 + pad + (i + 0.5f) * row - 0.1f * tfs;
+            float row = legend_row(f, &e[i]);
+            float y = y0 + pad + top + 0.5f * row - 0.1f * tfs;
+            top += row;
             Vec2 seg[2] = {{x0 + pad, y}, {x0 + pad + swatch, y}};
             drawlist_polyline(dl, seg, NULL, 2,
                               (Stroke){.color = e[i].color,
