@@ -385,7 +385,8 @@ Stroke figure_member_stroke(const Figure *f, int m, int clip)
 
 float figure_mark_radius(const Figure *f, const SceneStyle *st)
 {
-    return fmaxf(2.5f, 3.5f * f->u) * fmaxf(1.0f, st->width / 2.0f);
+    /* grows with the line up to 1.6x: a wide translucent band's mark stays a dot */
+    return fmaxf(2.5f, 3.5f * f->u) * fminf(1.6f, fmaxf(1.0f, st->width / 2.0f));
 }
 
 int figure_mark_clip(const PanelState *p, Vec2 at, int clip)
@@ -403,6 +404,7 @@ void figure_event_marks(const Figure *f, const PanelState *p, int m, double t, i
     const Series *se = &p->series[m];
     const SceneStyle *st = &s->families[s->members[m].family].style;
     Color c = figure_member_stroke(f, m, clip).color;
+    c.a = 1; /* an event mark is opaque, also on a translucent run */
     for (int e = 0; st->mark_events && e < se->n_events; e++) {
         if (se->ev_t[e] > t || !s->sys->event_defs[se->ev_which[e]].terminal)
             continue;

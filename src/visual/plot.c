@@ -164,7 +164,9 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
     if (sp->title[0])
         drawlist_text(
             dl, f->font, sp->title,
-            (Vec2){0.5f * (a.x0 + a.x1), a.y0 - (p->yt.offset_label[0] ? 1.6f * tfs : 0.5f * fs)},
+            /* 0.5 em above the top that plot_layout left for it, as a world panel's title, so
+             * the titles of a row line up; an offset label takes the 1.3 em under it */
+            (Vec2){0.5f * (a.x0 + a.x1), a.y0 - 0.5f * fs - (p->yt.offset_label[0] ? 1.3f * tfs : 0)},
             1.05f * fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
 }
 
