@@ -42,7 +42,7 @@ static void choose(const Figure *f, double lo, double hi, float px, int vertical
                      .min_gap_px = vertical ? 0.6f * f->fs : 0.9f * f->fs,
                      .measure = measure,
                      .measure_ctx = &m,
-                     .pi_units = pi};
+                     .units = pi ? TICKS_PI : TICKS_DECIMAL};
     if (ticks_choose(lo, hi, &o, out) < 0)
         memset(out, 0, sizeof *out);
 }

@@ -1,6 +1,7 @@
-/* ticks.c - axis tick choice: candidate steps from small to large, labels formatted from exact
- * integer multiples (no printf rounding of doubles, so no "−0" and no 0.30000000000000004),
- * the first candidate whose labels do not overlap wins. */
+/* ticks.c - axis tick choice: candidate steps from small to large (decimal, pi or degree
+ * steps), labels formatted from exact integer multiples (no printf rounding of doubles, so no
+ * "−0" and no 0.30000000000000004), the first candidate whose labels do not overlap wins; and
+ * axis limits, with the ends of angle axes snapped onto round angles. */
 #include "visual/ticks.h"
 
 #include <errno.h>
@@ -11,9 +12,12 @@
 #define MINUS_UTF8 "\xe2\x88\x92"       /* U+2212 MINUS SIGN */
 #define PI_UTF8 "\xcf\x80"              /* U+03C0 GREEK SMALL LETTER PI */
 #define TIMES_UTF8 "\xc3\x97"           /* U+00D7 MULTIPLICATION SIGN */
+#define DEGREE_UTF8 "\xc2\xb0"          /* U+00B0 DEGREE SIGN */
 #define MIN_MINOR_PX 4.0                /* closest minor ticks drawn, px */
 #define MAX_REL_NARROW 1e12             /* max(|lo|, |hi|) / span beyond which labels fail */
-#define TICKS_PI 3.14159265358979323846 /* M_PI is not in strict C11 */
+#define PI_VALUE 3.14159265358979323846 /* M_PI is not in strict C11 */
+#define DEG_MIN_SPAN 2.0                /* degree ranges narrower than this get decimal steps */
+#define MAX_WHOLE 1e15                  /* largest |value| with pi or degree ticks (exact) */
 
 /* Options with the defaults filled in. */
 typedef struct Opts {
@@ -21,6 +25,7 @@ typedef struct Opts {
     TickMeasureFn measure;
     void *ctx;
     int max_ticks;
+    const char *suffix; /* appended to every decimal label: "" or a degree sign */
 } Opts;
 
 /* x * 10^e; exact (correctly rounded) for |e| <= 22 and integer x below 2^53. */
@@ -143,6 +148,8 @@ static int make_decimal(double lo, double hi, int mant, int k, const Opts *o, Ti
             format_fixed(m * pow10ll(kd - 1), 0, 0, t->label[j]);
         else
             format_fixed(m, 1 - kd, decimals, t->label[j]);
+        if (strlen(t->label[j]) + strlen(o->suffix) < TICKS_LABEL_SIZE)
+            strcat(t->label[j], o->suffix);
     }
     if (e != 0)
         snprintf(t->offset_label, sizeof t->offset_label, TIMES_UTF8 "10^{%s%d}",
@@ -235,7 +242,7 @@ static void pi_label(long long num, long long den, char *buf)
 /* Build the pi candidate p/q x pi into t; returns its tick count or -1 (too many). */
 static int make_pi(double lo, double hi, long long p, long long q, const Opts *o, TickSet *t)
 {
-    double step = (double)p * TICKS_PI / (double)q;
+    double step = (double)p * PI_VALUE / (double)q;
     long long i0, n = multiples(lo, hi, step, 1e-9 * (hi - lo), &i0);
     if (n > o->max_ticks)
         return -1;
@@ -243,7 +250,7 @@ static int make_pi(double lo, double hi, long long p, long long q, const Opts *o
     t->n = (int)n;
     t->step = step;
     for (int j = 0; j < t->n; j++) {
-        t->value[j] = (double)((i0 + j) * p) * TICKS_PI / (double)q;
+        t->value[j] = (double)((i0 + j) * p) * PI_VALUE / (double)q;
         pi_label((i0 + j) * p, q, t->label[j]);
     }
     return t->n;
@@ -254,9 +261,11 @@ static int choose_pi(double lo, double hi, const Opts *o, TickSet *out)
 {
     static const int fracs[3] = {6, 4, 2};
     TickSet cand;
+    if (fmax(fabs(lo), fabs(hi)) > MAX_WHOLE)
+        return 0; /* tick indices would overflow */
     for (int s = 0; s < 3 + 48; s++) {
         long long p = s < 3 ? 1 : 1LL << (s - 3), q = s < 3 ? fracs[s] : 1;
-        if ((double)p * TICKS_PI / (double)q > hi - lo)
+        if ((double)p * PI_VALUE / (double)q > hi - lo)
             return 0; /* fewer than two ticks from here on */
         int n = make_pi(lo, hi, p, q, o, &cand);
         if (n >= 2 && labels_fit(&cand, lo, hi, o)) {
@@ -265,6 +274,95 @@ static int choose_pi(double lo, double hi, const Opts *o, TickSet *out)
         }
     }
     return 0;
+}
+
+/* ---- degrees: steps of 1, 2, 5, 10, 15, 30, 45, 90, 180, 360° and 360° x 2, 5, 10, ... ---- */
+
+/* Degree step number s (0, 1, ...) and the number of minor intervals in one of its steps;
+ * 0 past the last step that an int64 label can hold. */
+static long long deg_step(int s, int *ndiv)
+{
+    static const int steps[10] = {1, 2, 5, 10, 15, 30, 45, 90, 180, 360};
+    /* minor ticks at 0.2, 0.5, 1, 5, 5, 10, 15, 30, 45, 90 degrees */
+    static const int divs[10] = {5, 4, 5, 2, 3, 3, 3, 3, 4, 4};
+    if (s < 10) {
+        *ndiv = divs[s];
+        return steps[s];
+    }
+    /* whole turns: 360 x {2, 5, 10} x 10^j, minor at a quarter or a fifth */
+    static const int mants[3] = {2, 5, 10};
+    int j = (s - 10) / 3, m = mants[(s - 10) % 3];
+    if (j > 12)
+        return 0;
+    *ndiv = m == 2 ? 4 : 5;
+    return 360LL * m * pow10ll(j);
+}
+
+/* Build the degree candidate `step` into t; returns its tick count or -1 (too many). */
+static int make_deg(double lo, double hi, long long step, const Opts *o, TickSet *t)
+{
+    long long i0, n = multiples(lo, hi, (double)step, 1e-9 * (hi - lo), &i0);
+    if (n > o->max_ticks)
+        return -1;
+    memset(t, 0, sizeof *t);
+    t->n = (int)n;
+    t->step = (double)step;
+    for (int j = 0; j < t->n; j++) {
+        long long v = (i0 + j) * step;
+        t->value[j] = (double)v;
+        snprintf(t->label[j], TICKS_LABEL_SIZE, "%s%lld" DEGREE_UTF8, v < 0 ? MINUS_UTF8 : "",
+                 v < 0 ? -v : v);
+    }
+    return t->n;
+}
+
+/* Minor ticks of a degree step: ndiv intervals per step, when they are 4 px apart or more. */
+static void add_minor_deg(double lo, double hi, long long step, int ndiv, const Opts *o, TickSet *t)
+{
+    double mstep = (double)step / ndiv;
+    if (mstep / (hi - lo) * o->axis_px < MIN_MINOR_PX)
+        return;
+    long long j0, n = multiples(lo, hi, mstep, 1e-9 * (hi - lo), &j0);
+    int count = 0;
+    for (long long j = j0; j < j0 + n; j++) {
+        if (j % ndiv == 0)
+            continue; /* a major tick */
+        if (count == TICKS_MAX_MINOR) {
+            t->n_minor = 0;
+            return;
+        }
+        /* (j x step) / ndiv: exact for the whole-degree minor steps, correctly rounded else */
+        t->minor[count++] = (double)(j * step) / ndiv;
+    }
+    t->n_minor = count;
+}
+
+/* The densest degree step with at least two ticks that fits, else one tick of the smallest
+ * step that has a single one in range; 0 when the range is under DEG_MIN_SPAN (whole-degree
+ * steps give at most two ticks there: decimal steps serve better) or too far out. */
+static int choose_deg(double lo, double hi, const Opts *o, TickSet *out)
+{
+    TickSet cand;
+    int ndiv;
+    long long step, single = 0;
+    if (hi - lo < DEG_MIN_SPAN || fmax(fabs(lo), fabs(hi)) > MAX_WHOLE)
+        return 0; /* tick indices would not be exact integers beyond MAX_WHOLE */
+    for (int s = 0; (step = deg_step(s, &ndiv)) > 0; s++) {
+        int n = make_deg(lo, hi, step, o, &cand);
+        if (n >= 2 && labels_fit(&cand, lo, hi, o)) {
+            *out = cand;
+            add_minor_deg(lo, hi, step, ndiv, o, out);
+            return 1;
+        }
+        if (n == 1 && !single)
+            single = step;
+        if (single && (double)step > hi - lo)
+            break; /* at most one tick from here on */
+    }
+    if (!single)
+        return 0;
+    make_deg(lo, hi, single, o, out);
+    return 1;
 }
 
 /* ---- public ------------------------------------------------------------------------------- */
@@ -277,12 +375,14 @@ static int resolve_opts(const TickOptions *opt, Opts *o)
     if (!opt)
         opt = &z;
     if (!(opt->axis_px >= 0.0f) || !(opt->min_gap_px >= 0.0f) || opt->max_ticks < 0 ||
-        !isfinite(opt->axis_px) || !isfinite(opt->min_gap_px))
+        !isfinite(opt->axis_px) || !isfinite(opt->min_gap_px) || opt->units < TICKS_DECIMAL ||
+        opt->units > TICKS_DEG)
         return -EINVAL;
     o->axis_px = opt->axis_px > 0.0f ? opt->axis_px : 400.0;
     o->gap = opt->min_gap_px > 0.0f ? opt->min_gap_px : 8.0;
     o->measure = opt->measure ? opt->measure : default_measure;
     o->ctx = opt->measure ? opt->measure_ctx : NULL;
+    o->suffix = "";
     o->max_ticks = opt->max_ticks == 0          ? 10
                    : opt->max_ticks < 2         ? 2
                    : opt->max_ticks > TICKS_MAX ? TICKS_MAX
@@ -301,8 +401,13 @@ int ticks_choose(double lo, double hi, const TickOptions *opt, TickSet *out)
         return -EINVAL;
     if (fmax(fabs(lo), fabs(hi)) / (hi - lo) > MAX_REL_NARROW)
         return -ERANGE;
-    if (opt && opt->pi_units && choose_pi(lo, hi, &o, out))
+    TickUnits units = opt ? opt->units : TICKS_DECIMAL;
+    if (units == TICKS_PI && choose_pi(lo, hi, &o, out))
         return 0;
+    if (units == TICKS_DEG && choose_deg(lo, hi, &o, out))
+        return 0;
+    if (units == TICKS_DEG)
+        o.suffix = DEGREE_UTF8;
     choose_decimal(lo, hi, &o, out);
     return 0;
 }
@@ -334,4 +439,65 @@ void ticks_auto_limits(double dmin, double dmax, double margin_frac, double *lo,
         *lo = dmin;
         *hi = dmax;
     }
+}
+
+/* ---- limits of angle axes ---------------------------------------------------------------- */
+
+#define SNAP_REACH 2.0 /* an end may reach this many margins out for a round angle */
+/* round angles: multiples of steps of at least span / 12, steps that could be major ticks */
+#define SNAP_MIN_TICKS 12
+
+/* Snap step number s of the units, ascending, as num / den x unit; 0 past the last one. */
+static int snap_step(TickUnits units, int s, long long *num, long long *den)
+{
+    int ndiv;
+    *den = 1;
+    if (units == TICKS_DEG) {
+        *num = deg_step(s, &ndiv);
+        return *num > 0;
+    }
+    static const int fracs[3] = {6, 4, 2};
+    if (s >= 3 + 48)
+        return 0;
+    *num = s < 3 ? 1 : 1LL << (s - 3);
+    *den = s < 3 ? fracs[s] : 1;
+    return 1;
+}
+
+/* The limit beyond data end v (dir -1: below, +1: above) for data spanning `span`, `pad` the
+ * margin: the first multiple, outward of v, of the coarsest round step that lies within
+ * SNAP_REACH x pad of v; v + dir x pad when that multiple is nearer than the margin (its tick
+ * shows inside the axis anyway) or there is none. */
+static double snap_end(double v, int dir, double span, double pad, TickUnits units)
+{
+    double unit = units == TICKS_DEG ? 1.0 : PI_VALUE, margin = v + dir * pad;
+    long long num, den;
+    int top = 0;
+    while (snap_step(units, top + 1, &num, &den) && (double)num * unit / (double)den <= 4 * span)
+        top++; /* the coarsest step worth trying: a few times the span */
+    for (int s = top; s >= 0 && snap_step(units, s, &num, &den); s--) {
+        double step = (double)num * unit / (double)den;
+        if (step < span / SNAP_MIN_TICKS)
+            break;
+        double k = dir > 0 ? ceil(v / step) : floor(v / step);
+        double at = k * (double)num * unit / (double)den; /* as the ticks compute it */
+        if (dir * (at - v) <= SNAP_REACH * pad)
+            return dir * (at - v) <= pad ? margin : at + 0.0; /* never -0 */
+    }
+    return margin;
+}
+
+void ticks_angle_limits(double dmin, double dmax, double margin_frac, TickUnits units, double *lo,
+                        double *hi)
+{
+    ticks_auto_limits(dmin, dmax, margin_frac, lo, hi);
+    if (units == TICKS_DECIMAL || !isfinite(dmin) || !isfinite(dmax) || dmin == dmax ||
+        !isfinite(margin_frac))
+        return;
+    double a = fmin(dmin, dmax), b = fmax(dmin, dmax), span = b - a;
+    if (!isfinite(span) || fmax(fabs(a), fabs(b)) > MAX_WHOLE)
+        return;
+    double m = margin_frac == 0.0 ? 0.05 : margin_frac < 0.0 ? 0.0 : margin_frac;
+    *lo = snap_end(a, -1, span, m * span, units);
+    *hi = snap_end(b, 1, span, m * span, units);
 }
