@@ -4,7 +4,9 @@
 
 #include "scene/values.h"
 
+#include <ctype.h> /* isspace, isalnum: reading an axis expression */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -42,6 +44,93 @@ static int var_name_of(const SystemClass *sys, int idx, char *buf, size_t n)
     return 0;
 }
 
+/* Is the axis in degrees: its label shows "°" (or \deg) and its expression is a product or
+ * quotient that ends by dividing by deg ("theta/deg", "(phi - phi0)/deg", "-2*a/deg"), with no
+ * sum, difference or comparison at the top level ("a - b/deg" mixes units: not detected)? */
+static int axis_in_degrees(const char *expr, const char *label)
+{
+    if (!strstr(label, "\xc2\xb0") && !strstr(label, "\\deg"))
+        return 0;
+    size_t n = strlen(expr);
+    while (n > 0 && isspace((unsigned char)expr[n - 1]))
+        n--;
+    if (n < 4 || strncmp(expr + n - 3, "deg", 3))
+        return 0;
+    size_t i = n - 3;
+    while (i > 0 && isspace((unsigned char)expr[i - 1]))
+        i--;
+    if (i == 0 || expr[i - 1] != '/')
+        return 0;
+    /* no top-level operator of a lower precedence than '/': a '+' or '-' after an operand is
+     * binary (a '-' after an operator or '(' is a sign) */
+    int depth = 0;
+    char prev = 0;
+    for (size_t k = 0; k < n; k++) {
+        char c = expr[k];
+        depth += (c == '(') - (c == ')');
+        if (depth == 0 && strchr("<>=!?:,&|", c))
+            return 0;
+        if (depth == 0 && (c == '+' || c == '-') && prev &&
+            (isalnum((unsigned char)prev) || strchr("_.)'", prev)))
+            return 0;
+        if (!isspace((unsigned char)c))
+            prev = c;
+    }
+    return 1;
+}
+
+/* "xticks"/"yticks = auto | decimal | pi | deg" into *t; auto (the default) is deg for an axis
+ * in degrees, decimal otherwise. */
+static int load_ticks(Loader *L, int sec, const char *key, const char *expr, const char *label,
+                      SceneTicks *t)
+{
+    IniEntry *e = loader_take(L, sec, key);
+    const char *v = e ? e->value : "auto";
+    if (!strcmp(v, "auto"))
+        *t = axis_in_degrees(expr, label) ? SCENE_TICKS_DEG : SCENE_TICKS_DECIMAL;
+    else if (!strcmp(v, "decimal"))
+        *t = SCENE_TICKS_DECIMAL;
+    else if (!strcmp(v, "pi"))
+        *t = SCENE_TICKS_PI;
+    else if (!strcmp(v, "deg"))
+        *t = SCENE_TICKS_DEG;
+    else
+        return loader_fail(L, e, "expected auto, decimal, pi or deg, not '%s'", v);
+    return 0;
+}
+
+/* "xunwrap"/"yunwrap = PERIOD" (an expression) into *period: positive, and not beside a wrap
+ * of the same axis, which would fold what this unfolds. */
+static int load_unwrap(Loader *L, int sec, const char *key, const char *wrap_key, int has_wrap,
+                       double *period)
+{
+    IniEntry *e = loader_take(L, sec, key);
+    if (!e)
+        return 0;
+    int rc = loader_eval(L, e, period);
+    if (rc)
+        return rc;
+    if (!(*period > 0) || !isfinite(*period))
+        return loader_fail(L, e, "the period must be positive, not %g", *period);
+    if (has_wrap)
+        return loader_fail(L, e, "%s folds the axis into a range and %s unfolds it: give one",
+                           wrap_key, key);
+    return 0;
+}
+
+/* The angle keys of a plot's axes: xticks, yticks, xunwrap, yunwrap. */
+static int load_panel_angles(Loader *L, int sec, ScenePanel *p)
+{
+    int rc = load_ticks(L, sec, "xticks", p->x, p->xlabel, &p->xticks);
+    if (!rc)
+        rc = load_ticks(L, sec, "yticks", p->y, p->ylabel, &p->yticks);
+    if (!rc)
+        rc = load_unwrap(L, sec, "xunwrap", "xwrap", p->has_xwrap, &p->xunwrap);
+    if (!rc)
+        rc = load_unwrap(L, sec, "yunwrap", "ywrap", p->has_ywrap, &p->yunwrap);
+    return rc;
+}
+
 static int load_panel_axes(Loader *L, int sec, ScenePanel *p)
 {
     const SystemClass *sys = L->s->sys;
@@ -76,14 +165,7 @@ static int load_panel_axes(Loader *L, int sec, ScenePanel *p)
     if (p->has_xwrap && !(p->xwrap[1] > p->xwrap[0]))
         return loader_fail(L, loader_take(L, sec, "xwrap"),
                            "the upper bound must exceed the lower");
-    IniEntry *e;
-    if ((e = loader_take(L, sec, "xticks")) && strcmp(e->value, "pi") && strcmp(e->value, "auto"))
-        return loader_fail(L, e, "expected auto or pi, not '%s'", e->value);
-    p->xpi = e && !strcmp(e->value, "pi");
-    if ((e = loader_take(L, sec, "yticks")) && strcmp(e->value, "pi") && strcmp(e->value, "auto"))
-        return loader_fail(L, e, "expected auto or pi, not '%s'", e->value);
-    p->ypi = e && !strcmp(e->value, "pi");
-    return 0;
+    return load_panel_angles(L, sec, p);
 }
 
 static int load_panel(Loader *L, int sec)

@@ -76,6 +76,10 @@ extern const char *const scene_legend_names[LEGEND_COUNT];
 
 typedef enum PanelKind { PANEL_WORLD, PANEL_PLOT } PanelKind;
 
+/* What a plot axis's ticks count in ("xticks = auto | decimal | pi | deg"); "auto" is resolved
+ * when the scene loads: degrees for an axis in degrees (see README), decimal otherwise. */
+typedef enum SceneTicks { SCENE_TICKS_DECIMAL, SCENE_TICKS_PI, SCENE_TICKS_DEG } SceneTicks;
+
 /* A panel: a rectangle of the figure holding a world view or a plot. Expression texts are kept
  * as text; the visual stage compiles them against each member's variables. */
 typedef struct ScenePanel {
@@ -86,12 +90,16 @@ typedef struct ScenePanel {
     char x[256], y[256]; /* plot: axis expressions; world: position expressions */
     char xlabel[160], ylabel[160];
     int has_xlim, has_ylim;
-    double xlim[2], ylim[2]; /* plot: fixed limits; world: view window */
-    int xpi, ypi;            /* ticks in multiples of pi */
+    double xlim[2], ylim[2];   /* plot: fixed limits; world: view window */
+    SceneTicks xticks, yticks; /* plot: decimal, pi or degree ticks */
     int has_xwrap;
     double xwrap[2]; /* plot: wrap x into [lo, hi) (angles) */
     int has_ywrap;
-    double ywrap[2]; /* plot: wrap y into [lo, hi) */
+    double ywrap[2];  /* plot: wrap y into [lo, hi) */
+    double xunwrap;   /* plot: period of x in its own units (360 for degrees, 2 pi, 180 for a
+                         line's direction); each run's x is made continuous by removing jumps of
+                         more than half of it (overlays are left as written). 0: none (default) */
+    double yunwrap;   /* plot: the same for y */
     LegendPos legend; /* where the panel's legend goes, LEGEND_NONE by default */
     int grid;
     double trail;            /* world: trail length in simulated seconds, 0 = whole path */

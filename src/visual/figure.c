@@ -2,6 +2,7 @@
  * the draw list of one frame. The panel painters live in plot.c, world.c, legend.c, decor.c. */
 #include "visual/figure_int.h"
 
+#include "core/angle.h"
 #include "core/expr.h"
 #include "visual/varenv.h"
 
@@ -38,7 +39,23 @@ static double wrap(double x, const double *range)
     return (w < 0 ? w + span : w) + range[0];
 }
 
-/* Evaluate the panel's x, y expressions along run r of member m. */
+/* A run's series made continuous along the axes that the panel unwraps; each event point moves
+ * by whole periods onto the branch of the curve at its time. */
+static void unwrap_series(Series *s, const ScenePanel *sp)
+{
+    angle_unwrap(s->x, (size_t)s->n, sp->xunwrap);
+    angle_unwrap(s->y, (size_t)s->n, sp->yunwrap);
+    for (int k = 0; k < s->n_events; k++) {
+        int i = figure_series_index_at(s, s->ev_t[k]);
+        if (i < 0)
+            continue;
+        s->ev_x[k] = angle_nearest(s->ev_x[k], s->x[i], sp->xunwrap);
+        s->ev_y[k] = angle_nearest(s->ev_y[k], s->y[i], sp->yunwrap);
+    }
+}
+
+/* Evaluate the panel's x, y expressions along run r of member m (unwrapped where the panel
+ * says so). */
 static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, char *err,
                          size_t errsz)
 {
@@ -86,6 +103,7 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
             out->ev_which[k] = r->events[k].which;
         }
         out->n_events = r->n_events;
+        unwrap_series(out, sp);
     }
     expr_free(&ex), expr_free(&ey), varenv_free(&v);
     return rc;

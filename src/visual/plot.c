@@ -34,7 +34,13 @@ static float measure(void *ctx, const char *label)
                      : figure_text_width(m->f, label, m->size);
 }
 
-static void choose(const Figure *f, double lo, double hi, float px, int vertical, int pi,
+/* The tick units of a scene axis. */
+static TickUnits units_of(SceneTicks t)
+{
+    return t == SCENE_TICKS_PI ? TICKS_PI : t == SCENE_TICKS_DEG ? TICKS_DEG : TICKS_DECIMAL;
+}
+
+static void choose(const Figure *f, double lo, double hi, float px, int vertical, SceneTicks units,
                    TickSet *out)
 {
     Measure m = {f, 0.85f * f->fs, vertical};
@@ -42,13 +48,14 @@ static void choose(const Figure *f, double lo, double hi, float px, int vertical
                      .min_gap_px = vertical ? 0.6f * f->fs : 0.9f * f->fs,
                      .measure = measure,
                      .measure_ctx = &m,
-                     .units = pi ? TICKS_PI : TICKS_DECIMAL};
+                     .units = units_of(units)};
     if (ticks_choose(lo, hi, &o, out) < 0)
         memset(out, 0, sizeof *out);
 }
 
 /* Axis limits: fixed by the scene, or the data range with a margin (and the legend's headroom
- * above it, when place_legends asked for one). */
+ * above it, when place_legends asked for one); an end of an angle axis reaches out to a round
+ * angle just past the margin (ticks_angle_limits). */
 static void limits(const Figure *f, PanelState *p)
 {
     const ScenePanel *sp = p->spec;
@@ -59,7 +66,7 @@ static void limits(const Figure *f, PanelState *p)
         p->xlo = sp->xwrap[0], p->xhi = sp->xwrap[1];
     } else {
         data_range(f, p, 0, &lo, &hi);
-        ticks_auto_limits(lo, hi, 0.05, &p->xlo, &p->xhi);
+        ticks_angle_limits(lo, hi, 0.05, units_of(sp->xticks), &p->xlo, &p->xhi);
     }
     if (sp->has_ylim) {
         p->ylo = sp->ylim[0], p->yhi = sp->ylim[1];
@@ -67,7 +74,8 @@ static void limits(const Figure *f, PanelState *p)
         p->ylo = sp->ywrap[0], p->yhi = sp->ywrap[1];
     } else {
         data_range(f, p, 1, &lo, &hi);
-        ticks_auto_limits(lo, hi + p->headroom * (hi - lo), 0.05, &p->ylo, &p->yhi);
+        ticks_angle_limits(lo, hi + p->headroom * (hi - lo), 0.05, units_of(sp->yticks), &p->ylo,
+                           &p->yhi);
     }
 }
 
@@ -81,14 +89,14 @@ void plot_layout(Figure *f, PanelState *p)
         top += 2.0f * fs;
     float bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) - 1.25f * tfs - tick;
     float right = p->box.x1 - pad - 0.8f * fs;
-    choose(f, p->ylo, p->yhi, bottom - top, 1, sp->ypi, &p->yt);
+    choose(f, p->ylo, p->yhi, bottom - top, 1, sp->yticks, &p->yt);
     if (p->yt.offset_label[0])
         top += 1.3f * tfs;
     float yw = 0;
     for (int i = 0; i < p->yt.n; i++)
         yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
     float left = p->box.x0 + pad + (sp->ylabel[0] ? 1.5f * fs : 0) + yw + tick + 0.35f * fs;
-    choose(f, p->xlo, p->xhi, right - left, 0, sp->xpi, &p->xt);
+    choose(f, p->xlo, p->xhi, right - left, 0, sp->xticks, &p->xt);
     /* whole-pixel edges so the 1 px frame is crisp */
     p->axes = (Rect){floorf(left) + 0.5f, floorf(top) + 0.5f, floorf(right) + 0.5f,
                      floorf(bottom) + 0.5f};

@@ -84,6 +84,21 @@ printf '%s\n[panel.p]\nkind = plot\n[label.x]\ntext = hi\n' "$base" > "$TMP/labe
 fails "a section that --set made names no line 0" "label.scene: [label.y] (made by --set) needs 'text'" \
     $M render "$TMP/label.scene" --set label.y.size=12 -o "$TMP/out.png"
 
+# --- angle axes: the tick units and the unwrap period, named with file:line -------------------
+printf '%s\n[panel.p]\nkind = plot\nyticks = degrees\n' "$base" > "$TMP/ticks.scene"
+fails "a bad ticks value" "ticks.scene:7: [panel.p] yticks: expected auto, decimal, pi or deg, not 'degrees'" \
+    $M render "$TMP/ticks.scene" -o "$TMP/out.png"
+printf '%s\n[panel.p]\nkind = plot\nyunwrap = -180\n' "$base" > "$TMP/unwrap.scene"
+fails "an unwrap period below zero" "unwrap.scene:7: [panel.p] yunwrap: the period must be positive, not -180" \
+    $M render "$TMP/unwrap.scene" -o "$TMP/out.png"
+printf '%s\n[panel.p]\nkind = plot\nxwrap = -pi, pi\nxunwrap = 2*pi\n' "$base" > "$TMP/both.scene"
+fails "a wrap and an unwrap of one axis" "both.scene:8: [panel.p] xunwrap: xwrap folds the axis into a range and xunwrap unfolds it: give one" \
+    $M render "$TMP/both.scene" -o "$TMP/out.png"
+fails "--set of a bad ticks value" "--set panel.p.xticks: expected auto, decimal, pi or deg, not 'rad'" \
+    $M render "$TMP/bom.scene" --set panel.p.xticks=rad -o "$TMP/out.png"
+expect_exit 0 "xticks = deg and yunwrap = 2*pi render" $M render "$TMP/bom.scene" --size 160x90 \
+    --set panel.p.xticks=deg --set panel.p.yunwrap=2*pi -o "$TMP/angles.png"
+
 # --- eom makes the checks render makes, with the same message -------------------------------
 q="'"
 lag_scene() { # FILE PARAMS LAGRANGIAN-LINES INITIAL-LINES

@@ -431,8 +431,9 @@ static void test_shipped(void)
         CHECK_NEAR("pendulum: rotation 3 starts at -2.25 w0", s->members[9].y0[1],
                    -2.25 * sqrt(9.8), 1e-14);
         const ScenePanel *p = &s->panels[0];
-        CHECK("pendulum: phase panel wraps x into [-pi, pi)",
-              p->has_xwrap && p->xwrap[0] == -pi && p->xwrap[1] == pi && p->xpi);
+        CHECK("pendulum: phase panel wraps x into [-pi, pi)", p->has_xwrap && p->xwrap[0] == -pi &&
+                                                                  p->xwrap[1] == pi &&
+                                                                  p->xticks == SCENE_TICKS_PI);
         CHECK("pendulum: ylim -12, 12", p->has_ylim && p->ylim[0] == -12 && p->ylim[1] == 12);
         scene_free(&s);
     }
@@ -641,6 +642,62 @@ static void test_errors(void)
 
 /* ---- scene_format -------------------------------------------------------------------------- */
 
+/* [panel] xticks/yticks (auto | decimal | pi | deg, auto detecting axes in degrees) and
+ * xunwrap/yunwrap (a period, an expression). */
+static void test_angle_keys(void)
+{
+    char err[600];
+    Scene *s = load_ok(PEND_HEAD "[time]\nt1 = 1\n"
+                                 "[panel.a]\nkind = plot\nx = t\ny = theta/deg\nylabel = θ (°)\n"
+                                 "yunwrap = 360\nxunwrap = 2*pi\n"
+                                 "[panel.b]\nkind = plot\nx = theta\ny = -2*(theta - 1)/ deg\n"
+                                 "xticks = pi\nyticks = decimal\nylabel = θ (°)\n"
+                                 "[panel.c]\nkind = plot\nx = theta/deg\nxlabel = θ\n"
+                                 "y = theta - 1/deg\nylabel = θ (\\deg)\n"
+                                 "[panel.d]\nkind = plot\nx = t\nxticks = deg\ny = omega\n"
+                                 "yticks = auto\n",
+                       err, sizeof err);
+    if (!CHECK("angle keys: the scene loads", s && s->n_panels == 4)) {
+        scene_free(&s);
+        return;
+    }
+    const ScenePanel *p = s->panels;
+    CHECK("angle keys: theta/deg with a ° label gets degree ticks by default",
+          p[0].yticks == SCENE_TICKS_DEG && p[0].xticks == SCENE_TICKS_DECIMAL);
+    CHECK("angle keys: yunwrap = 360, xunwrap = 2*pi",
+          p[0].yunwrap == 360 && p[0].xunwrap == 2 * pi);
+    CHECK("angle keys: explicit pi and decimal win over the detection",
+          p[1].xticks == SCENE_TICKS_PI && p[1].yticks == SCENE_TICKS_DECIMAL);
+    CHECK("angle keys: no ° in the label, or a difference at the top level: decimal",
+          p[2].xticks == SCENE_TICKS_DECIMAL && p[2].yticks == SCENE_TICKS_DECIMAL);
+    CHECK("angle keys: xticks = deg; no unwrap by default",
+          p[3].xticks == SCENE_TICKS_DEG && p[3].yticks == SCENE_TICKS_DECIMAL &&
+              p[3].xunwrap == 0 && p[3].yunwrap == 0 && p[1].yunwrap == 0);
+    scene_free(&s);
+    s = load_ok(PEND_HEAD "[time]\nt1 = 1\n[panel.p]\nkind = plot\nx = t\n"
+                          "y = -2*(theta - 1)/ deg\nylabel = angle (\\deg)\n",
+                err, sizeof err);
+    CHECK("angle keys: a product ending in / deg and a \\deg label: degrees",
+          s && s->panels[0].yticks == SCENE_TICKS_DEG);
+    scene_free(&s);
+
+    CHECK("angle keys: a bad ticks value, with file:line",
+          load_fails(PEND_HEAD "[time]\nt1 = 1\n[panel.p]\nkind = plot\nyticks = degrees\n", 9,
+                     "[panel.p] yticks: expected auto, decimal, pi or deg, not 'degrees'"));
+    CHECK("angle keys: a period that is not positive",
+          load_fails(PEND_HEAD "[time]\nt1 = 1\n[panel.p]\nkind = plot\nyunwrap = -180\n", 9,
+                     "[panel.p] yunwrap: the period must be positive, not -180"));
+    CHECK("angle keys: a period with an unknown name",
+          load_fails(PEND_HEAD "[time]\nt1 = 1\n[panel.p]\nkind = plot\nxunwrap = 2*pie\n", 9,
+                     "unknown name 'pie'"));
+    CHECK("angle keys: a wrap and an unwrap of one axis",
+          load_fails(PEND_HEAD "[time]\nt1 = 1\n[panel.p]\nkind = plot\nywrap = -90, 90\n"
+                               "yunwrap = 180\n",
+                     10,
+                     "[panel.p] yunwrap: ywrap folds the axis into a range and yunwrap "
+                     "unfolds it: give one"));
+}
+
 static void test_format(void)
 {
     char err[256] = "", out[128] = "";
@@ -790,6 +847,7 @@ int main(void)
     test_shipped();
     test_overrides();
     test_errors();
+    test_angle_keys();
     test_format();
     test_limits();
     /* remove the temp files */
