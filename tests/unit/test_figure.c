@@ -1,7 +1,7 @@
 /* test_figure.c - the visual stage (src/visual/figure.c and its painters) on shipped scenes:
  * limits and labels fixed over an animation, still figures differing from frames only by the
- * moving markers, geometry inside the image, phase-portrait wrap breaks, determinism, and
- * labels that the font accepts. No GL: everything is checked on the draw list. */
+ * moving markers, geometry inside the image, phase-portrait wrap breaks, unwrapped angle axes,
+ * determinism, and labels that the font accepts. No GL: everything is checked on the draw list. */
 #include "check.h"
 #include "fonttest.h"
 #include "pipeline/runs.h"
@@ -372,6 +372,84 @@ static void test_wrapped_events(void)
     rmdir(dir);
 }
 
+/* Foucault's swing-plane azimuth (defined modulo 180°, folded into (-90°, 90°] by the system)
+ * with yunwrap = 180: one curve from 0° down to -180° (half a precession period), degree ticks
+ * from -180° to 0°. */
+static void test_foucault_unwrap(void)
+{
+    const char *path = MECHANIM_ROOT "/scenes/foucault_pendulum.scene";
+    Fixture fx;
+    if (!CHECK("foucault: load, simulate, prepare", fixture_open(&fx, path, NULL, 0) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    const PanelState *p = NULL;
+    for (int i = 0; i < fx.fig->n_panels; i++)
+        if (!strcmp(fx.s->panels[i].name, "azimuth"))
+            p = &fx.fig->panels[i];
+    const Series *se = p ? &p->series[0] : NULL;
+    if (!CHECK("foucault: the azimuth panel has the run", se && se->n > 100)) {
+        fixture_close(&fx);
+        return;
+    }
+    int jumps = 0;
+    for (int i = 1; i < se->n; i++)
+        jumps += fabs(se->y[i] - se->y[i - 1]) > 45;
+    CHECK("foucault: the azimuth never jumps (unwrapped)", jumps == 0);
+    /* not vacuous: the system's azimuth stays in (-90°, 90°]; the curve spans twice that */
+    CHECK_NEAR("foucault: it starts at 0°", se->y[0], 0, 1e-9);
+    /* -Ω sin λ T_prec / 2 = -180°; the bob's swing adds a wobble of a few degrees */
+    CHECK_NEAR("foucault: it ends near -180°", se->y[se->n - 1], -180, 5);
+    CHECK("foucault: degree ticks from -180° to 0°", p->yt.n >= 3 && p->yt.value[0] == -180 &&
+                                                         p->yt.value[p->yt.n - 1] == 0 &&
+                                                         !strcmp(p->yt.label[0], "\xe2\x88\x92"
+                                                                                 "180\xc2\xb0"));
+    CHECK("foucault: the limits hold the line with a small margin",
+          p->ylo < -180 && p->ylo > -195 && p->yhi > 0 && p->yhi < 15);
+    fixture_close(&fx);
+}
+
+/* An event on an unwrapped axis: x folded into [0, 4) by the expression and unwrapped with
+ * period 4 is the distance again, and the landing mark sits at the end of that curve. */
+static void test_unwrapped_events(void)
+{
+    char dir[] = "/tmp/mechanim_test_figure_XXXXXX", path[128];
+    if (!mkdtemp(dir)) {
+        CHECK("unwrap+events: mkdtemp", 0);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/unwrapped.scene", dir);
+    FILE *fp = fopen(path, "w");
+    if (fp) {
+        fputs("[system]\nname = incline_projectile\nbeta = 20*deg\nu = 20\nalpha = 60*deg\n"
+              "[time]\nt1 = 5\nsamples = 400\n"
+              "[family.shot]\nmark_events = yes\nmarker = no\n"
+              "[panel.h]\nkind = plot\nx = t\ny = x - 4*floor(x/4)\nyunwrap = 4\n",
+              fp);
+        fclose(fp);
+    }
+    Fixture fx;
+    int rc = fixture_open(&fx, path, NULL, 0);
+    CHECK("unwrap+events: load, simulate, prepare", rc == 0);
+    if (rc == 0) {
+        const Series *se = &fx.fig->panels[0].series[0];
+        double top = 0;
+        for (int i = 0; i < se->n; i++)
+            top = fmax(top, se->y[i]);
+        CHECK("unwrap+events: the folded distance comes back whole (past 8 m)", top > 8);
+        CHECK("unwrap+events: one landing", se->n_events == 1 && fx.runs.r[0].stopped);
+        CHECK_NEAR("unwrap+events: the landing mark is on the curve's end", se->ev_y[0],
+                   se->y[se->n - 1], 1e-9);
+        DrawList dl;
+        frame(&fx, fx.s->t1, 1, &dl);
+        CHECK("unwrap+events: the mark lies in the plot", geometry_inside(&dl));
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+    remove(path);
+    rmdir(dir);
+}
+
 /* The stock decorations read their system's parameters and state by name and index: a
  * renamed parameter or a reordered state is an error, not a decoration drawn at 0. */
 static void test_decor_names(void)
@@ -556,6 +634,8 @@ int main(void)
     test_kepler();
     test_pendulum();
     test_wrapped_events();
+    test_foucault_unwrap();
+    test_unwrapped_events();
     font_close(&font);
     return check_exit();
 }
