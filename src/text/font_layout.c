@@ -46,6 +46,7 @@ typedef struct Lay {
     uint32_t prev;        /* what the minus and prime rules see before: PREV_* or a code point */
     int prev_run;         /* length of the letter run just set (a Greek letter counts 1), else 0 */
     int unit;             /* inside a unit (after "9.8 " or in a [m/s] group): letters upright */
+    const char *unit_end; /* just past the last letter run set as a unit ("2.5 N| m") */
 } Lay;
 
 /* `prev` values that are no character. */
@@ -352,8 +353,8 @@ static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
     if (run == 1 &&
         ((p[1] == '.' && is_latin(p[2])) || (p - L->start >= 2 && p[-1] == '.' && is_latin(p[-2]))))
         return 0;
-    /* the possessive of prose: Earth's, Lagrange's (the apostrophe follows a letter) */
-    if (run == 1 && p - L->start >= 2 && p[-1] == '\'' && is_latin(p[-2]))
+    /* the possessive of prose: Earth's, Lagrange's, disc 1's (after a letter or a digit) */
+    if (run == 1 && p - L->start >= 2 && p[-1] == '\'' && (is_latin(p[-2]) || is_digit(p[-2])))
         return 0;
     if (run == 1)
         return !(!c->script && is_article(L, p));
@@ -371,14 +372,28 @@ static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
     return 0;
 }
 
+/* Is the run of n letters at p an SI unit symbol that may follow another ("N m", "kg m")? */
+static int is_unit_symbol(const char *p, int n)
+{
+    static const char *const units[] = {"m", "s", "g", "kg", "N", "J", "W", "K", "A", "V", "C",
+                                        "T", "Pa", "Hz", "rad", "sr", "mol", "cd", "h", "min"};
+    for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
+        if (strlen(units[i]) == (size_t)n && !memcmp(p, units[i], (size_t)n))
+            return 1;
+    return 0;
+}
+
 /* Does a unit start at p? A letter run after "<digit> " that is not a subscripted variable
- * ("2 m_1"). */
+ * ("2 m_1"), or a unit symbol one space after a unit ("2.5 N m", "3 kg m^2"). */
 static int unit_starts(const Lay *L, const char *p, int run)
 {
+    if (p[run] == '_' || p[run] == '\'')
+        return 0;
+    if (p - L->start >= 1 && p[-1] == ' ' && p - 1 == L->unit_end && is_unit_symbol(p, run))
+        return 1;
     /* not after a script's digit ("\\omega^2 x") */
     int scripted = p - L->start >= 3 && (p[-3] == '^' || p[-3] == '_');
-    return p - L->start >= 2 && p[-1] == ' ' && is_digit(p[-2]) && !scripted && p[run] != '_' &&
-           p[run] != '\'';
+    return p - L->start >= 2 && p[-1] == ' ' && is_digit(p[-2]) && !scripted;
 }
 
 /* A run of Latin letters. */
@@ -395,6 +410,8 @@ static int parse_letters(Lay *L, const char **s, const Ctx *c)
             return rc;
     }
     *s = p + run;
+    if (L->unit)
+        L->unit_end = p + run;
     L->prev = (uint32_t)(unsigned char)p[run - 1];
     L->prev_run = run;
     return 0;

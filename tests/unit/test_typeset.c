@@ -59,6 +59,11 @@ static void test_italics(void)
         {"(dv/dt)", "uiiuiiu"},
         {"dx/ds", "iiuii"},
         {"and/or", "uuuuuu"},
+        /* a unit symbol after a unit continues it; the possessive of a number is prose */
+        {"\\tau = 2.5 N m", "iuuuuuu"},
+        {"I = 3 kg m^2", "iuuuuuu"},
+        {"2 m x", "uui"},
+        {"disc 1's", "uuuuuuu"},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
         char got[64], name[128];
