@@ -148,7 +148,7 @@ static int add_member(Loader *L, int fam, int index, int sec, const char *label_
                           L->errsz);
     const SceneFamily *f = &s->families[fam];
     m->color = f->n_colors      ? f->colors[index]
-               : f->style.cycle ? values_cycle(s->n_members - 1)
+               : f->style.cycle ? scene_cycle_color(s, s->n_members - 1)
                                 : f->style.color;
     return rc;
 }
@@ -184,7 +184,9 @@ int load_families(Loader *L)
         }
         SceneFamily *f = &s->families[s->n_families++];
         snprintf(f->name, sizeof f->name, "%s", loader_sub_name(name));
-        f->style = (SceneStyle){.color = values_cycle(s->n_families - 1), .width = 2, .alpha = 1};
+        f->style = (SceneStyle){.color = scene_cycle_color(s, s->n_families - 1),
+                                .width = (float)L->look.family_width,
+                                .alpha = 1};
         int rc = loader_style(L, sec, &f->style);
         if (!rc)
             rc = load_family_colors(L, sec, f);
@@ -213,7 +215,10 @@ int load_families(Loader *L)
     if (s->n_families == 0) {
         SceneFamily *f = &s->families[s->n_families++];
         strcpy(f->name, "run");
-        f->style = (SceneStyle){.color = values_palette(0), .width = 2, .alpha = 1, .marker = 1};
+        f->style = (SceneStyle){.color = scene_cycle_color(s, 0),
+                                .width = (float)L->look.family_width,
+                                .alpha = 1,
+                                .marker = 1};
         f->n_members = 1;
         return add_member(L, 0, 0, -1, "");
     }

@@ -7,7 +7,8 @@
 int load_overlay(Loader *L, int sec, SceneOverlay *o)
 {
     snprintf(o->name, sizeof o->name, "%s", loader_sub_name(L->ini.sections[sec].name));
-    o->style = (SceneStyle){.color = {0.25f, 0.25f, 0.25f, 1}, .width = 1.5f, .alpha = 1};
+    o->style = (SceneStyle){
+        .color = {0.25f, 0.25f, 0.25f, 1}, .width = (float)L->look.overlay_width, .alpha = 1};
     o->samples = 400;
     o->above = 1; /* a closed form goes over the runs it is compared with */
     strcpy(o->param, "s");

@@ -15,14 +15,31 @@
 /* Longest list a key may hold (family values, colours). */
 #define LOADER_MAX_LIST 64
 
+/* The look a scene's figure takes: what a style file and [scene] set (load_look), each source
+ * read over the last. The defaults are the built-in look (load_look_defaults). */
+typedef struct SceneLook {
+    ThemeKind theme;
+    int has_background; /* 0: the theme's background */
+    Color background;
+    int serif;
+    double font_size;  /* design px, 16 */
+    int width, height; /* design size, 1280x720 */
+    int n_palette;     /* 0: the automatic cycle (values_cycle) */
+    Color palette[SCENE_MAX_PALETTE];
+    double family_width;  /* a family's default stroke width, design px, 2 */
+    double overlay_width; /* an overlay's default stroke width, design px, 1.5 */
+} SceneLook;
+
 /* Loader state: the file being compiled, the scene being built, and the error buffer. */
 typedef struct Loader {
     IniFile ini;
     Scene *s;
     char *err;
     size_t errsz;
-    int model_only; /* scene_load_model: a missing initial value is no error... */
-    int no_start;   /* ...and the runs' starts are checked at a trial state instead */
+    int model_only;    /* scene_load_model: a missing initial value is no error... */
+    int no_start;      /* ...and the runs' starts are checked at a trial state instead */
+    const char *style; /* --style FILE (SceneLoadOptions.style), or NULL */
+    SceneLook look;    /* the look after the style files and [scene] (load_scene_look) */
 } Loader;
 
 /* ---- messages (loader.c) ---- */
@@ -78,6 +95,20 @@ int loader_var_expr(Loader *L, IniEntry *e, char *buf, size_t n);
 int loader_opt_var_expr(Loader *L, int sec, const char *key, char *buf, size_t n);
 /* The panel that section sec's "panel = NAME" names (the only panel when there is one). */
 int loader_panel_ref(Loader *L, int sec, int *panel);
+
+/* ---- the look: style files and [scene] (load_style.c) ---- */
+
+/* The built-in look: light, sans, 16 px, 1280x720, the automatic cycle, widths 2 and 1.5. */
+void load_look_defaults(SceneLook *look);
+/* Read the look keys of [scene] (theme, background, font, font_size, size, palette) and the
+ * width of [family] and [overlay] (style files only: a scene's sections have names) of L's
+ * file over *look; absent keys leave it as it was. */
+int load_look(Loader *L, SceneLook *look);
+/* L->look: the built-in look, then the file the scene's [scene] style names (relative to the
+ * scene's directory), then --style (L->style), then the scene's own [scene] keys. A style
+ * file holds only [scene], [family] and [overlay] with the keys load_look reads; anything
+ * else is an error at its file:line. */
+int load_scene_look(Loader *L);
 
 /* ---- the sections (scene.c runs them in this order) ---- */
 

@@ -18,16 +18,25 @@
 const char *const scene_legend_names[LEGEND_COUNT] = {"none",        "upper right", "upper left",
                                                       "lower right", "lower left",  "best"};
 
+/* [scene]: the look (load_style.c: style files, then the scene's own keys), the title and
+ * the output kind. */
 static int load_scene_section(Loader *L)
 {
     Scene *s = L->s;
     int sec = inifile_find_section(&L->ini, "scene");
-    IniEntry *e = loader_take(L, sec, "size");
-    s->width = 1280, s->height = 720;
-    if (e && values_size(e->value, &s->width, &s->height) < 0)
-        return loader_fail(L, e, "expected WIDTHxHEIGHT, e.g. 1280x720, not '%s'", e->value);
+    int rc = load_scene_look(L);
+    if (rc)
+        return rc;
+    const SceneLook *look = &L->look;
+    s->width = look->width, s->height = look->height;
+    s->theme = look->theme;
+    s->background = look->has_background ? look->background : theme_get(s->theme)->background;
+    s->font_size = (float)look->font_size;
+    s->serif = look->serif;
+    s->n_palette = look->n_palette;
+    memcpy(s->palette, look->palette, sizeof s->palette);
     strcpy(s->output, "png");
-    e = loader_take(L, sec, "output");
+    IniEntry *e = loader_take(L, sec, "output");
     if (e) {
         static const char *kinds[] = {"png", "mp4", "webm", "gif", "frames"};
         int ok = 0;
@@ -37,22 +46,7 @@ static int load_scene_section(Loader *L)
             return loader_fail(L, e, "expected png, mp4, webm, gif or frames, not '%s'", e->value);
         strcpy(s->output, e->value);
     }
-    s->background = (Color){1, 1, 1, 1};
-    double fs = 16;
-    int rc = loader_text(L, sec, "title", s->title, sizeof s->title);
-    if (!rc)
-        rc = loader_color(L, sec, "background", &s->background);
-    if (!rc)
-        rc = loader_num(L, sec, "font_size", &fs);
-    if (!rc && (e = loader_take(L, sec, "font_size")) && (fs < 4 || fs > 200))
-        return loader_fail(L, e, "font size %g px is out of range [4, 200]", fs);
-    s->font_size = (float)fs;
-    if (!rc && (e = loader_take(L, sec, "font"))) {
-        s->serif = !strcmp(e->value, "serif");
-        if (!s->serif && strcmp(e->value, "sans"))
-            return loader_fail(L, e, "expected sans or serif, not '%s'", e->value);
-    }
-    return rc;
+    return loader_text(L, sec, "title", s->title, sizeof s->title);
 }
 
 static int load_decorations(Loader *L)
@@ -175,11 +169,11 @@ static int load_sections(Loader *L, int model_only)
     return rc;
 }
 
-static int load_file(Scene **out, const char *path, const char *const *overrides, int n_overrides,
-                     int model_only, char *err, size_t errsz)
+static int load_file(Scene **out, const char *path, const SceneLoadOptions *opt, int model_only,
+                     char *err, size_t errsz)
 {
     *out = NULL;
-    Loader L = {.err = err, .errsz = errsz, .model_only = model_only};
+    Loader L = {.err = err, .errsz = errsz, .model_only = model_only, .style = opt->style};
     int rc = inifile_load(path, &L.ini, err, errsz);
     if (rc < 0)
         return rc;
@@ -192,7 +186,7 @@ static int load_file(Scene **out, const char *path, const char *const *overrides
     }
     snprintf(L.s->path, sizeof L.s->path, "%s", path);
     scene_name_from_path(L.s, path);
-    rc = load_overrides(&L, overrides, n_overrides);
+    rc = load_overrides(&L, opt->overrides, opt->n_overrides);
     if (!rc)
         rc = load_sections(&L, model_only);
     inifile_free(&L.ini);
@@ -208,13 +202,30 @@ static int load_file(Scene **out, const char *path, const char *const *overrides
 int scene_load(Scene **out, const char *path, const char *const *overrides, int n_overrides,
                char *err, size_t errsz)
 {
-    return load_file(out, path, overrides, n_overrides, 0, err, errsz);
+    SceneLoadOptions o = {.overrides = overrides, .n_overrides = n_overrides};
+    return load_file(out, path, &o, 0, err, errsz);
+}
+
+int scene_load_with(Scene **out, const char *path, const SceneLoadOptions *opt, char *err,
+                    size_t errsz)
+{
+    SceneLoadOptions none = {0};
+    return load_file(out, path, opt ? opt : &none, 0, err, errsz);
 }
 
 int scene_load_model(Scene **out, const char *path, const char *const *overrides, int n_overrides,
                      char *err, size_t errsz)
 {
-    return load_file(out, path, overrides, n_overrides, 1, err, errsz);
+    SceneLoadOptions o = {.overrides = overrides, .n_overrides = n_overrides};
+    return load_file(out, path, &o, 1, err, errsz);
+}
+
+Color scene_cycle_color(const Scene *s, int i)
+{
+    if (s->n_palette <= 0)
+        return values_cycle(i);
+    i %= s->n_palette;
+    return s->palette[i < 0 ? i + s->n_palette : i];
 }
 
 void scene_free(Scene **sp)

@@ -11,6 +11,7 @@
 #include "sim/sim.h"
 #include "sim/system.h"
 #include "core/geom2d.h" /* Color, ANCHOR_* */
+#include "scene/theme.h" /* ThemeKind */
 
 #define SCENE_MAX_PANELS 8
 #define SCENE_MAX_FAMILIES 8
@@ -19,6 +20,7 @@
 #define SCENE_MAX_LABELS 16
 #define SCENE_MAX_SHAPES 24
 #define SCENE_SHAPE_EXPRS 16
+#define SCENE_MAX_PALETTE 16 /* colours of [scene] palette */
 /* Curve resolution limits ([time] samples). Every sample of every run is kept through the
  * visual stage and drawn as a polyline vertex, and the renderer's stroke quads cost several
  * hundred bytes per vertex that survives simplification: 1e6 samples took 874 MB for one
@@ -166,9 +168,14 @@ typedef struct Scene {
     char title[160];
     int width, height; /* design size in px */
     char output[16];   /* default output kind: png, mp4, webm, gif, frames */
-    Color background;
-    float font_size; /* design px, default 16 */
-    int serif;       /* [scene] font: 0 sans (DejaVu Sans, default), 1 serif (Latin Modern) */
+    Color background; /* the theme's background unless [scene] background gives one */
+    float font_size;  /* design px, default 16 */
+    int serif;        /* [scene] font: 0 sans (DejaVu Sans, default), 1 serif (Latin Modern) */
+    ThemeKind theme;  /* [scene] theme: light (0, default), dark or grey */
+    /* [scene] palette: n_palette > 0 colours that replace the automatic cycle (families
+     * without a colour, `color = cycle`) in turn; 0 = the built-in cycle (values_cycle) */
+    int n_palette;
+    Color palette[SCENE_MAX_PALETTE];
     const SystemClass *sys;
     const SystemClass *sys_owned; /* a system built from [lagrangian], freed with the scene */
     SimOptions sim;
@@ -201,6 +208,25 @@ typedef struct Scene {
 int scene_load(Scene **out, const char *path, const char *const *overrides, int n_overrides,
                char *err, size_t errsz);
 void scene_free(Scene **s);
+
+/* What scene_load_with takes besides the path; a zeroed struct loads the file as it is. */
+typedef struct SceneLoadOptions {
+    const char *const *overrides; /* "section.key=value" texts (--set), applied in order */
+    int n_overrides;
+    const char *style; /* a style file (--style), a path as given (relative to the working
+                          directory), or NULL. Precedence, each over the next: --set, the
+                          scene's own keys, this file, the file of the scene's [scene] style,
+                          the built-in defaults */
+} SceneLoadOptions;
+
+/* scene_load with options; opt may be NULL. Errors in a style file name that file's line,
+ * section and key. Free with scene_free. */
+int scene_load_with(Scene **out, const char *path, const SceneLoadOptions *opt, char *err,
+                    size_t errsz);
+
+/* The colour the automatic cycle gives its i-th pick: [scene] palette[i mod n] when the scene
+ * has a palette, else values_cycle(i). */
+Color scene_cycle_color(const Scene *s, int i);
 
 /* Load only the model of `path`: the system or [lagrangian], [params], [initial], the families
  * and t0 of [time] (default 0), with every check scene_load makes of them (parameter ranges, a

@@ -11,9 +11,6 @@
 
 #define PI 3.14159265358979323846
 
-static const Color INK = {0.15f, 0.15f, 0.15f, 1};
-static const Color MUTED = {0.45f, 0.45f, 0.45f, 1};
-
 /* The decorations of one system. The names of what they read are declared here and checked
  * against the system's own descriptors (decor_check) before a figure is drawn, so a renamed
  * parameter or a reordered state is an error, not a decoration silently drawn at 0. */
@@ -77,32 +74,34 @@ static void kepler_draw(const Figure *f, const PanelState *p, double t, int laye
         Vec2 peri = panel_map(p, a * (1 - e) * ux, a * (1 - e) * uy);
         Vec2 apo = panel_map(p, -a * (1 + e) * ux, -a * (1 + e) * uy);
         Vec2 f2 = panel_map(p, -2 * a * e * ux, -2 * a * e * uy);
-        Stroke axis = stroke(MUTED, fmaxf(1, u), -1);
+        Stroke axis = stroke(f->theme->muted, fmaxf(1, u), -1);
         axis.dash_on = 6 * u, axis.dash_off = 4 * u;
         segment(dl, peri, apo, axis);
         float c = 5 * u;
         segment(dl, (Vec2){f2.x - c, f2.y - c}, (Vec2){f2.x + c, f2.y + c},
-                stroke(INK, 1.5f * u, -1));
+                stroke(f->theme->ink, 1.5f * u, -1));
         segment(dl, (Vec2){f2.x - c, f2.y + c}, (Vec2){f2.x + c, f2.y - c},
-                stroke(INK, 1.5f * u, -1));
+                stroke(f->theme->ink, 1.5f * u, -1));
         drawlist_text(dl, f->font, "empty focus", (Vec2){f2.x, f2.y + 1.2f * c}, fs,
-                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, MUTED, -1);
-        drawlist_disc(dl, peri, 2.5f * u, MUTED, MUTED, 0, -1);
-        drawlist_disc(dl, apo, 2.5f * u, MUTED, MUTED, 0, -1);
+                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, f->theme->muted, -1);
+        drawlist_disc(dl, peri, 2.5f * u, f->theme->muted, f->theme->muted, 0, -1);
+        drawlist_disc(dl, apo, 2.5f * u, f->theme->muted, f->theme->muted, 0, -1);
         /* apsis names inside the orbit, above the major axis */
         int right = peri.x >= apo.x;
-        drawlist_text(
-            dl, f->font, "periapsis", (Vec2){peri.x + (right ? -1 : 1) * 6 * u, peri.y - 5 * u}, fs,
-            (right ? ANCHOR_RIGHT : ANCHOR_LEFT) | ANCHOR_BOTTOM, FONT_REGULAR, 0, MUTED, -1);
-        drawlist_text(
-            dl, f->font, "apoapsis", (Vec2){apo.x + (right ? 1 : -1) * 6 * u, apo.y - 5 * u}, fs,
-            (right ? ANCHOR_LEFT : ANCHOR_RIGHT) | ANCHOR_BOTTOM, FONT_REGULAR, 0, MUTED, -1);
+        drawlist_text(dl, f->font, "periapsis",
+                      (Vec2){peri.x + (right ? -1 : 1) * 6 * u, peri.y - 5 * u}, fs,
+                      (right ? ANCHOR_RIGHT : ANCHOR_LEFT) | ANCHOR_BOTTOM, FONT_REGULAR, 0,
+                      f->theme->muted, -1);
+        drawlist_text(dl, f->font, "apoapsis",
+                      (Vec2){apo.x + (right ? 1 : -1) * 6 * u, apo.y - 5 * u}, fs,
+                      (right ? ANCHOR_LEFT : ANCHOR_RIGHT) | ANCHOR_BOTTOM, FONT_REGULAR, 0,
+                      f->theme->muted, -1);
     }
-    drawlist_disc(dl, sun, 10 * u, (Color){0.95f, 0.68f, 0.05f, 1}, (Color){0.75f, 0.45f, 0, 1},
-                  1.5f * u, -1);
+    drawlist_disc(dl, sun, 10 * u, figure_color(f, (Color){0.95f, 0.68f, 0.05f, 1}),
+                  figure_color(f, (Color){0.75f, 0.45f, 0, 1}), 1.5f * u, -1);
     Vec2 name = place_text_shift(f, p, "Sun (focus)");
     drawlist_text(dl, f->font, "Sun (focus)", (Vec2){sun.x + name.x, sun.y + 13 * u + name.y}, fs,
-                  ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
+                  ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, f->theme->ink, -1);
 }
 
 /* --- inclined plane: the wedge, the ground with hatching, the angle beta --------------------- */
@@ -138,22 +137,23 @@ static void incline_draw(const Figure *f, const PanelState *p, double t, int lay
     Vec2 o = panel_map(p, 0, 0), top = panel_map(p, L * cos(beta), L * sin(beta));
     Vec2 corner = beta >= 0 ? panel_map(p, L * cos(beta), 0) : panel_map(p, 0, L * sin(beta));
     Vec2 tri[3] = {o, top, corner};
-    drawlist_polygon(dl, tri, 3, (Color){0.90f, 0.90f, 0.90f, 1}, -1);
+    drawlist_polygon(dl, tri, 3, f->theme->surface, -1);
     float gy = fmaxf(o.y, top.y);
     float gx0 = fminf(o.x, top.x) - 12 * u, gx1 = fmaxf(o.x, top.x) + 12 * u;
     for (float x = gx0 + 4 * u; x < gx1; x += 9 * u)
-        segment(dl, (Vec2){x, gy}, (Vec2){x - 6 * u, gy + 6 * u}, stroke(MUTED, fmaxf(1, u), -1));
-    segment(dl, (Vec2){gx0, gy}, (Vec2){gx1, gy}, stroke(INK, 1.5f * u, -1));
-    segment(dl, o, top, stroke(INK, 2 * u, -1));
+        segment(dl, (Vec2){x, gy}, (Vec2){x - 6 * u, gy + 6 * u},
+                stroke(f->theme->muted, fmaxf(1, u), -1));
+    segment(dl, (Vec2){gx0, gy}, (Vec2){gx1, gy}, stroke(f->theme->ink, 1.5f * u, -1));
+    segment(dl, o, top, stroke(f->theme->ink, 2 * u, -1));
     if (fabs(beta) > 1e-3) {
         float r = 46 * u;
-        arc(dl, o, r, 0, beta, stroke(INK, 1.2f * u, -1));
+        arc(dl, o, r, 0, beta, stroke(f->theme->ink, 1.2f * u, -1));
         Vec2 at = {o.x + (r + 10 * u) * (float)cos(beta / 2),
                    o.y - (r + 10 * u) * (float)sin(beta / 2)};
         drawlist_text(dl, f->font, "\\beta", at, f->fs, ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR,
-                      0, INK, -1);
+                      0, f->theme->ink, -1);
     }
-    drawlist_disc(dl, o, 4 * u, INK, INK, 0, -1);
+    drawlist_disc(dl, o, 4 * u, f->theme->ink, f->theme->ink, 0, -1);
 }
 
 /* --- Foucault pendulum: pivot, rod in top view, compass, sense of precession ---------------- */
@@ -162,13 +162,13 @@ static void compass(const Figure *f, const PanelState *p, DrawList *dl)
 {
     float u = f->u, fs = 0.85f * f->fs, len = 26 * u;
     Vec2 c = {p->axes.x1 - 30 * u, p->axes.y1 - 36 * u};
-    Stroke s = stroke(INK, 1.5f * u, -1);
+    Stroke s = stroke(f->theme->ink, 1.5f * u, -1);
     drawlist_arrow(dl, c, (Vec2){c.x, c.y - len}, 7 * u, s);
     drawlist_arrow(dl, c, (Vec2){c.x + len * 0.8f, c.y}, 7 * u, s);
     drawlist_text(dl, f->font, "N", (Vec2){c.x, c.y - len - 3 * u}, fs,
-                  ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
+                  ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, f->theme->ink, -1);
     drawlist_text(dl, f->font, "E", (Vec2){c.x + len * 0.8f + 4 * u, c.y}, fs,
-                  ANCHOR_LEFT | ANCHOR_VCENTER, FONT_BOLD, 0, INK, -1);
+                  ANCHOR_LEFT | ANCHOR_VCENTER, FONT_BOLD, 0, f->theme->ink, -1);
 }
 
 static void foucault_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl)
@@ -184,19 +184,19 @@ static void foucault_draw(const Figure *f, const PanelState *p, double t, int la
         float r = 16 * u;
         Vec2 c = {p->axes.x0 + 24 * u, p->axes.y0 + 22 * u};
         double a0 = lat >= 0 ? 2.4 : 0.7, a1 = lat >= 0 ? 0.7 : 2.4;
-        arc(dl, c, r, a0, a1, stroke(MUTED, 1.5f * u, -1));
+        arc(dl, c, r, a0, a1, stroke(f->theme->muted, 1.5f * u, -1));
         Vec2 tip = {c.x + r * (float)cos(a1), c.y - r * (float)sin(a1)};
         double d = lat >= 0 ? -0.35 : 0.35;
         Vec2 back = {c.x + r * (float)cos(a1 - d), c.y - r * (float)sin(a1 - d)};
-        drawlist_arrow(dl, back, tip, 6 * u, stroke(MUTED, 1.5f * u, -1));
+        drawlist_arrow(dl, back, tip, 6 * u, stroke(f->theme->muted, 1.5f * u, -1));
         drawlist_text(dl, f->font,
                       lat >= 0 ? "precession: clockwise" : "precession: counter-clockwise",
                       (Vec2){c.x + r + 6 * u, c.y}, 0.8f * f->fs, ANCHOR_LEFT | ANCHOR_VCENTER,
-                      FONT_REGULAR, 0, MUTED, -1);
+                      FONT_REGULAR, 0, f->theme->muted, -1);
         if (i >= 0)
-            segment(dl, o, panel_map(p, se->x[i], se->y[i]), stroke(MUTED, 1.5f * u, -1));
+            segment(dl, o, panel_map(p, se->x[i], se->y[i]), stroke(f->theme->muted, 1.5f * u, -1));
     } else {
-        drawlist_disc(dl, o, 3.5f * u, (Color){1, 1, 1, 1}, INK, 1.2f * u, -1);
+        drawlist_disc(dl, o, 3.5f * u, f->theme->halo, f->theme->ink, 1.2f * u, -1);
     }
 }
 
@@ -213,17 +213,19 @@ static void pendulum_draw(const Figure *f, const PanelState *p, double t, int la
     float u = f->u;
     Vec2 o = panel_map(p, 0, 0);
     if (layer == 1) {
-        drawlist_disc(dl, o, 3.5f * u, (Color){1, 1, 1, 1}, INK, 1.2f * u, -1);
+        drawlist_disc(dl, o, 3.5f * u, f->theme->halo, f->theme->ink, 1.2f * u, -1);
         return;
     }
-    segment(dl, (Vec2){o.x - 30 * u, o.y}, (Vec2){o.x + 30 * u, o.y}, stroke(INK, 2 * u, -1));
+    segment(dl, (Vec2){o.x - 30 * u, o.y}, (Vec2){o.x + 30 * u, o.y},
+            stroke(f->theme->ink, 2 * u, -1));
     for (float x = o.x - 26 * u; x < o.x + 30 * u; x += 8 * u)
-        segment(dl, (Vec2){x, o.y}, (Vec2){x + 6 * u, o.y - 6 * u}, stroke(MUTED, fmaxf(1, u), -1));
+        segment(dl, (Vec2){x, o.y}, (Vec2){x + 6 * u, o.y - 6 * u},
+                stroke(f->theme->muted, fmaxf(1, u), -1));
     for (int m = 0; m < f->s->n_members; m++) {
         const Series *se = &p->series[m];
         int i = figure_series_index_at(se, t);
         if (i >= 0)
-            segment(dl, o, panel_map(p, se->x[i], se->y[i]), stroke(INK, 1.5f * u, -1));
+            segment(dl, o, panel_map(p, se->x[i], se->y[i]), stroke(f->theme->ink, 1.5f * u, -1));
     }
 }
 

@@ -165,6 +165,110 @@ void figure_panel_layout(Figure *f, PanelState *p)
         world_layout(f, p);
 }
 
+/* How a dash pattern reads for a stroke of width w (design px): 0 solid, 1 dotted, 2 dashed,
+ * 3 long dashes (theme_curve_dash makes one of each). */
+static int dash_kind(float on, float w)
+{
+    float r = on / fmaxf(2.0f, w);
+    return !(on > 0) ? 0 : r < 1.75f ? 1 : r < 5.75f ? 2 : 3;
+}
+
+/* The grey theme's looks of a figure as they are handed out: each curve's grey and dash kind
+ * so far, and the curves that took a look of the sequence, by colour and dash kind of their
+ * own, with the look's index and whether they keep their own dashes. */
+typedef struct GreyLooks {
+    float grey[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
+    int kind[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
+    int n_taken;
+    Color color[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
+    int own_kind[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
+    int look[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
+    int keeps_dash[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
+    int n;
+} GreyLooks;
+
+/* Whether a curve already looks like grey level `grey` with dashes of kind `kind`. */
+static int look_taken(const GreyLooks *g, float grey, int kind)
+{
+    for (int i = 0; i < g->n_taken; i++)
+        if (fabsf(g->grey[i] - grey) < 0.2f && g->kind[i] == kind)
+            return 1;
+    return 0;
+}
+
+static void take_look(GreyLooks *g, float grey, int kind)
+{
+    g->grey[g->n_taken] = grey, g->kind[g->n_taken++] = kind;
+}
+
+/* Hand curve i of g (style st) the first look of the grey sequence that no curve has yet:
+ * with its own dashes when it has some and one of the two greys is free for them, else the
+ * look's own dashes. When every look is taken, it goes round the sequence again. */
+static void free_look(GreyLooks *g, int i, const SceneStyle *st)
+{
+    for (int pass = st->dash_on > 0 ? 0 : 1; pass < 2; pass++)
+        for (int k = 0; k < 8; k++) {
+            float d[2];
+            theme_curve_dash(k, st->width, d);
+            float grey = theme_curve_grey(k).r;
+            int kind = pass == 0 ? g->own_kind[i] : dash_kind(d[0], st->width);
+            if (!look_taken(g, grey, kind)) {
+                take_look(g, grey, kind);
+                g->look[i] = k, g->keeps_dash[i] = pass == 0;
+                return;
+            }
+        }
+    g->look[i] = i, g->keeps_dash[i] = st->dash_on > 0;
+}
+
+/* The look of a curve of colour c and style st. In grey, a curve drawn in a grey keeps it and
+ * its dashes; the others, by colour and kind of dashes of their own, take in turn (runs, then
+ * overlays) the first look of the grey sequence (a grey level and a dash kind) that no curve
+ * has yet: curves that differed only by hue then differ by grey level and dashes. */
+static CurveLook curve_look(const Figure *f, Color c, const SceneStyle *st, GreyLooks *g)
+{
+    CurveLook l = {theme_map(f->theme, c), st->dash_on, st->dash_off};
+    if (f->theme->map != THEME_MAP_GREY || theme_is_neutral(c))
+        return l;
+    int own = dash_kind(st->dash_on, st->width), i = 0;
+    while (i < g->n && (g->color[i].r != c.r || g->color[i].g != c.g || g->color[i].b != c.b ||
+                        g->own_kind[i] != own))
+        i++;
+    if (i == g->n) {
+        g->color[i] = c, g->own_kind[i] = own, g->n++;
+        free_look(g, i, st);
+    }
+    Color grey = theme_curve_grey(g->look[i]);
+    l.color = (Color){grey.r, grey.g, grey.b, c.a};
+    if (!g->keeps_dash[i]) {
+        float d[2];
+        theme_curve_dash(g->look[i], st->width, d);
+        l.dash_on = d[0], l.dash_off = d[1];
+    }
+    return l;
+}
+
+/* Every run's and overlay's look under the figure's theme; in grey, the curves drawn in a
+ * grey as written take their looks first. */
+static void prepare_looks(Figure *f)
+{
+    const Scene *s = f->s;
+    GreyLooks g = {.n = 0};
+    const Theme *grey = theme_get(THEME_GREY);
+    for (int i = 0; i < s->n_members + s->n_overlays; i++) {
+        const SceneStyle *st = i < s->n_members ? &s->families[s->members[i].family].style
+                                                : &s->overlays[i - s->n_members].style;
+        Color c = i < s->n_members ? s->members[i].color : st->color;
+        if (theme_is_neutral(c))
+            take_look(&g, theme_map(grey, c).r, dash_kind(st->dash_on, st->width));
+    }
+    for (int m = 0; m < s->n_members; m++)
+        f->member_look[m] =
+            curve_look(f, s->members[m].color, &s->families[s->members[m].family].style, &g);
+    for (int k = 0; k < s->n_overlays; k++)
+        f->overlay_look[k] = curve_look(f, s->overlays[k].style.color, &s->overlays[k].style, &g);
+}
+
 int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *font, int width,
                    int height, char *err, size_t errsz)
 {
@@ -175,6 +279,8 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
         return -ENOMEM;
     }
     f->s = s, f->runs = runs, f->font = font;
+    f->theme = theme_get(s->theme);
+    prepare_looks(f);
     f->width = width, f->height = height;
     f->u = fminf((float)width / (float)s->width, (float)height / (float)s->height);
     f->fs = s->font_size * f->u;
@@ -248,7 +354,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
     drawlist_set_role(dl, ROLE_TITLE);
     if (s->title[0])
         drawlist_text(dl, f->font, s->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1.2f * f->fs,
-                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD, 0, (Color){0.1f, 0.1f, 0.1f, 1}, -1);
+                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD, 0, f->theme->title, -1);
     return dl->oom ? -ENOMEM : 0;
 }
 
@@ -344,10 +450,11 @@ Stroke figure_member_stroke(const Figure *f, int m, int clip)
 {
     const Scene *s = f->s;
     const SceneStyle *st = &s->families[s->members[m].family].style;
-    return (Stroke){.color = color_alpha(s->members[m].color, st->alpha),
+    const CurveLook *l = &f->member_look[m];
+    return (Stroke){.color = color_alpha(l->color, st->alpha),
                     .width = st->width * f->u,
-                    .dash_on = st->dash_on * f->u,
-                    .dash_off = st->dash_off * f->u,
+                    .dash_on = l->dash_on * f->u,
+                    .dash_off = l->dash_off * f->u,
                     .clip = clip};
 }
 
@@ -375,7 +482,7 @@ void figure_event_marks(const Figure *f, const PanelState *p, int m, double t, i
         if (se->ev_t[e] > t || !s->sys->event_defs[se->ev_which[e]].terminal)
             continue;
         Vec2 at = panel_map(p, se->ev_x[e], se->ev_y[e]);
-        drawlist_disc(dl, at, figure_mark_radius(f, st), c, (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u),
+        drawlist_disc(dl, at, figure_mark_radius(f, st), c, f->theme->halo, fmaxf(1.0f, f->u),
                       figure_mark_clip(p, at, clip));
     }
 }
@@ -387,12 +494,13 @@ void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int c
     const Scene *s = f->s;
     for (int k = 0; k < s->n_overlays; k++) {
         const SceneStyle *st = &s->overlays[k].style;
+        const CurveLook *l = &f->overlay_look[k];
         if (p->overlay[k].n && s->overlays[k].above == above)
             figure_series_draw(dl, p, &p->overlay[k], NAN, 0,
-                               (Stroke){.color = color_alpha(st->color, st->alpha),
+                               (Stroke){.color = color_alpha(l->color, st->alpha),
                                         .width = st->width * f->u,
-                                        .dash_on = st->dash_on * f->u,
-                                        .dash_off = st->dash_off * f->u,
+                                        .dash_on = l->dash_on * f->u,
+                                        .dash_off = l->dash_off * f->u,
                                         .clip = clip});
     }
     drawlist_set_role(dl, was);

@@ -38,8 +38,19 @@ typedef struct PanelState {
 
 typedef struct ShapeRun ShapeRun; /* a [shape.*] compiled for one run (shapes.c) */
 
+/* How a run's or an overlay's curve looks under the figure's theme (figure_prepare): its
+ * colour (before the style's opacity) and dash pattern in design px (0 = solid). The legend,
+ * the curve and its marks all take it, so they agree. */
+typedef struct CurveLook {
+    Color color;
+    float dash_on, dash_off;
+} CurveLook;
+
 struct Figure {
     const Scene *s;
+    const Theme *theme; /* the scene's theme: every painter's own colours come from it */
+    CurveLook member_look[SCENE_MAX_MEMBERS];
+    CurveLook overlay_look[SCENE_MAX_OVERLAYS];
     const SimResult *runs;
     Font *font;
     int width, height;
@@ -154,6 +165,12 @@ int shapes_prepare(Figure *f, char *err, size_t errsz);
 void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl);
 void shapes_extent(const Figure *f, int panel, double *b);
 void shapes_free(Figure *f);
+
+/* Colour c of the scene (a label's, a shape's, a decoration's) as the figure's theme shows it. */
+static inline Color figure_color(const Figure *f, Color c)
+{
+    return theme_map(f->theme, c);
+}
 
 /* A colour with its alpha scaled. */
 static inline Color color_alpha(Color c, float a)

@@ -7,18 +7,17 @@
 
 #define MAX_ENTRIES 24
 
-static const Color INK = {0.15f, 0.15f, 0.15f, 1};
-
 typedef struct Entry {
     const char *label;
     Color color;
     float width, dash_on, dash_off;
 } Entry;
 
-static Entry style_entry(const char *label, Color c, const SceneStyle *st, float u)
+/* The entry of a curve of look l and style st (its width and opacity). */
+static Entry style_entry(const char *label, const CurveLook *l, const SceneStyle *st, float u)
 {
-    Entry e = {label, color_alpha(c, st->alpha), fmaxf(1.0f, st->width * u), st->dash_on * u,
-               st->dash_off * u};
+    Entry e = {label, color_alpha(l->color, st->alpha), fmaxf(1.0f, st->width * u), l->dash_on * u,
+               l->dash_off * u};
     return e;
 }
 
@@ -32,12 +31,12 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
         const SceneFamily *fam = &s->families[mem->family];
         if (p->series[m].n == 0 || !mem->label[0] || (fam->legend_once && mem->index > 0))
             continue;
-        out[n++] = style_entry(mem->label, mem->color, &fam->style, f->u);
+        out[n++] = style_entry(mem->label, &f->member_look[m], &fam->style, f->u);
     }
     for (int k = 0; k < s->n_overlays && n < MAX_ENTRIES; k++)
         if (p->overlay[k].n && s->overlays[k].label[0])
-            out[n++] = style_entry(s->overlays[k].label, s->overlays[k].style.color,
-                                   &s->overlays[k].style, f->u);
+            out[n++] =
+                style_entry(s->overlays[k].label, &f->overlay_look[k], &s->overlays[k].style, f->u);
     return n;
 }
 
@@ -123,11 +122,11 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
     if (n > 0) {
         float x0 = p->legend.x0, y0 = p->legend.y0, w = p->legend.x1 - x0, h = p->legend.y1 - y0;
         Vec2 box[4] = {{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}};
-        drawlist_polygon(dl, box, 4, (Color){1, 1, 1, 0.88f}, -1);
+        drawlist_polygon(dl, box, 4, f->theme->legend_fill, -1);
         Vec2 frame[5] = {box[0], box[1], box[2], box[3], box[0]};
         drawlist_polyline(
             dl, frame, NULL, 5,
-            (Stroke){.color = {0.8f, 0.8f, 0.8f, 1}, .width = fmaxf(1, f->u), .clip = -1});
+            (Stroke){.color = f->theme->legend_edge, .width = fmaxf(1, f->u), .clip = -1});
         for (int i = 0; i < n; i++) {
             float y = y0 + pad + (i + 0.5f) * row - 0.1f * tfs;
             Vec2 seg[2] = {{x0 + pad, y}, {x0 + pad + swatch, y}};
@@ -138,7 +137,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
                                        .dash_off = e[i].dash_off,
                                        .clip = -1});
             drawlist_text(dl, f->font, e[i].label, (Vec2){x0 + pad + swatch + 0.5f * f->fs, y}, tfs,
-                          ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK, -1);
+                          ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0, f->theme->ink, -1);
         }
     }
     drawlist_set_role(dl, ROLE_LABEL);
@@ -149,6 +148,6 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
         char text[512];
         labels_text(f, i, t, text, sizeof text);
         drawlist_text(dl, f->font, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor,
-                      FONT_REGULAR, 0, lb->color, -1);
+                      FONT_REGULAR, 0, figure_color(f, lb->color), -1);
     }
 }

@@ -5,9 +5,6 @@
 #include <math.h>
 #include <string.h>
 
-static const Color INK = {0.15f, 0.15f, 0.15f, 1};
-static const Color GRID = {0.88f, 0.88f, 0.88f, 1};
-
 /* Extent of finite values of one coordinate over the panel's series and overlays. */
 static void data_range(const Figure *f, const PanelState *p, int ycoord, double *lo, double *hi)
 {
@@ -105,11 +102,11 @@ static void draw_grid(const Figure *f, const PanelState *p, DrawList *dl)
     float w = fmaxf(1.0f, f->u);
     for (int i = 0; i < p->xt.n; i++) {
         float x = panel_map(p, p->xt.value[i], p->ylo).x;
-        line(dl, (Vec2){x, p->axes.y0}, (Vec2){x, p->axes.y1}, GRID, w);
+        line(dl, (Vec2){x, p->axes.y0}, (Vec2){x, p->axes.y1}, f->theme->grid, w);
     }
     for (int i = 0; i < p->yt.n; i++) {
         float y = panel_map(p, p->xlo, p->yt.value[i]).y;
-        line(dl, (Vec2){p->axes.x0, y}, (Vec2){p->axes.x1, y}, GRID, w);
+        line(dl, (Vec2){p->axes.x0, y}, (Vec2){p->axes.x1, y}, f->theme->grid, w);
     }
 }
 
@@ -118,50 +115,51 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
 {
     const ScenePanel *sp = p->spec;
     const Rect a = p->axes;
+    const Color ink = f->theme->ink;
     float fs = f->fs, tfs = 0.85f * fs, tick = 0.35f * fs, w = fmaxf(1.0f, f->u);
     Vec2 box[5] = {{a.x0, a.y0}, {a.x1, a.y0}, {a.x1, a.y1}, {a.x0, a.y1}, {a.x0, a.y0}};
-    drawlist_polyline(dl, box, NULL, 5, (Stroke){.color = INK, .width = w, .clip = -1});
+    drawlist_polyline(dl, box, NULL, 5, (Stroke){.color = ink, .width = w, .clip = -1});
     for (int i = 0; i < p->xt.n; i++) {
         float x = panel_map(p, p->xt.value[i], p->ylo).x;
-        line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + tick}, INK, w);
+        line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + tick}, ink, w);
         drawlist_text(dl, f->font, p->xt.label[i], (Vec2){x, a.y1 + tick + 0.25f * tfs}, tfs,
-                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
+                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, ink, -1);
     }
     for (int i = 0; i < p->xt.n_minor; i++) {
         float x = panel_map(p, p->xt.minor[i], p->ylo).x;
-        line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + 0.55f * tick}, INK, w);
+        line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + 0.55f * tick}, ink, w);
     }
     float yw = 0;
     for (int i = 0; i < p->yt.n; i++) {
         float y = panel_map(p, p->xlo, p->yt.value[i]).y;
-        line(dl, (Vec2){a.x0 - tick, y}, (Vec2){a.x0, y}, INK, w);
+        line(dl, (Vec2){a.x0 - tick, y}, (Vec2){a.x0, y}, ink, w);
         drawlist_text(dl, f->font, p->yt.label[i], (Vec2){a.x0 - tick - 0.3f * fs, y}, tfs,
-                      ANCHOR_RIGHT | ANCHOR_VCENTER, FONT_REGULAR, 0, INK, -1);
+                      ANCHOR_RIGHT | ANCHOR_VCENTER, FONT_REGULAR, 0, ink, -1);
         yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
     }
     for (int i = 0; i < p->yt.n_minor; i++) {
         float y = panel_map(p, p->xlo, p->yt.minor[i]).y;
-        line(dl, (Vec2){a.x0 - 0.55f * tick, y}, (Vec2){a.x0, y}, INK, w);
+        line(dl, (Vec2){a.x0 - 0.55f * tick, y}, (Vec2){a.x0, y}, ink, w);
     }
     if (p->yt.offset_label[0])
         drawlist_text(dl, f->font, p->yt.offset_label, (Vec2){a.x0, a.y0 - 0.3f * tfs}, tfs,
-                      ANCHOR_LEFT | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
+                      ANCHOR_LEFT | ANCHOR_BOTTOM, FONT_REGULAR, 0, ink, -1);
     if (p->xt.offset_label[0])
         drawlist_text(dl, f->font, p->xt.offset_label, (Vec2){a.x1, a.y1 + tick + 1.5f * tfs}, tfs,
-                      ANCHOR_RIGHT | ANCHOR_TOP, FONT_REGULAR, 0, INK, -1);
+                      ANCHOR_RIGHT | ANCHOR_TOP, FONT_REGULAR, 0, ink, -1);
     if (sp->xlabel[0])
         drawlist_text(dl, f->font, sp->xlabel, (Vec2){0.5f * (a.x0 + a.x1), p->box.y1 - 0.6f * fs},
-                      fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
+                      fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, ink, -1);
     if (sp->ylabel[0])
         drawlist_text(dl, f->font, sp->ylabel,
                       (Vec2){a.x0 - tick - 0.65f * fs - yw, 0.5f * (a.y0 + a.y1)}, fs,
-                      ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 90, INK, -1);
+                      ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 90, ink, -1);
     drawlist_set_role(dl, ROLE_TITLE);
     if (sp->title[0])
         drawlist_text(
             dl, f->font, sp->title,
             (Vec2){0.5f * (a.x0 + a.x1), a.y0 - (p->yt.offset_label[0] ? 1.6f * tfs : 0.5f * fs)},
-            1.05f * fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
+            1.05f * fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, ink, -1);
 }
 
 /* Every member's curve, clipped to the axes. */
@@ -188,7 +186,7 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int still
         if (!still && st->marker && i >= 0) {
             Vec2 at = panel_map(p, se->x[i], se->y[i]);
             drawlist_disc(dl, at, figure_mark_radius(f, st), figure_member_stroke(f, m, clip).color,
-                          (Color){1, 1, 1, 1}, fmaxf(1.0f, f->u), figure_mark_clip(p, at, clip));
+                          f->theme->halo, fmaxf(1.0f, f->u), figure_mark_clip(p, at, clip));
         }
     }
 }

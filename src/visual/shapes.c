@@ -11,8 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const Color MUTED = {0.45f, 0.45f, 0.45f, 1};
-
 /* One shape compiled for one run. */
 struct ShapeRun {
     const SceneShape *shape;
@@ -116,8 +114,8 @@ static void spring(DrawList *dl, Vec2 a, Vec2 b, int coils, float amp, Color c, 
     drawlist_polyline(dl, pts, NULL, n, (Stroke){.color = c, .width = w, .clip = clip});
 }
 
-/* A surface from a to b with short hatch strokes under it. */
-static void plane(DrawList *dl, Vec2 a, Vec2 b, float u, Color c, float w, int clip)
+/* A surface from a to b with short hatch strokes (in theme t's muted ink) under it. */
+static void plane(DrawList *dl, const Theme *t, Vec2 a, Vec2 b, float u, Color c, float w, int clip)
 {
     float dx = b.x - a.x, dy = b.y - a.y, len = hypotf(dx, dy);
     if (len < 1e-3f)
@@ -129,36 +127,37 @@ static void plane(DrawList *dl, Vec2 a, Vec2 b, float u, Color c, float w, int c
         nx = -nx, ny = -ny;
     for (float s = 4 * u; s < len; s += step) {
         Vec2 p = {a.x + ux * s, a.y + uy * s};
-        segment(dl, p, (Vec2){p.x + nx * h - ux * h, p.y + ny * h - uy * h}, MUTED, fmaxf(1, u),
+        segment(dl, p, (Vec2){p.x + nx * h - ux * h, p.y + ny * h - uy * h}, t->muted, fmaxf(1, u),
                 clip);
     }
     segment(dl, a, b, c, w, clip);
 }
 
 /* A hinge at o on a support that lies in direction a (rad, counter-clockwise from +x in the
- * world: -pi/2 = a support below, pi/2 = hanging from a ceiling). */
-static void pivot(DrawList *dl, Vec2 o, double a, float u, Color c, int clip)
+ * world: -pi/2 = a support below, pi/2 = hanging from a ceiling), in theme t's colours. */
+static void pivot(DrawList *dl, const Theme *t, Vec2 o, double a, float u, Color c, int clip)
 {
     float dx = (float)cos(a), dy = -(float)sin(a), nx = -dy, ny = dx, d = 14 * u, h = 9 * u;
     Vec2 base = {o.x + dx * d, o.y + dy * d};
     Vec2 tri[3] = {o, {base.x + nx * h, base.y + ny * h}, {base.x - nx * h, base.y - ny * h}};
-    drawlist_polygon(dl, tri, 3, (Color){0.85f, 0.85f, 0.85f, 1}, clip);
+    drawlist_polygon(dl, tri, 3, t->support, clip);
     Vec2 e0 = {base.x + nx * 1.6f * h, base.y + ny * 1.6f * h};
     Vec2 e1 = {base.x - nx * 1.6f * h, base.y - ny * 1.6f * h};
     /* hatching on the far side of the support line */
     for (float s = 0.1f; s < 1.0f; s += 0.18f) {
         Vec2 q = {e0.x + (e1.x - e0.x) * s, e0.y + (e1.y - e0.y) * s};
-        segment(dl, q, (Vec2){q.x + dx * 6 * u + nx * 4 * u, q.y + dy * 6 * u + ny * 4 * u}, MUTED,
-                fmaxf(1, u), clip);
+        segment(dl, q, (Vec2){q.x + dx * 6 * u + nx * 4 * u, q.y + dy * 6 * u + ny * 4 * u},
+                t->muted, fmaxf(1, u), clip);
     }
     segment(dl, e0, e1, c, 1.5f * u, clip);
-    drawlist_disc(dl, o, 3.5f * u, (Color){1, 1, 1, 1}, c, 1.2f * u, clip);
+    drawlist_disc(dl, o, 3.5f * u, t->halo, c, 1.2f * u, clip);
 }
 
 static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip, DrawList *dl)
 {
     const SceneShape *sh = r->shape;
     float u = f->u, w = sh->width * u, k = px_per_unit(p);
+    Color ink = figure_color(f, sh->color), fill = figure_color(f, sh->fill);
     Vec2 pt[SCENE_SHAPE_EXPRS / 2];
     int n = sh->n_exprs / 2;
     for (int i = 0; i < n; i++)
@@ -168,25 +167,23 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         Vec2 loop[SCENE_SHAPE_EXPRS / 2 + 1];
         memcpy(loop, pt, (size_t)n * sizeof *pt);
         loop[n] = pt[0];
-        drawlist_polygon(dl, pt, n, sh->fill, clip);
-        drawlist_polyline(dl, loop, NULL, n + 1,
-                          (Stroke){.color = sh->color, .width = w, .clip = clip});
+        drawlist_polygon(dl, pt, n, fill, clip);
+        drawlist_polyline(dl, loop, NULL, n + 1, (Stroke){.color = ink, .width = w, .clip = clip});
         break;
     }
-    case SHAPE_LINE: segment(dl, pt[0], pt[1], sh->color, w, clip); break;
-    case SHAPE_ROD: segment(dl, pt[0], pt[1], sh->color, fmaxf(w, 4 * u), clip); break;
+    case SHAPE_LINE: segment(dl, pt[0], pt[1], ink, w, clip); break;
+    case SHAPE_ROD: segment(dl, pt[0], pt[1], ink, fmaxf(w, 4 * u), clip); break;
     case SHAPE_SPRING: {
         float amp = r->size[0] ? (float)value(r, r->size[0], 0) * k : 6 * u;
-        spring(dl, pt[0], pt[1], (int)sh->coils, amp, sh->color, w, clip);
+        spring(dl, pt[0], pt[1], (int)sh->coils, amp, ink, w, clip);
         break;
     }
     case SHAPE_ARROW:
-        drawlist_arrow(dl, pt[0], pt[1], 8 * u,
-                       (Stroke){.color = sh->color, .width = w, .clip = clip});
+        drawlist_arrow(dl, pt[0], pt[1], 8 * u, (Stroke){.color = ink, .width = w, .clip = clip});
         break;
-    case SHAPE_PLANE: plane(dl, pt[0], pt[1], u, sh->color, w, clip); break;
+    case SHAPE_PLANE: plane(dl, f->theme, pt[0], pt[1], u, ink, w, clip); break;
     case SHAPE_DISC:
-        drawlist_disc(dl, pt[0], (float)value(r, r->size[0], 0) * k, sh->fill, sh->color, w, clip);
+        drawlist_disc(dl, pt[0], (float)value(r, r->size[0], 0) * k, fill, ink, w, clip);
         break;
     case SHAPE_BOX: {
         double bw = value(r, r->size[0], 0) * k / 2, bh = value(r, r->size[1], 0) * k / 2;
@@ -197,12 +194,12 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
             box[i] = (Vec2){pt[0].x + (float)(x * ca - y * sa), pt[0].y - (float)(x * sa + y * ca)};
         }
         box[4] = box[0];
-        drawlist_polygon(dl, box, 4, sh->fill, clip);
-        drawlist_polyline(dl, box, NULL, 5, (Stroke){.color = sh->color, .width = w, .clip = clip});
+        drawlist_polygon(dl, box, 4, fill, clip);
+        drawlist_polyline(dl, box, NULL, 5, (Stroke){.color = ink, .width = w, .clip = clip});
         break;
     }
     case SHAPE_PIVOT:
-        pivot(dl, pt[0], value(r, r->angle, -1.5707963267948966), u, sh->color, clip);
+        pivot(dl, f->theme, pt[0], value(r, r->angle, -1.5707963267948966), u, ink, clip);
         break;
     }
 }

@@ -6,8 +6,6 @@
 
 #include <math.h>
 
-static const Color INK = {0.15f, 0.15f, 0.15f, 1};
-
 static void grow(double x, double y, double *b)
 {
     if (!isfinite(x) || !isfinite(y))
@@ -87,7 +85,7 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int clip,
         int i = figure_series_index_at(se, t);
         if (i >= 0 && sp->body_radius > 0) {
             Vec2 at = panel_map(p, se->x[i], se->y[i]);
-            drawlist_disc(dl, at, sp->body_radius * f->u, c, color_alpha(INK, 0.9f),
+            drawlist_disc(dl, at, sp->body_radius * f->u, c, color_alpha(f->theme->ink, 0.9f),
                           fmaxf(1.0f, 1.2f * f->u), figure_mark_clip(p, at, clip));
         }
     }
@@ -101,9 +99,11 @@ static void scale_bar(const Figure *f, const PanelState *p, DrawList *dl)
     Vec2 shift = place_text_shift(f, p, sp->scalebar_label);
     float x0 = p->axes.x0 + 8 * u + shift.x, y = p->axes.y1 - 8 * u + shift.y, tick = 4 * u;
     Vec2 bar[4] = {{x0, y - tick}, {x0, y}, {x0 + len, y}, {x0 + len, y - tick}};
-    drawlist_polyline(dl, bar, NULL, 4, (Stroke){.color = INK, .width = 1.5f * u, .clip = -1});
+    drawlist_polyline(dl, bar, NULL, 4,
+                      (Stroke){.color = f->theme->ink, .width = 1.5f * u, .clip = -1});
     drawlist_text(dl, f->font, sp->scalebar_label, (Vec2){x0 + 0.5f * len, y - 3 * u},
-                  0.85f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, INK, -1);
+                  0.85f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, f->theme->ink,
+                  -1);
 }
 
 void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
@@ -129,5 +129,6 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
     if (p->spec->title[0])
         drawlist_text(dl, f->font, p->spec->title,
                       (Vec2){0.5f * (p->axes.x0 + p->axes.x1), p->axes.y0 - 0.5f * f->fs},
-                      1.05f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, INK, -1);
+                      1.05f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, f->theme->ink,
+                      -1);
 }
