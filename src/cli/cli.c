@@ -202,9 +202,25 @@ static int add_set(SceneArgs *a, const char *text)
     return 1;
 }
 
+int cli_scene_load(Scene **s, const char *path, const SceneArgs *a, char *err, size_t errsz)
+{
+    SceneLoadOptions o = {.overrides = a->sets, .n_overrides = a->n_sets, .style = a->style};
+    return scene_load_with(s, path, &o, err, errsz);
+}
+
 int cli_scene_option(SceneArgs *a, int argc, char **argv, int *i)
 {
     const char *opt = argv[*i], *v;
+    if (!strcmp(opt, "--style")) {
+        if (!(v = cli_value(argc, argv, i)))
+            return -1;
+        if (a->style)
+            return cli_error("--style given twice ('%s' and '%s')", a->style, v), -1;
+        if (!v[0])
+            return cli_error("--style: expected a file"), -1;
+        a->style = v;
+        return 1;
+    }
     if (!strcmp(opt, "--set")) {
         if (!(v = cli_value(argc, argv, i)))
             return -1;

@@ -3,6 +3,10 @@
 #ifndef MECHANIM_CLI_H
 #define MECHANIM_CLI_H
 
+#include <stddef.h>
+
+#include "scene/scene.h" /* Scene, scene_load_with (cli_scene_load) */
+
 #define CLI_MAX_SETS 64
 
 /* Exit statuses. */
@@ -66,6 +70,14 @@ typedef struct CliCommand {
     {"--duration", NULL, "SECONDS",                                                                \
      "video length, over 0 and at most " CLI_STR(CLI_DURATION_MAX) " s (sets [time] duration)",    \
      "the scene's", 0, CLI_OPT_SCENE}
+
+/* --style FILE (cli_scene_option), for the tables of the commands that draw a figure: render,
+ * check and lint (sim's numbers do not depend on it). */
+#define CLI_STYLE_OPTION                                                                           \
+    {"--style", NULL, "FILE",                                                                      \
+     "a style file (theme, font, sizes, palette, line widths) over the one the scene's [scene] "  \
+     "style names, under the scene's own keys and --set",                                         \
+     "the scene's [scene] style, if any", 0, CLI_OPT_SCENE}
 // clang-format on
 
 /* The option of `c` spelt `arg` (its name or alias, the whole argument), or NULL. */
@@ -75,11 +87,12 @@ const CliOption *cli_option_find(const CliCommand *c, const char *arg);
  * the about text, then one entry per option with its help and default, wrapped at 96 columns. */
 void cli_help(const CliCommand *c);
 
-/* Options that load a scene: --set KEY=VALUE (repeatable), --fps, --duration. */
+/* Options that load a scene: --set KEY=VALUE (repeatable), --fps, --duration, --style. */
 typedef struct SceneArgs {
     const char *sets[CLI_MAX_SETS];
     int n_sets;
     char owned[2][64]; /* texts made for --fps and --duration (from the parsed number) */
+    const char *style; /* --style FILE, or NULL */
 } SceneArgs;
 
 /* Print "mechanim: <message>" on stderr. */
@@ -88,6 +101,10 @@ void cli_error(const char *fmt, ...);
 /* If argv[*i] is a scene option (consuming its value), handle it and return 1; return 0 when
  * it is not one; -1 on a bad value (message printed). */
 int cli_scene_option(SceneArgs *a, int argc, char **argv, int *i);
+
+/* Load scene `path` with the scene options a (scene_load_with). 0 or a negative code with
+ * the message in err. */
+int cli_scene_load(Scene **s, const char *path, const SceneArgs *a, char *err, size_t errsz);
 
 /* The value of option argv[*i] (next argument), or NULL with a message when missing. */
 const char *cli_value(int argc, char **argv, int *i);

@@ -27,6 +27,7 @@ static const CliOption options[] = {
     {"--size", NULL, "WxH", "the size the scenes are rendered at",
      CLI_STR(CHECK_WIDTH) "x" CLI_STR(CHECK_HEIGHT), 0, OPT_SIZE},
     CLI_SCENE_OPTIONS,
+    CLI_STYLE_OPTION,
     {"--backend", NULL, "auto|osmesa|egl", "the OpenGL context",
      "auto: osmesa when built with it, else egl", 0, OPT_BACKEND},
     CLI_OPTION_HELP,
@@ -117,7 +118,7 @@ static int check_one(Pipeline *p, const CheckArgs *c, const char *path)
 {
     char err[1024], base[1024], txt[1100];
     Scene *s = NULL;
-    if (scene_load(&s, path, c->sa.sets, c->sa.n_sets, err, sizeof err) < 0)
+    if (cli_scene_load(&s, path, &c->sa, err, sizeof err) < 0)
         return cli_error("%s", err), -1;
     snprintf(base, sizeof base, "%s/%s", c->golden, s->name);
     snprintf(txt, sizeof txt, "%s.txt", base);

@@ -21,6 +21,7 @@ static const CliOption options[] = {
     {"--size", NULL, "WxH", "lint the figure at this size (the layout scales with it)",
      "the scene's [scene] size", 0, OPT_SIZE},
     CLI_SCENE_OPTIONS,
+    CLI_STYLE_OPTION,
     CLI_OPTION_HELP,
 };
 
@@ -44,7 +45,7 @@ static int lint_one(Font *font, const char *path, const SceneArgs *sa, int w, in
 {
     char err[1024];
     Scene *s = NULL;
-    if (scene_load(&s, path, sa->sets, sa->n_sets, err, sizeof err) < 0)
+    if (cli_scene_load(&s, path, sa, err, sizeof err) < 0)
         return cli_error("%s", err), -1;
     int width = w ? w : s->width, height = h ? h : s->height;
     DrawList dl;

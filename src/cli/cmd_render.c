@@ -39,6 +39,7 @@ static const CliOption options[] = {
      "one of " SINK_NAMES ", where -o does not tell (-o -, a FIFO or a device)",
      "the kind -o names; for -o -, the scene's kind", 0, OPT_FORMAT},
     CLI_SCENE_OPTIONS,
+    CLI_STYLE_OPTION,
     {"--size", NULL, "WxH",
      "picture size in px, " CLI_STR(CLI_SIZE_MIN) "x" CLI_STR(CLI_SIZE_MIN) " to " CLI_STR(
          CLI_SIZE_MAX) "x" CLI_STR(CLI_SIZE_MAX) "; the layout scales with it",
@@ -189,12 +190,15 @@ static void progress_bar(void *user, int done, int total)
         fputc('\n', stderr);
 }
 
+/* "--style FILE --set A --set B ..." for the PNG metadata (what the picture was made with). */
 static void join_sets(const SceneArgs *sa, char *buf, size_t n)
 {
     size_t k = 0;
     buf[0] = 0;
+    if (sa->style)
+        k = (size_t)snprintf(buf, n, "--style %s", sa->style);
     for (int i = 0; i < sa->n_sets && k + 2 < n; i++)
-        k += (size_t)snprintf(buf + k, n - k, "%s--set %s", i ? " " : "", sa->sets[i]);
+        k += (size_t)snprintf(buf + k, n - k, "%s--set %s", k ? " " : "", sa->sets[i]);
 }
 
 static void print_stats(const RenderStats *st)
@@ -234,7 +238,7 @@ int cmd_render(int argc, char **argv)
     char err[1024], meta[1024];
     Scene *s = NULL;
     Pipeline *p = NULL;
-    if (scene_load(&s, r.scene, r.sa.sets, r.sa.n_sets, err, sizeof err) < 0)
+    if (cli_scene_load(&s, r.scene, &r.sa, err, sizeof err) < 0)
         return cli_error("%s", err), EXIT_ERROR;
     join_sets(&r.sa, meta, sizeof meta);
     r.job.extra_meta = meta[0] ? meta : NULL;
