@@ -31,11 +31,13 @@ typedef struct Fixture {
 
 static Font *font;
 
-static int fixture_open(Fixture *fx, const char *path, const double *times, int n_times)
+/* Load, simulate and prepare scene `path` with the --set overrides ov[0..n_ov). */
+static int fixture_open_set(Fixture *fx, const char *path, const char *const *ov, int n_ov,
+                            const double *times, int n_times)
 {
     char err[512] = "";
     memset(fx, 0, sizeof *fx);
-    int rc = scene_load(&fx->s, path, NULL, 0, err, sizeof err);
+    int rc = scene_load(&fx->s, path, ov, n_ov, err, sizeof err);
     /* labels that show the run's variables (a clock) change by design from frame to frame;
      * freeze them so the checks below see what must not change: limits, ticks, titles */
     for (int i = 0; !rc && i < fx->s->n_labels; i++)
@@ -48,6 +50,11 @@ static int fixture_open(Fixture *fx, const char *path, const double *times, int 
     if (rc)
         printf("      %s: %s\n", path, err);
     return rc;
+}
+
+static int fixture_open(Fixture *fx, const char *path, const double *times, int n_times)
+{
+    return fixture_open_set(fx, path, NULL, 0, times, n_times);
 }
 
 static void fixture_close(Fixture *fx)
@@ -546,6 +553,186 @@ static void test_legend_best(void)
     }
 }
 
+/* ---- themes -------------------------------------------------------------------------------- */
+
+static const char *const THEMED[] = {"pendulum_phase", "kepler_orbit",   "incline_projectile",
+                                     "accretion",      "lagrange_wedge", "foucault_pendulum"};
+
+/* The still of shipped scene `name` under --set scene.theme=theme ("" for none) into dl. */
+static int themed_still(const char *name, const char *theme, DrawList *dl, Fixture *fx)
+{
+    char path[256], set[64];
+    snprintf(path, sizeof path, MECHANIM_ROOT "/scenes/%s.scene", name);
+    snprintf(set, sizeof set, "scene.theme=%s", theme);
+    const char *ov[] = {set};
+    int rc = fixture_open_set(fx, path, ov, theme[0] ? 1 : 0, NULL, 0);
+    drawlist_init(dl, 1, 1, (Color){0, 0, 0, 1});
+    return rc ? rc : figure_frame(fx->fig, fx->s->t1, 1, dl);
+}
+
+static int color_eq(Color a, Color b)
+{
+    return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a;
+}
+
+/* sRGB lightness as a rough 0..1 scale: the mean of the channels. */
+static float lightness(Color c)
+{
+    return (c.r + c.g + c.b) / 3;
+}
+
+/* WCAG 2 contrast ratio of colours a and b (opaque sRGB), 1 to 21. */
+static double contrast(Color a, Color b)
+{
+    double l[2];
+    for (int i = 0; i < 2; i++) {
+        const Color c = i ? b : a;
+        double ch[3] = {c.r, c.g, c.b}, lin[3];
+        for (int k = 0; k < 3; k++)
+            lin[k] = ch[k] <= 0.04045 ? ch[k] / 12.92 : pow((ch[k] + 0.055) / 1.055, 2.4);
+        l[i] = 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2];
+    }
+    return (fmax(l[0], l[1]) + 0.05) / (fmin(l[0], l[1]) + 0.05);
+}
+
+/* light is the look of before: `theme = light` draws the same list as no theme, with the
+ * painters' old constants (the golden tests hold the pixels). */
+static void test_theme_light(void)
+{
+    for (size_t k = 0; k < sizeof THEMED / sizeof THEMED[0]; k++) {
+        Fixture fa, fb;
+        DrawList a, b;
+        char name[160];
+        int rc = themed_still(THEMED[k], "", &a, &fa) | themed_still(THEMED[k], "light", &b, &fb);
+        snprintf(name, sizeof name, "%s: theme = light draws the same list as no theme", THEMED[k]);
+        CHECK(name, rc == 0 && drawlist_digest(&a) == drawlist_digest(&b));
+        int ink = 0, other = 0;
+        for (int i = 0; i < a.n_items; i++) {
+            const DrawItem *it = &a.items[i];
+            if (it->kind == DRAW_TEXT && it->role == ROLE_FRAME)
+                ink += color_eq(it->color, (Color){0.15f, 0.15f, 0.15f, 1}), other++;
+        }
+        snprintf(name, sizeof name, "%s: light frame texts in the ink of before (0.15 grey)",
+                 THEMED[k]);
+        CHECK(name, other > 0 && ink == other);
+        drawlist_free(&a), drawlist_free(&b);
+        fixture_close(&fa), fixture_close(&fb);
+    }
+}
+
+/* dark: a dark background, no text in the light theme's inks, every text readable on the
+ * background (WCAG contrast at least 3, what large text needs; the Okabe-Ito vermillion of a
+ * label has 4.4), a dark legend box and a dim grid. */
+static void test_theme_dark(void)
+{
+    const Theme *t = theme_get(THEME_DARK), *light = theme_get(THEME_LIGHT);
+    for (size_t k = 0; k < sizeof THEMED / sizeof THEMED[0]; k++) {
+        Fixture fx;
+        DrawList dl;
+        char name[160];
+        int rc = themed_still(THEMED[k], "dark", &dl, &fx);
+        int texts = 0, dark_text = 0, boxes = 0, light_box = 0, grid = 0, bright_grid = 0;
+        for (int i = 0; rc == 0 && i < dl.n_items; i++) {
+            const DrawItem *it = &dl.items[i];
+            if (it->kind == DRAW_TEXT) {
+                texts++;
+                dark_text += color_eq(it->color, light->ink) || color_eq(it->color, light->title) ||
+                             contrast(it->color, dl.background) < 3;
+            }
+            if (it->role == ROLE_LEGEND && it->kind == DRAW_POLYGON)
+                boxes++, light_box += !color_eq(it->color, t->legend_fill);
+            if (it->role == ROLE_GRID)
+                grid++, bright_grid += lightness(it->color) > 0.3f;
+        }
+        snprintf(name, sizeof name, "%s: dark background", THEMED[k]);
+        CHECK(name, rc == 0 && color_eq(dl.background, t->background) &&
+                        lightness(dl.background) < 0.15f);
+        snprintf(name, sizeof name, "%s: dark: no text in a dark ink (%d of %d)", THEMED[k],
+                 dark_text, texts);
+        CHECK(name, texts > 0 && dark_text == 0);
+        snprintf(name, sizeof name, "%s: dark: legend boxes dark, grid dim", THEMED[k]);
+        CHECK(name, light_box == 0 && bright_grid == 0 && lightness(t->legend_fill) < 0.3f);
+        if (k == 0)
+            CHECK("pendulum_phase: dark: the legend and grid are there to be checked",
+                  boxes == 1 && grid > 0);
+        drawlist_free(&dl);
+        fixture_close(&fx);
+    }
+}
+
+/* grey: every curve, overlay, mark and legend sample is grey, and two curves of one panel
+ * whose colours differ differ in grey level or dash pattern (unless both were greys as
+ * written: the scene's own choice). */
+static void test_theme_grey(void)
+{
+    static const char *const scenes[] = {"pendulum_phase", "incline_projectile", "accretion",
+                                         "kepler_conics",  "drag_fall",          "rutherford",
+                                         "bead_hoop",      "oscillator_forced",  "lagrange_atwood",
+                                         "collision_1d"};
+    for (size_t k = 0; k < sizeof scenes / sizeof scenes[0]; k++) {
+        Fixture fx;
+        DrawList dl;
+        char name[160];
+        int rc = themed_still(scenes[k], "grey", &dl, &fx), hued = 0, n = 0;
+        for (int i = 0; rc == 0 && i < dl.n_items; i++) {
+            const DrawItem *it = &dl.items[i];
+            if (it->role != ROLE_DATA && it->role != ROLE_OVERLAY && it->role != ROLE_MARK &&
+                it->role != ROLE_LEGEND)
+                continue;
+            n++;
+            hued += it->color.r != it->color.g || it->color.g != it->color.b;
+            hued += it->kind == DRAW_DISC &&
+                    (it->color2.r != it->color2.g || it->color2.g != it->color2.b);
+        }
+        snprintf(name, sizeof name, "%s: grey: every data, overlay, mark and legend item grey",
+                 scenes[k]);
+        CHECK(name, rc == 0 && n > 0 && hued == 0);
+        /* the curves of each panel, pairwise */
+        const Scene *s = fx.s;
+        int same = 0, pairs = 0;
+        for (int p = 0; rc == 0 && p < fx.fig->n_panels; p++) {
+            const PanelState *ps = &fx.fig->panels[p];
+            int nc = s->n_members + s->n_overlays;
+            for (int a = 0; a < nc; a++)
+                for (int b = a + 1; b < nc; b++) {
+                    int ma = a < s->n_members, mb = b < s->n_members;
+                    int ka = a - (ma ? 0 : s->n_members), kb = b - (mb ? 0 : s->n_members);
+                    const Series *sa = ma ? &ps->series[ka] : &ps->overlay[ka];
+                    const Series *sb = mb ? &ps->series[kb] : &ps->overlay[kb];
+                    Color ca = ma ? s->members[ka].color : s->overlays[ka].style.color;
+                    Color cb = mb ? s->members[kb].color : s->overlays[kb].style.color;
+                    if (!sa->n || !sb->n || color_eq(ca, cb) ||
+                        (theme_is_neutral(ca) && theme_is_neutral(cb)))
+                        continue;
+                    const CurveLook *la = ma ? &fx.fig->member_look[ka] : &fx.fig->overlay_look[ka];
+                    const CurveLook *lb = mb ? &fx.fig->member_look[kb] : &fx.fig->overlay_look[kb];
+                    pairs++;
+                    if (la->dash_on == lb->dash_on && fabsf(la->color.r - lb->color.r) < 0.3f) {
+                        if (same++ < 3)
+                            printf("      panel %d: curves %d and %d look alike\n", p + 1, a, b);
+                    }
+                }
+        }
+        snprintf(name, sizeof name,
+                 "%s: grey: curves of a panel that differed in colour differ in grey or dashes",
+                 scenes[k]);
+        CHECK(name, pairs > 0 && same == 0);
+        drawlist_free(&dl);
+        fixture_close(&fx);
+    }
+    /* the look the test above relies on: pendulum_phase's two families in one plot */
+    Fixture fx;
+    DrawList dl;
+    if (themed_still("pendulum_phase", "grey", &dl, &fx) == 0) {
+        Stroke lib = figure_member_stroke(fx.fig, 0, -1);
+        Stroke rot = figure_member_stroke(fx.fig, fx.s->families[0].n_members, -1);
+        CHECK("pendulum_phase: grey: librations and rotations differ in their dashes",
+              lib.dash_on != rot.dash_on && lib.color.r == lib.color.g);
+    }
+    drawlist_free(&dl);
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -556,6 +743,9 @@ int main(void)
     test_kepler();
     test_pendulum();
     test_wrapped_events();
+    test_theme_light();
+    test_theme_dark();
+    test_theme_grey();
     font_close(&font);
     return check_exit();
 }
