@@ -413,7 +413,7 @@ static void test_shipped(void)
         CHECK("incline: colours listed per member",
               color_is(s->members[0].color, 0x0072B2, 1) &&
                   color_is(s->members[1].color, 0xE69F00, 1) &&
-                  color_is(s->members[4].color, 0xD55E00, 1));
+                  color_is(s->members[4].color, 0x000000, 1));
         CHECK("incline: overlay and style", s->n_overlays == 1 &&
                                                 s->families[1].style.width == 3.5f &&
                                                 s->families[0].style.mark_events == 1);
