@@ -98,3 +98,8 @@ for style in scenes/styles/*.style; do
     [ $rc -eq 0 ] && [ ! -s "$TMP/all" ] && ok "every scene is lint-clean with $style" ||
         bad "every scene is lint-clean with $style (exit $rc)" "$(head -c 600 "$TMP/all")"
 done
+# 4:3 slides: a 16:9 scene rendered at 1024x768 scales its layout to the canvas
+$M lint --size 1024x768 scenes/*.scene > "$TMP/all" 2>&1
+rc=$?
+[ $rc -eq 0 ] && [ ! -s "$TMP/all" ] && ok "every scene is lint-clean at 4:3 (1024x768)" ||
+    bad "every scene is lint-clean at 4:3 (1024x768) (exit $rc)" "$(head -c 600 "$TMP/all")"
