@@ -15,6 +15,7 @@
 #include <limits.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h> /* stat: a style file must be a regular file */
 
 /* What a style file may hold, for the message about anything else. */
 #define STYLE_KEYS                                                                                 \
@@ -132,16 +133,17 @@ static int check_style_file(Loader *S)
  * it, or NULL for --style. */
 static int apply_style_file(Loader *L, const char *path, const IniEntry *from)
 {
-    /* a file that cannot be opened is the naming entry's fault; errors inside it are its own */
-    FILE *fp = fopen(path, "rb");
-    if (!fp) {
-        int e = errno;
-        if (from)
-            return loader_fail(L, from, "cannot read style file '%s': %s", path, strerror(e));
-        snprintf(L->err, L->errsz, "--style %s: %s", path, strerror(e));
+    /* a file that is not there is the naming entry's fault; errors inside it are its own. Only
+     * a regular file: a device or FIFO named by a scene would never end (/dev/zero) */
+    struct stat st;
+    int e = stat(path, &st) < 0 ? errno : !S_ISREG(st.st_mode) ? EINVAL : 0;
+    const char *why = e == EINVAL ? "not a regular file" : strerror(e);
+    if (e && from)
+        return loader_fail(L, from, "cannot read style file '%s': %s", path, why);
+    if (e) {
+        snprintf(L->err, L->errsz, "--style %s: %s", path, why);
         return -e;
     }
-    fclose(fp);
     Loader S = {.s = L->s, .err = L->err, .errsz = L->errsz};
     int rc = inifile_load(path, &S.ini, L->err, L->errsz);
     if (rc < 0)

@@ -266,6 +266,10 @@ static void test_style_errors(void)
              "%s/g.scene:2: [scene] style: cannot read style file '%s/none.style'", tmpdir, tmpdir);
     CHECK("error: a missing style file names the scene's line and the path tried",
           !s && has(err, path) && has(err, "No such file"));
+    s = load("m.scene", "[scene]\nstyle = /dev/zero\n" PEND, NULL, NULL, 0, err, sizeof err);
+    CHECK("error: a style file that is a device, not read (it would never end)",
+          !s && has(err, "m.scene:2: [scene] style: cannot read style file '/dev/zero': not a "
+                         "regular file"));
     s = load("h.scene", PEND, "/nonexistent/x.style", NULL, 0, err, sizeof err);
     CHECK("error: a missing --style file", !s && has(err, "--style /nonexistent/x.style: No such"));
     s = load("i.scene", "[scene]\ntheme = night\n" PEND, NULL, NULL, 0, err, sizeof err);
