@@ -156,6 +156,7 @@ FUZZ_MAXLEN_scene := 65536
 FUZZ_MAXLEN_set := 4096
 FUZZ_LIB_OBJ  := $(LIB_SRC:%.c=$(FUZZ_BUILD)/obj/%.o)
 FUZZERS       := $(FUZZ_NAMES:%=$(FUZZ_BUILD)/fuzz_%)
+-include $(FUZZ_LIB_OBJ:.o=.d) $(FUZZERS:=.d) # header changes rebuild the fuzz objects too
 # short allocation stacks and a small quarantine: scene loads allocate a lot, and this doubles
 # the executions per second; a crash found is rerun on its input for the full report
 FUZZ_ENV      := ASAN_OPTIONS=malloc_context_size=2:quarantine_size_mb=16
