@@ -231,6 +231,8 @@ static int load_panel(Loader *L, int sec)
     if (!rc)
         rc = loader_bool(L, sec, "grid", &p->grid);
     if (!rc)
+        rc = loader_bool(L, sec, "minor", &p->minor_ticks);
+    if (!rc)
         rc = loader_bool(L, sec, "path", &p->show_path);
     if (!rc)
         rc = loader_bool(L, sec, "trace", &p->trace);

@@ -112,6 +112,7 @@ typedef struct ScenePanel {
     double yunwrap;   /* plot: the same for y */
     LegendPos legend; /* where the panel's legend goes, LEGEND_NONE by default */
     int grid;
+    int minor_ticks;          /* plot: draw minor ticks ([panel] minor = yes); default no */
     double trail;            /* world: trail length in simulated seconds, 0 = whole path */
     int show_path;           /* world: draw each member's whole path faintly */
     int trace;               /* world: draw the run's trail or path at all ("trace"),

@@ -137,7 +137,8 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
         drawlist_text(dl, f->font, p->xt.label[i], (Vec2){x, a.y1 + tick + 0.25f * tfs}, tfs,
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, ink, -1);
     }
-    for (int i = 0; i < p->xt.n_minor; i++) {
+    /* minor ticks only where asked: on every axis they made the frame busy (the review) */
+    for (int i = 0; sp->minor_ticks && i < p->xt.n_minor; i++) {
         float x = panel_map(p, p->xt.minor[i], p->ylo).x;
         line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + 0.55f * tick}, ink, w);
     }
@@ -149,7 +150,7 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
                       ANCHOR_RIGHT | ANCHOR_VCENTER, FONT_REGULAR, 0, ink, -1);
         yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
     }
-    for (int i = 0; i < p->yt.n_minor; i++) {
+    for (int i = 0; sp->minor_ticks && i < p->yt.n_minor; i++) {
         float y = panel_map(p, p->xlo, p->yt.minor[i]).y;
         line(dl, (Vec2){a.x0 - 0.55f * tick, y}, (Vec2){a.x0, y}, ink, w);
     }
