@@ -367,21 +367,14 @@ static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
     /* a differential beside a fraction slash is two variables: dv/dt, dx/ds */
     if (run == 2 && p[0] == 'd' && (p[2] == '/' || (p > L->start && p[-1] == '/')))
         return 1;
+    if (run == 2 && p[0] == 'd' && p[2] == '_' && strchr(p + 3, '/') && strchr(p + 3, '/') - p < 16)
+        return 1; /* dp_φ/dt */
     if (c->script && run == 2 && !(p[0] == 'l' && (p[1] == 'n' || p[1] == 'g')))
         return 1;
     return 0;
 }
 
-/* Is the run of n letters at p an SI unit symbol that may follow another ("N m", "kg m")? */
-static int is_unit_symbol(const char *p, int n)
-{
-    static const char *const units[] = {"m", "s", "g", "kg", "N", "J", "W", "K", "A", "V", "C",
-                                        "T", "Pa", "Hz", "rad", "sr", "mol", "cd", "h", "min"};
-    for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
-        if (strlen(units[i]) == (size_t)n && !memcmp(p, units[i], (size_t)n))
-            return 1;
-    return 0;
-}
+static int is_unit_name(const char *p, size_t n); /* a unit symbol (below, with the groups) */
 
 /* Does a unit start at p? A letter run after "<digit> " that is not a subscripted variable
  * ("2 m_1"), or a unit symbol one space after a unit ("2.5 N m", "3 kg m^2"). */
@@ -389,7 +382,7 @@ static int unit_starts(const Lay *L, const char *p, int run)
 {
     if (p[run] == '_' || p[run] == '\'')
         return 0;
-    if (p - L->start >= 1 && p[-1] == ' ' && p - 1 == L->unit_end && is_unit_symbol(p, run))
+    if (p - L->start >= 1 && p[-1] == ' ' && p - 1 == L->unit_end && is_unit_name(p, (size_t)run))
         return 1;
     /* not after a script's digit ("\\omega^2 x") */
     int scripted = p - L->start >= 3 && (p[-3] == '^' || p[-3] == '_');
@@ -766,8 +759,9 @@ static int parse_command(Lay *L, const char **s, const Ctx *c)
 }
 
 /* Unit symbols that make a parenthesised group such as "(rad/s)" a unit group. */
-static const char *const unit_names[] = {"m",  "s",  "kg", "N", "J", "W",  "Hz",  "rad",
-                                         "km", "cm", "mm", "h", "K", "Pa", "deg", "min"};
+static const char *const unit_names[] = {"m",  "s",  "kg", "N", "J", "W",  "Hz",  "rad", "km",
+                                         "cm", "mm", "h", "K", "Pa", "deg", "min", "g", "A",
+                                         "V", "C", "T", "mol"};
 
 static int is_unit_name(const char *p, size_t n)
 {
@@ -777,14 +771,14 @@ static int is_unit_name(const char *p, size_t n)
     return 0;
 }
 
-/* Does the bracket at p open a unit group? "[m/s]": no space or '_' before its ']'; "(rad/s)":
- * the same, and every letter run a unit symbol. */
+/* Does the bracket at p open a unit group? "[m/s]": no space or '_' before its ']'; "(rad/s)",
+ * "(N m)": every letter run a unit symbol, spaces allowed between them. */
 static int unit_group(const char *p)
 {
     char close = *p == '[' ? ']' : ')';
     int letters = 0;
     for (const char *q = p + 1; *q != close; q++) {
-        if (!*q || *q == ' ' || *q == '_' || *q == *p)
+        if (!*q || (*q == ' ' && close == ']') || *q == '_' || *q == *p)
             return 0;
         if (is_latin(*q) && !is_latin(q[-1])) {
             size_t n = word_length(q);

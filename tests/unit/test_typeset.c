@@ -64,6 +64,8 @@ static void test_italics(void)
         {"I = 3 kg m^2", "iuuuuuu"},
         {"2 m x", "uui"},
         {"disc 1's", "uuuuuuu"},
+        {"\\lambda_1 (N m)", "iuuuuu"},
+        {"dp_x/dt", "iiiuii"},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
         char got[64], name[128];
