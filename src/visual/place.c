@@ -14,6 +14,7 @@
 #include "visual/boxes.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <stdio.h>
@@ -23,14 +24,23 @@
 #define LABEL_REACH 12.0f
 #define LABEL_STEP 0.5f
 
-/* How much of the still's ink a legend at r would cover (0: none). em is the font size. */
-static double score(const DrawList *dl, Rect r, float em)
+static int meets(Rect a, Rect b)
+{
+    return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
+}
+
+/* How much of the still's ink a legend at r would cover (0: none). em is the font size;
+ * boxes (or NULL) holds each item's bounding box, so that a curve nowhere near r costs one
+ * test instead of one per segment. */
+static double score(const DrawList *dl, const Rect *boxes, Rect r, float em)
 {
     double s = 0, em2 = (double)em * em;
     for (int i = 0; i < dl->n_items; i++) {
         const DrawItem *it = &dl->items[i];
         if (it->role == ROLE_GRID || it->role == ROLE_TITLE || it->role == ROLE_LEGEND ||
             (it->role == ROLE_FRAME && it->kind != DRAW_TEXT))
+            continue;
+        if (boxes && (it->kind == DRAW_POLYLINE || it->kind == DRAW_ARROW) && !meets(boxes[i], r))
             continue;
         switch (it->kind) {
         case DRAW_POLYLINE:
@@ -57,17 +67,18 @@ static Rect grow(Rect r, float g)
  * little room around the box (0.3 em: a curve flush against it reads as under it); between
  * equal ones, the one with the least ink in a wider margin (1.5 em: clear of the curves
  * nearby), then the first. */
-static Rect best_place(const Figure *f, const PanelState *p, const DrawList *dl, double *score_near)
+static Rect best_place(const Figure *f, const PanelState *p, const DrawList *dl, const Rect *boxes,
+                       double *score_near)
 {
     Rect c[8];
     int n = legend_candidates(f, p, c);
     int best = 0;
     double best_near = INFINITY, best_far = INFINITY;
     for (int i = 0; i < n; i++) {
-        double near = score(dl, grow(c[i], 0.3f * f->fs), f->fs);
+        double near = score(dl, boxes, grow(c[i], 0.3f * f->fs), f->fs);
         if (near > best_near)
             continue;
-        double far = score(dl, grow(c[i], 1.5f * f->fs), f->fs);
+        double far = score(dl, boxes, grow(c[i], 1.5f * f->fs), f->fs);
         if (near < best_near || far < best_far)
             best_near = near, best_far = far, best = i;
     }
@@ -126,11 +137,6 @@ static int push_box(Obstacles *o, Rect r)
     return 0;
 }
 
-static int meets(Rect a, Rect b)
-{
-    return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
-}
-
 /* The obstacles of dl that lie in region: ink segments (data, overlays, marks, the mechanism),
  * discs, and every text and legend box but the labels' own and items skip0..skip1. */
 static int gather(const DrawList *dl, Rect region, int skip0, int skip1, Obstacles *o)
@@ -165,16 +171,17 @@ static int gather(const DrawList *dl, Rect region, int skip0, int skip1, Obstacl
     return 0;
 }
 
-/* What a label block at r covers: segments crossing it, and boxes meeting it (heavier). */
-static int covered(const Obstacles *o, Rect r)
+/* What a label block at r covers: segments crossing it, boxes meeting it (20 each) and discs
+ * (3 each); counting stops once it passes `enough` (the best so far: more is as bad). */
+static int covered(const Obstacles *o, Rect r, int enough)
 {
     int n = 0;
-    for (int i = 0; i < o->n_seg; i++)
-        n += boxes_segment_hits(o->seg[2 * i], o->seg[2 * i + 1], r);
-    for (int i = 0; i < o->n_box; i++)
+    for (int i = 0; i < o->n_box && n <= enough; i++)
         n += boxes_overlap(o->box[i], r) > 0 ? 20 : 0;
-    for (int i = 0; i < o->n_disc; i++)
+    for (int i = 0; i < o->n_disc && n <= enough; i++)
         n += boxes_disc_hits(o->disc[i], r) ? 3 : 0;
+    for (int i = 0; i < o->n_seg && n <= enough; i++)
+        n += boxes_segment_hits(o->seg[2 * i], o->seg[2 * i + 1], r);
     return n;
 }
 
@@ -243,7 +250,7 @@ static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, Rect 
     Rect room = {p->axes.x0 + pad, p->axes.y0 + pad, p->axes.x1 - pad, p->axes.y1 - pad};
     /* ranked by what the box covers with a quarter em around it, then whether it is clear by
      * a whole em (so it does not sit flush against a curve), then by the distance moved */
-    int best = covered(o, grow(r, pad)), best_wide = covered(o, grow(r, 4 * pad)) > 0;
+    int best = covered(o, grow(r, pad), INT_MAX), best_wide = covered(o, grow(r, 4 * pad), 0) > 0;
     float best_dx = 0, best_dy = 0, best_d2 = 0;
     int steps = (int)(LABEL_REACH / LABEL_STEP);
     int moving = best > 0; /* a clear text stays put */
@@ -253,10 +260,10 @@ static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, Rect 
             Rect c = shifted(r, dx, dy);
             if (c.x0 < room.x0 || c.y0 < room.y0 || c.x1 > room.x1 || c.y1 > room.y1)
                 continue;
-            int hits = covered(o, grow(c, pad));
+            int hits = covered(o, grow(c, pad), best);
             if (hits > best)
                 continue;
-            int wide = covered(o, grow(c, 4 * pad)) > 0;
+            int wide = covered(o, grow(c, 4 * pad), 0) > 0;
             if (hits < best || wide < best_wide || (wide == best_wide && d2 < best_d2))
                 best = hits, best_wide = wide, best_dx = dx, best_dy = dy, best_d2 = d2;
         }
@@ -307,7 +314,7 @@ static int place_texts(Figure *f, const DrawList *dl, Obstacles *o)
         int rc = gather(dl, r, first, i, &here);
         if (rc < 0)
             return rc;
-        int hits = covered(&here, (Rect){r.x0 - pad, r.y0 - pad, r.x1 + pad, r.y1 + pad});
+        int hits = covered(&here, (Rect){r.x0 - pad, r.y0 - pad, r.x1 + pad, r.y1 + pad}, 0);
         *o = here, o->n_seg = keep_seg, o->n_box = keep_box, o->n_disc = keep_disc;
         if (hits == 0)
             continue;
@@ -393,6 +400,11 @@ int place_legends(Figure *f)
     for (int pass = 0; pass < 2; pass++) {
         drawlist_clear(&dl);
         rc = figure_frame(f, f->s->t1, 1, &dl);
+        /* each item's bounding box, once per still (NULL when out of memory: slower, same) */
+        Rect *boxes = rc == 0 ? malloc((size_t)(dl.n_items ? dl.n_items : 1) * sizeof *boxes) : NULL;
+        for (int i = 0; boxes && i < dl.n_items; i++)
+            if (dl.items[i].kind == DRAW_POLYLINE || dl.items[i].kind == DRAW_ARROW)
+                boxes[i] = boxes_of_points(&dl, &dl.items[i]);
         int again = 0;
         for (int i = 0; rc == 0 && i < f->n_panels; i++) {
             PanelState *p = &f->panels[i];
@@ -401,7 +413,7 @@ int place_legends(Figure *f)
             if (p->spec->legend != LEGEND_BEST || w <= 0)
                 continue;
             double near;
-            p->legend = best_place(f, p, &dl, &near);
+            p->legend = best_place(f, p, &dl, boxes, &near);
             p->has_legend = 1;
             float axes_h = p->axes.y1 - p->axes.y0, need = h + 1.5f * f->fs;
             if (pass == 0 && near > 0 && auto_y(p) && need < 0.5f * axes_h) {
@@ -411,6 +423,7 @@ int place_legends(Figure *f)
                 again = 1;
             }
         }
+        free(boxes);
         if (rc || !again)
             break;
         figure_share_panels(f);
