@@ -11,6 +11,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+void cli_warn(void *scene_path, const char *message)
+{
+    cli_error("warning: %s: %s", (const char *)scene_path, message);
+}
+
 void cli_error(const char *fmt, ...)
 {
     va_list ap;

@@ -98,6 +98,10 @@ typedef struct SceneArgs {
 /* Print "mechanim: <message>" on stderr. */
 void cli_error(const char *fmt, ...);
 
+/* A PipelineWarnFn: prints "mechanim: warning: <scene path>: <message>" on stderr; user is the
+ * scene's path (const char *). */
+void cli_warn(void *scene_path, const char *message);
+
 /* If argv[*i] is a scene option (consuming its value), handle it and return 1; return 0 when
  * it is not one; -1 on a bad value (message printed). */
 int cli_scene_option(SceneArgs *a, int argc, char **argv, int *i);

@@ -50,7 +50,10 @@ static int lint_one(Font *font, const char *path, const SceneArgs *sa, int w, in
         return cli_error("%s", err), -1;
     int width = w ? w : s->width, height = h ? h : s->height;
     DrawList dl;
-    int rc = pipeline_drawlist(s, font, width, height, NAN, &dl, err, sizeof err);
+    /* what the layout left out at this size is a warning, not a finding: it is the layout's
+     * answer to a canvas too small for the scene's texts at the minimum size */
+    int rc = pipeline_drawlist_warn(s, font, width, height, NAN, &dl, cli_warn, (void *)path, err,
+                                    sizeof err);
     scene_free(&s);
     if (rc < 0)
         return cli_error("%s", err), -1;

@@ -243,6 +243,7 @@ int cmd_render(int argc, char **argv)
     join_sets(&r.sa, meta, sizeof meta);
     r.job.extra_meta = meta[0] ? meta : NULL;
     ProgressBar bar = {0};
+    r.job.warn = cli_warn, r.job.warn_user = (void *)r.scene;
     if (!r.quiet && isatty(2))
         r.job.progress = progress_bar, r.job.progress_user = &bar;
     RenderStats st;

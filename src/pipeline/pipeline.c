@@ -120,8 +120,22 @@ int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t,
     return rc;
 }
 
+/* Pass the figure's warnings to warn. */
+static void pass_warnings(const Figure *fig, PipelineWarnFn warn, void *user)
+{
+    for (int i = 0; warn && i < figure_warning_count(fig); i++)
+        warn(user, figure_warning(fig, i));
+}
+
 int pipeline_drawlist(const Scene *s, Font *font, int width, int height, double t, DrawList *out,
                       char *err, size_t errsz)
+{
+    return pipeline_drawlist_warn(s, font, width, height, t, out, NULL, NULL, err, errsz);
+}
+
+int pipeline_drawlist_warn(const Scene *s, Font *font, int width, int height, double t,
+                           DrawList *out, PipelineWarnFn warn, void *warn_user, char *err,
+                           size_t errsz)
 {
     SceneRuns runs;
     Figure *fig = NULL;
@@ -131,6 +145,7 @@ int pipeline_drawlist(const Scene *s, Font *font, int width, int height, double 
         drawlist_free(out);
         return rc;
     }
+    pass_warnings(fig, warn, warn_user);
     if (figure_frame(fig, t, 1, out) < 0) {
         snprintf(err, errsz, "out of memory building the draw list");
         drawlist_free(out);
@@ -333,6 +348,8 @@ int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderSta
     double t_prep = now();
     if (!rc)
         rc = figure_prepare(&fig, s, runs.r, p->font, st->width, st->height, err, errsz);
+    if (!rc)
+        pass_warnings(fig, job->warn, job->warn_user);
     if (!rc && image_alloc(&img, st->width, st->height) < 0)
         rc = -ENOMEM, snprintf(err, errsz, "out of memory");
     double t_frames = now();

@@ -32,6 +32,15 @@ int pipeline_still(Pipeline *p, const Scene *s, int width, int height, double t,
 int pipeline_drawlist(const Scene *s, Font *font, int width, int height, double t, DrawList *out,
                       char *err, size_t errsz);
 
+/* Called with each thing the layout had to leave out at the size asked (a label with no room
+ * once its text was raised to the minimum size); the library prints nothing. */
+typedef void (*PipelineWarnFn)(void *user, const char *message);
+
+/* pipeline_drawlist, with the layout's warnings passed to warn (NULL: dropped). */
+int pipeline_drawlist_warn(const Scene *s, Font *font, int width, int height, double t,
+                           DrawList *out, PipelineWarnFn warn, void *warn_user, char *err,
+                           size_t errsz);
+
 /* What to render and where. Zero means default for every field. */
 typedef struct RenderJob {
     const char *output; /* file, directory/ or pattern, "-" for standard output;
@@ -51,6 +60,8 @@ typedef struct RenderJob {
      * nothing; the CLI draws its progress bar from this). Runs on the rendering thread. */
     void (*progress)(void *user, int done, int total);
     void *progress_user;    /* passed to progress; borrowed */
+    PipelineWarnFn warn;    /* optional: what the layout left out at this size */
+    void *warn_user;        /* passed to warn; borrowed */
     const char *extra_meta; /* appended to the parameter text of the metadata (--set values) */
 } RenderJob;
 

@@ -8,6 +8,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -332,7 +333,8 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
     prepare_looks(f);
     f->width = width, f->height = height;
     f->u = fminf((float)width / (float)s->width, (float)height / (float)s->height);
-    f->fs = s->font_size * f->u;
+    f->fs = fmaxf(s->font_size * f->u, FIGURE_MIN_TEXT_PX / 0.85f);
+    figure_fit_title(f, s->title, 1.2f * f->fs, (float)width - 1.2f * f->fs, &f->title);
     f->n_panels = s->n_panels;
     int rc0 = decor_check(s->sys, err, errsz);
     if (rc0 == 0)
@@ -402,13 +404,124 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
         legend_draw(f, p, t, dl);
     }
     drawlist_set_role(dl, ROLE_TITLE);
-    if (s->title[0])
-        drawlist_text(dl, f->font, s->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1.2f * f->fs,
-                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_BOLD, 0, f->theme->title, -1);
+    figure_title_draw(f, &f->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1, f->theme->title, dl);
     return dl->oom ? -ENOMEM : 0;
 }
 
 /* --- shared helpers ------------------------------------------------------------------------ */
+
+/* The width of markup in bold at size px; its ink above and below the baseline in *up, *down
+ * (either may be NULL). */
+static float bold_measure(const Figure *f, const char *markup, float size, float *up, float *down)
+{
+    TextLayout l;
+    if (up)
+        *up = 0;
+    if (down)
+        *down = 0;
+    if (!f->font || !markup[0] ||
+        font_layout(f->font, markup, size, FONT_BOLD | (f->s->serif ? FONT_SERIF : 0), &l) < 0)
+        return 0;
+    float w = l.width;
+    if (up)
+        *up = l.ascent;
+    if (down)
+        *down = l.descent;
+    font_layout_free(&l);
+    return w;
+}
+
+static float bold_width(const Figure *f, const char *markup, float size)
+{
+    return bold_measure(f, markup, size, NULL, NULL);
+}
+
+void figure_fit_title(const Figure *f, const char *text, float size, float width, TitleFit *out)
+{
+    memset(out, 0, sizeof *out);
+    out->size = size, out->lines = text[0] ? 1 : 0, out->leading = 1.2f * size;
+    snprintf(out->line[0], sizeof out->line[0], "%s", text);
+    if (!text[0] || bold_width(f, text, size) <= width)
+        return;
+    /* shrink, down to 0.8 of the size and never below the minimum text size */
+    float least = fmaxf(FIGURE_MIN_TEXT_PX, 0.8f * size);
+    float s = fmaxf(least, size * width / bold_width(f, text, size));
+    while (s - 0.5f >= least && bold_width(f, text, s) > width)
+        s -= 0.5f; /* glyphs are set at whole-pixel sizes: the estimate can fall just over */
+    out->size = s;
+    if (bold_width(f, text, s) <= width)
+        return;
+    /* else two lines, split at the space (outside braces) that makes the longer one shortest */
+    size_t n = strlen(text);
+    int best = -1;
+    float best_w = INFINITY;
+    char a[160], b[160];
+    for (size_t i = 1, depth = 0; i + 1 < n && n < sizeof a; i++) {
+        depth += text[i] == '{', depth -= text[i] == '}' && depth > 0;
+        if (text[i] != ' ' || depth)
+            continue;
+        snprintf(a, sizeof a, "%.*s", (int)i, text);
+        snprintf(b, sizeof b, "%s", text + i + 1);
+        float w = fmaxf(bold_width(f, a, size), bold_width(f, b, size));
+        if (w < best_w)
+            best_w = w, best = (int)i;
+    }
+    if (best < 0)
+        return; /* one word: it stays one (over-long) line */
+    out->size = fmaxf(least, fminf(size, size * width / best_w));
+    out->lines = 2;
+    snprintf(out->line[0], sizeof out->line[0], "%.*s", best, text);
+    snprintf(out->line[1], sizeof out->line[1], "%s", text + best + 1);
+    float down, up;
+    bold_measure(f, out->line[0], out->size, NULL, &down);
+    bold_measure(f, out->line[1], out->size, &up, NULL);
+    out->leading = fmaxf(1.2f * out->size, down + up + 0.2f * out->size);
+}
+
+float figure_title_room(const Figure *f, const TitleFit *t, float gap_em)
+{
+    if (t->lines == 0)
+        return 0;
+    return gap_em * f->fs + t->size + (float)(t->lines - 1) * t->leading;
+}
+
+void figure_title_draw(const Figure *f, const TitleFit *t, Vec2 at, int top, Color c, DrawList *dl)
+{
+    for (int i = 0; i < t->lines; i++) {
+        float dy = top ? t->leading * (float)i : -t->leading * (float)(t->lines - 1 - i);
+        drawlist_text(dl, f->font, t->line[i], (Vec2){at.x, at.y + dy}, t->size,
+                      ANCHOR_HCENTER | (top ? ANCHOR_TOP : ANCHOR_BOTTOM), FONT_BOLD, 0, c, -1);
+    }
+}
+
+float figure_content_top(const Figure *f, const PanelState *p)
+{
+    return fmaxf(p->box.y0, figure_title_room(f, &f->title, 0.8f));
+}
+
+void figure_warn(Figure *f, const char *fmt, ...)
+{
+    char msg[sizeof f->warnings[0]];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    for (int i = 0; i < f->n_warnings; i++)
+        if (!strcmp(f->warnings[i], msg))
+            return;
+    if (f->n_warnings < FIGURE_MAX_WARNINGS)
+        memcpy(f->warnings[f->n_warnings++], msg, sizeof msg);
+}
+
+int figure_warning_count(const Figure *f)
+{
+    return f ? f->n_warnings : 0;
+}
+
+const char *figure_warning(const Figure *f, int i)
+{
+    return f && i >= 0 && i < f->n_warnings ? f->warnings[i] : "";
+}
 
 float figure_text_width(const Figure *f, const char *markup, float size)
 {

@@ -25,6 +25,11 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
  * cleared first. Returns 0 or a negative code (out of memory). */
 int figure_frame(const Figure *f, double t, int still, DrawList *dl);
 
+/* What the layout had to give up at this size, one line each ("label 'v_esc = ...' left out:
+ * no room for it at 640x360"): how many, and message i. Borrowed, valid until figure_free. */
+int figure_warning_count(const Figure *f);
+const char *figure_warning(const Figure *f, int i);
+
 /* Free the figure and set *f to NULL. */
 void figure_free(Figure **f);
 

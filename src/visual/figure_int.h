@@ -17,6 +17,18 @@ typedef struct Series {
     int *ev_which;
 } Series;
 
+/* The most warnings a figure keeps (figure_warn). */
+#define FIGURE_MAX_WARNINGS 8
+
+/* A title fitted to the width it may take: its size (its own, or smaller down to 0.8 of it and
+ * never below FIGURE_MIN_TEXT_PX) and one line, or two split at a space (figure_fit_title). */
+typedef struct TitleFit {
+    float size;
+    int lines;
+    float leading; /* baseline to baseline of two lines, px: 1.2 em, or more for tall ink */
+    char line[2][160];
+} TitleFit;
+
 /* A panel laid out: its boxes in px, its data window, ticks, and the series it draws. */
 typedef struct PanelState {
     const ScenePanel *spec;
@@ -31,6 +43,7 @@ typedef struct PanelState {
     Rect legend;
     int shared_x, shared_y; /* 1: limits fixed to the union of a share = x / y group */
     double share_x[2], share_y[2];
+    TitleFit title;  /* the panel's title fitted to its box (its layout) */
     double headroom; /* automatic y limits: the data range is widened upwards by this fraction
                         to make room for a legend that had none (place_legends) */
 } PanelState;
@@ -64,6 +77,10 @@ struct Figure {
     int n_shape_runs;
     struct LabelRun *label_runs; /* one per scene label (labels.c) */
     Vec2 label_shift[SCENE_MAX_LABELS]; /* px each label is moved from its `at` (place.c) */
+    int label_dropped[SCENE_MAX_LABELS]; /* 1: no room for the label at this size (place.c) */
+    TitleFit title;                      /* the figure's title fitted to the canvas */
+    int n_warnings;
+    char warnings[FIGURE_MAX_WARNINGS][240];
     int n_text_shifts;                  /* decorations' and scale bars' texts moved (place.c) */
     struct {
         int panel;
@@ -80,6 +97,32 @@ static inline Vec2 panel_map(const PanelState *p, double x, double y)
     v.y = (float)(p->axes.y1 - (y - p->ylo) / (p->yhi - p->ylo) * (p->axes.y1 - p->axes.y0));
     return v;
 }
+
+/* The smallest text a figure sets, px, at any canvas size: the base font size is kept at or
+ * above FIGURE_MIN_TEXT_PX / 0.85 so that tick labels and legends (0.85 em) reach it, and a
+ * label's own size is raised to it. Below about 9 px DejaVu Sans stops being readable; a small
+ * canvas gets relatively larger text instead, titles that then do not fit shrink a little and
+ * wrap, and labels with no room left are left out with a warning (figure_warn). */
+#define FIGURE_MIN_TEXT_PX 9.0f
+
+/* size_px raised to FIGURE_MIN_TEXT_PX. */
+static inline float figure_text_px(float size_px)
+{
+    return size_px > FIGURE_MIN_TEXT_PX ? size_px : FIGURE_MIN_TEXT_PX;
+}
+
+/* Fit `text` in bold at `size` px into `width` px (see TitleFit). */
+void figure_fit_title(const Figure *f, const char *text, float size, float width, TitleFit *out);
+/* The vertical room a fitted title takes above what it heads, px: the gap, then its lines. */
+float figure_title_room(const Figure *f, const TitleFit *t, float gap_em);
+/* Draw a fitted title in colour c: anchored at `at` by its last line's bottom (panels) or its
+ * first line's top (the figure's title). */
+void figure_title_draw(const Figure *f, const TitleFit *t, Vec2 at, int top, Color c, DrawList *dl);
+/* Where panel p's own content may start: its box's top, or below the figure's title where
+ * that reaches into the box. */
+float figure_content_top(const Figure *f, const PanelState *p);
+/* Record a warning once (at most FIGURE_MAX_WARNINGS). */
+void figure_warn(Figure *f, const char *fmt, ...);
 
 /* Text extent helpers (font_layout based); return 0 for an empty or bad label. */
 float figure_text_width(const Figure *f, const char *markup, float size);

@@ -155,7 +155,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
     drawlist_set_role(dl, ROLE_LABEL);
     for (int i = 0; i < f->s->n_labels; i++) {
         const SceneLabel *lb = &f->s->labels[i];
-        if (lb->panel != p->index)
+        if (lb->panel != p->index || f->label_dropped[i])
             continue;
         char text[512];
         labels_text(f, i, t, text, sizeof text);

@@ -239,7 +239,7 @@ static int label_block(const Figure *f, int i, const Rect *box, const int *has)
 /* The shift that moves r (an ink box in panel p) to the nearest place that covers nothing of
  * dl but items skip0..skip1, else the least; the box placed is added to o. */
 static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, Rect r, int skip0,
-                 int skip1, Obstacles *o, Vec2 *shift)
+                 int skip1, Obstacles *o, Vec2 *shift, int *left_over)
 {
     float step = LABEL_STEP * f->fs, reach = LABEL_REACH * f->fs, pad = 0.25f * f->fs;
     Rect region = {r.x0 - reach - pad, r.y0 - reach - pad, r.x1 + reach + pad, r.y1 + reach + pad};
@@ -247,7 +247,13 @@ static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, Rect 
     int rc = gather(dl, region, skip0, skip1, o);
     if (rc < 0)
         return rc;
-    Rect room = {p->axes.x0 + pad, p->axes.y0 + pad, p->axes.x1 - pad, p->axes.y1 - pad};
+    /* it stays inside the axes it starts in; a text set outside them (notes under a plot) may
+     * go anywhere on the canvas */
+    Vec2 c0 = {0.5f * (r.x0 + r.x1), 0.5f * (r.y0 + r.y1)};
+    int in_axes = c0.x > p->axes.x0 && c0.x < p->axes.x1 && c0.y > p->axes.y0 && c0.y < p->axes.y1;
+    Rect room = in_axes ? (Rect){p->axes.x0 + pad, p->axes.y0 + pad, p->axes.x1 - pad,
+                                 p->axes.y1 - pad}
+                        : (Rect){pad, pad, (float)f->width - pad, (float)f->height - pad};
     /* ranked by what the box covers with a quarter em around it, then whether it is clear by
      * a whole em (so it does not sit flush against a curve), then by the distance moved */
     int best = covered(o, grow(r, pad), INT_MAX), best_wide = covered(o, grow(r, 4 * pad), 0) > 0;
@@ -268,6 +274,8 @@ static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, Rect 
                 best = hits, best_wide = wide, best_dx = dx, best_dy = dy, best_d2 = d2;
         }
     *shift = (Vec2){best_dx, best_dy};
+    if (left_over)
+        *left_over = best;
     /* the region's ink goes; the placed box stays */
     o->n_seg = keep_seg, o->n_box = keep_box, o->n_disc = keep_disc;
     return push_box(o, shifted(r, best_dx, best_dy));
@@ -319,7 +327,7 @@ static int place_texts(Figure *f, const DrawList *dl, Obstacles *o)
         if (hits == 0)
             continue;
         Vec2 shift;
-        if ((rc = nudge(f, p, dl, r, first, i, o, &shift)) < 0)
+        if ((rc = nudge(f, p, dl, r, first, i, o, &shift, NULL)) < 0)
             return rc;
         f->text_shift[f->n_text_shifts].panel = panel;
         snprintf(f->text_shift[f->n_text_shifts].text, sizeof f->text_shift[0].text, "%s", text);
@@ -333,6 +341,7 @@ static int place_labels(Figure *f, const DrawList *dl)
     Rect box[SCENE_MAX_LABELS];
     int has[SCENE_MAX_LABELS] = {0};
     memset(f->label_shift, 0, sizeof f->label_shift);
+    memset(f->label_dropped, 0, sizeof f->label_dropped);
     for (int i = 0; i < f->s->n_labels; i++)
         has[i] = label_box(f, &f->panels[f->s->labels[i].panel], i, &box[i]);
     Obstacles o = {0};
@@ -351,9 +360,19 @@ static int place_labels(Figure *f, const DrawList *dl)
         for (int k = i + 1; k < i + n; k++)
             r = united(r, box[k]);
         Vec2 shift;
-        rc = nudge(f, &f->panels[f->s->labels[i].panel], dl, r, -1, -1, &o, &shift);
-        for (int k = i; k < i + n; k++)
+        int left_over = 0;
+        rc = nudge(f, &f->panels[f->s->labels[i].panel], dl, r, -1, -1, &o, &shift, &left_over);
+        for (int k = i; k < i + n; k++) {
             f->label_shift[k] = shift;
+            /* a label that text raised to the minimum size made too big for any clear place */
+            const SceneLabel *lb = &f->s->labels[k];
+            if (rc == 0 && left_over > 0 && lb->size * f->u < FIGURE_MIN_TEXT_PX) {
+                f->label_dropped[k] = 1;
+                figure_warn(f, "[label.%s] left out: no room for it at %dx%d with text of at "
+                               "least %.0f px",
+                            lb->name, f->width, f->height, FIGURE_MIN_TEXT_PX);
+            }
+        }
         i += n;
     }
     if (rc == 0)
@@ -421,6 +440,12 @@ int place_legends(Figure *f)
                 p->has_legend = 0;
                 figure_panel_layout(f, p);
                 again = 1;
+            } else if (near > 0 && f->s->font_size * f->u < FIGURE_MIN_TEXT_PX / 0.85f) {
+                /* text raised to the minimum size: a legend with no clear place goes */
+                p->has_legend = 0;
+                figure_warn(f, "[panel.%s] legend left out: no room for it at %dx%d with text of "
+                               "at least %.0f px",
+                            p->spec->name, f->width, f->height, FIGURE_MIN_TEXT_PX);
             }
         }
         free(boxes);

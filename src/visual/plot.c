@@ -85,18 +85,27 @@ void plot_layout(Figure *f, PanelState *p)
     const ScenePanel *sp = p->spec;
     float fs = f->fs, tfs = 0.85f * fs, pad = 0.6f * fs, tick = 0.35f * fs;
     limits(f, p);
-    float top = p->box.y0 + pad + (sp->title[0] ? 1.6f * fs : 0);
-    if (f->s->title[0] && p->box.y0 < 1)
-        top += 2.0f * fs;
-    float bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) - 1.25f * tfs - tick;
-    float right = p->box.x1 - pad - 0.8f * fs;
-    choose(f, p->ylo, p->yhi, bottom - top, 1, sp->yticks, &p->yt);
-    if (p->yt.offset_label[0])
-        top += 1.3f * tfs;
-    float yw = 0;
-    for (int i = 0; i < p->yt.n; i++)
-        yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
-    float left = p->box.x0 + pad + (sp->ylabel[0] ? 1.5f * fs : 0) + yw + tick + 0.35f * fs;
+    /* the title is centred over the axes, which sit right of the box's centre (the y labels):
+     * it is fitted to the box, then again to twice the room on its narrower side */
+    float width = p->box.x1 - p->box.x0 - 2 * pad, top, bottom, left, right;
+    for (int pass = 0; pass < 2; pass++) {
+        figure_fit_title(f, sp->title, 1.05f * fs, width, &p->title);
+        top = figure_content_top(f, p) + pad + figure_title_room(f, &p->title, 0.55f);
+        bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) - 1.25f * tfs - tick;
+        right = p->box.x1 - pad - 0.8f * fs;
+        choose(f, p->ylo, p->yhi, bottom - top, 1, sp->yticks, &p->yt);
+        if (p->yt.offset_label[0])
+            top += 1.3f * tfs;
+        float yw = 0;
+        for (int i = 0; i < p->yt.n; i++)
+            yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
+        left = p->box.x0 + pad + (sp->ylabel[0] ? 1.5f * fs : 0) + yw + tick + 0.35f * fs;
+        float c = 0.5f * (left + right);
+        float centred = 2 * fminf(c - p->box.x0, p->box.x1 - c) - 2 * pad;
+        if (centred >= width)
+            break;
+        width = centred;
+    }
     choose(f, p->xlo, p->xhi, right - left, 0, sp->xticks, &p->xt);
     /* whole-pixel edges so the 1 px frame is crisp */
     p->axes = (Rect){floorf(left) + 0.5f, floorf(top) + 0.5f, floorf(right) + 0.5f,
@@ -168,13 +177,13 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
                       (Vec2){a.x0 - tick - 0.65f * fs - yw, 0.5f * (a.y0 + a.y1)}, fs,
                       ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 90, ink, -1);
     drawlist_set_role(dl, ROLE_TITLE);
-    if (sp->title[0])
-        drawlist_text(
-            dl, f->font, sp->title,
-            /* 0.5 em above the top that plot_layout left for it, as a world panel's title, so
-             * the titles of a row line up; an offset label takes the 1.3 em under it */
-            (Vec2){0.5f * (a.x0 + a.x1), a.y0 - 0.5f * fs - (p->yt.offset_label[0] ? 1.3f * tfs : 0)},
-            1.05f * fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, ink, -1);
+    figure_title_draw(f, &p->title,
+                      /* 0.5 em above the top that plot_layout left for it, as a world panel's
+                       * title, so the titles of a row line up; an offset label takes the 1.3 em
+                       * under it */
+                      (Vec2){0.5f * (a.x0 + a.x1),
+                             a.y0 - 0.5f * fs - (p->yt.offset_label[0] ? 1.3f * tfs : 0)},
+                      0, ink, dl);
 }
 
 /* Every member's curve, clipped to the axes. */

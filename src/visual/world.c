@@ -38,10 +38,9 @@ void world_layout(Figure *f, PanelState *p)
     if (sp->has_ylim)
         b[2] = sp->ylim[0], b[3] = sp->ylim[1];
     float fs = f->fs, pad = 0.6f * fs;
-    Rect a = {p->box.x0 + pad, p->box.y0 + pad + (sp->title[0] ? 1.6f * fs : 0), p->box.x1 - pad,
-              p->box.y1 - pad};
-    if (f->s->title[0] && p->box.y0 < 1)
-        a.y0 += 2.0f * fs;
+    figure_fit_title(f, sp->title, 1.05f * fs, p->box.x1 - p->box.x0 - 2 * pad, &p->title);
+    Rect a = {p->box.x0 + pad, figure_content_top(f, p) + pad + figure_title_room(f, &p->title, 0.55f),
+              p->box.x1 - pad, p->box.y1 - pad};
     /* equal aspect: one data unit is k px in both directions; centre the window */
     double k = fmin((a.x1 - a.x0) / (b[1] - b[0]), (a.y1 - a.y0) / (b[3] - b[2]));
     double cx = 0.5 * (b[0] + b[1]), cy = 0.5 * (b[2] + b[3]);
@@ -126,9 +125,6 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
     if (p->spec->scalebar > 0)
         scale_bar(f, p, dl);
     drawlist_set_role(dl, ROLE_TITLE);
-    if (p->spec->title[0])
-        drawlist_text(dl, f->font, p->spec->title,
-                      (Vec2){0.5f * (p->axes.x0 + p->axes.x1), p->axes.y0 - 0.5f * f->fs},
-                      1.05f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, f->theme->ink,
-                      -1);
+    figure_title_draw(f, &p->title,
+                      (Vec2){0.5f * (p->axes.x0 + p->axes.x1), p->axes.y0 - 0.5f * f->fs}, 0, f->theme->ink, dl);
 }

@@ -21,10 +21,10 @@ for size in 1280x720 960x540 640x360; do
     expect_exit 0 "labels set over the data are moved clear of it at $size" \
         $M lint scenes/oscillator_forced.scene $OVER --size $size
 done
-# Every scene is lint-clean at the slide sizes 1280x720 and 960x540, and at 640x360 (the
-# golden-test size, where the minimum-size rule does not apply).
-for size in 1280x720 960x540 640x360; do
-    $M lint --size $size scenes/*.scene > "$TMP/all" 2>&1
+# Every scene is lint-clean at the slide sizes 1280x720 and 960x540, at 640x360 (the golden-test
+# size) and at 480x270 (where the layout leaves some legends and notes out, with warnings).
+for size in 1280x720 960x540 640x360 480x270; do
+    $M lint --size $size scenes/*.scene > "$TMP/all" 2>/dev/null
     rc=$?
     [ $rc -eq 0 ] && [ ! -s "$TMP/all" ] && ok "every scene is lint-clean at $size" ||
         bad "every scene is lint-clean at $size (exit $rc)" "$(head -c 600 "$TMP/all")"
@@ -33,8 +33,25 @@ expect_exit 2 "lint of a missing scene: exit 2" $M lint "$TMP/none.scene"
 one_line "lint of a missing scene: one line"
 expect_exit 2 "lint with no scene: exit 2" $M lint
 expect_exit 2 "lint with a bad --size: exit 2" $M lint scenes/kepler_orbit.scene --size 0x0
-# the minimum text size applies from 960x540 up: at font_size 8 the texts are 6 px there
-$M lint scenes/kepler_orbit.scene --set scene.font_size=8 --size 960x540 > "$TMP/big" 2>&1
-$M lint scenes/kepler_orbit.scene --set scene.font_size=8 --size 640x360 > "$TMP/small" 2>&1
-grep -q "glyphs of" "$TMP/big" && ok "lint at 960x540 reports text below 9 px" || bad "lint at 960x540 reports small text" "$(head -c 300 "$TMP/big")"
-grep -q "glyphs of" "$TMP/small" && bad "lint at 640x360 leaves the size rule out" || ok "lint at 640x360 leaves the size rule out"
+# No figure text is set below 9 px at any size (visual/figure_int.h, FIGURE_MIN_TEXT_PX): with
+# font_size 8, the 6 px of 960x540 and the 4 px of 640x360 are raised to it, so the lint's
+# minimum-size rule (tested on purpose-made draw lists in test_lint.c) finds nothing.
+for size in 960x540 640x360; do
+    $M lint scenes/kepler_orbit.scene --set scene.font_size=8 --size $size > "$TMP/small" 2>&1
+    grep -q "glyphs of" "$TMP/small" && bad "font_size 8 at $size: no text below 9 px" "$(head -c 300 "$TMP/small")" ||
+        ok "font_size 8 at $size: no text below 9 px"
+done
+# At a size too small for every text at 9 px the layout leaves things out, with one warning
+# each on stderr, and the figure stays clean (collision_2d's notes at 640x360).
+$M lint scenes/collision_2d.scene --size 640x360 > "$TMP/out" 2> "$TMP/err"
+rc=$?
+[ $rc -eq 0 ] && [ ! -s "$TMP/out" ] && ok "collision_2d at 640x360: clean" || bad "collision_2d at 640x360: clean (exit $rc)" "$(head -c 300 "$TMP/out")"
+grep -q "^mechanim: warning: scenes/collision_2d.scene: \[label.theory\] left out: no room for it at 640x360" "$TMP/err" &&
+    ok "collision_2d at 640x360: a warning names the label left out" ||
+    bad "collision_2d at 640x360: a warning names the label left out" "$(head -c 300 "$TMP/err")"
+$M render scenes/collision_2d.scene --size 640x360 -o "$TMP/c.png" 2> "$TMP/err"
+grep -q "warning: scenes/collision_2d.scene: \[label.theory\] left out" "$TMP/err" &&
+    ok "render prints the same warning" || bad "render prints the same warning" "$(head -c 300 "$TMP/err")"
+$M render scenes/collision_2d.scene --size 1280x720 -o "$TMP/c.png" 2> "$TMP/err"
+[ ! -s "$TMP/err" ] && ok "collision_2d at 1280x720: nothing left out, no warning" ||
+    bad "collision_2d at 1280x720: no warning" "$(head -c 300 "$TMP/err")"

@@ -19,8 +19,8 @@
 #define MECHANIM_ROOT "."
 #endif
 
-#define W 640
-#define H 360
+#define W 1280
+#define H 720
 
 /* A scene with its runs and prepared figure. */
 typedef struct Fixture {
@@ -849,6 +849,37 @@ static void test_theme_grey(void)
     fixture_close(&fx);
 }
 
+/* Titles fitted to their width: kept, shrunk (not below 0.8 of their size nor 9 px), or split
+ * in two lines at a space, spaced by their ink. */
+static void test_title_fit(void)
+{
+    const char *path = MECHANIM_ROOT "/scenes/kepler_orbit.scene";
+    double times[1] = {0.5};
+    Fixture fx;
+    if (!CHECK("title fit: a figure to measure with", fixture_open(&fx, path, times, 1) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    TitleFit t;
+    figure_fit_title(fx.fig, "Orbit", 20, 400, &t);
+    CHECK("a short title stays one line at its size",
+          t.lines == 1 && t.size == 20 && !strcmp(t.line[0], "Orbit"));
+    figure_fit_title(fx.fig, "Energy error of the integrator", 20, 320, &t);
+    CHECK("a title a little too wide shrinks on one line", t.lines == 1 && t.size < 20 && t.size >= 16);
+    figure_fit_title(fx.fig, "Energy error of the symplectic integrator over three orbits", 20, 300,
+                     &t);
+    CHECK_NEAR("a title far too wide splits in two lines", t.lines, 2, 0);
+    CHECK("  the lines keep every word",
+          !strcmp(t.line[0], "Energy error of the symplectic") &&
+              !strcmp(t.line[1], "integrator over three orbits"));
+    CHECK("  and are at least 0.8 of the size, spaced 1.2 em or more",
+          t.size >= 16 && t.leading >= 1.2f * t.size);
+    figure_fit_title(fx.fig, "T = 2π \\sqrt{a cos α / (g(1 + 3cos²α))} over a long line", 10, 120,
+                     &t);
+    CHECK("a small title never goes below 9 px", t.size >= FIGURE_MIN_TEXT_PX);
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -860,6 +891,7 @@ int main(void)
     test_pendulum();
     test_wrapped_events();
     test_share_scale();
+    test_title_fit();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
