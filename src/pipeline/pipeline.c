@@ -348,8 +348,6 @@ int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderSta
     double t_prep = now();
     if (!rc)
         rc = figure_prepare(&fig, s, runs.r, p->font, st->width, st->height, err, errsz);
-    if (!rc)
-        pass_warnings(fig, job->warn, job->warn_user);
     if (!rc && image_alloc(&img, st->width, st->height) < 0)
         rc = -ENOMEM, snprintf(err, errsz, "out of memory");
     double t_frames = now();
@@ -360,6 +358,9 @@ int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderSta
         rc = output_finish(&o, err, errsz);
     if (rc < 0)
         output_abort(&o);
+    else
+        pass_warnings(fig, job->warn, job->warn_user); /* after the output, so a failure stays
+                                                          one line */
     st->simulate = t_prep - t_sim, st->prepare = t_frames - t_prep;
     st->finish = now() - t_fin, st->total = now() - t_begin;
     image_free(&img);
