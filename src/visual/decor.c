@@ -100,8 +100,11 @@ static void kepler_draw(const Figure *f, const PanelState *p, double t, int laye
     drawlist_disc(dl, sun, 10 * u, figure_color(f, (Color){0.95f, 0.68f, 0.05f, 1}),
                   figure_color(f, (Color){0.75f, 0.45f, 0, 1}), 1.5f * u, -1);
     Vec2 name = place_text_shift(f, p, "Sun (focus)");
-    drawlist_text(dl, f->font, "Sun (focus)", (Vec2){sun.x + name.x, sun.y + 13 * u + name.y}, fs,
-                  ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, f->theme->ink, -1);
+    int text = drawlist_text(dl, f->font, "Sun (focus)",
+                             (Vec2){sun.x + name.x, sun.y + 13 * u + name.y}, fs,
+                             ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, f->theme->ink, -1);
+    if (name.x != 0 || name.y != 0)
+        figure_leader(f, dl, text, sun, 12 * u);
 }
 
 /* --- inclined plane: the wedge, the ground with hatching, the angle beta --------------------- */

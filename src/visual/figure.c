@@ -494,6 +494,21 @@ void figure_title_draw(const Figure *f, const TitleFit *t, Vec2 at, int top, Col
     }
 }
 
+void figure_leader(const Figure *f, DrawList *dl, int text_item, Vec2 target, float gap)
+{
+    if (text_item < 0 || text_item >= dl->n_items)
+        return;
+    Rect b = dl->items[text_item].box.bounds;
+    Vec2 q = {fmaxf(b.x0, fminf(target.x, b.x1)), fmaxf(b.y0, fminf(target.y, b.y1))};
+    float dx = q.x - target.x, dy = q.y - target.y, d = hypotf(dx, dy), end = 0.2f * f->fs;
+    if (d < gap + f->fs)
+        return;
+    Vec2 line[2] = {{target.x + dx / d * gap, target.y + dy / d * gap},
+                    {q.x - dx / d * end, q.y - dy / d * end}};
+    drawlist_polyline(dl, line, NULL, 2,
+                      (Stroke){.color = f->theme->muted, .width = fmaxf(1.0f, 0.8f * f->u), .clip = -1});
+}
+
 float figure_content_top(const Figure *f, const PanelState *p)
 {
     return fmaxf(p->box.y0, figure_title_room(f, &f->title, 0.8f));

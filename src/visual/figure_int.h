@@ -121,6 +121,9 @@ void figure_title_draw(const Figure *f, const TitleFit *t, Vec2 at, int top, Col
 /* Where panel p's own content may start: its box's top, or below the figure's title where
  * that reaches into the box. */
 float figure_content_top(const Figure *f, const PanelState *p);
+/* A thin leader line from text item `text_item` of dl to `target` (stopping `gap` px short of
+ * it), when placement moved the text more than an em from what it names. */
+void figure_leader(const Figure *f, DrawList *dl, int text_item, Vec2 target, float gap);
 /* Record a warning once (at most FIGURE_MAX_WARNINGS). */
 void figure_warn(Figure *f, const char *fmt, ...);
 
