@@ -322,11 +322,13 @@ static uint32_t escape_cp(const char *p, size_t n)
     return 0;
 }
 
-/* Is the letter at p the English article "a" (or "A") of prose: a word of its own, followed by
+/* Is the letter at p the English article "a" (or "A") of prose: a word of its own (after a
+ * space, an opening parenthesis or at the start), followed by
  * a space and a word of 2+ letters that is not a function name ("at a focus", but "a cos x")? */
 static int is_article(const Lay *L, const char *p)
 {
-    if ((p[0] != 'a' && p[0] != 'A') || (p > L->start && p[-1] != ' ') || p[1] != ' ')
+    if ((p[0] != 'a' && p[0] != 'A') || (p > L->start && p[-1] != ' ' && p[-1] != '(') ||
+        p[1] != ' ')
         return 0;
     size_t n = 0;
     while (is_latin(p[2 + n]))

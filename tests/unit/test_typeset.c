@@ -50,6 +50,7 @@ static void test_italics(void)
         /* the article of prose is a word, the variable before a function is not */
         {"at a focus", "uuuuuuuu"},
         {"A ball", "uuuuu"},
+        {"(a spring)", "uuuuuuuuu"},
         {"a cos x", "iuuui"},
         {"v = a t", "iuii"},
         /* a possessive s is prose; a function name after a digit stays upright */
