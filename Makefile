@@ -141,7 +141,8 @@ $(BUILD)/mechanim: $(CLI_OBJ) $(LIB)
 	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIB) $(LDLIBS)
 
 # ---- make fuzz: libFuzzer harnesses of tests/fuzz/ (no GL context needed) -------------------
-# Each harness runs FUZZ_TIME seconds (default 60) from a corpus seeded with scenes/*.scene,
+# Each harness runs FUZZ_TIME seconds (default 60), or FUZZ_RUNS executions when that is set
+# (the campaign's figures: make fuzz FUZZ_RUNS=2100000), from a corpus seeded with scenes/*.scene,
 # tests/fuzz/expr.seeds and the scenes' own values; crashes land in build/fuzz/crash-NAME-*.
 # The library is compiled again with clang, ASan, UBSan and coverage into build/fuzz/obj/.
 FUZZ_TIME     ?= 60
@@ -195,7 +196,7 @@ fuzz-corpus:
 
 fuzz: fuzz-build fuzz-corpus
 	@$(foreach n,$(FUZZ_NAMES),echo "fuzz_$(n): $(FUZZ_TIME) s, log $(FUZZ_BUILD)/fuzz_$(n).log" && \
-	  { $(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_$(n) -max_total_time=$(FUZZ_TIME) -max_len=$(FUZZ_MAXLEN_$(n)) \
+	  { $(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_$(n) $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS),-max_total_time=$(FUZZ_TIME)) -max_len=$(FUZZ_MAXLEN_$(n)) \
 	    -timeout=60 -rss_limit_mb=4096 -print_final_stats=1 \
 	    -artifact_prefix=$(FUZZ_BUILD)/crash-$(n)- $(FUZZ_BUILD)/corpus-$(n) \
 	    > $(FUZZ_BUILD)/fuzz_$(n).log 2>&1 || { tail -40 $(FUZZ_BUILD)/fuzz_$(n).log; exit 1; }; } && \

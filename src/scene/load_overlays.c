@@ -23,9 +23,14 @@ int load_overlay(Loader *L, int sec, SceneOverlay *o)
     if (!rc)
         rc = loader_text(L, sec, "label", o->label, sizeof o->label);
     if (!rc)
-        rc = loader_bool(L, sec, "above", &o->above);
-    if (!rc)
         rc = loader_style(L, sec, &o->style);
+    /* a translucent overlay is a band the runs are drawn on: drawn over them, it would tint
+     * them, and the legend's colours would no longer be the plot's (the review's incline_block,
+     * lagrange_spring_input); so it goes under them unless the scene says `above` */
+    if (!rc && o->style.alpha < 1)
+        o->above = 0;
+    if (!rc)
+        rc = loader_bool(L, sec, "above", &o->above);
     if (rc)
         return rc;
     if (!has_range || !(o->range[1] > o->range[0])) {

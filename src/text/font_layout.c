@@ -341,6 +341,22 @@ static int is_article(const Lay *L, const char *p)
     return 1;
 }
 
+/* Is the run of two letters at p a word of prose (or an abbreviation set upright)? */
+static int is_two_letter_word(const char *p)
+{
+    static const char *const words[] = {"am", "an", "as", "at", "be", "by", "do", "go", "he",
+                                        "if", "in", "is", "it", "me", "my", "no", "of", "oh",
+                                        "on", "or", "so", "to", "up", "us", "we", "vs", "ok",
+                                        "CM", "AU", "OK", "ln", "lg"};
+    char w[3] = {p[0], p[1], 0};
+    if (w[0] >= 'A' && w[0] <= 'Z' && w[1] >= 'a' && w[1] <= 'z')
+        w[0] = (char)(w[0] - 'A' + 'a'); /* "In", "At" at a sentence's start */
+    for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+        if (!strcmp(w, words[i]))
+            return 1;
+    return 0;
+}
+
 /* Is a letter at p italic? The group's mode decides, else: units and words (2+ letters) are
  * upright, single letters italic; a run right after a digit ("2gt"), a differential beside a
  * slash ("dv/dt") and, inside scripts, a run of two ("e^{-ct}") are products of single-letter
@@ -373,6 +389,9 @@ static int letter_italic(const Lay *L, const Ctx *c, const char *p, int run)
         return 1; /* dp_φ/dt */
     if (c->script && run == 2 && !(p[0] == 'l' && (p[1] == 'n' || p[1] == 'g')))
         return 1;
+    /* two letters that are no English word are a product: cT, gt, GM, mg */
+    if (run == 2 && !is_two_letter_word(p))
+        return 1;
     return 0;
 }
 
@@ -382,13 +401,37 @@ static int is_unit_name(const char *p, size_t n); /* a unit symbol (below, with 
  * ("2 m_1"), or a unit symbol one space after a unit ("2.5 N m", "3 kg m^2"). */
 static int unit_starts(const Lay *L, const char *p, int run)
 {
-    if (p[run] == '_' || p[run] == '\'')
+    if (p[run] == '_' || p[run] == '\'' || !is_unit_name(p, (size_t)run))
         return 0;
-    if (p - L->start >= 1 && p[-1] == ' ' && p - 1 == L->unit_end && is_unit_name(p, (size_t)run))
+    /* an hour or a kelvin squared is a variable squared: "8 h²" (only lengths, times and
+     * masses take powers as units here) */
+    int power = p[run] == '^' || ((unsigned char)p[run] == 0xC2 &&
+                                  ((unsigned char)p[run + 1] == 0xB2 ||
+                                   (unsigned char)p[run + 1] == 0xB3));
+    static const char *const powered[] = {"m", "s", "km", "cm", "mm", "kg"};
+    int may_power = 0;
+    for (size_t i = 0; i < sizeof powered / sizeof powered[0]; i++)
+        may_power |= strlen(powered[i]) == (size_t)run && !memcmp(p, powered[i], (size_t)run);
+    if (power && !may_power)
+        return 0;
+    if (p - L->start >= 1 && p[-1] == ' ' && p - 1 == L->unit_end)
         return 1;
-    /* not after a script's digit ("\\omega^2 x") */
+    /* after a number: "9.8 m/s", or one with a power of ten, "7.3×10^{-5} rad/s" (not after a
+     * script's digit, "\\omega^2 x") */
     int scripted = p - L->start >= 3 && (p[-3] == '^' || p[-3] == '_');
-    return p - L->start >= 2 && p[-1] == ' ' && is_digit(p[-2]) && !scripted;
+    if (p - L->start < 2 || p[-1] != ' ')
+        return 0;
+    if (is_digit(p[-2]))
+        return !scripted;
+    /* "10^{-5} rad": the group closing before the space is the exponent of a 10 */
+    const char *q = p - 2;
+    int depth = 0;
+    for (; q >= L->start; q--) {
+        depth += *q == '}', depth -= *q == '{';
+        if (depth == 0)
+            break;
+    }
+    return p[-2] == '}' && q - L->start >= 3 && !memcmp(q - 3, "10^", 3);
 }
 
 /* A run of Latin letters. */
@@ -761,9 +804,10 @@ static int parse_command(Lay *L, const char **s, const Ctx *c)
 }
 
 /* Unit symbols that make a parenthesised group such as "(rad/s)" a unit group. */
-static const char *const unit_names[] = {"m",  "s",  "kg", "N", "J", "W",  "Hz",  "rad", "km",
-                                         "cm", "mm", "h", "K", "Pa", "deg", "min", "g", "A",
-                                         "V", "C", "T", "mol"};
+/* (not g, A, V, C, T: after a number in mechanics they are the variables, "2 g", "3.00 T") */
+static const char *const unit_names[] = {"m",  "s",  "kg", "N",  "J",   "W",   "Hz", "rad", "km",
+                                         "cm", "mm", "h",  "K",  "Pa",  "deg", "min", "mol",
+                                         "AU", "yr"};
 
 static int is_unit_name(const char *p, size_t n)
 {

@@ -90,13 +90,14 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int clip,
     }
 }
 
-/* A scale bar in the lower-left corner: `scalebar` data units long, labelled. */
+/* A scale bar in the lower-left corner, an em inside the axes: `scalebar` data units long,
+ * labelled. */
 static void scale_bar(const Figure *f, const PanelState *p, DrawList *dl)
 {
     const ScenePanel *sp = p->spec;
     float u = f->u, len = (float)(sp->scalebar / (p->xhi - p->xlo) * (p->axes.x1 - p->axes.x0));
     Vec2 shift = place_text_shift(f, p, sp->scalebar_label);
-    float x0 = p->axes.x0 + 8 * u + shift.x, y = p->axes.y1 - 8 * u + shift.y, tick = 4 * u;
+    float x0 = p->axes.x0 + f->fs + shift.x, y = p->axes.y1 - f->fs + shift.y, tick = 4 * u;
     Vec2 bar[4] = {{x0, y - tick}, {x0, y}, {x0 + len, y}, {x0 + len, y - tick}};
     drawlist_polyline(dl, bar, NULL, 4,
                       (Stroke){.color = f->theme->ink, .width = 1.5f * u, .clip = -1});

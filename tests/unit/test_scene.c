@@ -869,6 +869,17 @@ static void test_layout(void)
           load_fails(PEND_HEAD "[time]\nt1 = 1\n" PANEL("a", "plot") "weight = 0\n", 9,
                      "weight must be in (0, 10]"));
 #undef PANEL
+    /* overlays: opaque ones go over the runs, translucent bands under them, unless told */
+    s = load_ok(PEND_HEAD "[time]\nt1 = 1\n[panel.p]\nkind = plot\n"
+                          "[overlay.a]\npanel = p\nrange = 0, 1\nx = s\ny = s\n"
+                          "[overlay.b]\npanel = p\nrange = 0, 1\nx = s\ny = s\nopacity = 0.4\n"
+                          "[overlay.c]\npanel = p\nrange = 0, 1\nx = s\ny = s\nopacity = 0.4\n"
+                          "above = yes\n",
+                err, sizeof err);
+    CHECK("overlays: opaque above the runs, a translucent band under them, unless it says above",
+          s && s->n_overlays == 3 && s->overlays[0].above == 1 && s->overlays[1].above == 0 &&
+              s->overlays[2].above == 1);
+    scene_free(&s);
 }
 
 static void test_field_rule(void)

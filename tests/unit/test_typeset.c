@@ -67,6 +67,16 @@ static void test_italics(void)
         {"disc 1's", "uuuuuuu"},
         {"\\lambda_1 (N m)", "iuuuuu"},
         {"dp_x/dt", "iiiuii"},
+        /* after a number only a unit is a unit; two letters that are no word are a product */
+        {"f = −8 h² a²", "iuuuiuiu"},
+        {"2 k h t", "uiii"},
+        {"t = 3.00 T", "iuuuuui"},
+        {"(Earth's Ω: 31.8 h)", "uuuuuuuuuuuuuuuu"},
+        {"Ω = 7.3×10^{-5} rad/s", "uuuuuuuuuuuuuuu"},
+        {"cT/2", "iiuu"},
+        {"GM", "ii"},
+        {"the CM frame", "uuuuuuuuuu"},
+        {"at t = 1 yr", "uuiuuuu"},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
         char got[64], name[128];
