@@ -184,6 +184,23 @@ void figure_panel_layout(Figure *f, PanelState *p)
         world_layout(f, p);
 }
 
+/* Panels whose boxes start at the same height form a row: when fitting shrank one's title,
+ * the others take the same size, and are laid out again. */
+static void match_titles(Figure *f)
+{
+    for (int i = 0; i < f->n_panels; i++) {
+        float least = INFINITY;
+        for (int j = 0; j < f->n_panels; j++)
+            if (fabsf(f->panels[j].box.y0 - f->panels[i].box.y0) < 0.5f && f->panels[j].title.lines)
+                least = fminf(least, f->panels[j].title.size);
+        PanelState *p = &f->panels[i];
+        if (p->title.lines && least < p->title.size - 1e-3f) {
+            p->title_cap = least;
+            figure_panel_layout(f, p);
+        }
+    }
+}
+
 /* [panel] share (figure_int.h): plots of a share = x (y) group take the union of their x (y) limits; world
  * panels of the share = scale group take the smallest scale (px per data unit) of the group,
  * each keeping its window's centre, so the same length is as long in each. */
@@ -356,6 +373,7 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
             return rc;
         }
     }
+    match_titles(f);
     figure_share_panels(f);
     if (place_legends(f) < 0) {
         snprintf(err, errsz, "out of memory");

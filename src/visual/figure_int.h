@@ -44,6 +44,7 @@ typedef struct PanelState {
     int shared_x, shared_y; /* 1: limits fixed to the union of a share = x / y group */
     double share_x[2], share_y[2];
     TitleFit title;  /* the panel's title fitted to its box (its layout) */
+    float title_cap; /* largest title size, px, so the titles of a row match; 0 = none */
     double headroom; /* automatic y limits: the data range is widened upwards by this fraction
                         to make room for a legend that had none (place_legends) */
 } PanelState;

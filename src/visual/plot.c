@@ -89,7 +89,7 @@ void plot_layout(Figure *f, PanelState *p)
      * it is fitted to the box, then again to twice the room on its narrower side */
     float width = p->box.x1 - p->box.x0 - 2 * pad, top, bottom, left, right;
     for (int pass = 0; pass < 2; pass++) {
-        figure_fit_title(f, sp->title, 1.05f * fs, width, &p->title);
+        figure_fit_title(f, sp->title, p->title_cap > 0 ? fminf(1.05f * fs, p->title_cap) : 1.05f * fs, width, &p->title);
         top = figure_content_top(f, p) + pad + figure_title_room(f, &p->title, 0.55f);
         bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) - 1.25f * tfs - tick;
         right = p->box.x1 - pad - 0.8f * fs;
