@@ -157,14 +157,11 @@ static int make_decimal(double lo, double hi, int mant, int k, const Opts *o, Ti
     return t->n;
 }
 
-/* Minor ticks of a decimal step: 4 per major step of 2, else 5. */
-static void add_minor(double lo, double hi, int mant, int k, const Opts *o, TickSet *t)
+/* The minor ticks j0 .. j0+n-1 of a step divided in ndiv (every ndiv-th one is a major tick,
+ * left out), each at value(j, ctx); none when more than TICKS_MAX_MINOR would be needed. */
+static void fill_minor(long long j0, long long n, int ndiv, double (*value)(long long, const void *),
+                       const void *ctx, TickSet *t)
 {
-    int ndiv = mant == 20 ? 4 : 5, sub = mant / ndiv; /* minor step = sub x 10^(k-1) */
-    double mstep = scale10(sub, k - 1);
-    if (mstep / (hi - lo) * o->axis_px < MIN_MINOR_PX)
-        return;
-    long long j0, n = multiples(lo, hi, mstep, 1e-9 * (hi - lo), &j0);
     int count = 0;
     for (long long j = j0; j < j0 + n; j++) {
         if (j % ndiv == 0)
@@ -173,9 +170,28 @@ static void add_minor(double lo, double hi, int mant, int k, const Opts *o, Tick
             t->n_minor = 0; /* too many to store: leave them all out */
             return;
         }
-        t->minor[count++] = scale10((double)(j * sub), k - 1);
+        t->minor[count++] = value(j, ctx);
     }
     t->n_minor = count;
+}
+
+/* A decimal minor tick: j x sub x 10^(k-1), ctx = {sub, k}. */
+static double decimal_minor(long long j, const void *ctx)
+{
+    const int *sk = ctx;
+    return scale10((double)(j * sk[0]), sk[1] - 1);
+}
+
+/* Minor ticks of a decimal step: 4 per major step of 2, else 5. */
+static void add_minor(double lo, double hi, int mant, int k, const Opts *o, TickSet *t)
+{
+    int ndiv = mant == 20 ? 4 : 5, sub = mant / ndiv; /* minor step = sub x 10^(k-1) */
+    double mstep = scale10(sub, k - 1);
+    if (mstep / (hi - lo) * o->axis_px < MIN_MINOR_PX)
+        return;
+    long long j0, n = multiples(lo, hi, mstep, 1e-9 * (hi - lo), &j0);
+    int sk[2] = {sub, k};
+    fill_minor(j0, n, ndiv, decimal_minor, sk, t);
 }
 
 /* The densest decimal step that fits. Always succeeds (possibly with one or no tick). */
@@ -316,6 +332,14 @@ static int make_deg(double lo, double hi, long long step, const Opts *o, TickSet
     return t->n;
 }
 
+/* A degree minor tick: (j x step) / ndiv, exact for the whole-degree minor steps, correctly
+ * rounded else; ctx = {step, ndiv}. */
+static double degree_minor(long long j, const void *ctx)
+{
+    const long long *sn = ctx;
+    return (double)(j * sn[0]) / (double)sn[1];
+}
+
 /* Minor ticks of a degree step: ndiv intervals per step, when they are 4 px apart or more. */
 static void add_minor_deg(double lo, double hi, long long step, int ndiv, const Opts *o, TickSet *t)
 {
@@ -323,18 +347,8 @@ static void add_minor_deg(double lo, double hi, long long step, int ndiv, const 
     if (mstep / (hi - lo) * o->axis_px < MIN_MINOR_PX)
         return;
     long long j0, n = multiples(lo, hi, mstep, 1e-9 * (hi - lo), &j0);
-    int count = 0;
-    for (long long j = j0; j < j0 + n; j++) {
-        if (j % ndiv == 0)
-            continue; /* a major tick */
-        if (count == TICKS_MAX_MINOR) {
-            t->n_minor = 0;
-            return;
-        }
-        /* (j x step) / ndiv: exact for the whole-degree minor steps, correctly rounded else */
-        t->minor[count++] = (double)(j * step) / ndiv;
-    }
-    t->n_minor = count;
+    long long sn[2] = {step, ndiv};
+    fill_minor(j0, n, ndiv, degree_minor, sn, t);
 }
 
 /* The densest degree step with at least two ticks that fits, else one tick of the smallest
