@@ -7,19 +7,18 @@
 
 const char *const theme_names[THEME_COUNT] = {"light", "dark", "grey"};
 
+/* Dark ink on white: the light theme's own colours, which grey keeps too. */
+#define LIGHT_SURFACES                                                                             \
+    .background = {1.0f, 1.0f, 1.0f, 1}, .ink = {0.15f, 0.15f, 0.15f, 1},                         \
+    .title = {0.1f, 0.1f, 0.1f, 1}, .grid = {0.88f, 0.88f, 0.88f, 1},                               \
+    .muted = {0.45f, 0.45f, 0.45f, 1}, .legend_fill = {1, 1, 1, 0.88f},                             \
+    .legend_edge = {0.8f, 0.8f, 0.8f, 1}, .halo = {1.0f, 1.0f, 1.0f, 1},                            \
+    .surface = {0.90f, 0.90f, 0.90f, 1}, .support = {0.85f, 0.85f, 0.85f, 1}
+
 static const Theme themes[THEME_COUNT] = {
     [THEME_LIGHT] = {.name = "light",
                      .map = THEME_MAP_NONE,
-                     .background = {1.0f, 1.0f, 1.0f, 1},
-                     .ink = {0.15f, 0.15f, 0.15f, 1},
-                     .title = {0.1f, 0.1f, 0.1f, 1},
-                     .grid = {0.88f, 0.88f, 0.88f, 1},
-                     .muted = {0.45f, 0.45f, 0.45f, 1},
-                     .legend_fill = {1, 1, 1, 0.88f},
-                     .legend_edge = {0.8f, 0.8f, 0.8f, 1},
-                     .halo = {1.0f, 1.0f, 1.0f, 1},
-                     .surface = {0.90f, 0.90f, 0.90f, 1},
-                     .support = {0.85f, 0.85f, 0.85f, 1}},
+                     LIGHT_SURFACES},
     /* a slide background of #1e1e24; the ink is bright but not white, the grid only just
      * above the background, the legend box a shade lighter than the slide */
     [THEME_DARK] = {.name = "dark",
@@ -37,16 +36,7 @@ static const Theme themes[THEME_COUNT] = {
     /* the light theme's own ink is grey already: only the scene's colours change */
     [THEME_GREY] = {.name = "grey",
                     .map = THEME_MAP_GREY,
-                    .background = {1.0f, 1.0f, 1.0f, 1},
-                    .ink = {0.15f, 0.15f, 0.15f, 1},
-                    .title = {0.1f, 0.1f, 0.1f, 1},
-                    .grid = {0.88f, 0.88f, 0.88f, 1},
-                    .muted = {0.45f, 0.45f, 0.45f, 1},
-                    .legend_fill = {1, 1, 1, 0.88f},
-                    .legend_edge = {0.8f, 0.8f, 0.8f, 1},
-                    .halo = {1.0f, 1.0f, 1.0f, 1},
-                    .surface = {0.90f, 0.90f, 0.90f, 1},
-                    .support = {0.85f, 0.85f, 0.85f, 1}},
+                    LIGHT_SURFACES},
 };
 
 const Theme *theme_get(ThemeKind k)
