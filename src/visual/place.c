@@ -317,13 +317,15 @@ static int place_texts(Figure *f, const DrawList *dl, Obstacles *o)
             r = united(r, boxes_of_points(dl, bar)), first = i - 1;
         const PanelState *p = &f->panels[panel];
         float pad = 0.25f * f->fs;
-        Obstacles here = *o; /* what r covers where it is (its own items skipped) */
+        /* what r covers where it is (its own items skipped), gathered into o for the test
+         * and dropped again */
         int keep_seg = o->n_seg, keep_box = o->n_box, keep_disc = o->n_disc;
-        int rc = gather(dl, r, first, i, &here);
+        Rect near = grow(r, pad);
+        int rc = gather(dl, near, first, i, o);
+        int hits = rc < 0 ? 0 : covered(o, near, 0);
+        o->n_seg = keep_seg, o->n_box = keep_box, o->n_disc = keep_disc;
         if (rc < 0)
             return rc;
-        int hits = covered(&here, (Rect){r.x0 - pad, r.y0 - pad, r.x1 + pad, r.y1 + pad}, 0);
-        *o = here, o->n_seg = keep_seg, o->n_box = keep_box, o->n_disc = keep_disc;
         if (hits == 0)
             continue;
         Vec2 shift;

@@ -1,6 +1,7 @@
 /* fuzz_expr.c - libFuzzer harness for the expression core: parse, bind, evaluate, print (text
  * and LaTeX), compile and run, differentiate, simplify and expand any text, and check the
  * number formats of label fields. Build and run with `make fuzz`. */
+#include "fuzz_input.h"
 #include "core/expr.h"
 #include "core/exprfmt.h"
 #include "core/exprprog.h"
@@ -80,11 +81,9 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char *text = malloc(size + 1);
+    char *text = fuzz_text(data, size);
     if (!text)
         return 0;
-    memcpy(text, data, size);
-    text[size] = 0;
     char err[256], spec[24];
     exprfmt_number_spec(text, spec, sizeof spec, err, sizeof err);
     double slots[N_SLOTS];

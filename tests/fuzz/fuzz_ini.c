@@ -1,5 +1,6 @@
 /* fuzz_ini.c - libFuzzer harness for the INI reader (src/scene/ini.c): parse any text, look up
  * and override what it found, free. Build and run with `make fuzz`. */
+#include "fuzz_input.h"
 #include "scene/ini.h"
 
 #include <stdint.h>
@@ -10,11 +11,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char *text = malloc(size + 1);
+    char *text = fuzz_text(data, size);
     if (!text)
         return 0;
-    memcpy(text, data, size);
-    text[size] = 0;
     IniFile f;
     char err[512];
     if (inifile_parse(text, "fuzz.scene", &f, err, sizeof err) == 0) {
