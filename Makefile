@@ -9,17 +9,20 @@
 CC      ?= cc
 CFLAGS  ?= -O2 -g
 WARN    := -std=c11 -Wall -Wextra -Wpedantic
+# Floating point as the source says: no fused multiply-adds (GCC fuses by default, so
+# -march=native would change results), never -ffast-math. Golden digests rely on it.
+FPFLAGS := -ffp-contract=off
 ifeq ($(WERROR),1)
 WARN    += -Werror
 endif
 
 # The Debian packages the build and the tests need (make deps installs them).
 DEB_PKGS := build-essential pkg-config libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 \
-            libgl1-mesa-dri libpng-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra \
+            libgl1-mesa-dri libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core fonts-dejavu-extra \
             fonts-lmodern libavcodec-dev \
             libavformat-dev libavutil-dev libswscale-dev ffmpeg python3
 
-PKGS := egl libpng freetype2 libavcodec libavformat libavutil libswscale
+PKGS := egl libpng zlib freetype2 libavcodec libavformat libavutil libswscale
 # OSMesa is optional: Mesa 25.1 removed it, and the EGL backend serves without it.
 HAVE_OSMESA := $(shell pkg-config --exists osmesa 2>/dev/null && echo 1)
 ifeq ($(HAVE_OSMESA),1)
@@ -76,20 +79,20 @@ $(LIB): $(LIB_OBJ)
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -c $< -o $@
+	$(CC) $(WARN) $(FPFLAGS) $(CFLAGS) $(CPPFLAGS) -c $< -o $@
 
 $(BUILD)/tests/%: tests/unit/%.c $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -Itests/unit $< -o $@ $(LIB) $(LDLIBS)
+	$(CC) $(WARN) $(FPFLAGS) $(CFLAGS) $(CPPFLAGS) -Itests/unit $< -o $@ $(LIB) $(LDLIBS)
 
 $(BUILD)/tests/fuzz_%_replay: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -Itests/fuzz -DFUZZ_NAME='"$*"' $< tests/fuzz/replay.c \
+	$(CC) $(WARN) $(FPFLAGS) $(CFLAGS) $(CPPFLAGS) -Itests/fuzz -DFUZZ_NAME='"$*"' $< tests/fuzz/replay.c \
 	  -o $@ $(LIB) $(LDLIBS)
 
 $(BUILD)/bench/%: tests/bench/%.c $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(WARN) $(CFLAGS) $(CPPFLAGS) -Itests/unit $< -o $@ $(LIB) $(LDLIBS)
+	$(CC) $(WARN) $(FPFLAGS) $(CFLAGS) $(CPPFLAGS) -Itests/unit $< -o $@ $(LIB) $(LDLIBS)
 
 test: all $(TESTS) $(REPLAYS)
 	@sh tests/run.sh $(TESTS) $(REPLAYS)
@@ -110,11 +113,23 @@ clean:
 
 -include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d)
 
-# Record the golden baselines for every renderer the tests use (a deliberate act: commit the
-# result on its own, saying what changed in the pictures and why).
+# Record the golden baselines for both renderers the tests use (a deliberate act: commit the
+# result on its own, saying what changed in the pictures and why). The context backend does
+# not change the pixels, so one backend serves.
 golden-update: all
-	@for cfg in osmesa:llvmpipe osmesa:softpipe egl:llvmpipe egl:softpipe; do \
-	  GALLIUM_DRIVER=$${cfg#*:} ./mechanim check --update --backend $${cfg%%:*} || exit 1; done
+	@for d in llvmpipe softpipe; do GALLIUM_DRIVER=$$d ./mechanim check --update || exit 1; done
+
+# Proof that golden checks hold across builds: rebuild at -O0 and at -O2 -march=native (own
+# build directories) and check every scene on both drivers with each.
+.PHONY: golden-builds
+golden-builds: check-deps
+	@for cfg in "O0:-O0 -g" "native:-O2 -g -march=native"; do \
+	  dir=build-$${cfg%%:*}; \
+	  $(MAKE) --no-print-directory -s BUILD=$$dir CFLAGS="$${cfg#*:}" $$dir/mechanim || exit 1; \
+	  for d in llvmpipe softpipe; do \
+	    GALLIUM_DRIVER=$$d ./$$dir/mechanim check > $$dir/check.txt; rc=$$?; \
+	    printf '%s, %s: %s\n' "$$dir" "$$d" "$$(tail -1 $$dir/check.txt)"; \
+	    [ $$rc -eq 0 ] || exit 1; done; done
 
 # ---- make sanitize: the whole test suite under AddressSanitizer and UBSan -------------------
 # A separate build (build-san/, its CLI build-san/mechanim) so it never mixes with the normal one.

@@ -25,4 +25,7 @@ enum {
     ANCHOR_BOTTOM = 12,
 };
 
+/* pi, as strict C11 has no M_PI. */
+#define GEOM2D_PI 3.14159265358979323846
+
 #endif

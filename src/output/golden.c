@@ -1,6 +1,7 @@
-/* golden.c - golden-image baselines: the GoldenBaseline's lifetime, golden_update, and the
- * baseline text format (load/save). The digests, the signature, the comparison and the diff
- * image are in golden_digest.c, golden_sig.c, golden_compare.c and golden_report.c. */
+/* golden.c - golden baselines: the GoldenBaseline's lifetime, golden_update, and the baseline
+ * text format (load/save, see golden_save). The digests, the signature, the comparison, the
+ * diff image and the figure's record are in golden_digest.c, golden_sig.c, golden_compare.c,
+ * golden_report.c and golden_record*.c. */
 #include "output/golden.h"
 #include "output/golden_int.h"
 #include "output/outfile.h"
@@ -9,27 +10,18 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <zlib.h>
 
-#define FILE_MAGIC "mechanim-golden 1"
-#define CELLS_PER_LINE 40 /* signature cells per hex line: 8 + 80 chars */
-#define FP_FIRST_CHUNK 84 /* fingerprint chars on the "# renderer: " line */
-#define FP_NEXT_CHUNK 92  /* fingerprint chars on each "#   " continuation line */
-
-static const char CHANNEL_TAGS[GOLDEN_CHANNELS + 1] = "RGBxXyY";
+#define FILE_MAGIC "mechanim-golden 2"
+#define B64_PER_LINE 76 /* base64 characters per "z" line of the signature */
+#define SUMMARY_MAX 60  /* characters of a renderer's summary kept on its "exact" line */
 
 /* ---- baseline lifetime and update ------------------------------------------------------ */
 
-static void exact_free(GoldenExact *e)
-{
-    free(e->fingerprint);
-    e->fingerprint = NULL;
-}
-
-/* Drop every exact entry (the array stays allocated). */
 static void clear_exact(GoldenBaseline *b)
 {
     for (int i = 0; i < b->n_exact; i++)
-        exact_free(&b->exact[i]);
+        free(b->exact[i].summary);
     b->n_exact = 0;
 }
 
@@ -38,6 +30,7 @@ void golden_baseline_free(GoldenBaseline *b)
     free(b->scene);
     clear_exact(b);
     free(b->exact);
+    golden_record_free(&b->rec);
     golden_signature_free(&b->sig);
     memset(b, 0, sizeof *b);
 }
@@ -51,70 +44,112 @@ static char *dup_string(const char *s)
     return d;
 }
 
-/* Whether the digests of other renderers still describe the picture `sig` describes. */
-static int others_still_valid(const GoldenBaseline *b, const GoldenSignature *sig)
+/* A summary fit for one line: control characters become spaces, at most SUMMARY_MAX chars. */
+static char *dup_summary(const char *s)
+{
+    char *d = malloc(SUMMARY_MAX + 1);
+    if (!d)
+        return NULL;
+    size_t n = 0;
+    for (; s[n] && n < SUMMARY_MAX; n++)
+        d[n] = (unsigned char)s[n] < 0x20 || s[n] == 0x7f ? ' ' : s[n];
+    d[n] = '\0';
+    return d;
+}
+
+/* Whether the digests of other renderers still describe the figure: the record unchanged and
+ * the signature within the fuzzy tolerance. */
+static int others_still_valid(const GoldenBaseline *b, const GoldenRecord *rec,
+                              const GoldenSignature *sig)
 {
     if (!b->sig.data || b->sig.width != sig->width || b->sig.height != sig->height)
+        return 0;
+    GoldenRecordDiff d;
+    if (golden_record_compare(&b->rec, rec, &d) < 0 || d.n > 0)
         return 0;
     GoldenTolerance t = golden_tolerance_or_default(NULL);
     GoldenSigDiff s = golden_compare_signatures(&b->sig, sig, &t);
     return golden_sig_diff_passes(&s, &t);
 }
 
-/* Make room for one more exact entry. Returns 0 or -ENOMEM (b unchanged). */
-static int reserve_exact(GoldenBaseline *b)
+/* A copy of a record through its text form, so the baseline holds what a reload would. */
+static int copy_record(const GoldenRecord *from, GoldenRecord *to)
 {
-    GoldenExact *grown = realloc(b->exact, (size_t)(b->n_exact + 1) * sizeof *grown);
-    if (!grown)
+    golden_record_init(to, from->width, from->height);
+    char *text = NULL, err[160];
+    size_t n = 0;
+    FILE *m = open_memstream(&text, &n);
+    if (!m)
         return -ENOMEM;
-    b->exact = grown;
-    return 0;
-}
-
-/* Insert or replace entry `e` (taking ownership of its text) keeping exact[] sorted; the
- * caller has reserved room with reserve_exact. */
-static void put_exact(GoldenBaseline *b, const GoldenExact *e)
-{
-    int i = 0;
-    while (i < b->n_exact && strcmp(b->exact[i].fp_hash, e->fp_hash) < 0)
-        i++;
-    if (i < b->n_exact && strcmp(b->exact[i].fp_hash, e->fp_hash) == 0) {
-        exact_free(&b->exact[i]);
-        b->exact[i] = *e;
-        return;
+    golden_record_write(m, from);
+    if (fclose(m) != 0) {
+        free(text);
+        return -ENOMEM;
     }
-    memmove(&b->exact[i + 1], &b->exact[i], (size_t)(b->n_exact - i) * sizeof *b->exact);
-    b->exact[i] = *e;
-    b->n_exact++;
+    int rc = 0;
+    for (char *line = text, *next; rc == 0 && line && *line; line = next) {
+        next = strchr(line, '\n');
+        if (next)
+            *next++ = '\0';
+        rc = golden_record_parse_line(to, line, err, sizeof err);
+    }
+    free(text);
+    if (rc < 0)
+        golden_record_free(to);
+    return rc < 0 ? -ENOMEM : 0;
 }
 
-int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint, const Image *img)
+int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint,
+                  const char *summary, const GoldenRecord *rec, const Image *img)
 {
-    if (!b || !scene || !scene[0] || strpbrk(scene, " \t\r\n") || !img || !img->rgba ||
-        img->width <= 0 || img->height <= 0)
+    if (!b || !scene || !scene[0] || strpbrk(scene, " \t\r\n") || !rec || !img || !img->rgba ||
+        img->width <= 0 || img->height <= 0 || rec->width != img->width ||
+        rec->height != img->height)
         return -EINVAL;
-    const char *fp = fingerprint ? fingerprint : "";
     GoldenExact e = {0};
     GoldenSignature sig;
+    GoldenRecord copy;
     int rc = golden_signature(img, &sig);
     if (rc < 0)
         return rc;
-    char *name = dup_string(scene);
-    e.fingerprint = dup_string(fp);
-    /* make sure the array can grow before anything changes */
-    if (!name || !e.fingerprint || reserve_exact(b) < 0) {
-        free(name);
-        free(e.fingerprint);
+    if (copy_record(rec, &copy) < 0) {
         golden_signature_free(&sig);
         return -ENOMEM;
     }
-    golden_text_hash(fp, e.fp_hash);
+    char *name = dup_string(scene);
+    e.summary = dup_summary(summary ? summary : "");
+    GoldenExact *grown = realloc(b->exact, (size_t)(b->n_exact + 1) * sizeof *grown);
+    if (grown)
+        b->exact = grown;
+    if (!name || !e.summary || !grown) {
+        free(name);
+        free(e.summary);
+        golden_signature_free(&sig);
+        golden_record_free(&copy);
+        return -ENOMEM;
+    }
+    golden_text_hash(fingerprint ? fingerprint : "", e.fp_hash);
     golden_digest(img, e.digest);
-    if (!others_still_valid(b, &sig))
+    if (!others_still_valid(b, &copy, &sig))
         clear_exact(b);
-    put_exact(b, &e);
+    /* drop this renderer's old entry, then the oldest beyond the limit; append the new one */
+    for (int i = 0; i < b->n_exact; i++)
+        if (strcmp(b->exact[i].fp_hash, e.fp_hash) == 0) {
+            free(b->exact[i].summary);
+            memmove(&b->exact[i], &b->exact[i + 1], (size_t)(b->n_exact - i - 1) * sizeof e);
+            b->n_exact--;
+            break;
+        }
+    while (b->n_exact >= GOLDEN_MAX_RENDERERS) {
+        free(b->exact[0].summary);
+        memmove(&b->exact[0], &b->exact[1], (size_t)(b->n_exact - 1) * sizeof e);
+        b->n_exact--;
+    }
+    b->exact[b->n_exact++] = e;
     golden_signature_free(&b->sig);
     b->sig = sig;
+    golden_record_free(&b->rec);
+    b->rec = copy;
     free(b->scene);
     b->scene = name;
     b->width = img->width;
@@ -122,70 +157,79 @@ int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint,
     return 0;
 }
 
-/* ---- save ------------------------------------------------------------------------------- */
+/* ---- base64 ------------------------------------------------------------------------------ */
 
-/* Where to end the chunk of fp that starts at `at` with at most `max` chars: before the last
- * space that fits, so no line ends in whitespace; else at the limit. */
-static size_t chunk_end(const char *fp, size_t n, size_t at, size_t max)
+static const char B64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+static void b64_encode(FILE *f, const unsigned char *p, size_t n)
 {
-    if (n - at <= max)
-        return n;
-    for (size_t e = at + max; e > at + 1; e--)
-        if (fp[e] == ' ')
-            return e;
-    return at + max;
+    int col = 0;
+    for (size_t i = 0; i < n; i += 3) {
+        unsigned v = (unsigned)p[i] << 16 | (i + 1 < n ? (unsigned)p[i + 1] << 8 : 0) |
+                     (i + 2 < n ? p[i + 2] : 0);
+        char q[4] = {B64[v >> 18 & 63], B64[v >> 12 & 63], i + 1 < n ? B64[v >> 6 & 63] : '=',
+                     i + 2 < n ? B64[v & 63] : '='};
+        if (col == 0)
+            fputs("z ", f);
+        fwrite(q, 1, 4, f);
+        col += 4;
+        if (col >= B64_PER_LINE || i + 3 >= n)
+            fputc('\n', f), col = 0;
+    }
 }
 
-/* Write a fingerprint as "# renderer: ..." plus "#   ..." continuation lines, broken before
- * spaces; control characters become spaces. */
-static void write_fingerprint(FILE *f, const char *fp)
+/* Append the bytes of one base64 text to out (at most cap); returns the new length or -1. */
+static long b64_decode(const char *s, unsigned char *out, long len, long cap)
 {
-    size_t n = strlen(fp), at = 0, max = FP_FIRST_CHUNK;
-    fputs(n ? "# renderer: " : "# renderer:", f);
-    do {
-        size_t end = chunk_end(fp, n, at, max);
-        if (at > 0)
-            fputs("#   ", f);
-        for (size_t i = at; i < end; i++)
-            fputc((unsigned char)fp[i] < 0x20 || fp[i] == 0x7f ? ' ' : fp[i], f);
-        fputc('\n', f);
-        at = end;
-        max = FP_NEXT_CHUNK;
-    } while (at < n);
-}
-
-/* Write the signature: per cell row, per channel, lines of up to CELLS_PER_LINE cells. */
-static void write_signature(FILE *f, const GoldenSignature *s)
-{
-    fprintf(f, "signature cell %d cols %d rows %d channels %s\n", s->cell, s->cols, s->rows,
-            CHANNEL_TAGS);
-    for (int r = 0; r < s->rows; r++) {
-        for (int k = 0; k < GOLDEN_CHANNELS; k++) {
-            for (int c0 = 0; c0 < s->cols; c0 += CELLS_PER_LINE) {
-                fprintf(f, "%c %d %d ", CHANNEL_TAGS[k], r, c0);
-                for (int c = c0; c < s->cols && c < c0 + CELLS_PER_LINE; c++)
-                    fprintf(f, "%02x", s->data[((size_t)r * s->cols + c) * GOLDEN_CHANNELS + k]);
-                fputc('\n', f);
-            }
+    unsigned v = 0;
+    int bits = 0;
+    for (; *s && *s != '='; s++) {
+        const char *c = strchr(B64, *s);
+        if (!c || !*s)
+            return -1;
+        v = (v << 6 | (unsigned)(c - B64)) & 0xffffff;
+        bits += 6;
+        if (bits >= 8) {
+            bits -= 8;
+            if (len >= cap)
+                return -1;
+            out[len++] = (unsigned char)(v >> bits);
         }
     }
+    return len;
 }
 
-static void write_baseline(FILE *f, const GoldenBaseline *b)
+/* ---- save ------------------------------------------------------------------------------- */
+
+static int write_signature(FILE *f, const GoldenSignature *s)
+{
+    uLong raw = (uLong)s->cols * (uLong)s->rows * GOLDEN_CHANNELS;
+    uLongf zn = compressBound(raw);
+    unsigned char *z = malloc(zn);
+    if (!z || compress2(z, &zn, s->data, raw, 9) != Z_OK) {
+        free(z);
+        return -ENOMEM;
+    }
+    fprintf(f, "sig %d %d %d %d\n", s->cell, s->cols, s->rows, GOLDEN_CHANNELS);
+    b64_encode(f, z, zn);
+    free(z);
+    return 0;
+}
+
+static int write_baseline(FILE *f, const GoldenBaseline *b)
 {
     fprintf(f, "%s\n", FILE_MAGIC);
-    fputs("# Golden baseline of a mechanim scene: exact digests of the decoded RGBA pixels per\n"
-          "# renderer, then an 8x8-cell signature of the intended picture (see golden.h).\n"
-          "# Regenerate with mechanim; do not edit by hand.\n",
-          f);
+    fputs("# format: src/output/golden.h; re-record with make golden-update\n", f);
     fprintf(f, "scene %s\n", b->scene);
     fprintf(f, "size %d %d\n", b->width, b->height);
-    for (int i = 0; i < b->n_exact; i++) {
-        write_fingerprint(f, b->exact[i].fingerprint ? b->exact[i].fingerprint : "");
-        fprintf(f, "exact %s %s\n", b->exact[i].fp_hash, b->exact[i].digest);
-    }
-    write_signature(f, &b->sig);
+    golden_record_write(f, &b->rec);
+    for (int i = 0; i < b->n_exact; i++)
+        fprintf(f, "exact %s %s %s\n", b->exact[i].fp_hash, b->exact[i].digest,
+                b->exact[i].summary ? b->exact[i].summary : "");
+    if (write_signature(f, &b->sig) < 0)
+        return -ENOMEM;
     fputs("end\n", f);
+    return 0;
 }
 
 int golden_save(const char *path, const GoldenBaseline *b, char *err, size_t errsz)
@@ -198,22 +242,23 @@ int golden_save(const char *path, const GoldenBaseline *b, char *err, size_t err
     int rc = outfile_open(&f, path, err, errsz);
     if (rc < 0)
         return rc;
-    write_baseline(f.fp, b);
+    if (write_baseline(f.fp, b) < 0) {
+        outfile_discard(&f);
+        snprintf(err, errsz, "%s: out of memory", path);
+        return -ENOMEM;
+    }
     return outfile_commit(&f, err, errsz);
 }
 
 /* ---- load ------------------------------------------------------------------------------- */
 
-/* Line reader over a baseline file: skips blank lines and comments, but collects a
- * "# renderer:" comment (and its continuations) for the next "exact" line. */
+/* Line reader over a baseline file: skips blank lines and comments. */
 typedef struct Reader {
     FILE *f;
     const char *path;
     int line;  /* number of the line in buf (1-based) */
     char *buf; /* current line without its end of line */
     size_t cap;
-    char *fp;    /* pending fingerprint text, owned, or NULL */
-    int fp_open; /* 1 while continuation lines may extend fp */
     char *err;
     size_t errsz;
 } Reader;
@@ -222,33 +267,6 @@ static int reader_fail(Reader *r, const char *what)
 {
     snprintf(r->err, r->errsz, "%s:%d: %s", r->path, r->line, what);
     return -EINVAL;
-}
-
-/* Append `s` to the pending fingerprint. */
-static int reader_add_fp(Reader *r, const char *s)
-{
-    size_t old = r->fp ? strlen(r->fp) : 0, n = strlen(s);
-    char *grown = realloc(r->fp, old + n + 1);
-    if (!grown)
-        return -ENOMEM;
-    memcpy(grown + old, s, n + 1);
-    r->fp = grown;
-    return 0;
-}
-
-/* Handle a comment line: collect renderer fingerprints, ignore the rest. */
-static int reader_comment(Reader *r)
-{
-    if (strncmp(r->buf, "# renderer:", 11) == 0) {
-        free(r->fp);
-        r->fp = NULL;
-        r->fp_open = 1;
-        return reader_add_fp(r, r->buf + (r->buf[11] == ' ' ? 12 : 11));
-    }
-    if (r->fp_open && strncmp(r->buf, "#   ", 4) == 0)
-        return reader_add_fp(r, r->buf + 4);
-    r->fp_open = 0;
-    return 0;
 }
 
 /* Read the next meaningful line into r->buf. Returns 1, 0 at end of file, or < 0. */
@@ -261,13 +279,7 @@ static int reader_next(Reader *r)
         r->line++;
         while (n > 0 && (r->buf[n - 1] == '\n' || r->buf[n - 1] == '\r'))
             r->buf[--n] = '\0';
-        if (r->buf[0] == '#') {
-            if (reader_comment(r) < 0)
-                return -ENOMEM;
-            continue;
-        }
-        r->fp_open = 0;
-        if (n > 0)
+        if (n > 0 && r->buf[0] != '#')
             return 1;
     }
 }
@@ -277,17 +289,26 @@ static int reader_expect(Reader *r, const char *what)
 {
     int rc = reader_next(r);
     if (rc < 0)
-        return rc == -ENOMEM ? reader_fail(r, "out of memory") : reader_fail(r, "read error");
-    if (rc == 0)
+        return reader_fail(r, "read error");
+    if (rc == 0) {
+        if (r->line == 0)
+            r->line = 1; /* an empty file: its first line is what is missing */
         return reader_fail(r, what);
+    }
     return 0;
 }
 
 static int parse_header(Reader *r, GoldenBaseline *b)
 {
     char name[256], extra;
+    int version;
     if (reader_expect(r, "empty file") < 0)
         return -EINVAL;
+    if (sscanf(r->buf, "mechanim-golden %d %c", &version, &extra) == 1 && version != GOLDEN_FORMAT)
+        return reader_fail(r, version < GOLDEN_FORMAT
+                                  ? "a baseline of an older format (mechanim-golden 1): re-record "
+                                    "it with `make golden-update` (or `mechanim check --update`)"
+                                  : "a baseline of a newer format than this mechanim reads");
     if (strcmp(r->buf, FILE_MAGIC) != 0)
         return reader_fail(r, "not a mechanim golden baseline (expected '" FILE_MAGIC "')");
     if (reader_expect(r, "missing 'scene NAME'") < 0)
@@ -301,6 +322,7 @@ static int parse_header(Reader *r, GoldenBaseline *b)
     if (sscanf(r->buf, "size %d %d %c", &b->width, &b->height, &extra) != 2 || b->width <= 0 ||
         b->height <= 0 || b->width > 65536 || b->height > 65536)
         return reader_fail(r, "expected 'size W H' with positive W and H");
+    golden_record_init(&b->rec, b->width, b->height);
     return 0;
 }
 
@@ -310,102 +332,93 @@ static int is_hex(const char *s, size_t n)
     return strlen(s) == n && strspn(s, "0123456789abcdef") == n;
 }
 
-/* Parse an "exact HASH DIGEST" line in r->buf and add it. */
+/* Parse an "exact HASH DIGEST SUMMARY" line in r->buf and append it. */
 static int parse_exact(Reader *r, GoldenBaseline *b)
 {
-    char hash[32], digest[64], extra;
-    if (sscanf(r->buf, "exact %31s %63s %c", hash, digest, &extra) != 2 || !is_hex(hash, 16) ||
+    char hash[32], digest[64];
+    int used = 0;
+    if (sscanf(r->buf, "exact %31s %63s%n", hash, digest, &used) != 2 || !is_hex(hash, 16) ||
         !is_hex(digest, 32))
-        return reader_fail(r, "expected 'exact <16 hex> <32 hex>'");
+        return reader_fail(r, "expected 'exact <16 hex> <32 hex> SUMMARY'");
+    if (b->n_exact >= GOLDEN_MAX_RENDERERS)
+        return reader_fail(r, "more 'exact' lines than a baseline holds");
     for (int i = 0; i < b->n_exact; i++)
         if (strcmp(b->exact[i].fp_hash, hash) == 0)
             return reader_fail(r, "duplicate renderer hash");
     GoldenExact e = {0};
     memcpy(e.fp_hash, hash, 17);
     memcpy(e.digest, digest, 33);
-    e.fingerprint = r->fp ? r->fp : dup_string("");
-    r->fp = NULL;
-    if (!e.fingerprint || reserve_exact(b) < 0) {
-        free(e.fingerprint);
+    const char *summary = r->buf + used;
+    e.summary = dup_summary(summary + (*summary == ' '));
+    GoldenExact *grown = e.summary ? realloc(b->exact, (size_t)(b->n_exact + 1) * sizeof *grown)
+                                   : NULL;
+    if (!grown) { /* b->exact is still the old array, which golden_baseline_free releases */
+        free(e.summary);
         return reader_fail(r, "out of memory");
     }
-    put_exact(b, &e);
+    b->exact = grown;
+    b->exact[b->n_exact++] = e;
     return 0;
 }
 
-/* Parse "signature cell C cols N rows M channels RGBxXyY" in r->buf and allocate the data. */
-static int parse_signature_header(Reader *r, GoldenBaseline *b)
+/* Parse "sig CELL COLS ROWS CHANNELS" in r->buf and its "z" lines after it. */
+static int parse_signature(Reader *r, GoldenBaseline *b)
 {
     GoldenSignature *s = &b->sig;
-    char tags[16], extra;
-    int cell, cols, rows;
-    if (sscanf(r->buf, "signature cell %d cols %d rows %d channels %15s %c", &cell, &cols, &rows,
-               tags, &extra) != 4)
-        return reader_fail(r, "expected 'signature cell C cols N rows M channels RGBxXyY'");
-    if (cell != GOLDEN_CELL || strcmp(tags, CHANNEL_TAGS) != 0)
+    char extra;
+    int cell, cols, rows, channels;
+    if (sscanf(r->buf, "sig %d %d %d %d %c", &cell, &cols, &rows, &channels, &extra) != 4)
+        return reader_fail(r, "expected 'sig CELL COLS ROWS CHANNELS'");
+    if (cell != GOLDEN_CELL || channels != GOLDEN_CHANNELS)
         return reader_fail(r, "unsupported signature cell size or channels");
     if (cols != (b->width + cell - 1) / cell || rows != (b->height + cell - 1) / cell)
         return reader_fail(r, "signature cols/rows do not match the size");
-    s->data = malloc((size_t)cols * (size_t)rows * GOLDEN_CHANNELS);
-    if (!s->data)
+    uLong raw = (uLong)cols * (uLong)rows * GOLDEN_CHANNELS;
+    long cap = (long)compressBound(raw), len = 0;
+    unsigned char *z = malloc((size_t)cap);
+    s->data = malloc(raw);
+    if (!z || !s->data) {
+        free(z);
         return reader_fail(r, "out of memory");
-    s->width = b->width;
-    s->height = b->height;
-    s->cell = cell;
-    s->cols = cols;
-    s->rows = rows;
-    return 0;
-}
-
-/* Parse one hex line "<tag> <row> <col0> <hex>" of the signature, which must be the one for
- * channel k, cell row `row`, starting at column c0. */
-static int parse_sig_line(Reader *r, GoldenSignature *s, int k, int row, int c0)
-{
-    char tag, msg[96];
-    int got_row, got_c0, used = 0;
-    int n = s->cols - c0 < CELLS_PER_LINE ? s->cols - c0 : CELLS_PER_LINE;
-    snprintf(msg, sizeof msg, "expected signature line '%c %d %d' with %d hex digits",
-             CHANNEL_TAGS[k], row, c0, 2 * n);
-    if (sscanf(r->buf, "%c %d %d %n", &tag, &got_row, &got_c0, &used) != 3 ||
-        tag != CHANNEL_TAGS[k] || got_row != row || got_c0 != c0 ||
-        !is_hex(r->buf + used, (size_t)(2 * n)))
-        return reader_fail(r, msg);
-    const char *hex = r->buf + used;
-    for (int i = 0; i < n; i++) {
-        unsigned v;
-        sscanf(hex + 2 * i, "%2x", &v);
-        s->data[((size_t)row * s->cols + c0 + i) * GOLDEN_CHANNELS + k] = (unsigned char)v;
     }
-    return 0;
+    int rc;
+    while ((rc = reader_expect(r, "missing 'end'")) == 0 && !strncmp(r->buf, "z ", 2))
+        if ((len = b64_decode(r->buf + 2, z, len, cap)) < 0) {
+            free(z);
+            return reader_fail(r, "bad base64 in the signature");
+        }
+    uLongf out = raw;
+    if (rc == 0 && (uncompress(s->data, &out, z, (uLong)len) != Z_OK || out != raw)) {
+        free(z);
+        return reader_fail(r, "the signature's data do not inflate to its size");
+    }
+    free(z);
+    s->width = b->width, s->height = b->height, s->cell = cell, s->cols = cols, s->rows = rows;
+    return rc;
 }
 
-/* Parse all signature hex lines, in the order golden_save writes them. */
-static int parse_signature_body(Reader *r, GoldenSignature *s)
-{
-    for (int row = 0; row < s->rows; row++)
-        for (int k = 0; k < GOLDEN_CHANNELS; k++)
-            for (int c0 = 0; c0 < s->cols; c0 += CELLS_PER_LINE) {
-                if (reader_expect(r, "file ends inside the signature") < 0 ||
-                    parse_sig_line(r, s, k, row, c0) < 0)
-                    return -EINVAL;
-            }
-    return 0;
-}
-
-/* Everything after the header: exact lines, the signature, "end", nothing after. */
+/* Everything after the header: the record, exact lines, the signature, "end", nothing after. */
 static int parse_body(Reader *r, GoldenBaseline *b)
 {
-    for (;;) {
-        if (reader_expect(r, "missing 'signature' line") < 0)
-            return -EINVAL;
-        if (strncmp(r->buf, "exact ", 6) != 0)
-            break;
-        if (parse_exact(r, b) < 0)
+    char msg[200];
+    if (reader_expect(r, "missing 'sig' line") < 0)
+        return -EINVAL;
+    while (golden_record_is_line(r->buf)) {
+        int rc = golden_record_parse_line(&b->rec, r->buf, msg, sizeof msg);
+        if (rc < 0)
+            return rc == -ENOMEM ? reader_fail(r, "out of memory") : reader_fail(r, msg);
+        if (reader_expect(r, "missing 'sig' line") < 0)
             return -EINVAL;
     }
-    if (parse_signature_header(r, b) < 0 || parse_signature_body(r, &b->sig) < 0)
-        return -EINVAL;
-    if (reader_expect(r, "missing 'end'") < 0)
+    if (golden_record_validate(&b->rec, msg, sizeof msg) < 0)
+        return reader_fail(r, msg);
+    while (!strncmp(r->buf, "exact ", 6)) {
+        if (parse_exact(r, b) < 0 || reader_expect(r, "missing 'sig' line") < 0)
+            return -EINVAL;
+    }
+    if (strncmp(r->buf, "sig ", 4) != 0)
+        return reader_fail(r, "expected a record line, 'exact' or 'sig'");
+    if (parse_signature(r, b) < 0)
         return -EINVAL;
     if (strcmp(r->buf, "end") != 0)
         return reader_fail(r, "expected 'end'");
@@ -430,7 +443,6 @@ int golden_load(const char *path, GoldenBaseline *b, char *err, size_t errsz)
         rc = parse_body(&r, b);
     fclose(r.f);
     free(r.buf);
-    free(r.fp);
     if (rc < 0)
         golden_baseline_free(b);
     return rc;

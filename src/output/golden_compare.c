@@ -9,7 +9,7 @@
 #include <string.h>
 
 static const char *const CHANNEL_NAMES[GOLDEN_CHANNELS] = {
-    "mean R", "mean G", "mean B", "x cos detail", "x sin detail", "y cos detail", "y sin detail",
+    "mean intensity", "x cos detail", "x sin detail", "y cos detail", "y sin detail",
 };
 
 GoldenTolerance golden_tolerance_or_default(const GoldenTolerance *tol)
@@ -21,6 +21,8 @@ GoldenTolerance golden_tolerance_or_default(const GoldenTolerance *tol)
         t.block = GOLDEN_DEFAULT_BLOCK_TOL;
     if (t.mean <= 0)
         t.mean = GOLDEN_DEFAULT_MEAN_TOL;
+    if (t.spread <= 0)
+        t.spread = GOLDEN_DEFAULT_SPREAD_TOL;
     return t;
 }
 
@@ -41,28 +43,21 @@ double golden_cell_diff(const GoldenSignature *want, const GoldenSignature *got,
     return worst;
 }
 
-/* Difference of the 2x2-cell block whose top-left cell is i (clipped at the edges): the
- * largest over R, G, B of |sum of the four signed mean differences|, i.e. how much ink of one
- * colour appeared or vanished there, in units of one cell's mean. Ink that only moves within
- * the block cancels, so a small label that straddles cells shows at full strength. */
+/* Difference of the 2x2-cell block whose top-left cell is i (clipped at the edges):
+ * |sum of the four signed mean-intensity differences|, i.e. how much ink appeared or vanished
+ * there, in units of one cell's mean. Ink that only moves within the block cancels, so a small
+ * label that straddles cells shows at full strength. *channel is 0 (the mean). */
 double golden_block_diff(const GoldenSignature *want, const GoldenSignature *got, int i,
                          int *channel)
 {
-    int c0 = i % want->cols, r0 = i / want->cols;
-    double worst = -1;
-    for (int k = 0; k < 3; k++) {
-        int sum = 0;
-        for (int r = r0; r < r0 + 2 && r < want->rows; r++)
-            for (int c = c0; c < c0 + 2 && c < want->cols; c++) {
-                size_t at = ((size_t)r * want->cols + c) * GOLDEN_CHANNELS + k;
-                sum += (int)got->data[at] - (int)want->data[at];
-            }
-        if (abs(sum) > worst) {
-            worst = abs(sum);
-            *channel = k;
+    int c0 = i % want->cols, r0 = i / want->cols, sum = 0;
+    for (int r = r0; r < r0 + 2 && r < want->rows; r++)
+        for (int c = c0; c < c0 + 2 && c < want->cols; c++) {
+            size_t at = ((size_t)r * want->cols + c) * GOLDEN_CHANNELS;
+            sum += (int)got->data[at] - (int)want->data[at];
         }
-    }
-    return worst;
+    *channel = 0;
+    return abs(sum);
 }
 
 GoldenSigDiff golden_compare_signatures(const GoldenSignature *want, const GoldenSignature *got,
@@ -76,6 +71,7 @@ GoldenSigDiff golden_compare_signatures(const GoldenSignature *want, const Golde
         double d = golden_cell_diff(want, got, i, &ch), bd = golden_block_diff(want, got, i, &bch);
         total += d;
         s.n_bad_cells += d > t->cell;
+        s.n_spread += d >= GOLDEN_SPREAD_LEVEL;
         s.n_bad_blocks += bd > t->block;
         if (d > s.worst_cell) {
             s.worst_cell = d;
@@ -94,7 +90,8 @@ GoldenSigDiff golden_compare_signatures(const GoldenSignature *want, const Golde
 
 int golden_sig_diff_passes(const GoldenSigDiff *s, const GoldenTolerance *t)
 {
-    return s->n_bad_cells == 0 && s->n_bad_blocks == 0 && s->mean <= t->mean;
+    return s->n_bad_cells == 0 && s->n_bad_blocks == 0 && s->mean <= t->mean &&
+           s->n_spread <= t->spread;
 }
 
 /* The pixel rectangle of cells i .. i + (span - 1) * (cols + 1) of `sig`, clipped. */
@@ -113,6 +110,7 @@ static void fuzzy_verdict(const GoldenSignature *want, const GoldenSigDiff *s,
 {
     v->n_bad_cells = s->n_bad_cells;
     v->n_bad_blocks = s->n_bad_blocks;
+    v->n_spread = s->n_spread;
     v->worst = s->worst_cell;
     v->worst_block = s->worst_block;
     v->mean = s->mean;
@@ -135,9 +133,16 @@ static void fuzzy_verdict(const GoldenSignature *want, const GoldenSigDiff *s,
     else if (s->n_bad_cells > 0 || v->pass)
         snprintf(v->why, sizeof v->why,
                  "fuzzy %s: %d cell(s) over %.0f levels; worst at %s: %s differs by %.0f "
-                 "(blocks worst %.0f, mean %.2f)",
+                 "(blocks worst %.0f, mean %.2f, %d cell(s) off by %d+)",
                  v->pass ? "pass" : "mismatch", s->n_bad_cells, t->cell, where,
-                 CHANNEL_NAMES[s->cell_channel], s->worst_cell, s->worst_block, s->mean);
+                 CHANNEL_NAMES[s->cell_channel], s->worst_cell, s->worst_block, s->mean,
+                 s->n_spread, GOLDEN_SPREAD_LEVEL);
+    else if (s->n_spread > t->spread)
+        snprintf(v->why, sizeof v->why,
+                 "fuzzy mismatch: %d cells differ by %d levels or more (a renderer change moves "
+                 "at most %d); worst at %s: %s differs by %.0f",
+                 s->n_spread, GOLDEN_SPREAD_LEVEL, t->spread, where,
+                 CHANNEL_NAMES[s->cell_channel], s->worst_cell);
     else
         snprintf(v->why, sizeof v->why,
                  "fuzzy mismatch: mean cell difference %.2f levels over %.2f (a change all over "
@@ -154,22 +159,12 @@ static int find_digest(const GoldenBaseline *b, const char *digest)
     return -1;
 }
 
-int golden_compare(const GoldenBaseline *b, const char *fingerprint, const Image *img,
-                   const GoldenTolerance *tol, GoldenVerdict *v)
+int golden_compare_fuzzy(const GoldenBaseline *b, const Image *img, const GoldenTolerance *tol,
+                         GoldenVerdict *v)
 {
-    char digest[33], mine[17];
     memset(v, 0, sizeof *v);
     if (!b || !img || !img->rgba || img->width <= 0 || img->height <= 0)
         return -EINVAL;
-    golden_text_hash(fingerprint ? fingerprint : "", mine);
-    int hit = find_digest(b, golden_digest(img, digest));
-    if (hit >= 0) {
-        const char *who = b->exact[hit].fp_hash;
-        v->exact = v->pass = 1;
-        snprintf(v->why, sizeof v->why, "exact match (digest of renderer %s%s)", who,
-                 strcmp(who, mine) ? ", not this renderer" : "");
-        return 0;
-    }
     if (!b->sig.data) {
         snprintf(v->why, sizeof v->why, "no match: the baseline has no signature");
         return 0;
@@ -188,4 +183,41 @@ int golden_compare(const GoldenBaseline *b, const char *fingerprint, const Image
     fuzzy_verdict(&b->sig, &s, &t, v);
     golden_signature_free(&got);
     return 0;
+}
+
+int golden_compare(const GoldenBaseline *b, const char *fingerprint, const Image *img,
+                   const GoldenTolerance *tol, GoldenVerdict *v)
+{
+    char digest[33], mine[17];
+    memset(v, 0, sizeof *v);
+    if (!b || !img || !img->rgba || img->width <= 0 || img->height <= 0)
+        return -EINVAL;
+    golden_text_hash(fingerprint ? fingerprint : "", mine);
+    int hit = find_digest(b, golden_digest(img, digest));
+    int known = -1;
+    for (int i = 0; i < b->n_exact; i++)
+        if (strcmp(b->exact[i].fp_hash, mine) == 0)
+            known = i;
+    if (hit >= 0) {
+        v->exact = v->pass = 1;
+        v->known = known >= 0;
+        snprintf(v->why, sizeof v->why, "pixels exact (renderer %s%s)", b->exact[hit].fp_hash,
+                 hit == known ? "" : ", not this one");
+        return 0;
+    }
+    if (known >= 0) {
+        v->known = 1;
+        int rc = golden_compare_fuzzy(b, img, tol, v);
+        if (rc < 0)
+            return rc;
+        char fuzzy[sizeof v->why];
+        memcpy(fuzzy, v->why, sizeof fuzzy);
+        v->pass = 0;
+        v->known = 1;
+        snprintf(v->why, sizeof v->why,
+                 "pixels differ from what this renderer (%s) reproduced before; %.160s", mine,
+                 fuzzy);
+        return 0;
+    }
+    return golden_compare_fuzzy(b, img, tol, v);
 }

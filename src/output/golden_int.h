@@ -11,7 +11,7 @@ int golden_over_white(int c, int a);
 
 /* Results of comparing two signatures of the same geometry. */
 typedef struct GoldenSigDiff {
-    int n_bad_cells, n_bad_blocks;
+    int n_bad_cells, n_bad_blocks, n_spread;
     double worst_cell, worst_block, mean; /* levels of 255 */
     int cell_at, cell_channel;            /* the worst cell and its channel; -1 if all equal */
     int block_at, block_channel;          /* the worst block's top-left cell and its channel */

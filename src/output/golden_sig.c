@@ -1,4 +1,4 @@
-/* golden_sig.c - the 8x8-cell signature of a picture (see GoldenSignature in golden.h).
+/* golden_sig.c - the 32x32-cell signature of a picture (see GoldenSignature in golden.h).
  * Integer arithmetic throughout, so every host computes the same bytes. */
 #include "output/golden.h"
 #include "output/golden_int.h"
@@ -8,15 +8,21 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* cos and sin of 2 pi (i + 0.5) / 8, times 4096 and rounded: one period per cell, so the
- * weights are the same continuous periodic functions of the image coordinate in every cell. */
-static const int COS8[GOLDEN_CELL] = {3784, 1567, -1567, -3784, -3784, -1567, 1567, 3784};
-static const int SIN8[GOLDEN_CELL] = {1567, 3784, 3784, 1567, -1567, -3784, -3784, -1567};
+/* cos and sin of 2 pi (i + 0.5) / 32, times 4096 and rounded: one period per cell, so the
+ * weights are the same continuous periodic functions of the image coordinate in every cell.
+ * Literal, so no libm's rounding can change a signature. */
+static const int COS32[GOLDEN_CELL] = {
+    4076,  3920,  3612,  3166,  2598,  1931,  1189,  401,   -401,  -1189, -1931,
+    -2598, -3166, -3612, -3920, -4076, -4076, -3920, -3612, -3166, -2598, -1931,
+    -1189, -401,  401,   1189,  1931,  2598,  3166,  3612,  3920,  4076};
+static const int SIN32[GOLDEN_CELL] = {
+    401,   1189,  1931,  2598,  3166,  3612,  3920,  4076,  4076,  3920,  3612,
+    3166,  2598,  1931,  1189,  401,   -401,  -1189, -1931, -2598, -3166, -3612,
+    -3920, -4076, -4076, -3920, -3612, -3166, -2598, -1931, -1189, -401};
 #define WEIGHT_ONE 4096
 
 /* Per-cell integer sums while scanning an image. S = R + G + B of a composited pixel. */
 typedef struct CellSums {
-    int64_t rgb[3]; /* sums of composited R, G, B */
     int64_t s;      /* sum of S */
     int64_t sw[4];  /* sums of S * weight for the weights x cos, x sin, y cos, y sin */
     int64_t w[4];   /* sums of the weights alone (non-zero only in partial cells) */
@@ -50,10 +56,7 @@ static void sum_row(const Image *img, int y, CellSums *row_cells)
         int lx = x % GOLDEN_CELL;
         int r = golden_over_white(p[0], p[3]), g = golden_over_white(p[1], p[3]),
             b = golden_over_white(p[2], p[3]);
-        int w[4] = {COS8[lx], SIN8[lx], COS8[ly], SIN8[ly]};
-        c->rgb[0] += r;
-        c->rgb[1] += g;
-        c->rgb[2] += b;
+        int w[4] = {COS32[lx], SIN32[lx], COS32[ly], SIN32[ly]};
         c->s += r + g + b;
         for (int k = 0; k < 4; k++) {
             c->sw[k] += (int64_t)w[k] * (r + g + b);
@@ -66,12 +69,11 @@ static void sum_row(const Image *img, int y, CellSums *row_cells)
 /* Turn the sums of one cell into its GOLDEN_CHANNELS bytes (see golden.h). */
 static void cell_bytes(const CellSums *c, unsigned char *out)
 {
-    for (int k = 0; k < 3; k++)
-        out[k] = (unsigned char)clamp_byte(div_round(c->rgb[k], c->n));
+    out[0] = (unsigned char)clamp_byte(div_round(c->s, 3 * c->n));
     /* mean of (I - mean I) * weight, I = S / 3: (n sum S w - sum S sum w) / (3 * 4096 * n^2) */
     for (int k = 0; k < 4; k++) {
         int64_t num = c->n * c->sw[k] - c->s * c->w[k];
-        out[3 + k] = (unsigned char)clamp_byte(128 + div_round(num, 3 * WEIGHT_ONE * c->n * c->n));
+        out[1 + k] = (unsigned char)clamp_byte(128 + div_round(num, 3 * WEIGHT_ONE * c->n * c->n));
     }
 }
 

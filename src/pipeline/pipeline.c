@@ -1,6 +1,7 @@
 /* pipeline.c - scene -> runs -> figure -> draw list -> renderer -> sink. */
 #include "pipeline/pipeline.h"
 
+#include "core/buildinfo.h"
 #include "core/version.h"
 #include "output/async.h"
 #include "output/sink.h"
@@ -19,7 +20,9 @@
 struct Pipeline {
     Font *font;
     Renderer *renderer;
-    DrawList dl; /* reused frame to frame */
+    DrawList dl;       /* reused frame to frame */
+    char *fingerprint; /* made when first asked for (pipeline_fingerprint) */
+    char summary[200];
 };
 
 static double now(void)
@@ -59,13 +62,62 @@ void pipeline_close(Pipeline **pp)
     renderer_destroy(&p->renderer);
     font_close(&p->font);
     drawlist_free(&p->dl);
+    free(p->fingerprint);
     free(p);
     *pp = NULL;
 }
 
-const char *pipeline_fingerprint(const Pipeline *p)
+/* Environment variables that change what Mesa's software rasterisers compute. LP_NUM_THREADS
+ * is not one: llvmpipe bins by tiles, and its pictures are the same with one thread. */
+static const char *const PIXEL_ENV[] = {"GALLIUM_NOSSE", "LP_NATIVE_VECTOR_WIDTH"};
+
+const char *pipeline_fingerprint(const Pipeline *cp)
 {
-    return renderer_fingerprint(p->renderer);
+    Pipeline *p = (Pipeline *)cp; /* the string is a cache */
+    if (p->fingerprint)
+        return p->fingerprint;
+    char env[256] = "";
+    for (size_t i = 0; i < sizeof PIXEL_ENV / sizeof PIXEL_ENV[0]; i++) {
+        const char *v = getenv(PIXEL_ENV[i]);
+        size_t n = strlen(env);
+        if (v && *v)
+            snprintf(env + n, sizeof env - n, "; %s=%.40s", PIXEL_ENV[i], v);
+    }
+    const char *gl = renderer_fingerprint(p->renderer), *build = buildinfo_string();
+    size_t n = strlen(gl) + strlen(build) + strlen(env) + 4;
+    p->fingerprint = malloc(n);
+    if (!p->fingerprint)
+        return gl;
+    snprintf(p->fingerprint, n, "%s; %s%s", gl, build, env);
+    return p->fingerprint;
+}
+
+const char *pipeline_fingerprint_summary(const Pipeline *cp)
+{
+    Pipeline *p = (Pipeline *)cp; /* the string is a cache */
+    if (!p->summary[0])
+        snprintf(p->summary, sizeof p->summary, "%s", renderer_summary(p->renderer));
+    return p->summary;
+}
+
+Font *pipeline_font(Pipeline *p)
+{
+    return p->font;
+}
+
+int pipeline_render_drawlist(Pipeline *p, const DrawList *dl, Image *out, char *err, size_t errsz)
+{
+    memset(out, 0, sizeof *out);
+    if (image_alloc(out, dl->width, dl->height) < 0) {
+        snprintf(err, errsz, "out of memory");
+        return -ENOMEM;
+    }
+    int rc = renderer_draw(p->renderer, dl, out);
+    if (rc < 0) {
+        snprintf(err, errsz, "rendering failed: %s", renderer_last_error(p->renderer));
+        image_free(out);
+    }
+    return rc;
 }
 
 /* Build and render the frame at time t into img (already allocated). */

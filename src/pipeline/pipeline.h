@@ -18,8 +18,21 @@ typedef struct Pipeline Pipeline; /* opaque */
 int pipeline_open(Pipeline **out, const char *backend, char *err, size_t errsz);
 void pipeline_close(Pipeline **p);
 
-/* What decides the pixels (renderer and font), for golden baselines. Borrowed. */
+/* What decides the pixels, for golden baselines: the renderer (GL strings), the font (FreeType
+ * and every font file's digest), the build and CPU (core/buildinfo.h) and the environment
+ * variables that change Mesa's rasterisers. Borrowed, valid until pipeline_close. */
 const char *pipeline_fingerprint(const Pipeline *p);
+
+/* The fingerprint in a few words, for people: "llvmpipe (LLVM 15.0.6, 256 bits), Mesa 22.3.6".
+ * Borrowed. */
+const char *pipeline_fingerprint_summary(const Pipeline *p);
+
+/* The font the pipeline lays text out with (for pipeline_drawlist). Borrowed. */
+Font *pipeline_font(Pipeline *p);
+
+/* Render a draw list (made by pipeline_drawlist) into `out` (allocated here; free with
+ * image_free). Returns 0 or a negative code with a message. */
+int pipeline_render_drawlist(Pipeline *p, const DrawList *dl, Image *out, char *err, size_t errsz);
 
 /* Render the still of scene s at time t (NAN = the end of the runs) at width x height px into
  * `out` (allocated here; caller frees with image_free). */

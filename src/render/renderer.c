@@ -43,6 +43,7 @@ struct Renderer {
     Font *font;
     char *gl_id;       /* "backend; vendor; renderer; version; GLSL x", made at set-up */
     char *fingerprint; /* gl_id and the font's fingerprint, made when first asked for */
+    char summary[160]; /* "renderer, Mesa x.y.z": the fingerprint in words */
     char err[512];
     GLuint progs[N_PROGS];
     ProgLocs locs[N_PROGS];
@@ -109,12 +110,19 @@ const char *renderer_fingerprint(const Renderer *cr)
     return r->fingerprint ? r->fingerprint : r->gl_id;
 }
 
+const char *renderer_summary(const Renderer *r)
+{
+    return r->summary;
+}
+
 const char *renderer_last_error(const Renderer *r)
 {
     return r->err;
 }
 
-/* "backend; vendor; renderer; version; GLSL x" into a malloc'd string. */
+/* "vendor; renderer; version; GLSL x" into a malloc'd string: what decides the pixels. The
+ * context backend (OSMesa or EGL) does not: both render the same driver into the same kind of
+ * framebuffer, and every scene's digests agree across them. */
 static int make_gl_id(Renderer *r)
 {
     const GlFuncs *gl = &r->gl;
@@ -124,12 +132,15 @@ static int make_gl_id(Renderer *r)
                         (const char *)gl->GetString(GL_SHADING_LANGUAGE_VERSION)};
     for (int i = 0; i < 4; i++)
         s[i] = s[i] ? s[i] : "?";
-    const char *fmt = "%s; %s; %s; %s; GLSL %s";
-    int n = snprintf(NULL, 0, fmt, r->backend->name, s[0], s[1], s[2], s[3]);
+    const char *fmt = "%s; %s; %s; GLSL %s";
+    int n = snprintf(NULL, 0, fmt, s[0], s[1], s[2], s[3]);
     r->gl_id = malloc((size_t)n + 1);
     if (!r->gl_id)
         return -ENOMEM;
-    snprintf(r->gl_id, (size_t)n + 1, fmt, r->backend->name, s[0], s[1], s[2], s[3]);
+    snprintf(r->gl_id, (size_t)n + 1, fmt, s[0], s[1], s[2], s[3]);
+    /* the summary: the renderer and the Mesa (or other driver) release */
+    const char *mesa = strstr(s[2], "Mesa");
+    snprintf(r->summary, sizeof r->summary, "%s, %s", s[1], mesa ? mesa : s[2]);
     return 0;
 }
 

@@ -38,13 +38,15 @@ int renderer_draw(Renderer *r, const DrawList *dl, Image *out);
  * call on r. */
 const char *renderer_last_error(const Renderer *r);
 
-/* What decides the pixels: "backend; GL_VENDOR; GL_RENDERER; GL_VERSION; GLSL version" (Mesa's
- * and LLVM's versions are in those strings) and, with a font, "; font_fingerprint". Borrowed,
+/* What decides the pixels on the GL side: "GL_VENDOR; GL_RENDERER; GL_VERSION; GLSL version"
+ * (Mesa's and LLVM's versions are in those strings; the backend is not: see make_gl_id) and, with a font, "; font_fingerprint". Borrowed,
  * valid until renderer_destroy. */
 const char *renderer_fingerprint(const Renderer *r);
 
 /* "osmesa" or "egl". Static string. */
 const char *renderer_backend_name(const Renderer *r);
+/* The fingerprint in a few words: "llvmpipe (LLVM 15.0.6, 256 bits), Mesa 22.3.6". Borrowed. */
+const char *renderer_summary(const Renderer *r);
 
 /* Free everything (GL objects, context) and set *r to NULL. Safe on NULL and *r == NULL. */
 void renderer_destroy(Renderer **r);

@@ -1,45 +1,153 @@
-# tests/cli/test_goldens.sh - golden-image checks of every scene through both context backends
-# and both Mesa software drivers, then proof that the check can fail: a perturbed parameter, a
-# missing element, swapped colours and a missing label are each detected, with the actual and
-# diff images written next to the baseline.
+# tests/cli/test_goldens.sh - golden checks of every scene in each layer, then proof that they
+# can fail.
+#   No false failure: every scene passes on both Mesa software drivers through both context
+#   backends with the approved digests (the strict layer); with the digests removed (a user's
+#   unknown renderer: the fuzzy layer), also under GALLIUM_NOSSE=1 and LP_NUM_THREADS=1; and
+#   with --layer drawlist while no GL driver can load at all.
+#   Detection: each deliberate change is caught by the full check (digests held), by the
+#   figure's record alone, and the pixel changes also by the fuzzy layer alone; a failure
+#   leaves the actual and diff images next to the baseline and says what changed in words.
 . tests/cli/lib.sh
 
 cp -r tests/golden "$TMP/golden"
+mkdir "$TMP/nodigest"
+for f in tests/golden/*.txt; do grep -v '^exact ' "$f" > "$TMP/nodigest/${f##*/}"; done
 nscenes=$(ls scenes/*.scene | wc -l)
-configs=""
-for b in ${MECHANIM_TEST_BACKENDS:-osmesa egl}; do configs="$configs $b:llvmpipe $b:softpipe"; done
-for cfg in $configs; do
-    backend=${cfg%%:*}
-    driver=${cfg#*:}
-    GALLIUM_DRIVER=$driver $M check --golden "$TMP/golden" --backend "$backend" > "$TMP/check" 2>&1
+
+# run_all NAME GOLDEN-DIR [ENV...] -- [CHECK ARGS...]: every scene passes, one ok line each.
+run_all() {
+    name=$1
+    dir=$2
+    shift 2
+    envs=""
+    while [ "$1" != "--" ]; do envs="$envs $1"; shift; done
+    shift
+    # shellcheck disable=SC2086 # $envs holds VAR=value words on purpose
+    env $envs $M check --golden "$dir" "$@" > "$TMP/check" 2>&1
     rc=$?
-    while read -r verdict name rest; do
+    while read -r verdict scene rest; do
         case "$verdict" in
-        ok) ok "golden ${name%:} ($backend, $driver)" ;;
-        FAIL) bad "golden ${name%:} ($backend, $driver)" "$rest" ;;
+        FAIL) bad "golden ${scene%:} ($name)" "$rest" ;;
         esac
     done < "$TMP/check"
-    [ "$rc" -eq 0 ] && ok "check exits 0 ($backend, $driver)" || bad "check exits 0 ($backend, $driver)" "status $rc: $(tail -3 "$TMP/check")"
-    [ "$(grep -c '^ok' "$TMP/check")" -eq "$nscenes" ] && ok "check covers all $nscenes scenes ($backend, $driver)" || bad "check covers all scenes ($backend, $driver)"
-done
-
-# detect CHANGE-NAME SCENE --set ...: the check must fail with status 1 and leave evidence
-detect() {
-    name=$1
-    scene=$2
-    shift 2
-    rm -f "$TMP/golden/"*.actual.png "$TMP/golden/"*.diff.png
-    $M check "scenes/$scene.scene" --golden "$TMP/golden" "$@" > "$TMP/check" 2>&1
-    rc=$?
-    [ "$rc" -eq 1 ] && ok "detects $name" || bad "detects $name" "status $rc: $(head -2 "$TMP/check")"
-    [ -s "$TMP/golden/$scene.actual.png" ] && [ -s "$TMP/golden/$scene.diff.png" ] &&
-        ok "writes actual and diff images for $name" || bad "writes actual and diff images for $name"
+    [ "$rc" -eq 0 ] && [ "$(grep -c '^ok' "$TMP/check")" -eq "$nscenes" ] &&
+        ok "golden: all $nscenes scenes pass ($name)" ||
+        bad "golden: all $nscenes scenes pass ($name)" "status $rc: $(grep -A3 FAIL "$TMP/check" | head -8)"
 }
-detect "a perturbed eccentricity (0.6 -> 0.62)" kepler_orbit --set params.ecc=0.62
-detect "a perturbed plane angle (20 -> 21 deg)" incline_projectile --set system.beta=21*deg
-detect "a perturbed latitude (48.85 -> 45 deg)" foucault_pendulum --set system.lat=45*deg
-detect "a missing body (planet radius 0)" kepler_orbit --set panel.orbit.body_radius=0
-detect "a missing title" pendulum_phase --set scene.title=
-detect "a missing legend" incline_projectile --set panel.view.legend=none
-detect "swapped curve colours" pendulum_phase --set family.librations.color=orange --set family.rotations.color=blue
-detect "a missing trajectory (one elevation fewer)" incline_projectile "--set" "family.fan.alpha=30*deg, 40*deg, 70*deg, 70*deg"
+
+for b in ${MECHANIM_TEST_BACKENDS:-osmesa egl}; do
+    for d in llvmpipe softpipe; do
+        run_all "$b, $d, digests" "$TMP/golden" GALLIUM_DRIVER=$d -- --backend "$b"
+    done
+done
+grep -q 'pixels exact' "$TMP/check" && ok "golden: a known renderer's pixels match exactly" ||
+    bad "golden: a known renderer's pixels match exactly" "$(head -2 "$TMP/check")"
+for d in llvmpipe softpipe; do
+    run_all "$d, no digests" "$TMP/nodigest" GALLIUM_DRIVER=$d -- --layer pixels
+done
+run_all "llvmpipe, GALLIUM_NOSSE=1, no digests" "$TMP/nodigest" GALLIUM_NOSSE=1 -- --layer pixels
+run_all "llvmpipe, LP_NUM_THREADS=1, digests" "$TMP/golden" LP_NUM_THREADS=1 --
+# A driver name Mesa does not know makes any GL context fail (OSMesa even crashes): the
+# figure's record is checked without one.
+run_all "figure records, no GL driver" "$TMP/golden" GALLIUM_DRIVER=no-such-driver -- --layer drawlist
+
+# detect LAYER DIR SCENE NAME --set ...: the check fails with status 1 (and, for the pixel
+# layers, leaves the actual and diff images).
+detect() {
+    layer=$1
+    dir=$2
+    scene=$3
+    name=$4
+    shift 4
+    rm -f "$dir/"*.actual.png "$dir/"*.diff.png
+    $M check "scenes/$scene.scene" --golden "$dir" --layer "$layer" "$@" > "$TMP/check" 2>&1
+    rc=$?
+    [ "$rc" -eq 1 ] && ok "golden ($layer) detects $name" ||
+        bad "golden ($layer) detects $name" "status $rc: $(head -3 "$TMP/check")"
+    if [ "$layer" != drawlist ]; then
+        [ -s "$dir/$scene.actual.png" ] && [ -s "$dir/$scene.diff.png" ] &&
+            ok "golden ($layer) writes actual and diff images for $name" ||
+            bad "golden ($layer) writes actual and diff images for $name"
+    fi
+}
+
+# changes of the figure's content: the full check and the record alone catch each
+detect_content() {
+    detect all "$TMP/golden" "$@"
+    detect drawlist "$TMP/golden" "$@"
+}
+detect_content kepler_orbit "a 2 % parameter change, world panel (eccentricity)" --set params.ecc=0.612
+detect_content oscillator_damped "a 2 % parameter change, plot panel (w0)" --set system.w0=2.04
+detect_content pendulum_phase "a 2 % parameter change, phase portrait (g)" --set system.g=9.996
+detect_content accretion "a line width 1.5 -> 2" --set overlay.half.width=2
+detect_content accretion "a dash removed" --set overlay.half.dash=0,0
+detect_content kepler_orbit "a one-character label change" "--set" "label.clock.text=t = {t/T:.2f} Ts"
+detect_content kepler_orbit "a label moved by 2 % of its panel" "--set" "label.clock.at=0.04, 0.02"
+detect_content pendulum_phase "swapped colours" --set family.librations.color=orange --set family.rotations.color=blue
+detect_content kepler_orbit "a flip (the orbit mirrored)" "--set" "initial.vy=-sqrt(GM/a*(1 + ecc)/(1 - ecc))"
+detect_content kepler_orbit "a trail cut by 10 %" --set panel.orbit.trail=0.54*T
+detect_content oscillator_damped "t1 cut by 10 %" --set time.t1=10.8
+detect_content kepler_orbit "a missing body (planet radius 0)" --set panel.orbit.body_radius=0
+detect_content pendulum_phase "a missing title" --set scene.title=
+detect_content incline_projectile "a missing trajectory (one elevation fewer)" "--set" "family.fan.alpha=30*deg, 40*deg, 70*deg, 70*deg"
+
+# pixel changes: the fuzzy layer alone (no digests) catches each, on both drivers
+for d in llvmpipe softpipe; do
+    export GALLIUM_DRIVER=$d
+    detect pixels "$TMP/nodigest" kepler_orbit "a 2 % eccentricity change ($d)" --set params.ecc=0.612
+    detect pixels "$TMP/nodigest" kepler_orbit "a line 1 px wider ($d)" --set family.planet.width=4.5
+    detect pixels "$TMP/nodigest" oscillator_damped "t1 cut by 10 % ($d)" --set time.t1=10.8
+done
+unset GALLIUM_DRIVER
+
+# the words of a record difference
+$M check scenes/kepler_orbit.scene --golden "$TMP/golden" "--set" "label.clock.text=t = {t/T:.2f} Ts" > "$TMP/check" 2>&1
+grep -qF "text 't = 3.00 T' became 't = 3.00 Ts'" "$TMP/check" && ok "golden says which label changed" ||
+    bad "golden says which label changed" "$(head -3 "$TMP/check")"
+$M check scenes/accretion.scene --golden "$TMP/golden" --set overlay.half.width=2 > "$TMP/check" 2>&1
+grep -q "width 0.75 -> 1 px" "$TMP/check" && ok "golden says which width changed" ||
+    bad "golden says which width changed" "$(head -3 "$TMP/check")"
+
+# baselines stay small: at most 4 KB each, and the format is versioned
+big=$(for f in tests/golden/*.txt; do [ "$(wc -c < "$f")" -le 4096 ] || echo "${f##*/}"; done)
+[ -z "$big" ] && ok "golden baselines are at most 4 KB each" || bad "golden baselines are at most 4 KB each" "$big"
+printf 'mechanim-golden 1\nscene kepler_orbit\n' > "$TMP/golden/kepler_orbit.txt"
+$M check scenes/kepler_orbit.scene --golden "$TMP/golden" > "$TMP/check" 2>&1
+grep -q "older format.*golden-update" "$TMP/check" && ok "golden refuses an old baseline and says how to re-record" ||
+    bad "golden refuses an old baseline and says how to re-record" "$(head -2 "$TMP/check")"
+
+# the report for people and the JUnit XML for CI systems, on a failing check
+# (the baseline is edited, as if the label had read 't = 3.00 Ts' when it was recorded)
+cp tests/golden/pendulum_phase.txt "$TMP/golden/"
+sed 's/^t \(.*\) t = 3.00 T$/t \1 t = 3.00 Ts/' tests/golden/kepler_orbit.txt > "$TMP/golden/kepler_orbit.txt"
+$M check scenes/kepler_orbit.scene scenes/pendulum_phase.scene --golden "$TMP/golden" --report "$TMP/report" \
+    --junit "$TMP/junit.xml" > "$TMP/check" 2>&1
+rc=$?
+[ "$rc" -eq 1 ] && ok "golden report: the failing check exits 1" || bad "golden report: the failing check exits 1" "status $rc"
+for f in index.html summary.txt kepler_orbit.expected.png kepler_orbit.actual.png kepler_orbit.diff.png; do
+    [ -s "$TMP/report/$f" ] && ok "golden report writes $f" || bad "golden report writes $f"
+done
+grep -qF "&#39;t = 3.00 Ts&#39; became &#39;t = 3.00 T&#39;" "$TMP/report/index.html" && grep -q 'src="kepler_orbit.actual.png"' "$TMP/report/index.html" &&
+    ok "golden report page shows the pictures and what changed" || bad "golden report page shows the pictures and what changed"
+grep -q "^FAILED  *kepler_orbit" "$TMP/report/summary.txt" && grep -q "^passed  *pendulum_phase" "$TMP/report/summary.txt" &&
+    ok "golden report summary lists each scene" || bad "golden report summary lists each scene" "$(head -4 "$TMP/report/summary.txt")"
+if command -v python3 > /dev/null 2>&1; then
+    python3 - "$TMP/junit.xml" > "$TMP/junit.out" 2>&1 << 'PY'
+import sys, xml.dom.minidom
+d = xml.dom.minidom.parse(sys.argv[1])
+s = d.getElementsByTagName("testsuite")[0]
+cases = d.getElementsByTagName("testcase")
+fails = d.getElementsByTagName("failure")
+assert s.getAttribute("tests") == "2" and s.getAttribute("failures") == "1", s.toxml()[:200]
+assert len(cases) == 2 and len(fails) == 1 and "became" in fails[0].firstChild.data
+PY
+    [ $? -eq 0 ] && ok "golden JUnit XML parses, with one failure of two" || bad "golden JUnit XML parses, with one failure of two" "$(cat "$TMP/junit.out")"
+fi
+
+# the self-test: standard changes, each caught by some layer of the shipped baselines
+$M check --self-test scenes/kepler_orbit.scene scenes/incline_projectile.scene > "$TMP/self" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] && ok "golden self-test: every change caught (exit 0)" || bad "golden self-test: every change caught (exit 0)" "status $rc: $(head -4 "$TMP/self")"
+[ "$(grep -c 'record caught' "$TMP/self")" -ge 10 ] && grep -q "params\.[a-z]* +2 %" "$TMP/self" &&
+    ok "golden self-test reports each change and the parameter it changed" ||
+    bad "golden self-test reports each change and the parameter it changed" "$(head -8 "$TMP/self")"
