@@ -35,15 +35,6 @@ void golden_baseline_free(GoldenBaseline *b)
     memset(b, 0, sizeof *b);
 }
 
-static char *dup_string(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 /* A summary fit for one line: control characters become spaces, at most SUMMARY_MAX chars. */
 static char *dup_summary(const char *s)
 {
@@ -116,7 +107,7 @@ int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint,
         golden_signature_free(&sig);
         return -ENOMEM;
     }
-    char *name = dup_string(scene);
+    char *name = strdup(scene);
     e.summary = dup_summary(summary ? summary : "");
     GoldenExact *grown = realloc(b->exact, (size_t)(b->n_exact + 1) * sizeof *grown);
     if (grown)
@@ -315,7 +306,7 @@ static int parse_header(Reader *r, GoldenBaseline *b)
         return -EINVAL;
     if (sscanf(r->buf, "scene %255s %c", name, &extra) != 1)
         return reader_fail(r, "expected 'scene NAME'");
-    if (!(b->scene = dup_string(name)))
+    if (!(b->scene = strdup(name)))
         return reader_fail(r, "out of memory");
     if (reader_expect(r, "missing 'size W H'") < 0)
         return -EINVAL;

@@ -186,15 +186,6 @@ static GoldenStyle item_style(const DrawItem *it)
     return s;
 }
 
-static char *dup_text(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 int golden_record_make(const DrawList *dl, GoldenRecord *r)
 {
     memset(r, 0, sizeof *r);
@@ -221,7 +212,7 @@ int golden_record_make(const DrawList *dl, GoldenRecord *r)
             goto oom;
         if (it->kind == DRAW_TEXT) {
             GoldenEntry *e = add_entry(r);
-            if (!e || !(e->text = dup_text(dl->text + it->text_off)))
+            if (!e || !(e->text = strdup(dl->text + it->text_off)))
                 goto oom;
             e->style = si;
             e->cx = q(it->center.x), e->cy = q(it->center.y);
