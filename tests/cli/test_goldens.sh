@@ -71,10 +71,17 @@ detect() {
     fi
 }
 
-# changes of the figure's content: the full check and the record alone catch each
+# changes of the figure's content: the full check on each driver and the record alone catch each
 detect_content() {
     detect all "$TMP/golden" "$@"
     detect drawlist "$TMP/golden" "$@"
+    scene=$1
+    name=$2
+    shift 2
+    GALLIUM_DRIVER=softpipe $M check "scenes/$scene.scene" --golden "$TMP/golden" "$@" > "$TMP/check" 2>&1
+    rc=$?
+    [ "$rc" -eq 1 ] && ok "golden (all, softpipe) detects $name" ||
+        bad "golden (all, softpipe) detects $name" "status $rc: $(head -3 "$TMP/check")"
 }
 detect_content kepler_orbit "a 2 % parameter change, world panel (eccentricity)" --set params.ecc=0.612
 detect_content oscillator_damped "a 2 % parameter change, plot panel (w0)" --set system.w0=2.04
