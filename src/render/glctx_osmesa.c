@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #ifdef HAVE_OSMESA
 #include <GL/osmesa.h> /* OSMesaCreateContextAttribs, OSMesaMakeCurrent, OSMesaGetProcAddress */
@@ -37,6 +38,25 @@ static void osm_destroy(GlCtx **pc)
     *pc = NULL;
 }
 
+/* OSMesa loads only Mesa's software rasterisers; with any other GALLIUM_DRIVER (a typo, a GPU
+ * driver's name) Mesa 22 crashes inside OSMesaCreateContextAttribs instead of failing. */
+static const char *const OSMESA_DRIVERS[] = {"llvmpipe", "softpipe", "swr"};
+
+static int osm_driver_ok(char *err, size_t errsz)
+{
+    const char *d = getenv("GALLIUM_DRIVER");
+    if (!d || !*d)
+        return 1;
+    for (size_t i = 0; i < sizeof OSMESA_DRIVERS / sizeof OSMESA_DRIVERS[0]; i++)
+        if (!strcmp(d, OSMESA_DRIVERS[i]))
+            return 1;
+    snprintf(err, errsz,
+             "osmesa: GALLIUM_DRIVER=%.40s is not a software driver OSMesa can load (llvmpipe, "
+             "softpipe); unset it or use --backend egl",
+             d);
+    return 0;
+}
+
 static int osm_create(GlCtx **out, char *err, size_t errsz)
 {
     /* a core 3.3 context; depth and stencil live in the renderer's FBO, not here */
@@ -58,6 +78,8 @@ static int osm_create(GlCtx **out, char *err, size_t errsz)
         0,
     };
     *out = NULL;
+    if (!osm_driver_ok(err, errsz))
+        return -ENOTSUP;
     GlCtx *c = calloc(1, sizeof *c);
     if (!c) {
         snprintf(err, errsz, "osmesa: out of memory");

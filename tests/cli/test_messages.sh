@@ -172,3 +172,12 @@ expect_exit 0 "damped oscillator with a coarse rk4 step renders" $M render scene
 for s in kepler_orbit rod_torque spring_input; do
     expect_exit 0 "$s renders with the drift check" $M render scenes/$s.scene --size 160x90 -o "$TMP/$s.png"
 done
+
+# a GALLIUM_DRIVER that OSMesa cannot load is a clear error, not a crash inside Mesa
+if $M render --help | grep -q osmesa && [ "${MECHANIM_TEST_BACKENDS:-osmesa egl}" != egl ]; then
+    GALLIUM_DRIVER=no-such-driver expect_exit 2 "an unknown GALLIUM_DRIVER fails cleanly (osmesa)" \
+        $M render scenes/kepler_orbit.scene --backend osmesa --size 160x90 -o "$TMP/nodriver.png"
+    stderr_has "the message names GALLIUM_DRIVER" "GALLIUM_DRIVER=no-such-driver is not a software driver"
+    check "nothing is written for an unknown GALLIUM_DRIVER" test ! -e "$TMP/nodriver.png"
+    unset GALLIUM_DRIVER # a prefix assignment to a function may outlive the call in sh
+fi
