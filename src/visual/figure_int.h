@@ -2,6 +2,8 @@
 #ifndef MECHANIM_FIGURE_INT_H
 #define MECHANIM_FIGURE_INT_H
 
+#include <math.h> /* roundf: figure_snap */
+
 #include "visual/figure.h"
 #include "visual/ticks.h"
 #include "visual/varenv.h"
@@ -110,6 +112,29 @@ static inline Vec2 panel_map(const PanelState *p, double x, double y)
 static inline float figure_text_px(float size_px)
 {
     return size_px > FIGURE_MIN_TEXT_PX ? size_px : FIGURE_MIN_TEXT_PX;
+}
+
+/* Crisp axis-aligned strokes. The renderer's coverage falls off over one pixel from a stroke's
+ * edge, so a 1 px line centred on a pixel boundary lights two columns at half grey, and ticks
+ * at arbitrary positions differ in weight along one axis. Frame, tick, grid, scale-bar and
+ * legend-box lines therefore take a whole-pixel width (figure_crisp_width) and points snapped
+ * per axis so that the stroke's edges, and its caps' ends, fall on pixel boundaries
+ * (figure_snap: x' = round(x - w/2) + w/2), as matplotlib/Agg snaps them. */
+static inline float figure_crisp_width(float w)
+{
+    return w > 1.0f ? roundf(w) : 1.0f;
+}
+
+/* Coordinate x of a crisp stroke of whole-pixel width w, snapped (see figure_crisp_width). */
+static inline float figure_snap(float x, float w)
+{
+    return roundf(x - 0.5f * w) + 0.5f * w;
+}
+
+/* Point p of a crisp stroke of width w, snapped in both axes. */
+static inline Vec2 figure_snap2(Vec2 p, float w)
+{
+    return (Vec2){figure_snap(p.x, w), figure_snap(p.y, w)};
 }
 
 /* Fit `text` in bold at `size` px into `width` px (see TitleFit). */

@@ -131,12 +131,15 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
     drawlist_set_role(dl, ROLE_LEGEND);
     if (n > 0) {
         float x0 = p->legend.x0, y0 = p->legend.y0, w = p->legend.x1 - x0, h = p->legend.y1 - y0;
+        /* the box's edge is crisp like the plots' frames (figure_snap), its fill under it */
+        float ew = figure_crisp_width(f->u);
         Vec2 box[4] = {{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}};
+        for (int i = 0; i < 4; i++)
+            box[i] = figure_snap2(box[i], ew);
         drawlist_polygon(dl, box, 4, f->theme->legend_fill, -1);
         Vec2 frame[5] = {box[0], box[1], box[2], box[3], box[0]};
-        drawlist_polyline(
-            dl, frame, NULL, 5,
-            (Stroke){.color = f->theme->legend_edge, .width = fmaxf(1, f->u), .clip = -1});
+        drawlist_polyline(dl, frame, NULL, 5,
+                          (Stroke){.color = f->theme->legend_edge, .width = ew, .clip = -1});
         for (int i = 0; i < n; i++) {
             float row = legend_row(f, &e[i]);
             float y = y0 + pad + top + 0.5f * row - 0.1f * tfs;

@@ -107,26 +107,40 @@ void plot_layout(Figure *f, PanelState *p)
         width = centred;
     }
     choose(f, p->xlo, p->xhi, right - left, 0, sp->xticks, &p->xt);
-    /* whole-pixel edges so the 1 px frame is crisp */
-    p->axes = (Rect){floorf(left) + 0.5f, floorf(top) + 0.5f, floorf(right) + 0.5f,
-                     floorf(bottom) + 0.5f};
+    /* the frame's edges on pixel boundaries so that it is crisp (figure_snap) */
+    float w = figure_crisp_width(f->u);
+    p->axes = (Rect){figure_snap(left, w), figure_snap(top, w), figure_snap(right, w),
+                     figure_snap(bottom, w)};
 }
 
+/* A crisp axis-aligned line from a to b (frame, tick, grid line): both ends snapped. */
 static void line(DrawList *dl, Vec2 a, Vec2 b, Color c, float w)
 {
-    Vec2 pts[2] = {a, b};
+    Vec2 pts[2] = {figure_snap2(a, w), figure_snap2(b, w)};
     drawlist_polyline(dl, pts, NULL, 2, (Stroke){.color = c, .width = w, .clip = -1});
+}
+
+/* Where the tick (or grid line) of x value v falls: snapped like the line drawn there, so that
+ * every tick of an axis lights the same pixels and its label is centred on it. */
+static float tick_x(const PanelState *p, double v, float w)
+{
+    return figure_snap(panel_map(p, v, p->ylo).x, w);
+}
+
+static float tick_y(const PanelState *p, double v, float w)
+{
+    return figure_snap(panel_map(p, p->xlo, v).y, w);
 }
 
 static void draw_grid(const Figure *f, const PanelState *p, DrawList *dl)
 {
-    float w = fmaxf(1.0f, f->u);
+    float w = figure_crisp_width(f->u);
     for (int i = 0; i < p->xt.n; i++) {
-        float x = panel_map(p, p->xt.value[i], p->ylo).x;
+        float x = tick_x(p, p->xt.value[i], w);
         line(dl, (Vec2){x, p->axes.y0}, (Vec2){x, p->axes.y1}, f->theme->grid, w);
     }
     for (int i = 0; i < p->yt.n; i++) {
-        float y = panel_map(p, p->xlo, p->yt.value[i]).y;
+        float y = tick_y(p, p->yt.value[i], w);
         line(dl, (Vec2){p->axes.x0, y}, (Vec2){p->axes.x1, y}, f->theme->grid, w);
     }
 }
@@ -137,30 +151,31 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
     const ScenePanel *sp = p->spec;
     const Rect a = p->axes;
     const Color ink = f->theme->ink;
-    float fs = f->fs, tfs = 0.85f * fs, tick = 0.35f * fs, w = fmaxf(1.0f, f->u);
+    float fs = f->fs, tfs = 0.85f * fs, tick = 0.35f * fs, w = figure_crisp_width(f->u);
+    /* the axes' edges are snapped already (plot_layout) */
     Vec2 box[5] = {{a.x0, a.y0}, {a.x1, a.y0}, {a.x1, a.y1}, {a.x0, a.y1}, {a.x0, a.y0}};
     drawlist_polyline(dl, box, NULL, 5, (Stroke){.color = ink, .width = w, .clip = -1});
     for (int i = 0; i < p->xt.n; i++) {
-        float x = panel_map(p, p->xt.value[i], p->ylo).x;
+        float x = tick_x(p, p->xt.value[i], w);
         line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + tick}, ink, w);
         drawlist_text(dl, f->font, p->xt.label[i], (Vec2){x, a.y1 + tick + 0.25f * tfs}, tfs,
                       ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, ink, -1);
     }
     /* minor ticks only where asked: on every axis they made the frame busy (the review) */
     for (int i = 0; sp->minor_ticks && i < p->xt.n_minor; i++) {
-        float x = panel_map(p, p->xt.minor[i], p->ylo).x;
+        float x = tick_x(p, p->xt.minor[i], w);
         line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + 0.55f * tick}, ink, w);
     }
     float yw = 0;
     for (int i = 0; i < p->yt.n; i++) {
-        float y = panel_map(p, p->xlo, p->yt.value[i]).y;
+        float y = tick_y(p, p->yt.value[i], w);
         line(dl, (Vec2){a.x0 - tick, y}, (Vec2){a.x0, y}, ink, w);
         drawlist_text(dl, f->font, p->yt.label[i], (Vec2){a.x0 - tick - 0.3f * fs, y}, tfs,
                       ANCHOR_RIGHT | ANCHOR_VCENTER, FONT_REGULAR, 0, ink, -1);
         yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
     }
     for (int i = 0; sp->minor_ticks && i < p->yt.n_minor; i++) {
-        float y = panel_map(p, p->xlo, p->yt.minor[i]).y;
+        float y = tick_y(p, p->yt.minor[i], w);
         line(dl, (Vec2){a.x0 - 0.55f * tick, y}, (Vec2){a.x0, y}, ink, w);
     }
     if (p->yt.offset_label[0])

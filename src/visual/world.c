@@ -99,8 +99,11 @@ static void scale_bar(const Figure *f, const PanelState *p, DrawList *dl)
     Vec2 shift = place_text_shift(f, p, sp->scalebar_label);
     float x0 = p->axes.x0 + f->fs + shift.x, y = p->axes.y1 - f->fs + shift.y, tick = 4 * u;
     Vec2 bar[4] = {{x0, y - tick}, {x0, y}, {x0 + len, y}, {x0 + len, y - tick}};
-    drawlist_polyline(dl, bar, NULL, 4,
-                      (Stroke){.color = f->theme->ink, .width = 1.5f * u, .clip = -1});
+    /* crisp like the plots' frames (figure_snap): each end moves by half a pixel at most */
+    float w = figure_crisp_width(1.5f * u);
+    for (int i = 0; i < 4; i++)
+        bar[i] = figure_snap2(bar[i], w);
+    drawlist_polyline(dl, bar, NULL, 4, (Stroke){.color = f->theme->ink, .width = w, .clip = -1});
     drawlist_text(dl, f->font, sp->scalebar_label, (Vec2){x0 + 0.5f * len, y - 3 * u},
                   0.85f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, f->theme->ink,
                   -1);
