@@ -184,27 +184,30 @@ void figure_panel_layout(Figure *f, PanelState *p)
         world_layout(f, p);
 }
 
-/* Panels whose boxes start at the same height form a row: when fitting shrank one's title,
- * the others take the same size, and are laid out again. */
-static void match_titles(Figure *f)
+/* One size for every panel title of the figure: each title is first fitted to its own panel
+ * (figure_fit_panel_title), then all take the smallest size any one needed and those panels are
+ * laid out again. Before, each row matched on its own, and a figure of two rows had titles of
+ * 13 and 16 px (atwood_double). Returns 1 when it laid a panel out again. */
+static int match_titles(Figure *f)
 {
+    float least = INFINITY;
+    for (int i = 0; i < f->n_panels; i++)
+        if (f->panels[i].title.lines)
+            least = fminf(least, f->panels[i].title.size);
+    int changed = 0;
     for (int i = 0; i < f->n_panels; i++) {
-        float least = INFINITY;
-        for (int j = 0; j < f->n_panels; j++)
-            if (fabsf(f->panels[j].box.y0 - f->panels[i].box.y0) < 0.5f && f->panels[j].title.lines)
-                least = fminf(least, f->panels[j].title.size);
         PanelState *p = &f->panels[i];
         if (p->title.lines && least < p->title.size - 1e-3f) {
             p->title_cap = least;
             figure_panel_layout(f, p);
+            changed = 1;
         }
     }
+    return changed;
 }
 
-/* [panel] share (figure_int.h): plots of a share = x (y) group take the union of their x (y) limits; world
- * panels of the share = scale group take the smallest scale (px per data unit) of the group,
- * each keeping its window's centre, so the same length is as long in each. */
-void figure_share_panels(Figure *f)
+/* [panel] share = x / y / scale across the laid-out panels (figure_share_panels). */
+static void share_limits(Figure *f)
 {
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY, k = INFINITY;
     for (int i = 0; i < f->n_panels; i++) {
@@ -230,6 +233,20 @@ void figure_share_panels(Figure *f)
             p->xlo = cx - hw, p->xhi = cx + hw, p->ylo = cy - hh, p->yhi = cy + hh;
         }
     }
+}
+
+/* [panel] share (figure_int.h): plots of a share = x (y) group take the union of their x (y)
+ * limits; world panels of the share = scale group take the smallest scale (px per data unit) of
+ * the group, each keeping its window's centre, so the same length is as long in each. Then the
+ * panel titles are matched (match_titles); a panel laid out again for that (its frame's width
+ * depends on its ticks, and they on its limits) takes the shared limits again, and a title that
+ * then needs a smaller size lowers them all once more: sizes only go down, to the floor, so a
+ * few rounds settle it. */
+void figure_share_panels(Figure *f)
+{
+    share_limits(f);
+    for (int round = 0; round < 4 && match_titles(f); round++)
+        share_limits(f);
 }
 
 /* How a dash pattern reads for a stroke of width w (design px): 0 solid, 1 dotted, 2 dashed,
@@ -373,7 +390,6 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
             return rc;
         }
     }
-    match_titles(f);
     figure_share_panels(f);
     if (place_legends(f) < 0) {
         snprintf(err, errsz, "out of memory");
@@ -454,15 +470,17 @@ static float bold_width(const Figure *f, const char *markup, float size)
     return bold_measure(f, markup, size, NULL, NULL);
 }
 
-void figure_fit_title(const Figure *f, const char *text, float size, float width, TitleFit *out)
+/* figure_fit_title with the floor `least` (px) it may shrink to. */
+static void fit_title(const Figure *f, const char *text, float size, float least, float width,
+                      TitleFit *out)
 {
     memset(out, 0, sizeof *out);
+    least = fminf(least, size);
     out->size = size, out->lines = text[0] ? 1 : 0, out->leading = 1.2f * size;
     snprintf(out->line[0], sizeof out->line[0], "%s", text);
     if (!text[0] || bold_width(f, text, size) <= width)
         return;
-    /* shrink, down to 0.8 of the size and never below the minimum text size */
-    float least = fmaxf(FIGURE_MIN_TEXT_PX, 0.8f * size);
+    /* shrink, down to the floor */
     float s = fmaxf(least, size * width / bold_width(f, text, size));
     while (s - 0.5f >= least && bold_width(f, text, s) > width)
         s -= 0.5f; /* glyphs are set at whole-pixel sizes: the estimate can fall just over */
@@ -486,14 +504,40 @@ void figure_fit_title(const Figure *f, const char *text, float size, float width
     }
     if (best < 0)
         return; /* one word: it stays one (over-long) line */
-    out->size = fmaxf(least, fminf(size, size * width / best_w));
     out->lines = 2;
     snprintf(out->line[0], sizeof out->line[0], "%.*s", best, text);
     snprintf(out->line[1], sizeof out->line[1], "%s", text + best + 1);
+    /* as on one line, the estimate can fall just over: step down to the floor until it fits */
+    out->size = fmaxf(least, fminf(size, size * width / best_w));
+    while (out->size - 0.5f >= least && figure_title_width(f, out) > width)
+        out->size -= 0.5f;
     float down, up;
     bold_measure(f, out->line[0], out->size, NULL, &down);
     bold_measure(f, out->line[1], out->size, &up, NULL);
     out->leading = fmaxf(1.2f * out->size, down + up + 0.2f * out->size);
+}
+
+void figure_fit_title(const Figure *f, const char *text, float size, float width, TitleFit *out)
+{
+    /* down to 0.8 of the size and never below the minimum text size */
+    fit_title(f, text, size, fmaxf(FIGURE_MIN_TEXT_PX, 0.8f * size), width, out);
+}
+
+void figure_fit_panel_title(const Figure *f, PanelState *p, float width)
+{
+    /* the floor is that of the panel titles' own size, 1.05 em, whatever the cap: a title that
+     * takes a smaller one's size may still shrink from there to the same floor */
+    float size = 1.05f * f->fs, least = fmaxf(FIGURE_MIN_TEXT_PX, 0.8f * size);
+    fit_title(f, p->spec->title, p->title_cap > 0 ? fminf(size, p->title_cap) : size, least, width,
+              &p->title);
+}
+
+float figure_title_width(const Figure *f, const TitleFit *t)
+{
+    float w = 0;
+    for (int i = 0; i < t->lines; i++)
+        w = fmaxf(w, bold_width(f, t->line[i], t->size));
+    return w;
 }
 
 float figure_title_room(const Figure *f, const TitleFit *t, float gap_em)

@@ -46,7 +46,8 @@ typedef struct PanelState {
     int shared_x, shared_y; /* 1: limits fixed to the union of a share = x / y group */
     double share_x[2], share_y[2];
     TitleFit title;  /* the panel's title fitted to its box (its layout) */
-    float title_cap; /* largest title size, px, so the titles of a row match; 0 = none */
+    float title_cap; /* largest title size, px, so that every panel title of the figure has one
+                        size (match_titles); 0 = none */
     double headroom; /* automatic y limits: the data range is widened upwards by this fraction
                         to make room for a legend that had none (place_legends) */
 } PanelState;
@@ -139,6 +140,12 @@ static inline Vec2 figure_snap2(Vec2 p, float w)
 
 /* Fit `text` in bold at `size` px into `width` px (see TitleFit). */
 void figure_fit_title(const Figure *f, const char *text, float size, float width, TitleFit *out);
+/* Fit panel p's title into `width` px (the width of the frame it heads) into p->title: at the
+ * panel titles' size (1.05 em), or at p->title_cap when the figure's titles were matched to a
+ * smaller one (match_titles), shrinking to 0.8 of 1.05 em at most, then onto two lines. */
+void figure_fit_panel_title(const Figure *f, PanelState *p, float width);
+/* The advance width of a fitted title's longest line, px. */
+float figure_title_width(const Figure *f, const TitleFit *t);
 /* The vertical room a fitted title takes above what it heads, px: the gap, then its lines. */
 float figure_title_room(const Figure *f, const TitleFit *t, float gap_em);
 /* Draw a fitted title in colour c: anchored at `at` by its last line's bottom (panels) or its
@@ -190,7 +197,8 @@ void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int c
 /* Painters. figure_panel_layout is plot_layout or world_layout by the panel's kind. */
 void figure_panel_layout(Figure *f, PanelState *p);
 /* Apply [panel] share across the laid-out panels: the union of a share = x / y group's limits,
- * the smallest scale of the share = scale group (figure.c). Again after any re-layout. */
+ * the smallest scale of the share = scale group; then give every panel title the smallest size
+ * any one needed (figure.c). Again after any re-layout. */
 void figure_share_panels(Figure *f);
 void plot_layout(Figure *f, PanelState *p);
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);

@@ -85,11 +85,12 @@ void plot_layout(Figure *f, PanelState *p)
     const ScenePanel *sp = p->spec;
     float fs = f->fs, tfs = 0.85f * fs, pad = 0.6f * fs, tick = 0.35f * fs;
     limits(f, p);
-    /* the title is centred over the axes, which sit right of the box's centre (the y labels):
-     * it is fitted to the box, then again to twice the room on its narrower side */
+    /* the title is centred over the axes and fitted to their frame's width; the frame's left
+     * edge depends on the y tick labels, and they on the height the title leaves, so fit it to
+     * the box first, then to the frame that gives, until it fits */
     float width = p->box.x1 - p->box.x0 - 2 * pad, top, bottom, left, right;
-    for (int pass = 0; pass < 2; pass++) {
-        figure_fit_title(f, sp->title, p->title_cap > 0 ? fminf(1.05f * fs, p->title_cap) : 1.05f * fs, width, &p->title);
+    for (int pass = 0; pass < 4; pass++) {
+        figure_fit_panel_title(f, p, width);
         top = figure_content_top(f, p) + pad + figure_title_room(f, &p->title, 0.55f);
         bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) - 1.25f * tfs - tick;
         right = p->box.x1 - pad - 0.8f * fs;
@@ -100,11 +101,9 @@ void plot_layout(Figure *f, PanelState *p)
         for (int i = 0; i < p->yt.n; i++)
             yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
         left = p->box.x0 + pad + (sp->ylabel[0] ? 1.5f * fs : 0) + yw + tick + 0.35f * fs;
-        float c = 0.5f * (left + right);
-        float centred = 2 * fminf(c - p->box.x0, p->box.x1 - c) - 2 * pad;
-        if (centred >= width)
+        if (figure_title_width(f, &p->title) <= right - left)
             break;
-        width = centred;
+        width = fminf(width, right - left);
     }
     choose(f, p->xlo, p->xhi, right - left, 0, sp->xticks, &p->xt);
     /* the frame's edges on pixel boundaries so that it is crisp (figure_snap) */

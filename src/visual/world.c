@@ -38,7 +38,8 @@ void world_layout(Figure *f, PanelState *p)
     if (sp->has_ylim)
         b[2] = sp->ylim[0], b[3] = sp->ylim[1];
     float fs = f->fs, pad = 0.6f * fs;
-    figure_fit_title(f, sp->title, p->title_cap > 0 ? fminf(1.05f * fs, p->title_cap) : 1.05f * fs, p->box.x1 - p->box.x0 - 2 * pad, &p->title);
+    /* the title is centred over the axes, which span the box less its padding */
+    figure_fit_panel_title(f, p, p->box.x1 - p->box.x0 - 2 * pad);
     Rect a = {p->box.x0 + pad, figure_content_top(f, p) + pad + figure_title_room(f, &p->title, 0.55f),
               p->box.x1 - pad, p->box.y1 - pad};
     /* equal aspect: one data unit is k px in both directions; centre the window */

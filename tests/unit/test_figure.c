@@ -880,6 +880,92 @@ static void test_title_fit(void)
     fixture_close(&fx);
 }
 
+/* Every panel title of a figure has one size, the smallest any one needed (atwood_double's two
+ * rows had 13 and 16 px), and a plot's title fits the width of the frame it heads (rutherford's
+ * and collision_2d's right-hand titles overhung theirs). */
+static void test_panel_titles(void)
+{
+    static const char *const scenes[] = {"atwood_double", "rutherford", "collision_2d",
+                                         "coriolis_throw", "bead_hoop"};
+    static const int sizes[][2] = {{W, H}, {960, 540}, {640, 360}, {480, 270}};
+    double times[1] = {0.5};
+    for (size_t k = 0; k < sizeof scenes / sizeof *scenes; k++)
+        for (size_t z = 0; z < sizeof sizes / sizeof *sizes; z++) {
+            char path[512], name[160];
+            snprintf(path, sizeof path, MECHANIM_ROOT "/scenes/%s.scene", scenes[k]);
+            Fixture fx;
+            char err[512] = "";
+            memset(&fx, 0, sizeof fx);
+            int rc = scene_load(&fx.s, path, NULL, 0, err, sizeof err);
+            if (!rc)
+                rc = runs_simulate(fx.s, times, 1, &fx.runs, err, sizeof err);
+            if (!rc)
+                rc = figure_prepare(&fx.fig, fx.s, fx.runs.r, font, sizes[z][0], sizes[z][1], err,
+                                    sizeof err);
+            snprintf(name, sizeof name, "%s at %dx%d: prepares", scenes[k], sizes[z][0],
+                     sizes[z][1]);
+            if (!CHECK(name, rc == 0)) {
+                printf("      %s\n", err);
+                fixture_close(&fx);
+                continue;
+            }
+            float least = INFINITY, most = 0, over = -INFINITY;
+            for (int i = 0; i < fx.fig->n_panels; i++) {
+                const PanelState *p = &fx.fig->panels[i];
+                if (!p->title.lines)
+                    continue;
+                least = fminf(least, p->title.size), most = fmaxf(most, p->title.size);
+                if (p->spec->kind == PANEL_PLOT)
+                    over = fmaxf(over, figure_title_width(fx.fig, &p->title) -
+                                           (p->axes.x1 - p->axes.x0));
+            }
+            snprintf(name, sizeof name, "%s at %dx%d: every panel title has one size", scenes[k],
+                     sizes[z][0], sizes[z][1]);
+            CHECK_NEAR(name, most - least, 0, 1e-3);
+            /* half a pixel: the frame's edges are snapped to pixel boundaries after the fit. At
+             * 480x270, where text is held at 9 px, two lines need not fit a narrow frame: the
+             * title then stays centred over it, inside its panel */
+            snprintf(name, sizeof name, "%s at %dx%d: each plot's title fits its frame%s",
+                     scenes[k], sizes[z][0], sizes[z][1],
+                     sizes[z][0] < 640 ? " (but rutherford's, collision_2d's)" : "");
+            CHECK(name, over <= 0.5f || (sizes[z][0] < 640 && (k == 1 || k == 2)));
+            fixture_close(&fx);
+        }
+}
+
+/* The frame, ticks and grid lines of a plot are crisp: every axis-aligned two-point stroke of
+ * the frame and grid roles lies, across its length, on a pixel centre (1 px at this size), so
+ * every tick of an axis lights the same pixels (figure_snap). */
+static void test_crisp_ticks(void)
+{
+    const char *path = MECHANIM_ROOT "/scenes/drag_fall.scene";
+    double times[1] = {0.5};
+    Fixture fx;
+    DrawList dl;
+    if (!CHECK("crisp ticks: a figure", fixture_open(&fx, path, times, 1) == 0 &&
+                                            frame(&fx, NAN, 1, &dl) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    int n = 0, off = 0;
+    for (int i = 0; i < dl.n_items; i++) {
+        const DrawItem *it = &dl.items[i];
+        if (it->kind != DRAW_POLYLINE || it->count != 2 ||
+            (it->role != ROLE_FRAME && it->role != ROLE_GRID))
+            continue;
+        Vec2 a = dl.pts[it->first], b = dl.pts[it->first + 1];
+        float across = a.x == b.x ? a.x : a.y == b.y ? a.y : NAN;
+        if (isnan(across))
+            continue;
+        n++;
+        off += it->width != 1.0f || fabsf(across - floorf(across) - 0.5f) > 1e-4f;
+    }
+    CHECK("crisp ticks: the plots have ticks and grid lines", n >= 20);
+    CHECK_NEAR("crisp ticks: each is 1 px wide on a pixel centre", off, 0, 0);
+    drawlist_free(&dl);
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -892,6 +978,8 @@ int main(void)
     test_wrapped_events();
     test_share_scale();
     test_title_fit();
+    test_panel_titles();
+    test_crisp_ticks();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
