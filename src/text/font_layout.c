@@ -323,13 +323,16 @@ static uint32_t escape_cp(const char *p, size_t n)
 }
 
 /* Is the letter at p the English article "a" (or "A") of prose: a word of its own (after a
- * space, an opening parenthesis or at the start), followed by
- * a space and a word of 2+ letters that is not a function name ("at a focus", but "a cos x")? */
+ * space, an opening parenthesis or at the start), followed by a space and a word of 2+ letters
+ * that is not a function name ("at a focus", but "a cos x"), or by a space and a number, as in
+ * "a 0.25 s trail" (an acceleration times a number is written "2a" or "a·2", never "a 2")? */
 static int is_article(const Lay *L, const char *p)
 {
     if ((p[0] != 'a' && p[0] != 'A') || (p > L->start && p[-1] != ' ' && p[-1] != '(') ||
         p[1] != ' ')
         return 0;
+    if (is_digit(p[2]))
+        return 1;
     size_t n = 0;
     while (is_latin(p[2 + n]))
         n++;
@@ -817,8 +820,29 @@ static int is_unit_name(const char *p, size_t n)
     return 0;
 }
 
+/* Does a relation sign start at p, after any spaces: = < > ≈ ≤ ≥ ≠ ∼ ∝ ≡, or their escapes? */
+static int relation_at(const char *p)
+{
+    static const uint32_t signs[] = {0x2248, 0x2264, 0x2265, 0x2260, 0x223C, 0x221D, 0x2261};
+    while (*p == ' ')
+        p++;
+    if (*p == '=' || *p == '<' || *p == '>')
+        return 1;
+    uint32_t cp = 0;
+    if (*p == '\\')
+        cp = escape_cp(p + 1, word_length(p + 1));
+    else if ((unsigned char)*p >= 0x80 && utf8_next(&p, &cp) < 0)
+        cp = 0;
+    for (size_t i = 0; i < sizeof signs / sizeof signs[0]; i++)
+        if (cp == signs[i])
+            return 1;
+    return 0;
+}
+
 /* Does the bracket at p open a unit group? "[m/s]": no space or '_' before its ']'; "(rad/s)",
- * "(N m)": every letter run a unit symbol, spaces allowed between them. */
+ * "(N m)": every letter run a unit symbol, spaces allowed between them. A letter run before a
+ * relation sign is a variable being given a value, never a unit: "(h = 100 m, λ = 45°)" is no
+ * unit group, though h and m are both unit symbols. */
 static int unit_group(const char *p)
 {
     char close = *p == '[' ? ']' : ')';
@@ -828,7 +852,7 @@ static int unit_group(const char *p)
             return 0;
         if (is_latin(*q) && !is_latin(q[-1])) {
             size_t n = word_length(q);
-            if (close == ')' && !is_unit_name(q, n))
+            if ((close == ')' && !is_unit_name(q, n)) || relation_at(q + n))
                 return 0;
             letters = 1;
         }

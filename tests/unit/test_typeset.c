@@ -77,6 +77,16 @@ static void test_italics(void)
         {"GM", "ii"},
         {"the CM frame", "uuuuuuuuuu"},
         {"at t = 1 yr", "uuiuuuu"},
+        /* a letter given a value is a variable, though h and m are unit symbols: the group of
+         * coriolis_drop's title is no unit group (it set h upright) */
+        {"(h = 100 m, \\lambda = 45°)", "uiuuuuuuiuuuuu"},
+        {"(h \\approx 2 m)", "uiuuuu"},
+        {"(m ≤ 3 kg)", "uiuuuuu"},
+        {"(h)", "uuu"},
+        /* the article before a number is prose too: rolling_incline's "(a 0.25 s trail" */
+        {"(a 0.25 s trail)", "uuuuuuuuuuuuu"},
+        {"a 2 m rod", "uuuuuu"},
+        {"v = a t + 2", "iuiiuu"},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
         char got[64], name[128];
