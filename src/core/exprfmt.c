@@ -7,7 +7,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
-#include <stdlib.h> /* strtol: exponents */
+#include <stdlib.h> /* strtol, strtod: exponents, rounded values */
 #include <string.h>
 
 /* An output buffer that counts what it would have needed. */
@@ -263,10 +263,35 @@ int exprfmt_number_spec(const char *fmt, char *spec, size_t specsz, char *why, s
     return 0;
 }
 
+/* A g conversion (spec "%[W][.P]g") of v that printf would write with an exponent though v,
+ * rounded to P significant figures, is a whole number from 10^P up to 10^6 (1234.5 at .3g:
+ * 1.23e+03): write it whole instead, "1230", into num and return 1; else 0. matplotlib's
+ * default formatter likewise writes numbers below 10^6 without a power of ten, and a slide
+ * reads "6400 km" more easily than 6.4×10³ km. */
+static int whole_g(double v, const char *spec, char *num, size_t n)
+{
+    char *p;
+    int width = (int)strtol(spec + 1, &p, 10), prec = 6;
+    if (*p == '.')
+        prec = (int)strtol(p + 1, &p, 10);
+    if ((*p != 'g' && *p != 'G') || !isfinite(v))
+        return 0;
+    prec = prec > 0 ? prec : 1;
+    char e[64];
+    snprintf(e, sizeof e, "%.*e", prec - 1, v);
+    double r = strtod(e, NULL);
+    if (!(fabs(r) >= pow(10.0, prec) && fabs(r) < 1e6))
+        return 0;
+    snprintf(num, n, "%*.0f", width, r);
+    return 1;
+}
+
 size_t exprfmt_number(double v, const char *spec, char *buf, size_t n)
 {
     char num[96];
     /* spec comes from exprfmt_number_spec: one conversion of one double */
+    if (whole_g(v, spec, num, sizeof num))
+        return (size_t)snprintf(buf, n, "%s", num);
     int k = snprintf(num, sizeof num, spec, v);
     if (k < 0)
         num[0] = 0;

@@ -24,12 +24,15 @@ size_t exprfmt_latex(const Expr *e, char *buf, size_t n);
  * 17"), for the caller to put after the field's name. */
 int exprfmt_number_spec(const char *fmt, char *spec, size_t specsz, char *why, size_t whysz);
 
-/* The default format of a field: 4 significant figures, no trailing zeros. */
-#define EXPRFMT_DEFAULT_FORMAT ".4g"
+/* The default format of a field: 3 significant figures, no trailing zeros (as the review asked
+ * for slides: "0.785 s", not "0.7854 s"; a scene that needs more says so, {x:.4g}). */
+#define EXPRFMT_DEFAULT_FORMAT ".3g"
 
 /* Write v in the printf conversion `spec` (from exprfmt_number_spec) as label markup: an
  * exponent never shows as e-05 but as a power of ten, "7.3\times10^{-5}" (and "10^{6}" for a
- * mantissa of 1). Returns the length it needed (buf truncated to n bytes, NUL-terminated). */
+ * mantissa of 1), and a g conversion writes a value that rounds to a whole number below 10^6
+ * whole ("1230" for 1234.5 at .3g, where printf writes 1.23e+03). Returns the length it needed
+ * (buf truncated to n bytes, NUL-terminated). */
 size_t exprfmt_number(double v, const char *spec, char *buf, size_t n);
 
 #endif

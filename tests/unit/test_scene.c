@@ -710,7 +710,7 @@ static void test_format(void)
     rc = scene_format(s, "α = {alpha/deg:.0f}°", "w", out, sizeof out, err, sizeof err);
     CHECK("format: {alpha/deg:.0f} is an expression", rc == 0 && !strcmp(out, "α = 30°"));
     rc = scene_format(s, "{a}", "w", out, sizeof out, err, sizeof err);
-    CHECK("format: default .4g", rc == 0 && !strcmp(out, "3.142"));
+    CHECK("format: default .3g", rc == 0 && !strcmp(out, "3.14"));
     rc = scene_format(s, "x_{max} = {2*a:.3g}, v^{2}, E_{0} = {E_0:.1f}", "w", out, sizeof out, err,
                       sizeof err);
     CHECK("format: braces after _ or ^ are markup",

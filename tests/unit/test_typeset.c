@@ -262,7 +262,16 @@ static void test_numbers(void)
     CHECK("number: the default spec",
           exprfmt_number_spec(EXPRFMT_DEFAULT_FORMAT, spec, sizeof spec, why, sizeof why) == 0);
     number(7.3e-05, spec, "7.3\\times10^{-5}");
-    number(1234.5678, spec, "1235");
+    /* 3 significant figures by default (the review's 0.7854 s); a whole number below 10^6 is
+     * written whole where printf's %g would give it an exponent (1.23e+03) */
+    number(0.785398, spec, "0.785");
+    number(1234.5678, spec, "1230");
+    number(6400, spec, "6400");
+    number(999.6, spec, "1000");
+    number(-123456.7, spec, "-123000");
+    number(12345.6, "%.4g", "12350");
+    number(1234.5, "%6.3g", "  1230");
+    number(999999.0, spec, "10^{6}");
     number(0.5, spec, "0.5");
     number(-2.5e7, spec, "-2.5\\times10^{7}");
     number(1e6, spec, "10^{6}");
