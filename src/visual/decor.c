@@ -168,9 +168,11 @@ static void compass(const Figure *f, const PanelState *p, DrawList *dl)
     Stroke s = stroke(f->theme->ink, 1.5f * u, -1);
     drawlist_arrow(dl, c, (Vec2){c.x, c.y - len}, 7 * u, s);
     drawlist_arrow(dl, c, (Vec2){c.x + len * 0.8f, c.y}, 7 * u, s);
-    drawlist_text(dl, f->font, "N", (Vec2){c.x, c.y - len - 3 * u}, fs,
+    /* the points of the compass are names, not variables: upright (single letters are italic
+     * by the markup's rule) */
+    drawlist_text(dl, f->font, "\\mathrm{N}", (Vec2){c.x, c.y - len - 3 * u}, fs,
                   ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_BOLD, 0, f->theme->ink, -1);
-    drawlist_text(dl, f->font, "E", (Vec2){c.x + len * 0.8f + 4 * u, c.y}, fs,
+    drawlist_text(dl, f->font, "\\mathrm{E}", (Vec2){c.x + len * 0.8f + 4 * u, c.y}, fs,
                   ANCHOR_LEFT | ANCHOR_VCENTER, FONT_BOLD, 0, f->theme->ink, -1);
 }
 
