@@ -2,6 +2,8 @@
 #ifndef MECHANIM_FIGURE_INT_H
 #define MECHANIM_FIGURE_INT_H
 
+#include <math.h> /* roundf: figure_snap */
+
 #include "visual/figure.h"
 #include "visual/ticks.h"
 #include "visual/varenv.h"
@@ -44,7 +46,8 @@ typedef struct PanelState {
     int shared_x, shared_y; /* 1: limits fixed to the union of a share = x / y group */
     double share_x[2], share_y[2];
     TitleFit title;  /* the panel's title fitted to its box (its layout) */
-    float title_cap; /* largest title size, px, so the titles of a row match; 0 = none */
+    float title_cap; /* largest title size, px, so that every panel title of the figure has one
+                        size (match_titles); 0 = none */
     double headroom; /* automatic y limits: the data range is widened upwards by this fraction
                         to make room for a legend that had none (place_legends) */
 } PanelState;
@@ -112,8 +115,37 @@ static inline float figure_text_px(float size_px)
     return size_px > FIGURE_MIN_TEXT_PX ? size_px : FIGURE_MIN_TEXT_PX;
 }
 
+/* Crisp axis-aligned strokes. The renderer's coverage falls off over one pixel from a stroke's
+ * edge, so a 1 px line centred on a pixel boundary lights two columns at half grey, and ticks
+ * at arbitrary positions differ in weight along one axis. Frame, tick, grid, scale-bar and
+ * legend-box lines therefore take a whole-pixel width (figure_crisp_width) and points snapped
+ * per axis so that the stroke's edges, and its caps' ends, fall on pixel boundaries
+ * (figure_snap: x' = round(x - w/2) + w/2), as matplotlib/Agg snaps them. */
+static inline float figure_crisp_width(float w)
+{
+    return w > 1.0f ? roundf(w) : 1.0f;
+}
+
+/* Coordinate x of a crisp stroke of whole-pixel width w, snapped (see figure_crisp_width). */
+static inline float figure_snap(float x, float w)
+{
+    return roundf(x - 0.5f * w) + 0.5f * w;
+}
+
+/* Point p of a crisp stroke of width w, snapped in both axes. */
+static inline Vec2 figure_snap2(Vec2 p, float w)
+{
+    return (Vec2){figure_snap(p.x, w), figure_snap(p.y, w)};
+}
+
 /* Fit `text` in bold at `size` px into `width` px (see TitleFit). */
 void figure_fit_title(const Figure *f, const char *text, float size, float width, TitleFit *out);
+/* Fit panel p's title into `width` px (the width of the frame it heads) into p->title: at the
+ * panel titles' size (1.05 em), or at p->title_cap when the figure's titles were matched to a
+ * smaller one (match_titles), shrinking to 0.8 of 1.05 em at most, then onto two lines. */
+void figure_fit_panel_title(const Figure *f, PanelState *p, float width);
+/* The advance width of a fitted title's longest line, px. */
+float figure_title_width(const Figure *f, const TitleFit *t);
 /* The vertical room a fitted title takes above what it heads, px: the gap, then its lines. */
 float figure_title_room(const Figure *f, const TitleFit *t, float gap_em);
 /* Draw a fitted title in colour c: anchored at `at` by its last line's bottom (panels) or its
@@ -165,7 +197,8 @@ void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int c
 /* Painters. figure_panel_layout is plot_layout or world_layout by the panel's kind. */
 void figure_panel_layout(Figure *f, PanelState *p);
 /* Apply [panel] share across the laid-out panels: the union of a share = x / y group's limits,
- * the smallest scale of the share = scale group (figure.c). Again after any re-layout. */
+ * the smallest scale of the share = scale group; then give every panel title the smallest size
+ * any one needed (figure.c). Again after any re-layout. */
 void figure_share_panels(Figure *f);
 void plot_layout(Figure *f, PanelState *p);
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);

@@ -38,7 +38,8 @@ void world_layout(Figure *f, PanelState *p)
     if (sp->has_ylim)
         b[2] = sp->ylim[0], b[3] = sp->ylim[1];
     float fs = f->fs, pad = 0.6f * fs;
-    figure_fit_title(f, sp->title, p->title_cap > 0 ? fminf(1.05f * fs, p->title_cap) : 1.05f * fs, p->box.x1 - p->box.x0 - 2 * pad, &p->title);
+    /* the title is centred over the axes, which span the box less its padding */
+    figure_fit_panel_title(f, p, p->box.x1 - p->box.x0 - 2 * pad);
     Rect a = {p->box.x0 + pad, figure_content_top(f, p) + pad + figure_title_room(f, &p->title, 0.55f),
               p->box.x1 - pad, p->box.y1 - pad};
     /* equal aspect: one data unit is k px in both directions; centre the window */
@@ -99,8 +100,11 @@ static void scale_bar(const Figure *f, const PanelState *p, DrawList *dl)
     Vec2 shift = place_text_shift(f, p, sp->scalebar_label);
     float x0 = p->axes.x0 + f->fs + shift.x, y = p->axes.y1 - f->fs + shift.y, tick = 4 * u;
     Vec2 bar[4] = {{x0, y - tick}, {x0, y}, {x0 + len, y}, {x0 + len, y - tick}};
-    drawlist_polyline(dl, bar, NULL, 4,
-                      (Stroke){.color = f->theme->ink, .width = 1.5f * u, .clip = -1});
+    /* crisp like the plots' frames (figure_snap): each end moves by half a pixel at most */
+    float w = figure_crisp_width(1.5f * u);
+    for (int i = 0; i < 4; i++)
+        bar[i] = figure_snap2(bar[i], w);
+    drawlist_polyline(dl, bar, NULL, 4, (Stroke){.color = f->theme->ink, .width = w, .clip = -1});
     drawlist_text(dl, f->font, sp->scalebar_label, (Vec2){x0 + 0.5f * len, y - 3 * u},
                   0.85f * f->fs, ANCHOR_HCENTER | ANCHOR_BOTTOM, FONT_REGULAR, 0, f->theme->ink,
                   -1);
