@@ -63,33 +63,6 @@ static int others_still_valid(const GoldenBaseline *b, const GoldenRecord *rec,
     return golden_sig_diff_passes(&s, &t);
 }
 
-/* A copy of a record through its text form, so the baseline holds what a reload would. */
-static int copy_record(const GoldenRecord *from, GoldenRecord *to)
-{
-    golden_record_init(to, from->width, from->height);
-    char *text = NULL, err[160];
-    size_t n = 0;
-    FILE *m = open_memstream(&text, &n);
-    if (!m)
-        return -ENOMEM;
-    golden_record_write(m, from);
-    if (fclose(m) != 0) {
-        free(text);
-        return -ENOMEM;
-    }
-    int rc = 0;
-    for (char *line = text, *next; rc == 0 && line && *line; line = next) {
-        next = strchr(line, '\n');
-        if (next)
-            *next++ = '\0';
-        rc = golden_record_parse_line(to, line, err, sizeof err);
-    }
-    free(text);
-    if (rc < 0)
-        golden_record_free(to);
-    return rc < 0 ? -ENOMEM : 0;
-}
-
 int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint,
                   const char *summary, const GoldenRecord *rec, const Image *img)
 {
@@ -103,7 +76,7 @@ int golden_update(GoldenBaseline *b, const char *scene, const char *fingerprint,
     int rc = golden_signature(img, &sig);
     if (rc < 0)
         return rc;
-    if (copy_record(rec, &copy) < 0) {
+    if (golden_record_copy(rec, &copy) < 0) {
         golden_signature_free(&sig);
         return -ENOMEM;
     }
@@ -210,7 +183,7 @@ static int write_signature(FILE *f, const GoldenSignature *s)
 static int write_baseline(FILE *f, const GoldenBaseline *b)
 {
     fprintf(f, "%s\n", FILE_MAGIC);
-    fputs("# format: src/output/golden.h; re-record with make golden-update\n", f);
+    fputs("# src/output/golden.h\n", f);
     fprintf(f, "scene %s\n", b->scene);
     fprintf(f, "size %d %d\n", b->width, b->height);
     golden_record_write(f, &b->rec);

@@ -186,7 +186,9 @@ static GoldenStyle item_style(const DrawItem *it)
     return s;
 }
 
-int golden_record_make(const DrawList *dl, GoldenRecord *r)
+/* The record of dl as summed, before the round trip through text that golden_record_make
+ * adds. */
+static int make_raw(const DrawList *dl, GoldenRecord *r)
 {
     memset(r, 0, sizeof *r);
     r->width = dl->width;
@@ -281,6 +283,13 @@ static void put_colour(FILE *f, uint32_t rgba)
         fprintf(f, " %08x", (unsigned)rgba);
 }
 
+/* An inked length: to 0.1 px below 100 px, whole pixels from there (its tolerance is 0.5 %,
+ * half a pixel or more). */
+static void put_length(FILE *f, double v)
+{
+    put_fine(f, v < 100 ? round(v * 10.0) / 10.0 : round(v), " ");
+}
+
 static void put_clip(FILE *f, int clip)
 {
     if (clip < 0)
@@ -332,6 +341,12 @@ static void put_markup(FILE *f, const char *s, int in_row)
     }
 }
 
+/* How far a text of a row may lie from its place in the even progression, px: tick labels sit
+ * on pixel-snapped ticks, up to half a pixel off their exact positions. A record is always
+ * made through its text form (golden_record_make), so both sides of a comparison carry the
+ * same rounding, and half a pixel stays well inside GOLDEN_RECORD_POS_TOL for the rest. */
+#define ROW_SLACK 0.55
+
 /* How many texts from entry i on form a row: the same style, anchors evenly spaced to within
  * 0.15 px (a row of tick labels). Returns the count (1 when no row of 3 or more starts here)
  * and the step in *dx, *dy. */
@@ -347,8 +362,8 @@ static int row_length(const GoldenRecord *r, int i, double *dx, double *dy)
         sx = round(sx * 100) / 100, sy = round(sy * 100) / 100; /* as written */
         int even = 1;
         for (int k = 1; k < n - 1 && even; k++)
-            even = fabs(e[i].cx + k * sx - e[i + k].cx) <= 0.15 &&
-                   fabs(e[i].cy + k * sy - e[i + k].cy) <= 0.15;
+            even = fabs(e[i].cx + k * sx - e[i + k].cx) <= ROW_SLACK &&
+                   fabs(e[i].cy + k * sy - e[i + k].cy) <= ROW_SLACK;
         if (even) {
             *dx = sx, *dy = sy;
             return n;
@@ -394,7 +409,8 @@ void golden_record_write(FILE *f, const GoldenRecord *r)
             put_markup(f, e->text, 0);
         } else {
             fprintf(f, e->items == 1 ? "g %d %d" : "g %d %d/%d", e->style, e->points, e->items);
-            put_num(f, e->cx), put_num(f, e->cy), put_num(f, e->length);
+            put_num(f, e->cx), put_num(f, e->cy);
+            put_length(f, e->length);
         }
         fputc('\n', f);
     }
@@ -689,4 +705,45 @@ int golden_record_validate(const GoldenRecord *r, char *err, size_t errsz)
             return fail(err, errsz, "a text line names a geometry style, or a 'g' line a text style");
     }
     return 0;
+}
+
+/* ---- the canonical record ------------------------------------------------------------------ */
+
+int golden_record_copy(const GoldenRecord *from, GoldenRecord *to)
+{
+    golden_record_init(to, from->width, from->height);
+    char *text = NULL, err[160];
+    size_t n = 0;
+    FILE *m = open_memstream(&text, &n);
+    if (!m)
+        return -ENOMEM;
+    golden_record_write(m, from);
+    if (fclose(m) != 0) {
+        free(text);
+        return -ENOMEM;
+    }
+    int rc = 0;
+    for (char *line = text, *next; rc == 0 && line && *line; line = next) {
+        next = strchr(line, '\n');
+        if (next)
+            *next++ = '\0';
+        rc = golden_record_parse_line(to, line, err, sizeof err);
+    }
+    free(text);
+    if (rc < 0)
+        golden_record_free(to);
+    return rc < 0 ? -ENOMEM : 0;
+}
+
+int golden_record_make(const DrawList *dl, GoldenRecord *r)
+{
+    GoldenRecord raw;
+    int rc = make_raw(dl, &raw);
+    if (rc < 0)
+        return memset(r, 0, sizeof *r), rc;
+    rc = golden_record_copy(&raw, r);
+    golden_record_free(&raw);
+    if (rc < 0)
+        memset(r, 0, sizeof *r);
+    return rc;
 }

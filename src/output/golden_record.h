@@ -70,8 +70,15 @@ typedef struct GoldenRecord {
 /* Start an empty record of a width x height canvas on white, to parse lines into. */
 void golden_record_init(GoldenRecord *r, int width, int height);
 
-/* Make the record of a draw list into `r` (overwritten). Returns 0 or -ENOMEM (r zeroed). */
+/* Make the record of a draw list into `r` (overwritten), in its canonical form: as it reads
+ * back from its text lines (rows of texts at their evenly spaced places), so that a record
+ * made now and one read from a baseline compare exactly when nothing changed. Returns 0 or
+ * -ENOMEM (r zeroed). */
 int golden_record_make(const DrawList *dl, GoldenRecord *r);
+
+/* A copy of a record through its text form (so the canonical form of any record). Returns 0 or
+ * -ENOMEM (to zeroed). */
+int golden_record_copy(const GoldenRecord *from, GoldenRecord *to);
 
 /* Free everything `r` owns and zero it. Safe on a zeroed struct. */
 void golden_record_free(GoldenRecord *r);

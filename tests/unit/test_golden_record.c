@@ -197,11 +197,12 @@ static void test_make(void)
                                                cs->dash_on == 4 && cs->dash_off == 2 &&
                                                cs->clip == 0);
     /* a sine period over 280 px, amplitude 60, as 999 chords: 380.82 px (summed in Python
-     * in double), so 380.8 once rounded; centroid at the middle by symmetry */
+     * in double), so 381 once rounded (lengths of 100 px and more are kept to whole pixels);
+     * centroid at the middle by symmetry */
     CHECK("record make: data curve run",
           c >= 0 && r.entries[c].points == 1000 && r.entries[c].items == 1 &&
               fabs(r.entries[c].cx - 160) < 0.05 && fabs(r.entries[c].cy - 95) < 0.05 &&
-              fabs(r.entries[c].length - 380.8) < 0.06);
+              fabs(r.entries[c].length - 381) < 0.01);
     printf("      data curve: length %.1f px\n", c >= 0 ? r.entries[c].length : -1.0);
     /* a disc counts one point; its length is its circumference 2 pi 5 = 31.4 */
     int d = find_geometry(&r, DRAW_DISC, ROLE_MARK);
