@@ -113,6 +113,10 @@ typedef struct ScenePanel {
     LegendPos legend; /* where the panel's legend goes, LEGEND_NONE by default */
     int grid;
     int minor_ticks;          /* plot: draw minor ticks ([panel] minor = yes); default no */
+    int arrows;               /* plot: arrowheads along each run's curve, pointing the way
+                                 time runs ([panel] arrows = yes); default no */
+    int fixed_points;         /* plot: mark and classify the system's equilibria in the window
+                                 ([panel] fixed_points = yes); default no */
     double trail;            /* world: trail length in simulated seconds, 0 = whole path */
     int show_path;           /* world: draw each member's whole path faintly */
     int trace;               /* world: draw the run's trail or path at all ("trace"),

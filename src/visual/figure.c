@@ -391,6 +391,13 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
         }
     }
     figure_share_panels(f);
+    int rc = phase_prepare(f, err, errsz);
+    if (rc < 0) {
+        if (rc == -ENOMEM)
+            snprintf(err, errsz, "out of memory");
+        figure_free(&f);
+        return rc;
+    }
     if (place_legends(f) < 0) {
         snprintf(err, errsz, "out of memory");
         figure_free(&f);

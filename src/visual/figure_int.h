@@ -4,6 +4,7 @@
 
 #include <math.h> /* roundf: figure_snap */
 
+#include "sim/fixedpoints.h" /* FixedKind: a phase portrait's equilibria (phase.c) */
 #include "visual/figure.h"
 #include "visual/ticks.h"
 #include "visual/varenv.h"
@@ -31,6 +32,9 @@ typedef struct TitleFit {
     char line[2][160];
 } TitleFit;
 
+/* The most equilibria a phase portrait marks. */
+#define FIGURE_MAX_FIXED 16
+
 /* A panel laid out: its boxes in px, its data window, ticks, and the series it draws. */
 typedef struct PanelState {
     const ScenePanel *spec;
@@ -50,6 +54,13 @@ typedef struct PanelState {
                         size (match_titles); 0 = none */
     double headroom; /* automatic y limits: the data range is widened upwards by this fraction
                         to make room for a legend that had none (place_legends) */
+    int n_fixed;     /* fixed_points: the equilibria in the window (phase_prepare) */
+    struct {
+        double x, y; /* in the panel's data coordinates */
+        FixedKind kind;
+        int member; /* the run whose parameters it belongs to (drawn in its colour), or -1:
+                       every run's (drawn in ink) */
+    } fixed[FIGURE_MAX_FIXED];
 } PanelState;
 
 /* How many decoration and scale-bar texts of a figure place.c may move. */
@@ -114,6 +125,20 @@ static inline float figure_text_px(float size_px)
 {
     return size_px > FIGURE_MIN_TEXT_PX ? size_px : FIGURE_MIN_TEXT_PX;
 }
+
+/* phase.c: the equilibria of each fixed_points panel in its final window (after the limits are
+ * shared, before the legends are placed, as they list the kinds found). Returns 0 or a
+ * negative code with a message. */
+int phase_prepare(Figure *f, char *err, size_t errsz);
+/* phase.c: the glyph of an equilibrium of `kind` centred at `at` in colour `ink` (also the
+ * legend's sample). */
+void phase_glyph(const Figure *f, DrawList *dl, FixedKind kind, Vec2 at, Color ink, int clip);
+/* phase.c: the glyph's radius, px. */
+float phase_glyph_radius(const Figure *f);
+/* phase.c: the panel's equilibria. */
+void phase_fixed_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
+/* phase.c: arrowheads along the polylines dl->items[first_item..] (a curve just drawn). */
+void phase_arrows(const Figure *f, DrawList *dl, int first_item);
 
 /* Crisp axis-aligned strokes. The renderer's coverage falls off over one pixel from a stroke's
  * edge, so a 1 px line centred on a pixel boundary lights two columns at half grey, and ticks

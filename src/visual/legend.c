@@ -11,13 +11,14 @@ typedef struct Entry {
     const char *label;
     Color color;
     float width, dash_on, dash_off;
+    int glyph; /* 0: a line sample; else 1 + the FixedKind whose glyph is the sample */
 } Entry;
 
 /* The entry of a curve of look l and style st (its width and opacity). */
 static Entry style_entry(const char *label, const CurveLook *l, const SceneStyle *st, float u)
 {
     Entry e = {label, color_alpha(l->color, st->alpha), fmaxf(1.0f, st->width * u), l->dash_on * u,
-               l->dash_off * u};
+               l->dash_off * u, 0};
     return e;
 }
 
@@ -37,6 +38,14 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
         if (p->overlay[k].n && s->overlays[k].label[0])
             out[n++] =
                 style_entry(s->overlays[k].label, &f->overlay_look[k], &s->overlays[k].style, f->u);
+    /* one entry per kind of equilibrium the panel marks (phase.c), in FixedKind order */
+    for (int kind = 0; kind < FIXED_KIND_COUNT && n < MAX_ENTRIES; kind++) {
+        int present = 0;
+        for (int k = 0; k < p->n_fixed; k++)
+            present |= p->fixed[k].kind == (FixedKind)kind;
+        if (present)
+            out[n++] = (Entry){.label = fixedpoints_kind_name((FixedKind)kind), .glyph = 1 + kind};
+    }
     return n;
 }
 
@@ -145,12 +154,16 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
             float y = y0 + pad + top + 0.5f * row - 0.1f * tfs;
             top += row;
             Vec2 seg[2] = {{x0 + pad, y}, {x0 + pad + swatch, y}};
-            drawlist_polyline(dl, seg, NULL, 2,
-                              (Stroke){.color = e[i].color,
-                                       .width = e[i].width,
-                                       .dash_on = e[i].dash_on,
-                                       .dash_off = e[i].dash_off,
-                                       .clip = -1});
+            if (e[i].glyph)
+                phase_glyph(f, dl, (FixedKind)(e[i].glyph - 1),
+                            (Vec2){x0 + pad + 0.5f * swatch, y}, f->theme->ink, -1);
+            else
+                drawlist_polyline(dl, seg, NULL, 2,
+                                  (Stroke){.color = e[i].color,
+                                           .width = e[i].width,
+                                           .dash_on = e[i].dash_on,
+                                           .dash_off = e[i].dash_off,
+                                           .clip = -1});
             drawlist_text(dl, f->font, e[i].label, (Vec2){x0 + pad + swatch + 0.5f * f->fs, y}, tfs,
                           ANCHOR_LEFT | ANCHOR_VCENTER, FONT_REGULAR, 0, f->theme->ink, -1);
         }

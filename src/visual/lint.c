@@ -294,23 +294,47 @@ Color lint_simulate_cvd(Color c, char kind)
                    (float)linear_to_srgb(w[2]), c.a};
 }
 
-/* The legend entries of dl: each sample stroke with the text that follows it. */
+/* The legend entries of dl: each sample with the text that follows it. A sample is a stroke,
+ * or a glyph (a disc, with lines drawn on it: an equilibrium's mark), which its shape tells
+ * apart from the others rather than its colour. */
 typedef struct Entry {
     const DrawItem *sample, *text;
+    int glyph;
 } Entry;
 
 static int legend_entries(const DrawList *dl, int from, Entry *e, int max, int *next)
 {
     int n = 0, i = from;
+    const DrawItem *disc = NULL, *stroke = NULL; /* since the last text */
     /* a legend is its box (polygon), frame, then sample/text pairs until another role */
     for (; i < dl->n_items && dl->items[i].role == ROLE_LEGEND; i++) {
         const DrawItem *it = &dl->items[i];
-        if (it->kind == DRAW_POLYLINE && it->count == 2 && i + 1 < dl->n_items &&
-            dl->items[i + 1].kind == DRAW_TEXT && n < max)
-            e[n].sample = it, e[n].text = &dl->items[i + 1], n++;
+        if (it->kind == DRAW_DISC && !disc)
+            disc = it;
+        else if (it->kind == DRAW_POLYLINE && it->count == 2)
+            stroke = it;
+        else if (it->kind == DRAW_TEXT) {
+            if ((disc || stroke) && n < max)
+                e[n].sample = disc ? disc : stroke, e[n].text = it, e[n].glyph = disc != NULL, n++;
+            disc = stroke = NULL;
+        }
     }
     *next = i;
     return n;
+}
+
+/* Whether a mark of the figure has glyph g's shape: its size, and filled or open as g is (the
+ * marks may take their runs' colours where the key is in ink). */
+static int glyph_drawn(const DrawList *dl, const DrawItem *g)
+{
+    int open = !memcmp(&g->color, &dl->background, sizeof g->color);
+    for (int k = 0; k < dl->n_items; k++) {
+        const DrawItem *it = &dl->items[k];
+        if (it->role == ROLE_MARK && it->kind == DRAW_DISC && it->radius == g->radius &&
+            open == !memcmp(&it->color, &dl->background, sizeof it->color))
+            return 1;
+    }
+    return 0;
 }
 
 /* c as it shows over bg: blended by its alpha in sRGB values, as the renderer blends. A wide
@@ -335,6 +359,13 @@ static void check_legends(const DrawList *dl, double min_de, double min_cvd, Out
         int panel = panel_of(dl, &dl->items[i]);
         for (int a = 0; a < n; a++) {
             Color ca = e[a].sample->color;
+            if (e[a].glyph) {
+                if (!glyph_drawn(dl, e[a].sample))
+                    add(o, panel, ROLE_LEGEND, e[a].text->center,
+                        "legend entry '%s' has no mark of its sample's shape in the figure",
+                        text_of(dl, e[a].text));
+                continue; /* a glyph is told apart by its shape */
+            }
             int drawn = 0;
             for (int k = 0; k < dl->n_items && !drawn; k++) {
                 const DrawItem *it = &dl->items[k];
@@ -347,7 +378,7 @@ static void check_legends(const DrawList *dl, double min_de, double min_cvd, Out
                     text_of(dl, e[a].text));
             for (int b = a + 1; b < n; b++) {
                 /* the same colour with another dash pattern is told apart by the dashes */
-                if (e[a].sample->dash_on != e[b].sample->dash_on)
+                if (e[b].glyph || e[a].sample->dash_on != e[b].sample->dash_on)
                     continue;
                 Color sa = seen(ca, dl->background), cb = seen(e[b].sample->color, dl->background);
                 double d[3] = {

@@ -204,8 +204,12 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
 static void draw_curves(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
 {
     for (int m = 0; m < f->s->n_members; m++)
-        if (p->series[m].n)
+        if (p->series[m].n) {
+            int first = dl->n_items;
             figure_series_draw(dl, p, &p->series[m], t, 0, figure_member_stroke(f, m, clip));
+            if (p->spec->arrows)
+                phase_arrows(f, dl, first);
+        }
 }
 
 /* Every member's event marks and (in animations) its moving marker, drawn whole where their
@@ -244,5 +248,6 @@ void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawLi
     drawlist_set_role(dl, ROLE_FRAME);
     draw_axes(f, p, dl);
     drawlist_set_role(dl, ROLE_MARK);
+    phase_fixed_draw(f, p, clip, dl);
     draw_marks(f, p, t, still, clip, dl);
 }

@@ -72,4 +72,9 @@ grep -q 'frame 2/2' "$TMP/tty.txt" && ok "progress bar on a terminal ends at fra
 script -qec "$M render scenes/pendulum_phase.scene --size 160x90 --duration 0.2 --fps 10 -o $TMP/bar2.gif --quiet" /dev/null > "$TMP/tty.txt" 2>&1
 grep -q 'frame' "$TMP/tty.txt" && bad "--quiet: no progress bar on a terminal" || ok "--quiet: no progress bar on a terminal"
 $M render scenes/pendulum_phase.scene --size 160x90 --duration 0.2 --fps 10 -o "$TMP/bar3.gif" 2> "$TMP/stderr"
-check "no progress bar when stderr is not a terminal" [ ! -s "$TMP/stderr" ]
+# (a layout warning may be there: at 160x90 the legend has no room; the bar may not)
+if grep -q 'frame' "$TMP/stderr" || grep -q "$(printf '\r')" "$TMP/stderr"; then
+    bad "no progress bar when stderr is not a terminal" "$(head -c 300 "$TMP/stderr")"
+else
+    ok "no progress bar when stderr is not a terminal"
+fi

@@ -173,6 +173,14 @@ for s in kepler_orbit rod_torque spring_input; do
     expect_exit 0 "$s renders with the drift check" $M render scenes/$s.scene --size 160x90 -o "$TMP/$s.png"
 done
 
+# the phase-portrait aids: only a plot panel takes them; equilibria need a planar system
+fails "arrows on a world panel" "panel.orbit.arrows: only a plot panel takes arrows" \
+    $M render scenes/kepler_orbit.scene --set panel.orbit.arrows=yes -o "$TMP/out.png"
+fails "fixed_points of a four-state system" "fixed_points: needs a system of two state variables" \
+    $M render scenes/kepler_orbit.scene --set panel.energy.fixed_points=yes -o "$TMP/out.png"
+fails "fixed_points not yes or no" "fixed_points" \
+    $M render $S --set panel.phase.fixed_points=maybe -o "$TMP/out.png"
+
 # a GALLIUM_DRIVER that OSMesa cannot load is a clear error, not a crash inside Mesa
 if $M render --help | grep -q osmesa && [ "${MECHANIM_TEST_BACKENDS:-osmesa egl}" != egl ]; then
     GALLIUM_DRIVER=no-such-driver expect_exit 2 "an unknown GALLIUM_DRIVER fails cleanly (osmesa)" \

@@ -966,6 +966,55 @@ static void test_crisp_ticks(void)
     fixture_close(&fx);
 }
 
+/* Phase-portrait aids: arrowheads along the runs (filled triangles in the run's colour, as data)
+ * only when asked, and the equilibria of the pendulum (saddles at +-pi, a centre at 0) marked
+ * where the data map them, with their kinds in the legend. */
+static void test_phase_aids(void)
+{
+    const char *path = MECHANIM_ROOT "/scenes/pendulum_phase.scene";
+    double times[1] = {0.5};
+    const char *const off[2] = {"panel.phase.arrows=no", "panel.phase.fixed_points=no"};
+    int counts[2][2] = {{0}}; /* [with aids][triangles, marks] */
+    for (int with = 0; with < 2; with++) {
+        Fixture fx;
+        DrawList dl;
+        if (!CHECK("phase aids: a figure", fixture_open_set(&fx, path, off, with ? 0 : 2, times, 1) ==
+                                                    0 &&
+                                                frame(&fx, NAN, 1, &dl) == 0)) {
+            fixture_close(&fx);
+            return;
+        }
+        int saddles = 0, centre = 0, legend_saddle = 0, legend_centre = 0;
+        const PanelState *p = &fx.fig->panels[0];
+        for (int i = 0; i < dl.n_items; i++) {
+            const DrawItem *it = &dl.items[i];
+            counts[with][0] += it->kind == DRAW_POLYGON && it->count == 3 && it->role == ROLE_DATA;
+            if (it->kind == DRAW_DISC && it->role == ROLE_MARK) {
+                counts[with][1]++;
+                Vec2 lp = panel_map(p, -3.14159265358979, 0), rp = panel_map(p, 3.14159265358979, 0);
+                Vec2 cp = panel_map(p, 0, 0);
+                saddles += (fabsf(it->center.x - lp.x) < 0.5f || fabsf(it->center.x - rp.x) < 0.5f) &&
+                           fabsf(it->center.y - lp.y) < 0.5f;
+                centre += fabsf(it->center.x - cp.x) < 0.5f && fabsf(it->center.y - cp.y) < 0.5f;
+            }
+            if (it->kind == DRAW_TEXT && it->role == ROLE_LEGEND) {
+                legend_saddle += !strcmp(text_of(&dl, it), "saddle");
+                legend_centre += !strcmp(text_of(&dl, it), "centre");
+            }
+        }
+        if (with) {
+            CHECK("phase aids: marks at both saddles (+-pi, 0)", saddles == 2);
+            CHECK("phase aids: the centre at (0, 0), glyph and dot", centre == 2);
+            CHECK("phase aids: the legend names the kinds", legend_saddle == 1 && legend_centre == 1);
+        }
+        drawlist_free(&dl);
+        fixture_close(&fx);
+    }
+    CHECK("phase aids: no arrowheads unless asked", counts[0][0] == 0);
+    CHECK("phase aids: arrowheads along the runs when asked", counts[1][0] >= 40);
+    CHECK("phase aids: no equilibria marked unless asked", counts[0][1] == 0);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -980,6 +1029,7 @@ int main(void)
     test_title_fit();
     test_panel_titles();
     test_crisp_ticks();
+    test_phase_aids();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();

@@ -434,7 +434,7 @@ static void test_shipped(void)
         CHECK("pendulum: phase panel wraps x into [-pi, pi)", p->has_xwrap && p->xwrap[0] == -pi &&
                                                                   p->xwrap[1] == pi &&
                                                                   p->xticks == SCENE_TICKS_PI);
-        CHECK("pendulum: ylim -12, 12", p->has_ylim && p->ylim[0] == -12 && p->ylim[1] == 12);
+        CHECK("pendulum: ylim -13, 13", p->has_ylim && p->ylim[0] == -13 && p->ylim[1] == 13);
         scene_free(&s);
     }
 
