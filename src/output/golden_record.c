@@ -204,14 +204,31 @@ static int make_raw(const DrawList *dl, GoldenRecord *r)
         }
         r->n_clips = dl->n_clips;
     }
-    int run = -1; /* the entry of the geometry run being summed, or -1 */
-    RunSums sums = {0};
+    /* every geometry item of one style goes into one entry, in the place of the first: its
+     * sums grow in sums[] (per style), the entries get them at the end */
+    RunSums *sums = NULL;
+    int *entry_of = NULL, cap = 0; /* per style: the entry holding its geometry, or -1 */
     for (int i = 0; i < dl->n_items; i++) {
         const DrawItem *it = &dl->items[i];
         GoldenStyle st = item_style(it);
         int si = style_index(r, &st);
         if (si < 0)
             goto oom;
+        if (si >= cap) {
+            int ncap = cap ? 2 * cap : 32;
+            while (ncap <= si)
+                ncap *= 2;
+            RunSums *gs = realloc(sums, (size_t)ncap * sizeof *gs);
+            if (gs)
+                sums = gs;
+            int *ge = gs ? realloc(entry_of, (size_t)ncap * sizeof *ge) : NULL;
+            if (!ge)
+                goto oom;
+            entry_of = ge;
+            for (int k = cap; k < ncap; k++)
+                entry_of[k] = -1, memset(&sums[k], 0, sizeof sums[k]);
+            cap = ncap;
+        }
         if (it->kind == DRAW_TEXT) {
             GoldenEntry *e = add_entry(r);
             if (!e || !(e->text = strdup(dl->text + it->text_off)))
@@ -220,24 +237,22 @@ static int make_raw(const DrawList *dl, GoldenRecord *r)
             e->cx = q(it->center.x), e->cy = q(it->center.y);
             continue;
         }
-        if (run >= 0 && r->entries[run].style == si) {
-            sums_item(&sums, dl, it);
-            continue;
+        if (entry_of[si] < 0) {
+            GoldenEntry *e = add_entry(r);
+            if (!e)
+                goto oom;
+            e->style = si;
+            entry_of[si] = r->n_entries - 1;
         }
-        if (run >= 0)
-            sums_finish(&sums, &r->entries[run]);
-        GoldenEntry *e = add_entry(r);
-        if (!e)
-            goto oom;
-        e->style = si;
-        run = r->n_entries - 1;
-        memset(&sums, 0, sizeof sums);
-        sums_item(&sums, dl, it);
+        sums_item(&sums[si], dl, it);
     }
-    if (run >= 0)
-        sums_finish(&sums, &r->entries[run]);
+    for (int k = 0; k < cap; k++)
+        if (entry_of[k] >= 0)
+            sums_finish(&sums[k], &r->entries[entry_of[k]]);
+    free(sums), free(entry_of);
     return 0;
 oom:
+    free(sums), free(entry_of);
     golden_record_free(r);
     return -ENOMEM;
 }

@@ -5,9 +5,9 @@
  *
  * What it holds: the canvas (size, background), the clip rectangles, a table of styles (kind,
  * role, colours, width, dash; for texts size, face, anchor and angle), then the items in draw
- * order: every text with its markup string and anchor point (not its glyphs), and runs of
- * geometry items of one style summarised by their item and point counts, length-weighted
- * centroid and inked length. Positions are rounded to 0.1 px (widths and dashes to 0.01); the comparison
+ * order: every text with its markup string and anchor point (not its glyphs), and the geometry
+ * items of each style summarised by their item and point counts, length-weighted centroid and
+ * inked length. Positions are rounded to 0.1 px (widths and dashes to 0.01); the comparison
  * allows GOLDEN_RECORD_POS_TOL, so floating-point noise across compilers and libm, and text
  * widths of another font build moving the layout by a fraction of a pixel, pass, while a
  * label moved by a few pixels or a curve changed by a parameter fail. Part of the golden
@@ -44,8 +44,9 @@ typedef struct GoldenStyle {
     int clip;              /* index into GoldenRecord.clips, or -1 */
 } GoldenStyle;
 
-/* An entry: one text, or a run of consecutive geometry items of one style (texts between
- * them do not break the run). Values are rounded to 0.1 px. */
+/* An entry: one text, or every geometry item of one style, in the place of the first (items of
+ * one style look alike, so their order among themselves cannot show; the order of the styles
+ * can). Values are rounded to 0.1 px. */
 typedef struct GoldenEntry {
     int style;        /* index into GoldenRecord.styles */
     int items, points; /* geometry: items in the run and their points (a disc counts one) */
@@ -103,7 +104,7 @@ const char *golden_record_kind_name(DrawKind k);
  *                                  DASH and CLIP, then the outline's colour); styles are
  *                                  numbered from 0 in file order
  *   s text ROLE COLOUR SIZE FONT ANCHOR [ANGLE [CLIP]]   (angle 0 and no clip by default)
- *   g STYLE POINTS[/ITEMS] CX CY LENGTH   a run of geometry (ITEMS when more than one)
+ *   g STYLE POINTS[/ITEMS] CX CY LENGTH   the geometry of a style (ITEMS when more than one)
  *   t STYLE X Y TEXT                      a text: its markup is the rest of the line
  *   r STYLE N X Y DX DY TEXT|TEXT|...     N texts at (X + k DX, Y + k DY): a row of tick labels
  * In TEXT, bytes below 0x20, DEL, '%' (and '|' in rows) are written %XX. Clips come before

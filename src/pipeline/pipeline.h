@@ -23,8 +23,7 @@ void pipeline_close(Pipeline **p);
  * variables that change Mesa's rasterisers. Borrowed, valid until pipeline_close. */
 const char *pipeline_fingerprint(const Pipeline *p);
 
-/* The fingerprint in a few words, for people: "llvmpipe (LLVM 15.0.6, 256 bits), Mesa 22.3.6".
- * Borrowed. */
+/* The fingerprint in a few words, for people: "llvmpipe, Mesa 22.3.6". Borrowed. */
 const char *pipeline_fingerprint_summary(const Pipeline *p);
 
 /* The font the pipeline lays text out with (for pipeline_drawlist). Borrowed. */

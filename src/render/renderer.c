@@ -138,9 +138,11 @@ static int make_gl_id(Renderer *r)
     if (!r->gl_id)
         return -ENOMEM;
     snprintf(r->gl_id, (size_t)n + 1, fmt, s[0], s[1], s[2], s[3]);
-    /* the summary: the renderer and the Mesa (or other driver) release */
-    const char *mesa = strstr(s[2], "Mesa");
-    snprintf(r->summary, sizeof r->summary, "%s, %s", s[1], mesa ? mesa : s[2]);
+    /* the summary: the renderer's name without its details in brackets (they are in the
+     * fingerprint) and the Mesa (or other driver) release */
+    const char *mesa = strstr(s[2], "Mesa"), *paren = strstr(s[1], " (");
+    int name = paren ? (int)(paren - s[1]) : (int)strlen(s[1]);
+    snprintf(r->summary, sizeof r->summary, "%.*s, %s", name, s[1], mesa ? mesa : s[2]);
     return 0;
 }
 

@@ -45,7 +45,7 @@ const char *renderer_fingerprint(const Renderer *r);
 
 /* "osmesa" or "egl". Static string. */
 const char *renderer_backend_name(const Renderer *r);
-/* The fingerprint in a few words: "llvmpipe (LLVM 15.0.6, 256 bits), Mesa 22.3.6". Borrowed. */
+/* The fingerprint in a few words: "llvmpipe, Mesa 22.3.6". Borrowed. */
 const char *renderer_summary(const Renderer *r);
 
 /* Free everything (GL objects, context) and set *r to NULL. Safe on NULL and *r == NULL. */

@@ -130,9 +130,9 @@ static inline float figure_text_px(float size_px)
  * shared, before the legends are placed, as they list the kinds found). Returns 0 or a
  * negative code with a message. */
 int phase_prepare(Figure *f, char *err, size_t errsz);
-/* phase.c: the glyph of an equilibrium of `kind` centred at `at` in colour `ink` (also the
- * legend's sample). */
-void phase_glyph(const Figure *f, DrawList *dl, FixedKind kind, Vec2 at, Color ink, int clip);
+/* phase.c: the glyph of an equilibrium of `kind` centred at `at`, its ring (and a stable
+ * point's fill) in colour `ring`, its inner mark in ink (also the legend's sample). */
+void phase_glyph(const Figure *f, DrawList *dl, FixedKind kind, Vec2 at, Color ring, int clip);
 /* phase.c: the glyph's radius, px. */
 float phase_glyph_radius(const Figure *f);
 /* phase.c: the panel's equilibria. */

@@ -173,12 +173,13 @@ float phase_glyph_radius(const Figure *f)
     return fmaxf(3.0f, 0.36f * f->fs);
 }
 
-void phase_glyph(const Figure *f, DrawList *dl, FixedKind kind, Vec2 at, Color ink, int clip)
+void phase_glyph(const Figure *f, DrawList *dl, FixedKind kind, Vec2 at, Color ring, int clip)
 {
-    const Color paper = f->s->background;
+    const Color ink = f->theme->ink, paper = f->s->background;
     float r = phase_glyph_radius(f), w = fmaxf(1.0f, 1.2f * f->u);
     int filled = fixedpoints_stable(kind) > 0;
-    drawlist_disc(dl, at, r, filled ? ink : paper, ink, w, clip);
+    drawlist_disc(dl, at, r, filled ? ring : paper, ring, w, clip);
+    /* the inner mark is always in ink: the ring says whose point it is, the mark what it is */
     Stroke st = {.color = ink, .width = w, .clip = clip};
     if (kind == FIXED_SADDLE) { /* a cross inside the circle: the four separatrices meet here */
         float d = 0.5f * r;
@@ -194,9 +195,9 @@ void phase_fixed_draw(const Figure *f, const PanelState *p, int clip, DrawList *
     for (int k = 0; k < p->n_fixed; k++) {
         Vec2 at = panel_map(p, p->fixed[k].x, p->fixed[k].y);
         int m = p->fixed[k].member;
-        Color ink = m >= 0 ? figure_member_stroke(f, m, clip).color : f->theme->ink;
-        ink.a = 1;
-        phase_glyph(f, dl, p->fixed[k].kind, at, ink, figure_mark_clip(p, at, clip));
+        Color ring = m >= 0 ? figure_member_stroke(f, m, clip).color : f->theme->ink;
+        ring.a = 1;
+        phase_glyph(f, dl, p->fixed[k].kind, at, ring, figure_mark_clip(p, at, clip));
     }
 }
 
