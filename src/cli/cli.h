@@ -68,7 +68,8 @@ typedef struct CliCommand {
      "video frame rate, a whole number from 1 to " CLI_STR(CLI_FPS_MAX) " (sets [time] fps)",      \
      "the scene's", 0, CLI_OPT_SCENE},                                                             \
     {"--duration", NULL, "SECONDS",                                                                \
-     "video length, over 0 and at most " CLI_STR(CLI_DURATION_MAX) " s (sets [time] duration)",    \
+     "length of the motion, over 0 and at most " CLI_STR(CLI_DURATION_MAX) " s (sets [time] "     \
+     "duration; the holds come on top)",                                                          \
      "the scene's", 0, CLI_OPT_SCENE}
 
 /* --style FILE (cli_scene_option), for the tables of the commands that draw a figure: render,

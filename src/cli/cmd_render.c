@@ -49,7 +49,9 @@ static const CliOption options[] = {
      "most " CLI_STR(SCALE_MAX),
      "1", 0, OPT_SCALE},
     {"--frames", NULL, "A:B",
-     "render only frames A (included) to B (excluded) of the animation; A: and :B leave one "
+     "render only frames A (included) to B (excluded) of the motion (frame k shows t0 + k "
+     "speed/fps; the start hold comes with frame 0, the end hold with the last); A: and :B "
+     "leave one "
      "end open",
      "all frames", 0, OPT_FRAMES},
     {"--at", NULL, "T", "for a still: the state at simulated time T (s)", "the final state", 0,

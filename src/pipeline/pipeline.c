@@ -216,12 +216,17 @@ void pipeline_default_output(const Scene *s, char *buf, size_t n)
         snprintf(buf, n, "out/%s.%s", s->name, s->output);
 }
 
-/* The frames of the animation: frame k shows t0 + k speed / fps; [first, last) are rendered. */
+/* The frames of the animation: frame k of the motion shows t0 + k speed / fps; [first, last)
+ * are rendered. The video holds frame 0 for hold[0] more frames before the motion and the last
+ * frame for hold[1] more after it; a render of frames [first, last) writes the start hold when
+ * first is 0 and the end hold when last is n, so the pieces of a split render join into the
+ * whole. */
 typedef struct FramePlan {
     int still;
     int first, last;
     double *times; /* n times: every frame's (one for a still) */
     int n;
+    int hold[2]; /* extra copies of the first and the last frame (0 for a still) */
 } FramePlan;
 
 static int plan_frames(const Scene *s, const RenderJob *job, int still, FramePlan *fp, char *err,
@@ -255,6 +260,8 @@ static int plan_frames(const Scene *s, const RenderJob *job, int still, FramePla
     /* every frame time goes into the sample grid, so a frame's pixels do not depend on which
      * frames one run renders */
     fp->first = a, fp->last = b, fp->n = total;
+    for (int i = 0; i < 2; i++)
+        fp->hold[i] = (int)lround(s->hold[i] * s->fps);
     fp->times = malloc((size_t)total * sizeof(double));
     if (!fp->times)
         return -ENOMEM;
@@ -329,11 +336,19 @@ static void frame_size(const Scene *s, const RenderJob *job, const SinkClass *cl
         *w += *w & 1, *h += *h & 1;
 }
 
-/* Render every planned frame into the output. */
+/* How many times frame k goes into the video: once, and the holds' copies at the ends. */
+static int frame_copies(const FramePlan *fp, int k)
+{
+    return 1 + (k == 0 ? fp->hold[0] : 0) + (k == fp->n - 1 ? fp->hold[1] : 0);
+}
+
+/* Render every planned frame into the output (a held frame is rendered once, written again). */
 static int render_frames(Pipeline *p, const Figure *fig, const FramePlan *fp, Output *o, Image *img,
                          const RenderJob *job, RenderStats *st, char *err, size_t errsz)
 {
-    int total = fp->last - fp->first;
+    int total = 0, done = 0;
+    for (int k = fp->first; k < fp->last; k++)
+        total += frame_copies(fp, k);
     if (job->progress)
         job->progress(job->progress_user, 0, total);
     for (int k = fp->first; k < fp->last; k++) {
@@ -349,12 +364,14 @@ static int render_frames(Pipeline *p, const Figure *fig, const FramePlan *fp, Ou
             return rc;
         }
         double t2 = now();
-        if ((rc = output_write(o, img, err, errsz)) < 0)
-            return rc;
+        for (int c = frame_copies(fp, k); c > 0; c--) {
+            if ((rc = output_write(o, img, err, errsz)) < 0)
+                return rc;
+            st->frames++;
+            if (job->progress)
+                job->progress(job->progress_user, ++done, total);
+        }
         st->draw += t1 - t0, st->render += t2 - t1, st->encode_wait += now() - t2;
-        st->frames++;
-        if (job->progress)
-            job->progress(job->progress_user, k + 1 - fp->first, total);
     }
     return 0;
 }
@@ -391,7 +408,8 @@ int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderSta
                       .text = text,
                       .n_text = 4};
     int rc = plan_frames(s, job, cls == &sink_png, &fp, err, errsz);
-    so.first_frame = fp.first;
+    /* a frame sequence numbers the video's frames, holds included */
+    so.first_frame = fp.first + (fp.first > 0 ? fp.hold[0] : 0);
     if (!rc)
         rc = output_open(&o, cls, st->path, &so, err, errsz);
     double t_sim = now();

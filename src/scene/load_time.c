@@ -2,6 +2,7 @@
  * simulated span, the video's length and rate, and the curve resolution. */
 #include "scene/loader.h"
 
+#include "scene/values.h"
 #include "sim/integrator.h"
 
 #include <errno.h>
@@ -62,6 +63,32 @@ int load_integrator(Loader *L)
     return 0;
 }
 
+/* [time] hold = S (both ends) or hold = START, END: video seconds the first and the last
+ * frame stay. */
+static int load_hold(Loader *L, int sec)
+{
+    Scene *s = L->s;
+    s->hold[0] = s->hold[1] = SCENE_DEFAULT_HOLD;
+    IniEntry *e = loader_take(L, sec, "hold");
+    if (!e)
+        return 0;
+    char items[8][VALUES_ITEM_MAX], w[320];
+    int n = values_split(e->value, items, 8);
+    if (n != 1 && n != 2)
+        return loader_fail(L, e, "expected the seconds of both holds, or of the start and the end");
+    loader_where(L, e, w, sizeof w);
+    for (int i = 0; i < n; i++) {
+        int rc = scope_eval(L->s->scope, items[i], w, &s->hold[i], L->err, L->errsz);
+        if (rc < 0)
+            return rc;
+        if (!(s->hold[i] >= 0 && s->hold[i] <= 60))
+            return loader_fail(L, e, "a hold must be in [0, 60] s, not %g", s->hold[i]);
+    }
+    if (n == 1)
+        s->hold[1] = s->hold[0];
+    return 0;
+}
+
 int load_time(Loader *L)
 {
     Scene *s = L->s;
@@ -111,7 +138,7 @@ int load_time(Loader *L)
     } else {
         s->duration = 10, s->speed = span / 10;
     }
-    return 0;
+    return load_hold(L, sec);
 }
 
 /* Every run keeps `samples` points: their total is bounded (SCENE_MAX_CURVE_POINTS). */

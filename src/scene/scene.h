@@ -182,6 +182,10 @@ typedef struct SceneShape {
     int first_only; /* 1: only for the first run ("runs = first") */
 } SceneShape;
 
+/* Seconds an animation holds its first and its last frame by default: a class sees the set-up
+ * before anything moves, and the outcome before the clip ends. */
+#define SCENE_DEFAULT_HOLD 1.0
+
 /* The compiled scene: immutable after scene_load. */
 typedef struct Scene {
     char path[512];
@@ -203,7 +207,9 @@ typedef struct Scene {
     char method[16];
     double t0, t1;
     double speed;    /* simulated seconds per video second */
-    double duration; /* video seconds */
+    double duration; /* video seconds of the motion */
+    double hold[2];  /* video seconds the first and the last frame stay on screen before and
+                        after the motion ([time] hold), default SCENE_DEFAULT_HOLD each */
     int fps;
     int samples;  /* curve resolution: samples per run over [t0, t1], at most SCENE_MAX_SAMPLES
                      and SCENE_MAX_CURVE_POINTS in all runs together */

@@ -1,6 +1,7 @@
 # tests/cli/test_animation.sh - encoded animations checked with ffprobe: codec, pixel format,
-# colour tags, frame count and duration; even sizes enforced; frame sequences; and the same
-# frame rendered alone or within a run gives the same pixels.
+# colour tags, frame count and duration with the holds at both ends; even sizes enforced;
+# frame sequences numbered with the holds; and the same frame rendered alone or within a run
+# gives the same pixels.
 . tests/cli/lib.sh
 
 probe() { # FILE ENTRY: one value from ffprobe's stream/format entries
@@ -10,27 +11,30 @@ expect_exit 0 "render an MP4" $M render scenes/kepler_orbit.scene --size 320x180
 check "mp4 codec is h264" [ "$(probe "$TMP/k.mp4" codec_name)" = h264 ]
 check "mp4 pixel format is yuv420p" [ "$(probe "$TMP/k.mp4" pix_fmt)" = yuv420p ]
 check "mp4 is tagged BT.709" [ "$(probe "$TMP/k.mp4" color_space)" = bt709 ]
-check "mp4 has 2 s x 15 fps = 30 frames" [ "$(probe "$TMP/k.mp4" nb_read_frames)" = 30 ]
+check "mp4 has 2 s x 15 fps = 30 frames of motion and 15 held at each end" [ "$(probe "$TMP/k.mp4" nb_read_frames)" = 60 ]
 d=$(ffprobe -v error -show_entries format=duration -of default=nw=1:nk=1 "$TMP/k.mp4")
-check "mp4 lasts 2.0 s" [ "$d" = 2.000000 ]
+check "mp4 lasts 1 + 2 + 1 s" [ "$d" = 4.000000 ]
 check "mp4 is 320x180" [ "$(probe "$TMP/k.mp4" width)x$(probe "$TMP/k.mp4" height)" = 320x180 ]
 head -c 64 "$TMP/k.mp4" | od -c | grep -q 'm   o   o   v' && ok "mp4 has faststart (moov first)" || bad "mp4 has faststart (moov first)"
 
-expect_exit 0 "render an odd size" $M render scenes/foucault_pendulum.scene --size 321x181 --duration 0.5 -o "$TMP/f.mp4"
+expect_exit 0 "render an odd size" $M render scenes/foucault_pendulum.scene --size 321x181 --duration 0.5 --set time.hold=0 -o "$TMP/f.mp4"
 check "odd sizes are rounded up to even" [ "$(probe "$TMP/f.mp4" width)x$(probe "$TMP/f.mp4" height)" = 322x182 ]
-check "the scene's 30 fps: 0.5 s is 15 frames" [ "$(probe "$TMP/f.mp4" nb_read_frames)" = 15 ]
+check "the scene's 30 fps: 0.5 s without holds is 15 frames" [ "$(probe "$TMP/f.mp4" nb_read_frames)" = 15 ]
 
-expect_exit 0 "render a WebM" $M render scenes/pendulum_phase.scene --size 320x180 --duration 1 --fps 10 -o "$TMP/p.webm"
+expect_exit 0 "render a WebM" $M render scenes/pendulum_phase.scene --size 320x180 --duration 1 --fps 10 --set time.hold=0.5 -o "$TMP/p.webm"
 check "webm codec is vp9" [ "$(probe "$TMP/p.webm" codec_name)" = vp9 ]
-check "webm has 10 frames" [ "$(probe "$TMP/p.webm" nb_read_frames)" = 10 ]
-expect_exit 0 "render a GIF" $M render scenes/incline_projectile.scene --size 320x180 --duration 1 --fps 10 -o "$TMP/i.gif"
+check "webm has 10 frames and holds of 0.5 s at both ends" [ "$(probe "$TMP/p.webm" nb_read_frames)" = 20 ]
+expect_exit 0 "render a GIF" $M render scenes/incline_projectile.scene --size 320x180 --duration 1 --fps 10 "--set" "time.hold=0, 1" -o "$TMP/i.gif"
 check "gif codec is gif" [ "$(probe "$TMP/i.gif" codec_name)" = gif ]
-check "gif has 10 frames" [ "$(probe "$TMP/i.gif" nb_read_frames)" = 10 ]
+check "gif has 10 frames and a 1 s hold at the end only" [ "$(probe "$TMP/i.gif" nb_read_frames)" = 20 ]
 
 # colour survives the encoder: the Sun of the last Kepler frame is orange, not blue
 ffmpeg -v error -sseof -0.1 -i "$TMP/k.mp4" -frames:v 1 -y "$TMP/last.png" 2>/dev/null
 expect_exit 0 "render the same frame as PNG" $M render scenes/kepler_orbit.scene --size 320x180 --fps 15 --duration 2 --frames 29:30 -o "$TMP/last_%05d.png"
-python3 - "$TMP/last.png" "$TMP/last_00029.png" <<'PY' && ok "the decoded last frame matches the rendered one (mean error < 3 levels)" || bad "the decoded last frame matches the rendered one"
+# the last frame of the motion is video frame 15 + 29 = 44, held to 59
+check "the last frame comes with its 15 held copies" [ "$(ls "$TMP"/last_*.png | wc -l)" -eq 16 ] && [ -f "$TMP/last_00044.png" ]
+check "the held copies are the same picture" [ "$($M hash "$TMP/last_00044.png" | cut -d' ' -f1)" = "$($M hash "$TMP/last_00059.png" | cut -d' ' -f1)" ]
+python3 - "$TMP/last.png" "$TMP/last_00044.png" <<'PY' && ok "the decoded last frame matches the rendered one (mean error < 3 levels)" || bad "the decoded last frame matches the rendered one"
 import sys, zlib
 def png(path):
     d = open(path, 'rb').read(); i = 8; idat = b''; w = h = 0
@@ -59,16 +63,19 @@ PY
 
 # the same frame, alone or within a run
 expect_exit 0 "render a frame sequence" $M render scenes/incline_projectile.scene --size 256x144 --duration 1 --fps 8 -o "$TMP/seq/"
-check "a directory gets one PNG per frame" [ "$(ls "$TMP/seq" | wc -l)" -eq 8 ]
+check "a directory gets one PNG per frame, the holds' 8 + 8 included" [ "$(ls "$TMP/seq" | wc -l)" -eq 24 ]
 expect_exit 0 "render frames 5:6 alone" $M render scenes/incline_projectile.scene --size 256x144 --duration 1 --fps 8 --frames 5:6 -o "$TMP/one/"
-a=$(ls "$TMP/seq" | sed -n 6p)
 b=$(ls "$TMP/one")
-check "frame 5 alone is frame 5 of the run" [ "$($M hash "$TMP/seq/$a" | cut -d' ' -f1)" = "$($M hash "$TMP/one/$b" | cut -d' ' -f1)" ]
+check "frame 5 alone is one file, numbered as in the whole video (8 + 5)" [ "$b" = frame_00013.png ]
+check "frame 5 alone is frame 5 of the run" [ "$($M hash "$TMP/seq/$b" | cut -d' ' -f1)" = "$($M hash "$TMP/one/$b" | cut -d' ' -f1)" ]
+expect_exit 0 "render frames 0:1 alone" $M render scenes/incline_projectile.scene --size 256x144 --duration 1 --fps 8 --frames 0:1 -o "$TMP/start/"
+check "frames 0:1 bring the start hold: 1 + 8 files" [ "$(ls "$TMP/start" | wc -l)" -eq 9 ]
+check "the start hold shows frame 0" [ "$($M hash "$TMP/start/frame_00008.png" | cut -d' ' -f1)" = "$($M hash "$TMP/seq/frame_00000.png" | cut -d' ' -f1)" ]
 
 # the progress bar (drawn by the CLI from the pipeline's progress callback) shows on a terminal
 # only: script(1) gives the render a pseudo-terminal; the bar always shows its last frame
 script -qec "$M render scenes/pendulum_phase.scene --size 160x90 --duration 0.2 --fps 10 -o $TMP/bar.gif" /dev/null > "$TMP/tty.txt" 2>&1
-grep -q 'frame 2/2' "$TMP/tty.txt" && ok "progress bar on a terminal ends at frame 2/2" || bad "progress bar on a terminal ends at frame 2/2" "$(head -c 300 "$TMP/tty.txt")"
+grep -q 'frame 22/22' "$TMP/tty.txt" && ok "progress bar on a terminal ends at frame 22/22 (2 + two 1 s holds)" || bad "progress bar on a terminal ends at frame 22/22" "$(head -c 300 "$TMP/tty.txt")"
 script -qec "$M render scenes/pendulum_phase.scene --size 160x90 --duration 0.2 --fps 10 -o $TMP/bar2.gif --quiet" /dev/null > "$TMP/tty.txt" 2>&1
 grep -q 'frame' "$TMP/tty.txt" && bad "--quiet: no progress bar on a terminal" || ok "--quiet: no progress bar on a terminal"
 $M render scenes/pendulum_phase.scene --size 160x90 --duration 0.2 --fps 10 -o "$TMP/bar3.gif" 2> "$TMP/stderr"

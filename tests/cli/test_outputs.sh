@@ -6,7 +6,8 @@
 . tests/cli/lib.sh
 
 K=scenes/kepler_orbit.scene
-SMALL="--size 160x90 --quiet"
+# without holds, so that --frames 0:N writes N frames (the holds are test_animation.sh's)
+SMALL="--size 160x90 --quiet --set time.hold=0"
 
 # none_left NAME DIR: no temporary file or hidden frame directory anywhere under DIR
 none_left() {
