@@ -58,8 +58,9 @@ typedef struct PanelState {
     struct {
         double x, y; /* in the panel's data coordinates */
         FixedKind kind;
-        int member; /* the run whose parameters it belongs to (drawn in its colour), or -1:
-                       every run's (drawn in ink) */
+        int member;   /* the run whose parameters it belongs to (drawn in its colour), or -1:
+                         every run's, or several runs' (drawn in ink) */
+        int shadowed; /* 1: another run's point at the same place is drawn instead */
     } fixed[FIGURE_MAX_FIXED];
 } PanelState;
 

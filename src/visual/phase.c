@@ -111,6 +111,7 @@ static int add_member(Figure *f, PanelState *p, int m, int member, char *err, si
         p->fixed[p->n_fixed].x = x, p->fixed[p->n_fixed].y = y;
         p->fixed[p->n_fixed].kind = fp[k].kind;
         p->fixed[p->n_fixed].member = member;
+        p->fixed[p->n_fixed].shadowed = 0;
         p->n_fixed++;
     }
     expr_free(&ex), expr_free(&ey), varenv_free(&v);
@@ -150,6 +151,16 @@ static int prepare_panel(Figure *f, PanelState *p, char *err, size_t errsz)
         if (rc < 0)
             return rc;
     }
+    /* a point several runs share (the damped oscillator's origin, a focus for one run and a
+     * node for another) belongs to none of them: drawn once, in ink */
+    double wx = p->xhi - p->xlo, wy = p->yhi - p->ylo;
+    for (int a = 0; a < p->n_fixed; a++)
+        for (int b = a + 1; b < p->n_fixed; b++)
+            if (fabs(p->fixed[a].x - p->fixed[b].x) < 1e-6 * wx &&
+                fabs(p->fixed[a].y - p->fixed[b].y) < 1e-6 * wy) {
+                p->fixed[a].member = -1;
+                p->fixed[b].shadowed = 1; /* the legend still lists its kind */
+            }
     return 0;
 }
 
@@ -193,6 +204,8 @@ void phase_glyph(const Figure *f, DrawList *dl, FixedKind kind, Vec2 at, Color r
 void phase_fixed_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl)
 {
     for (int k = 0; k < p->n_fixed; k++) {
+        if (p->fixed[k].shadowed)
+            continue;
         Vec2 at = panel_map(p, p->fixed[k].x, p->fixed[k].y);
         int m = p->fixed[k].member;
         Color ring = m >= 0 ? figure_member_stroke(f, m, clip).color : f->theme->ink;
@@ -232,7 +245,9 @@ static void arrows_on(const Figure *f, DrawList *dl, int item, Placed *pl)
     for (int k = 1; k < it.count; k++)
         len[k] = len[k - 1] + hypotf(pts[k].x - pts[k - 1].x, pts[k].y - pts[k - 1].y);
     float total = len[it.count - 1], every = ARROW_EVERY * f->fs;
-    float head = fmaxf(3.5f * it.width, 0.6f * f->fs), half = 0.42f * head;
+    /* sized to the text, so that a thin line's arrows stay visible and a wide band's stay
+     * arrows: 2.5 line widths, between 0.65 and 0.9 em */
+    float head = fminf(fmaxf(2.5f * it.width, 0.65f * f->fs), 0.9f * f->fs), half = 0.42f * head;
     Color c = it.color;
     c.a = 1;
     if (total >= ARROW_MIN * f->fs) {
