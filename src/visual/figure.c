@@ -57,6 +57,21 @@ static void unwrap_series(Series *s, const ScenePanel *sp)
 
 /* Evaluate the panel's x, y expressions along run r of member m (unwrapped where the panel
  * says so). */
+int figure_axis_exprs(const Figure *f, const ScenePanel *sp, int m, VarEnv *v, Expr **ex,
+                      Expr **ey, char *err, size_t errsz)
+{
+    const Scene *s = f->s;
+    char what[600];
+    snprintf(what, sizeof what, "%s: [panel.%s]", s->path, sp->name);
+    *ex = *ey = NULL;
+    int rc = varenv_init(v, s->sys, s->members[m].scope, NULL);
+    if (!rc)
+        rc = varenv_compile(v, sp->x, what, ex, err, errsz);
+    if (!rc)
+        rc = varenv_compile(v, sp->y, what, ey, err, errsz);
+    return rc;
+}
+
 static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, char *err,
                          size_t errsz)
 {
@@ -64,14 +79,8 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
     const SceneMember *mem = &s->members[m];
     const SimResult *r = &f->runs[m];
     VarEnv v;
-    Expr *ex = NULL, *ey = NULL;
-    char what[600];
-    snprintf(what, sizeof what, "%s: [panel.%s]", s->path, sp->name);
-    int rc = varenv_init(&v, s->sys, mem->scope, NULL);
-    if (!rc)
-        rc = varenv_compile(&v, sp->x, what, &ex, err, errsz);
-    if (!rc)
-        rc = varenv_compile(&v, sp->y, what, &ey, err, errsz);
+    Expr *ex, *ey;
+    int rc = figure_axis_exprs(f, sp, m, &v, &ex, &ey, err, errsz);
     int stop = r->stopped && r->n_events > 0;
     if (!rc)
         rc = series_alloc(out, r->n + stop, r->n_events);

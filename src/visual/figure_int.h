@@ -127,6 +127,12 @@ static inline float figure_text_px(float size_px)
     return size_px > FIGURE_MIN_TEXT_PX ? size_px : FIGURE_MIN_TEXT_PX;
 }
 
+/* figure.c: set up v for member m's variables and compile panel sp's x and y expressions into
+ * *ex and *ey (NULL on failure). Returns 0 or a negative code with a message; the caller frees
+ * the expressions and v (varenv_free) in any case. */
+int figure_axis_exprs(const Figure *f, const ScenePanel *sp, int m, VarEnv *v, Expr **ex,
+                      Expr **ey, char *err, size_t errsz);
+
 /* phase.c: the equilibria of each fixed_points panel in its final window (after the limits are
  * shared, before the legends are placed, as they list the kinds found). Returns 0 or a
  * negative code with a message. */

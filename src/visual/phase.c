@@ -82,14 +82,8 @@ static int add_member(Figure *f, PanelState *p, int m, int member, char *err, si
     FixedPoint fp[4 * FIGURE_MAX_FIXED];
     int n = fixedpoints_find(s->sys, mem->params, s->t0, lo, hi, fp, 4 * FIGURE_MAX_FIXED);
     VarEnv v;
-    Expr *ex = NULL, *ey = NULL;
-    char what[600];
-    snprintf(what, sizeof what, "%s: [panel.%s]", s->path, sp->name);
-    int rc = varenv_init(&v, s->sys, mem->scope, NULL);
-    if (!rc)
-        rc = varenv_compile(&v, sp->x, what, &ex, err, errsz);
-    if (!rc)
-        rc = varenv_compile(&v, sp->y, what, &ey, err, errsz);
+    Expr *ex, *ey;
+    int rc = figure_axis_exprs(f, sp, m, &v, &ex, &ey, err, errsz);
     if (!rc)
         varenv_set_state(&v, mem->params, s->t0, mem->y0, 1);
     double wx = p->xhi - p->xlo, wy = p->yhi - p->ylo;
