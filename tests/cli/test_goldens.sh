@@ -71,13 +71,15 @@ detect() {
     fi
 }
 
-# changes of the figure's content: the full check on each driver and the record alone catch each
+# changes of the figure's content: the full check on each driver, with the digests and without,
+# and the record alone catch each
 detect_content() {
-    detect all "$TMP/golden" "$@"
-    detect drawlist "$TMP/golden" "$@"
     scene=$1
     name=$2
     shift 2
+    detect all "$TMP/golden" "$scene" "$name" "$@"
+    detect all "$TMP/nodigest" "$scene" "$name, no digests" "$@" # a renderer they do not hold
+    detect drawlist "$TMP/golden" "$scene" "$name" "$@"
     GALLIUM_DRIVER=softpipe $M check "scenes/$scene.scene" --golden "$TMP/golden" "$@" > "$TMP/check" 2>&1
     rc=$?
     [ "$rc" -eq 1 ] && ok "golden (all, softpipe) detects $name" ||
