@@ -74,16 +74,16 @@ detect() {
 # changes of the figure's content: the full check on each driver, with the digests and without,
 # and the record alone catch each
 detect_content() {
-    scene=$1
-    name=$2
+    c_scene=$1 # not scene and name: detect sets those
+    c_name=$2
     shift 2
-    detect all "$TMP/golden" "$scene" "$name" "$@"
-    detect all "$TMP/nodigest" "$scene" "$name, no digests" "$@" # a renderer they do not hold
-    detect drawlist "$TMP/golden" "$scene" "$name" "$@"
-    GALLIUM_DRIVER=softpipe $M check "scenes/$scene.scene" --golden "$TMP/golden" "$@" > "$TMP/check" 2>&1
+    detect all "$TMP/golden" "$c_scene" "$c_name" "$@"
+    detect all "$TMP/nodigest" "$c_scene" "$c_name, no digests" "$@" # a renderer they do not hold
+    detect drawlist "$TMP/golden" "$c_scene" "$c_name" "$@"
+    GALLIUM_DRIVER=softpipe $M check "scenes/$c_scene.scene" --golden "$TMP/golden" "$@" > "$TMP/check" 2>&1
     rc=$?
-    [ "$rc" -eq 1 ] && ok "golden (all, softpipe) detects $name" ||
-        bad "golden (all, softpipe) detects $name" "status $rc: $(head -3 "$TMP/check")"
+    [ "$rc" -eq 1 ] && ok "golden (all, softpipe) detects $c_name" ||
+        bad "golden (all, softpipe) detects $c_name" "status $rc: $(head -3 "$TMP/check")"
 }
 detect_content kepler_orbit "a 2 % parameter change, world panel (eccentricity)" --set params.ecc=0.612
 detect_content oscillator_damped "a 2 % parameter change, plot panel (w0)" --set system.w0=2.04
