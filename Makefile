@@ -46,7 +46,7 @@ BENCH_SRC:= $(sort $(wildcard tests/bench/bench_*.c))
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ  := $(CLI_SRC:%.c=$(BUILD)/%.o)
 TESTS    := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
-FUZZ_NAMES := ini expr scene set
+FUZZ_NAMES := ini expr scene set golden
 # each fuzz harness built with $(CC) and tests/fuzz/replay.c: runs its regression inputs and seeds
 REPLAYS  := $(FUZZ_NAMES:%=$(BUILD)/tests/fuzz_%_replay)
 BENCHES  := $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
@@ -170,6 +170,7 @@ FUZZ_MAXLEN_ini := 65536
 FUZZ_MAXLEN_expr := 300000
 FUZZ_MAXLEN_scene := 65536
 FUZZ_MAXLEN_set := 4096
+FUZZ_MAXLEN_golden := 65536
 FUZZ_LIB_OBJ  := $(LIB_SRC:%.c=$(FUZZ_BUILD)/obj/%.o)
 FUZZERS       := $(FUZZ_NAMES:%=$(FUZZ_BUILD)/fuzz_%)
 -include $(FUZZ_LIB_OBJ:.o=.d) $(FUZZERS:=.d) # header changes rebuild the fuzz objects too
@@ -198,6 +199,7 @@ fuzz-corpus:
 	@for n in $(FUZZ_NAMES); do mkdir -p $(FUZZ_BUILD)/corpus-$$n; done
 	@cp scenes/*.scene $(FUZZ_BUILD)/corpus-ini/
 	@cp scenes/*.scene $(FUZZ_BUILD)/corpus-scene/
+	@cp tests/golden/*.txt $(FUZZ_BUILD)/corpus-golden/
 	@i=0; { cat tests/fuzz/expr.seeds; sed -n 's/^[A-Za-z_][A-Za-z0-9_.]* *= *//p' scenes/*.scene; } | \
 	  sort -u | while IFS= read -r line; do i=$$((i + 1)); \
 	  printf '%s' "$$line" > $(FUZZ_BUILD)/corpus-expr/seed$$i; done

@@ -392,22 +392,29 @@ static int parse_body(Reader *r, GoldenBaseline *b)
     return 0;
 }
 
+int golden_read(FILE *f, const char *name, GoldenBaseline *b, char *err, size_t errsz)
+{
+    memset(b, 0, sizeof *b);
+    Reader r = {.f = f, .path = name, .err = err, .errsz = errsz};
+    int rc = parse_header(&r, b);
+    if (rc == 0)
+        rc = parse_body(&r, b);
+    free(r.buf);
+    if (rc < 0)
+        golden_baseline_free(b);
+    return rc;
+}
+
 int golden_load(const char *path, GoldenBaseline *b, char *err, size_t errsz)
 {
     memset(b, 0, sizeof *b);
-    Reader r = {.path = path, .err = err, .errsz = errsz};
-    r.f = fopen(path, "r");
-    if (!r.f) {
+    FILE *f = fopen(path, "r");
+    if (!f) {
         int e = errno;
         snprintf(err, errsz, "%s: cannot open: %s", path, strerror(e));
         return -e;
     }
-    int rc = parse_header(&r, b);
-    if (rc == 0)
-        rc = parse_body(&r, b);
-    fclose(r.f);
-    free(r.buf);
-    if (rc < 0)
-        golden_baseline_free(b);
+    int rc = golden_read(f, path, b, err, errsz);
+    fclose(f);
     return rc;
 }

@@ -13,6 +13,7 @@
 #define MECHANIM_GOLDEN_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "core/image.h"
 #include "output/golden_record.h"
@@ -81,6 +82,9 @@ typedef struct GoldenBaseline {
 /* Read a baseline file into `b` (overwritten; zeroed on failure). Returns 0, or a negative code
  * with a one-line message "path:line: what" in err. */
 int golden_load(const char *path, GoldenBaseline *b, char *err, size_t errsz);
+
+/* golden_load from an open stream; `name` stands for the file in messages. */
+int golden_read(FILE *f, const char *name, GoldenBaseline *b, char *err, size_t errsz);
 
 /* Write `b` to `path` as text (via path.tmp and rename), "mechanim-golden 2":
  *   scene NAME / size W H             the header

@@ -3,7 +3,7 @@
  * every harness compiling and every crash the fuzzers once found fixed. Linked with one
  * fuzz_NAME.c; FUZZ_NAME names it. The inputs, relative to the checkout:
  *   - every file of tests/fuzz/regress/NAME/ (the crashes found, one file each),
- *   - every scene of scenes/,
+ *   - every scene of scenes/ and every golden baseline of tests/golden/,
  *   - every line of tests/fuzz/expr.seeds and tests/fuzz/set.seeds, each as its own input.
  * Any byte string is a valid input of any harness, so each sees them all. A crash is the
  * failure; the one PASS line counts the inputs run. */
@@ -111,6 +111,7 @@ int main(int argc, char **argv)
         LLVMFuzzerInitialize(&argc, &argv);
     run_dir("tests/fuzz/regress/" FUZZ_NAME, "");
     run_dir("scenes", ".scene");
+    run_dir("tests/golden", ".txt");
     run_lines("tests/fuzz/expr.seeds");
     run_lines("tests/fuzz/set.seeds");
     if (n_run < 40) { /* the scenes alone are more: run from elsewhere than the checkout */
