@@ -33,7 +33,7 @@ static int series_alloc(Series *s, int n, int n_events)
 }
 
 /* x folded into [range[0], range[1]) (angles shown modulo a turn). */
-static double wrap(double x, const double *range)
+double figure_wrap(double x, const double *range)
 {
     double span = range[1] - range[0];
     double w = fmod(x - range[0], span);
@@ -95,9 +95,9 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
             out->x[i] = expr_eval(ex, v.slots);
             out->y[i] = expr_eval(ey, v.slots);
             if (sp->has_xwrap)
-                out->x[i] = wrap(out->x[i], sp->xwrap);
+                out->x[i] = figure_wrap(out->x[i], sp->xwrap);
             if (sp->has_ywrap)
-                out->y[i] = wrap(out->y[i], sp->ywrap);
+                out->y[i] = figure_wrap(out->y[i], sp->ywrap);
         }
         out->n = r->n + stop;
         out->stopped = stop;
@@ -106,9 +106,9 @@ static int member_series(Figure *f, const ScenePanel *sp, int m, Series *out, ch
             out->ev_x[k] = expr_eval(ex, v.slots);
             out->ev_y[k] = expr_eval(ey, v.slots);
             if (sp->has_xwrap)
-                out->ev_x[k] = wrap(out->ev_x[k], sp->xwrap);
+                out->ev_x[k] = figure_wrap(out->ev_x[k], sp->xwrap);
             if (sp->has_ywrap)
-                out->ev_y[k] = wrap(out->ev_y[k], sp->ywrap);
+                out->ev_y[k] = figure_wrap(out->ev_y[k], sp->ywrap);
             out->ev_t[k] = r->events[k].t;
             out->ev_which[k] = r->events[k].which;
         }
@@ -145,9 +145,9 @@ static int overlay_series(Figure *f, const SceneOverlay *o, Series *out, char *e
             out->y[i] = expr_eval(ey, v.slots);
             const ScenePanel *sp = &s->panels[o->panel];
             if (sp->has_xwrap)
-                out->x[i] = wrap(out->x[i], sp->xwrap);
+                out->x[i] = figure_wrap(out->x[i], sp->xwrap);
             if (sp->has_ywrap)
-                out->y[i] = wrap(out->y[i], sp->ywrap);
+                out->y[i] = figure_wrap(out->y[i], sp->ywrap);
         }
         out->n = o->samples;
     }

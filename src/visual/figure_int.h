@@ -127,6 +127,10 @@ static inline float figure_text_px(float size_px)
     return size_px > FIGURE_MIN_TEXT_PX ? size_px : FIGURE_MIN_TEXT_PX;
 }
 
+/* figure.c: x folded into [range[0], range[1]) (a panel's xwrap or ywrap), as curves and
+ * equilibria are. */
+double figure_wrap(double x, const double *range);
+
 /* figure.c: set up v for member m's variables and compile panel sp's x and y expressions into
  * *ex and *ey (NULL on failure). Returns 0 or a negative code with a message; the caller frees
  * the expressions and v (varenv_free) in any case. */

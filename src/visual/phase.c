@@ -62,12 +62,6 @@ static void state_box(const Figure *f, const PanelState *p, double lo[2], double
     }
 }
 
-static double fold(double v, const double range[2])
-{
-    double w = range[1] - range[0];
-    return range[0] + (v - range[0]) - w * floor((v - range[0]) / w);
-}
-
 /* Add the equilibria of member m's parameters to panel p: found in the runs' state box, mapped
  * through the panel's own x and y expressions (an angle in degrees, a scaled velocity), folded
  * as its curves are, kept inside its window, and merged where they land on one point of the
@@ -91,9 +85,9 @@ static int add_member(Figure *f, PanelState *p, int m, int member, char *err, si
         varenv_set_state(&v, mem->params, s->t0, fp[k].x, 0);
         double x = expr_eval(ex, v.slots), y = expr_eval(ey, v.slots);
         if (sp->has_xwrap)
-            x = fold(x, sp->xwrap);
+            x = figure_wrap(x, sp->xwrap);
         if (sp->has_ywrap)
-            y = fold(y, sp->ywrap);
+            y = figure_wrap(y, sp->ywrap);
         int inside = x >= p->xlo - 1e-9 * wx && x <= p->xhi + 1e-9 * wx &&
                      y >= p->ylo - 1e-9 * wy && y <= p->yhi + 1e-9 * wy;
         int dup = 0;
