@@ -170,31 +170,6 @@ static int load_panel_axes(Loader *L, int sec, ScenePanel *p)
     return load_panel_angles(L, sec, p);
 }
 
-/* "arrows" and "fixed_points" of a phase-portrait plot. fixed_points needs a system of two
- * state variables (a coordinate and its velocity), whose equilibria the panel's x and y then
- * map into the plot. */
-static int load_phase_tools(Loader *L, int sec, ScenePanel *p)
-{
-    int rc = loader_bool(L, sec, "arrows", &p->arrows);
-    if (!rc)
-        rc = loader_bool(L, sec, "fixed_points", &p->fixed_points);
-    if (rc)
-        return rc;
-    const char *which = p->arrows ? "arrows" : "fixed_points";
-    if ((p->arrows || p->fixed_points) && p->kind != PANEL_PLOT)
-        return loader_fail(L, loader_take(L, sec, which), "only a plot panel takes %s", which);
-    if (!p->fixed_points)
-        return 0;
-    const SystemClass *sys = L->s->sys;
-    IniEntry *e = loader_take(L, sec, "fixed_points");
-    if (sys->n_state != 2)
-        return loader_fail(L, e,
-                           "needs a system of two state variables (a coordinate and its velocity); "
-                           "%s has %d",
-                           sys->name, sys->n_state);
-    return 0;
-}
-
 static int load_panel(Loader *L, int sec)
 {
     Scene *s = L->s;

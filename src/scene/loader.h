@@ -150,6 +150,9 @@ int load_check_curve_points(Loader *L);
 int load_families(Loader *L);
 /* load_panels.c: the [panel.*] sections. */
 int load_panels(Loader *L);
+/* The phase-portrait keys of plot panel p, section sec: arrows, fixed_points, contours,
+ * levels, separatrix (load_phase.c). */
+int load_phase_tools(Loader *L, int sec, ScenePanel *p);
 /* load_overlays.c, load_labels.c, load_shapes.c: one [overlay.*], [label.*] or [shape.*]
  * section, index sec, into *o, *lb or *sh. */
 int load_overlay(Loader *L, int sec, SceneOverlay *o);

@@ -78,6 +78,9 @@ extern const char *const scene_legend_names[LEGEND_COUNT];
 
 typedef enum PanelKind { PANEL_WORLD, PANEL_PLOT } PanelKind;
 
+/* The most contour levels a panel lists ([panel] levels = a, b, ...). */
+#define SCENE_MAX_LEVELS 16
+
 /* What a plot axis's ticks count in ("xticks = auto | decimal | pi | deg"); "auto" is resolved
  * when the scene loads: degrees for an axis in degrees (see README), decimal otherwise. */
 typedef enum SceneTicks { SCENE_TICKS_DECIMAL, SCENE_TICKS_PI, SCENE_TICKS_DEG } SceneTicks;
@@ -117,6 +120,21 @@ typedef struct ScenePanel {
                                  time runs ([panel] arrows = yes); default no */
     int fixed_points;         /* plot: mark and classify the system's equilibria in the window
                                  ([panel] fixed_points = yes); default no */
+    char contours[256];       /* plot: the quantity whose level sets are drawn over the phase
+                                 plane ([panel] contours): an expression of the state variables
+                                 and parameters, "yes" for the system's conserved quantity, or ""
+                                 (none, the default) */
+    char contours_where[192]; /* "file:line: [panel.NAME] contours" for the figure's messages */
+    int n_levels;             /* contours: how many automatic levels (levels = N, default 8), or
+                                 -1 when level[] lists them (levels = a, b, ...) */
+    double level[SCENE_MAX_LEVELS]; /* contours: the levels listed, n_level_values of them */
+    int n_level_values;
+    int separatrix;           /* plot: draw the level through each saddle of the contoured
+                                 quantity distinctly ([panel] separatrix): 0 no, 1 yes (a
+                                 warning when the window holds no saddle), 2 where there are
+                                 saddles (the default with contours) */
+    char separatrix_label[96]; /* its legend entry: "separatrix", or the text given as the
+                                  value of separatrix */
     double trail;            /* world: trail length in simulated seconds, 0 = whole path */
     int show_path;           /* world: draw each member's whole path faintly */
     int trace;               /* world: draw the run's trail or path at all ("trace"),

@@ -270,8 +270,8 @@ static int dash_kind(float on, float w)
  * so far, and the curves that took a look of the sequence, by colour and dash kind of their
  * own, with the look's index and whether they keep their own dashes. */
 typedef struct GreyLooks {
-    float grey[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
-    int kind[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
+    float grey[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS + 1]; /* + 1: a separatrix */
+    int kind[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS + 1];
     int n_taken;
     Color color[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
     int own_kind[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
@@ -355,6 +355,12 @@ static void prepare_looks(Figure *f)
         if (theme_is_neutral(c))
             take_look(&g, theme_map(grey, c).r, dash_kind(st->dash_on, st->width));
     }
+    /* a phase portrait's separatrix is solid ink (phase_contours.c): its look is taken too */
+    for (int i = 0; i < s->n_panels; i++)
+        if (s->panels[i].separatrix) {
+            take_look(&g, grey->ink.r, 0);
+            break;
+        }
     for (int m = 0; m < s->n_members; m++)
         f->member_look[m] =
             curve_look(f, s->members[m].color, &s->families[s->members[m].family].style, &g);
@@ -429,6 +435,7 @@ void figure_free(Figure **fp)
             series_free(&p->overlay[k]);
         free(p->series);
         free(p->overlay);
+        contour_free(&p->contours), contour_free(&p->separatrix);
     }
     shapes_free(f);
     labels_free(f);

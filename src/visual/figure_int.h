@@ -4,6 +4,7 @@
 
 #include <math.h> /* roundf: figure_snap */
 
+#include "core/contour.h"    /* ContourLines: a phase portrait's level sets (phase_contours.c) */
 #include "sim/fixedpoints.h" /* FixedKind: a phase portrait's equilibria (phase.c) */
 #include "visual/figure.h"
 #include "visual/ticks.h"
@@ -62,6 +63,8 @@ typedef struct PanelState {
                          every run's, or several runs' (drawn in ink) */
         int shadowed; /* 1: another run's point at the same place is drawn instead */
     } fixed[FIGURE_MAX_FIXED];
+    ContourLines contours;   /* contours: the level lines, in data coordinates (phase_contours.c) */
+    ContourLines separatrix; /* the lines of the levels through the saddles */
 } PanelState;
 
 /* How many decoration and scale-bar texts of a figure place.c may move. */
@@ -141,6 +144,17 @@ int figure_axis_exprs(const Figure *f, const ScenePanel *sp, int m, VarEnv *v, E
  * shared, before the legends are placed, as they list the kinds found). Returns 0 or a
  * negative code with a message. */
 int phase_prepare(Figure *f, char *err, size_t errsz);
+/* phase.c: whether members a and b run with the same parameters. */
+int phase_same_params(const Scene *s, int a, int b);
+/* phase_contours.c: the level lines and separatrices of each contours panel in its final
+ * window (called by phase_prepare). Returns 0 or a negative code with a message. */
+int phase_contours_prepare(Figure *f, PanelState *p, char *err, size_t errsz);
+/* phase_contours.c: draw panel p's level lines (separatrix = 0: thin, under the runs) or its
+ * separatrices (1: in ink, over them). */
+void phase_contours_draw(const Figure *f, const PanelState *p, int separatrix, int clip,
+                         DrawList *dl);
+/* phase_contours.c: the width of a separatrix, px (its legend sample's). */
+float phase_contours_separatrix_width(const Figure *f);
 /* phase.c: the glyph of an equilibrium of `kind` centred at `at`, its ring (and a stable
  * point's fill) in colour `ring`, its inner mark in ink (also the legend's sample). */
 void phase_glyph(const Figure *f, DrawList *dl, FixedKind kind, Vec2 at, Color ring, int clip);

@@ -38,6 +38,10 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
         if (p->overlay[k].n && s->overlays[k].label[0])
             out[n++] =
                 style_entry(s->overlays[k].label, &f->overlay_look[k], &s->overlays[k].style, f->u);
+    if (p->separatrix.n && n < MAX_ENTRIES)
+        out[n++] = (Entry){.label = p->spec->separatrix_label,
+                           .color = f->theme->ink,
+                           .width = phase_contours_separatrix_width(f)};
     /* one entry per kind of equilibrium the panel marks (phase.c), in FixedKind order */
     for (int kind = 0; kind < FIXED_KIND_COUNT && n < MAX_ENTRIES; kind++) {
         int present = 0;

@@ -106,8 +106,7 @@ static int add_member(Figure *f, PanelState *p, int m, int member, char *err, si
     return rc;
 }
 
-/* Whether members a and b run with the same parameters. */
-static int same_params(const Scene *s, int a, int b)
+int phase_same_params(const Scene *s, int a, int b)
 {
     for (int i = 0; i < s->sys->n_param; i++)
         if (s->members[a].params[i] != s->members[b].params[i])
@@ -127,14 +126,14 @@ static int prepare_panel(Figure *f, PanelState *p, char *err, size_t errsz)
             if (first < 0)
                 first = m;
             else
-                mixed |= !same_params(s, first, m);
+                mixed |= !phase_same_params(s, first, m);
         }
     for (int m = 0; m < s->n_members; m++) {
         if (!p->series[m].n || (m != first && !mixed))
             continue;
         int seen = 0;
         for (int k = 0; k < m && !seen; k++)
-            seen = p->series[k].n && same_params(s, k, m);
+            seen = p->series[k].n && phase_same_params(s, k, m);
         int rc = seen ? 0 : add_member(f, p, m, mixed ? m : -1, err, errsz);
         if (rc < 0)
             return rc;
@@ -157,11 +156,13 @@ int phase_prepare(Figure *f, char *err, size_t errsz)
     for (int i = 0; i < f->n_panels; i++) {
         PanelState *p = &f->panels[i];
         p->n_fixed = 0;
-        if (p->spec->fixed_points && f->s->n_members > 0) {
-            int rc = prepare_panel(f, p, err, errsz);
-            if (rc < 0)
-                return rc;
-        }
+        int rc = 0;
+        if (p->spec->fixed_points && f->s->n_members > 0)
+            rc = prepare_panel(f, p, err, errsz);
+        if (rc == 0)
+            rc = phase_contours_prepare(f, p, err, errsz);
+        if (rc < 0)
+            return rc;
     }
     return 0;
 }

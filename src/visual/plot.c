@@ -239,12 +239,16 @@ void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawLi
     drawlist_set_role(dl, ROLE_GRID);
     if (p->spec->grid)
         draw_grid(f, p, dl);
+    /* the level lines of a phase portrait are background, as the grid is */
+    phase_contours_draw(f, p, 0, clip, dl);
     /* semantic order: closed forms over the runs, marks over both and over the frame
      * (figure_int.h) */
     figure_overlays_draw(f, p, 0, clip, dl);
     drawlist_set_role(dl, ROLE_DATA);
     draw_curves(f, p, t, clip, dl);
     figure_overlays_draw(f, p, 1, clip, dl);
+    drawlist_set_role(dl, ROLE_OVERLAY);
+    phase_contours_draw(f, p, 1, clip, dl);
     drawlist_set_role(dl, ROLE_FRAME);
     draw_axes(f, p, dl);
     drawlist_set_role(dl, ROLE_MARK);

@@ -180,6 +180,24 @@ fails "fixed_points of a four-state system" "fixed_points: needs a system of two
     $M render scenes/kepler_orbit.scene --set panel.energy.fixed_points=yes -o "$TMP/out.png"
 fails "fixed_points not yes or no" "fixed_points" \
     $M render $S --set panel.phase.fixed_points=maybe -o "$TMP/out.png"
+# contours: a plot of a planar system, levels that are a count or a list, a conserved quantity
+# where `yes` takes one, and panel axes linear in the state
+fails "contours on a world panel" "panel.orbit.contours: only a plot panel takes contours" \
+    $M render scenes/kepler_orbit.scene --set panel.orbit.contours=yes -o "$TMP/out.png"
+fails "contours of a four-state system" "panel.energy.contours: needs a system of two state variables" \
+    $M render scenes/kepler_orbit.scene --set panel.energy.contours=yes -o "$TMP/out.png"
+fails "levels not a whole count" "panel.phase.levels: one value is a count of levels, a whole number from 0 to 40, not 2.5" \
+    $M render $S --set panel.phase.levels=2.5 -o "$TMP/out.png"
+fails "levels past the list's room" "panel.phase.levels: expected a count or a list of at most 16 levels" \
+    $M render $S --set panel.phase.levels=1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17 -o "$TMP/out.png"
+fails "levels without contours" "panel.phase.levels: levels needs contours" \
+    $M render $S --set panel.phase.contours=no --set panel.phase.separatrix=no --set panel.phase.levels=4 -o "$TMP/out.png"
+fails "contours of an unknown name" "panel.phase.contours: unknown name 'foo'" \
+    $M render $S --set panel.phase.contours=foo -o "$TMP/out.png"
+fails "contours = yes of a damped oscillator" "panel.phase.contours: oscillator conserves nothing with these parameters" \
+    $M render scenes/oscillator_damped.scene --set panel.phase.contours=yes -o "$TMP/out.png"
+fails "contours over a curved axis" "panel.phase.contours: the panel's x and y must be independent and linear in the state variables" \
+    $M render $S --set panel.phase.contours=E --set panel.phase.x='theta^2' -o "$TMP/out.png"
 
 # a GALLIUM_DRIVER that OSMesa cannot load is a clear error, not a crash inside Mesa
 if $M render --help | grep -q osmesa && [ "${MECHANIM_TEST_BACKENDS:-osmesa egl}" != egl ]; then

@@ -757,7 +757,9 @@ static void test_theme_dark(void)
             }
             if (it->role == ROLE_LEGEND && it->kind == DRAW_POLYGON)
                 boxes++, light_box += !color_eq(it->color, t->legend_fill);
-            if (it->role == ROLE_GRID)
+            /* grid lines (two points; a phase portrait's level lines, drawn with them, are
+                 * meant to be seen and are brighter) */
+            if (it->role == ROLE_GRID && it->count == 2)
                 grid++, bright_grid += lightness(it->color) > 0.3f;
         }
         snprintf(name, sizeof name, "%s: dark background", THEMED[k]);
@@ -1015,6 +1017,84 @@ static void test_phase_aids(void)
     CHECK("phase aids: no equilibria marked unless asked", counts[0][1] == 0);
 }
 
+/* The level lines and separatrix of pendulum_phase against the closed forms of S-40. With
+ * E = l^2 omega^2 / 2 - g l cos theta per unit mass, the saddles at theta = +-pi are at
+ * E_sep = g l, and the separatrix is omega = +-2 sqrt(g/l) cos(theta/2), highest at theta = 0.
+ * The grid's cells are about 3 px: over the window (2 pi x 26 rad/s in 1180 x 600 px) 0.016 rad
+ * by 0.13 rad/s. Linear interpolation along an edge misses a quadratic by at most h^2 f''/8:
+ * 0.13^2 / 8 = 0.0021 J/kg along omega, 0.016^2 * 9.8 / 8 = 3e-4 along theta; hence 0.005. */
+#define CONTOUR_TOL 0.005
+static double pendulum_energy(double theta, double omega)
+{
+    return 0.5 * omega * omega - 9.8 * cos(theta);
+}
+
+static void test_phase_contours(void)
+{
+    const char *path = MECHANIM_ROOT "/scenes/pendulum_phase.scene";
+    double times[1] = {0.5};
+    Fixture fx;
+    DrawList dl;
+    if (!CHECK("contours: a figure", fixture_open(&fx, path, times, 1) == 0 &&
+                                         frame(&fx, NAN, 1, &dl) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    const PanelState *p = &fx.fig->panels[0];
+    const ContourLines *sep = &p->separatrix, *lv = &p->contours;
+    int level_ok = sep->n >= 1;
+    for (int k = 0; k < sep->n; k++)
+        level_ok &= fabs(sep->level[k] - 9.8) < 1e-9;
+    CHECK("contours: the separatrix is the level through the saddles, E = g l", level_ok);
+    double worst = 0, peak = 0;
+    for (int q = 0; q < sep->n_pts; q++) {
+        worst = fmax(worst, fabs(pendulum_energy(sep->x[q], sep->y[q]) - 9.8));
+        peak = fmax(peak, fabs(sep->y[q]));
+    }
+    CHECK("contours: every separatrix point within 0.005 J/kg of g l", worst < CONTOUR_TOL);
+    /* the top of the curve falls within 0.008 rad of a grid column: cos(0.004) = 1 - 8e-6 */
+    CHECK("contours: the separatrix peaks at 2 sqrt(g/l)",
+          fabs(peak - 2 * sqrt(9.8)) < CONTOUR_TOL);
+    worst = 0;
+    int spaced = lv->n > 0;
+    for (int k = 0; k < lv->n; k++) {
+        /* E spans -9.8 to 94.3 J/kg over the window: eight levels come out 10 apart, less the
+         * one at 10, too near the separatrix's 9.8 (NEAR_SEPARATRIX) */
+        double r = fmod(lv->level[k], 10);
+        spaced &= fabs(r) < 1e-9 && fabs(lv->level[k] - 9.8) > 3;
+        for (int q = lv->first[k]; q < lv->first[k] + lv->count[k]; q++)
+            worst = fmax(worst, fabs(pendulum_energy(lv->x[q], lv->y[q]) - lv->level[k]));
+    }
+    CHECK("contours: levels at multiples of 10 J/kg, none beside the separatrix", spaced);
+    CHECK("contours: every level point within 0.005 J/kg of its level", worst < CONTOUR_TOL);
+    int sep_items = 0, grey_items = 0, entry = 0;
+    for (int i = 0; i < dl.n_items; i++) {
+        const DrawItem *it = &dl.items[i];
+        sep_items += it->kind == DRAW_POLYLINE && it->role == ROLE_OVERLAY && it->count > 2 &&
+                     !memcmp(&it->color, &fx.fig->theme->ink, sizeof it->color);
+        grey_items += it->kind == DRAW_POLYLINE && it->role == ROLE_GRID && it->count > 2;
+        entry += it->kind == DRAW_TEXT && it->role == ROLE_LEGEND &&
+                 !strcmp(text_of(&dl, it), "separatrix, E = g l");
+    }
+    CHECK("contours: the separatrix drawn over the runs", sep_items >= sep->n);
+    CHECK("contours: the level lines drawn with the grid", grey_items >= lv->n);
+    CHECK("contours: the separatrix has its legend entry", entry == 1);
+    drawlist_free(&dl);
+    fixture_close(&fx);
+    /* separatrix asked for without contours: it alone, of the system's conserved quantity */
+    const char *const alone[1] = {"panel.phase.contours=no"};
+    if (CHECK("contours: a figure with the separatrix alone",
+              fixture_open_set(&fx, path, alone, 1, times, 1) == 0))
+        CHECK("contours: the separatrix alone, no other level",
+              fx.fig->panels[0].contours.n == 0 && fx.fig->panels[0].separatrix.n >= 1);
+    fixture_close(&fx);
+    const char *const off[2] = {"panel.phase.contours=no", "panel.phase.separatrix=no"};
+    if (CHECK("contours: a figure without", fixture_open_set(&fx, path, off, 2, times, 1) == 0))
+        CHECK("contours: none unless asked", fx.fig->panels[0].contours.n == 0 &&
+                                                 fx.fig->panels[0].separatrix.n == 0);
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1030,6 +1110,7 @@ int main(void)
     test_panel_titles();
     test_crisp_ticks();
     test_phase_aids();
+    test_phase_contours();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();

@@ -1,0 +1,136 @@
+/* load_phase.c - the phase-portrait keys of a plot panel: arrows along the runs, the
+ * system's equilibria (fixed_points), level sets of a quantity over the phase plane
+ * (contours, levels) and the level through the saddles (separatrix). The figure draws them
+ * (visual/phase.c, visual/phase_contours.c). */
+#include "scene/loader.h"
+#include "scene/values.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* The most automatic contour levels: more than about 40 lines fill a panel with grey. */
+#define MAX_AUTO_LEVELS 40
+
+/* Fail entry e of a panel whose system has not two state variables. */
+static int needs_plane(Loader *L, IniEntry *e)
+{
+    const SystemClass *sys = L->s->sys;
+    return loader_fail(L, e,
+                       "needs a system of two state variables (a coordinate and its velocity); "
+                       "%s has %d",
+                       sys->name, sys->n_state);
+}
+
+/* "levels = N" (a count of automatic levels) or "levels = a, b, ..." (the levels). */
+static int load_levels(Loader *L, int sec, ScenePanel *p)
+{
+    IniEntry *e = loader_take(L, sec, "levels");
+    p->n_levels = 8;
+    if (!e)
+        return 0;
+    if (!p->contours[0])
+        return loader_fail(L, e, "levels needs contours (the quantity whose levels they are)");
+    char items[SCENE_MAX_LEVELS][VALUES_ITEM_MAX];
+    int n = values_split(e->value, items, SCENE_MAX_LEVELS);
+    if (n < 1)
+        return loader_fail(L, e, "expected a count or a list of at most %d levels",
+                           SCENE_MAX_LEVELS);
+    char w[320];
+    loader_where(L, e, w, sizeof w);
+    for (int i = 0; i < n; i++) {
+        double v;
+        int rc = scope_eval(L->s->scope, items[i], w, &v, L->err, L->errsz);
+        if (rc < 0)
+            return rc;
+        if (!isfinite(v))
+            return loader_fail(L, e, "level %d is not finite", i + 1);
+        p->level[i] = v;
+    }
+    if (n == 1) { /* a count */
+        double c = p->level[0];
+        if (!(c >= 0 && c <= MAX_AUTO_LEVELS && c == floor(c)))
+            return loader_fail(L, e,
+                               "one value is a count of levels, a whole number from 0 to %d, "
+                               "not %g (list two or more levels to give them)",
+                               MAX_AUTO_LEVELS, c);
+        p->n_levels = (int)c;
+        return 0;
+    }
+    p->n_levels = -1, p->n_level_values = n;
+    return 0;
+}
+
+/* "contours = yes | no | EXPR": the system's conserved quantity needs an invariants slot. */
+static int load_contours(Loader *L, int sec, ScenePanel *p)
+{
+    IniEntry *e = loader_take(L, sec, "contours");
+    if (!e)
+        return 0;
+    const SystemClass *sys = L->s->sys;
+    loader_where(L, e, p->contours_where, sizeof p->contours_where);
+    if (p->kind != PANEL_PLOT)
+        return loader_fail(L, e, "only a plot panel takes contours");
+    if (sys->n_state != 2)
+        return needs_plane(L, e);
+    int b = values_bool(e->value);
+    if (b == 0)
+        return 0;
+    if (b == 1) {
+        if (!sys->invariants)
+            return loader_fail(L, e,
+                               "%s has no conserved quantity to take; give the quantity "
+                               "as an expression of its variables",
+                               sys->name);
+        snprintf(p->contours, sizeof p->contours, "yes");
+        return 0;
+    }
+    return loader_var_expr(L, e, p->contours, sizeof p->contours);
+}
+
+int load_phase_tools(Loader *L, int sec, ScenePanel *p)
+{
+    int rc = loader_bool(L, sec, "arrows", &p->arrows);
+    if (!rc)
+        rc = loader_bool(L, sec, "fixed_points", &p->fixed_points);
+    if (!rc)
+        rc = load_contours(L, sec, p);
+    if (!rc)
+        rc = load_levels(L, sec, p);
+    if (rc)
+        return rc;
+    const char *which = p->arrows ? "arrows" : "fixed_points";
+    if ((p->arrows || p->fixed_points) && p->kind != PANEL_PLOT)
+        return loader_fail(L, loader_take(L, sec, which), "only a plot panel takes %s", which);
+    if (p->fixed_points && L->s->sys->n_state != 2)
+        return needs_plane(L, loader_take(L, sec, "fixed_points"));
+    /* the separatrix: by default with contours; asked for alone, it is the one level drawn of
+     * the system's conserved quantity. Any text but yes or no asks for it and is its legend
+     * entry. */
+    IniEntry *e = loader_take(L, sec, "separatrix");
+    int sep = e ? values_bool(e->value) : -1;
+    snprintf(p->separatrix_label, sizeof p->separatrix_label, "separatrix");
+    if (e && sep < 0) {
+        if (strlen(e->value) >= sizeof p->separatrix_label)
+            return loader_fail(L, e, "a legend entry of at most %d bytes",
+                               (int)sizeof p->separatrix_label - 1);
+        snprintf(p->separatrix_label, sizeof p->separatrix_label, "%s", e->value);
+        sep = 1;
+    }
+    p->separatrix = e ? sep : p->contours[0] ? 2 : 0;
+    if (sep == 1 && !p->contours[0]) {
+        if (p->kind != PANEL_PLOT)
+            return loader_fail(L, e, "only a plot panel takes separatrix");
+        if (L->s->sys->n_state != 2)
+            return needs_plane(L, e);
+        if (!L->s->sys->invariants)
+            return loader_fail(L, e,
+                               "%s has no conserved quantity whose saddle level to draw; give "
+                               "contours = EXPR",
+                               L->s->sys->name);
+        snprintf(p->contours, sizeof p->contours, "yes");
+        loader_where(L, e, p->contours_where, sizeof p->contours_where);
+        p->n_levels = 0;
+    }
+    return 0;
+}
