@@ -22,6 +22,35 @@ static int needs_plane(Loader *L, IniEntry *e)
                        sys->name, sys->n_state);
 }
 
+/* Check that entry e (a tool that covers the phase plane) is on a plot of a system of two
+ * state variables, and keep where it is for the figure's messages. */
+static int plane_tool(Loader *L, IniEntry *e, ScenePanel *p)
+{
+    if (!p->plane_where[0])
+        loader_where(L, e, p->plane_where, sizeof p->plane_where);
+    if (p->kind != PANEL_PLOT)
+        return loader_fail(L, e, "only a plot panel takes %s", e->key);
+    if (L->s->sys->n_state != 2)
+        return needs_plane(L, e);
+    return 0;
+}
+
+/* "nullclines = yes" and "field = arrows | no". */
+static int load_flow_tools(Loader *L, int sec, ScenePanel *p)
+{
+    int rc = loader_bool(L, sec, "nullclines", &p->nullclines);
+    IniEntry *e = loader_take(L, sec, "nullclines");
+    if (!rc && p->nullclines)
+        rc = plane_tool(L, e, p);
+    if (rc || !(e = loader_take(L, sec, "field")))
+        return rc;
+    int b = values_bool(e->value);
+    if (b < 0 && strcmp(e->value, "arrows"))
+        return loader_fail(L, e, "expected arrows (or yes) or no, not '%s'", e->value);
+    p->field = b != 0;
+    return p->field ? plane_tool(L, e, p) : 0;
+}
+
 /* "levels = N" (a count of automatic levels) or "levels = a, b, ..." (the levels). */
 static int load_levels(Loader *L, int sec, ScenePanel *p)
 {
@@ -68,14 +97,11 @@ static int load_contours(Loader *L, int sec, ScenePanel *p)
     if (!e)
         return 0;
     const SystemClass *sys = L->s->sys;
-    loader_where(L, e, p->contours_where, sizeof p->contours_where);
-    if (p->kind != PANEL_PLOT)
-        return loader_fail(L, e, "only a plot panel takes contours");
-    if (sys->n_state != 2)
-        return needs_plane(L, e);
-    int b = values_bool(e->value);
+    int b = values_bool(e->value), rc;
     if (b == 0)
         return 0;
+    if ((rc = plane_tool(L, e, p)))
+        return rc;
     if (b == 1) {
         if (!sys->invariants)
             return loader_fail(L, e,
@@ -97,6 +123,8 @@ int load_phase_tools(Loader *L, int sec, ScenePanel *p)
         rc = load_contours(L, sec, p);
     if (!rc)
         rc = load_levels(L, sec, p);
+    if (!rc)
+        rc = load_flow_tools(L, sec, p);
     if (rc)
         return rc;
     const char *which = p->arrows ? "arrows" : "fixed_points";
@@ -119,17 +147,14 @@ int load_phase_tools(Loader *L, int sec, ScenePanel *p)
     }
     p->separatrix = e ? sep : p->contours[0] ? 2 : 0;
     if (sep == 1 && !p->contours[0]) {
-        if (p->kind != PANEL_PLOT)
-            return loader_fail(L, e, "only a plot panel takes separatrix");
-        if (L->s->sys->n_state != 2)
-            return needs_plane(L, e);
+        if ((rc = plane_tool(L, e, p)))
+            return rc;
         if (!L->s->sys->invariants)
             return loader_fail(L, e,
                                "%s has no conserved quantity whose saddle level to draw; give "
                                "contours = EXPR",
                                L->s->sys->name);
         snprintf(p->contours, sizeof p->contours, "yes");
-        loader_where(L, e, p->contours_where, sizeof p->contours_where);
         p->n_levels = 0;
     }
     return 0;

@@ -124,7 +124,7 @@ typedef struct ScenePanel {
                                  plane ([panel] contours): an expression of the state variables
                                  and parameters, "yes" for the system's conserved quantity, or ""
                                  (none, the default) */
-    char contours_where[192]; /* "file:line: [panel.NAME] contours" for the figure's messages */
+    char plane_where[192]; /* "file:line: [panel.NAME] contours" for the figure's messages */
     int n_levels;             /* contours: how many automatic levels (levels = N, default 8), or
                                  -1 when level[] lists them (levels = a, b, ...) */
     double level[SCENE_MAX_LEVELS]; /* contours: the levels listed, n_level_values of them */
@@ -133,6 +133,10 @@ typedef struct ScenePanel {
                                  quantity distinctly ([panel] separatrix): 0 no, 1 yes (a
                                  warning when the window holds no saddle), 2 where there are
                                  saddles (the default with contours) */
+    int nullclines;           /* plot: draw where the flow is vertical and where it is
+                                 horizontal ([panel] nullclines = yes); default no */
+    int field;                /* plot: arrows of the flow over the window ([panel] field =
+                                 arrows); default 0, none */
     char separatrix_label[96]; /* its legend entry: "separatrix", or the text given as the
                                   value of separatrix */
     double trail;            /* world: trail length in simulated seconds, 0 = whole path */

@@ -436,6 +436,8 @@ void figure_free(Figure **fp)
         free(p->series);
         free(p->overlay);
         contour_free(&p->contours), contour_free(&p->separatrix);
+        contour_free(&p->nullcline[0]), contour_free(&p->nullcline[1]);
+        free(p->field);
     }
     shapes_free(f);
     labels_free(f);

@@ -36,6 +36,11 @@ typedef struct TitleFit {
 /* The most equilibria a phase portrait marks. */
 #define FIGURE_MAX_FIXED 16
 
+/* An arrow of a phase portrait's vector field, tail to tip in data coordinates. */
+typedef struct FieldArrow {
+    double x0, y0, x1, y1;
+} FieldArrow;
+
 /* A panel laid out: its boxes in px, its data window, ticks, and the series it draws. */
 typedef struct PanelState {
     const ScenePanel *spec;
@@ -65,6 +70,10 @@ typedef struct PanelState {
     } fixed[FIGURE_MAX_FIXED];
     ContourLines contours;   /* contours: the level lines, in data coordinates (phase_contours.c) */
     ContourLines separatrix; /* the lines of the levels through the saddles */
+    FieldArrow *field;         /* field: the flow's arrows (phase_field.c), n_field of them */
+    int n_field;
+    ContourLines nullcline[2]; /* nullclines: where dx/dt = 0 (the flow is vertical) and where
+                                  dy/dt = 0 (horizontal), in data coordinates */
 } PanelState;
 
 /* How many decoration and scale-bar texts of a figure place.c may move. */
@@ -144,15 +153,55 @@ int figure_axis_exprs(const Figure *f, const ScenePanel *sp, int m, VarEnv *v, E
  * shared, before the legends are placed, as they list the kinds found). Returns 0 or a
  * negative code with a message. */
 int phase_prepare(Figure *f, char *err, size_t errsz);
+/* The plane of a phase portrait, for the tools that cover its window (phase_plane.c): the
+ * panel's affine map (x, y) = o + A (s - b) from the states s of the first run it draws, whose
+ * parameters they take, and that run's variables for expressions over the plane. */
+typedef struct PhasePlane {
+    const Figure *f;
+    const PanelState *p;
+    const SceneMember *mem;
+    VarEnv v;
+    Expr *ex, *ey; /* the panel's x and y */
+    double b[2], o[2], a[2][2], inv[2][2];
+} PhasePlane;
+
+/* Grids over a phase plane: at least and at most this many points a side. */
+#define PHASE_GRID_MIN 24
+#define PHASE_GRID_MAX 400
+
+/* Open panel p's plane (a warning when its runs' parameters differ). 0, or a negative code
+ * with a message naming the panel's plane_where: its map not affine. Close it in any case. */
+int phase_plane_open(Figure *f, const PanelState *p, PhasePlane *pl, char *err, size_t errsz);
+void phase_plane_close(PhasePlane *pl);
+/* The state s of the plane's point (x, y). */
+void phase_plane_state(const PhasePlane *pl, double x, double y, double s[2]);
+/* Expression e (bound to pl->v) at state s. */
+double phase_plane_eval(PhasePlane *pl, const Expr *e, const double s[2]);
+/* The flow at state s (the system's right-hand side at the scene's start time) as the plane
+ * shows it: (dx/dt, dy/dt) in the panel's units. */
+void phase_plane_flow(const PhasePlane *pl, const double s[2], double out[2]);
+/* A grid over the window of cells about cell_px output pixels: nx x ny points. */
+void phase_plane_grid(const PhasePlane *pl, float cell_px, int *nx, int *ny);
+/* The plane's point of grid coordinates (i, j) on an nx x ny grid over the window. */
+void phase_plane_point(const PhasePlane *pl, int nx, int ny, double i, double j, double *x,
+                       double *y);
+
+/* phase_field.c: the arrows of panel p's vector field in its final window (called by
+ * phase_prepare); draw them (under the runs, with the grid). */
+int phase_field_prepare(Figure *f, PanelState *p, char *err, size_t errsz);
+void phase_field_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
+
 /* phase.c: whether members a and b run with the same parameters. */
 int phase_same_params(const Scene *s, int a, int b);
 /* phase_contours.c: the level lines and separatrices of each contours panel in its final
  * window (called by phase_prepare). Returns 0 or a negative code with a message. */
 int phase_contours_prepare(Figure *f, PanelState *p, char *err, size_t errsz);
-/* phase_contours.c: draw panel p's level lines (separatrix = 0: thin, under the runs) or its
- * separatrices (1: in ink, over them). */
-void phase_contours_draw(const Figure *f, const PanelState *p, int separatrix, int clip,
-                         DrawList *dl);
+/* phase_contours.c: draw panel p's level lines (layer 0: thin, under the runs) or its
+ * nullclines and separatrices (layer 1: over them). */
+void phase_contours_draw(const Figure *f, const PanelState *p, int layer, int clip, DrawList *dl);
+/* phase_contours.c: the stroke of nullcline 0 (dx/dt = 0) or 1 (dy/dt = 0), unclipped (also
+ * its legend sample's). */
+void phase_contours_nullcline_look(const Figure *f, int which, Stroke *st);
 /* phase_contours.c: the width of a separatrix, px (its legend sample's). */
 float phase_contours_separatrix_width(const Figure *f);
 /* phase.c: the glyph of an equilibrium of `kind` centred at `at`, its ring (and a stable
@@ -269,6 +318,9 @@ int legend_candidates(const Figure *f, const PanelState *p, Rect *out);
 int place_legends(Figure *f);
 /* Where label i is drawn: its `at` in panel p plus its shift. */
 Vec2 place_label_anchor(const Figure *f, const PanelState *p, int i);
+/* The ink box of label i of panel p as the still shows it, moved by its shift so far (none
+ * until placement has run); 0 when it has no glyphs. */
+int place_label_box(const Figure *f, const PanelState *p, int i, Rect *out);
 /* How far place.c moved the decoration or scale-bar text `text` of panel p (px; 0, 0 when it
  * stays): its painter adds it to the text and to what goes with it (the bar of a scale bar). */
 Vec2 place_text_shift(const Figure *f, const PanelState *p, const char *text);

@@ -38,6 +38,14 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
         if (p->overlay[k].n && s->overlays[k].label[0])
             out[n++] =
                 style_entry(s->overlays[k].label, &f->overlay_look[k], &s->overlays[k].style, f->u);
+    static const char *const null_names[2] = {"nullcline: flow vertical",
+                                              "nullcline: flow horizontal"};
+    for (int k = 0; k < 2 && n < MAX_ENTRIES; k++)
+        if (p->nullcline[k].n) {
+            Stroke st;
+            phase_contours_nullcline_look(f, k, &st);
+            out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0};
+        }
     if (p->separatrix.n && n < MAX_ENTRIES)
         out[n++] = (Entry){.label = p->spec->separatrix_label,
                            .color = f->theme->ink,

@@ -161,6 +161,8 @@ int phase_prepare(Figure *f, char *err, size_t errsz)
             rc = prepare_panel(f, p, err, errsz);
         if (rc == 0)
             rc = phase_contours_prepare(f, p, err, errsz);
+        if (rc == 0)
+            rc = phase_field_prepare(f, p, err, errsz);
         if (rc < 0)
             return rc;
     }

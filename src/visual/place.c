@@ -202,8 +202,8 @@ Vec2 place_label_anchor(const Figure *f, const PanelState *p, int i)
                   p->axes.y0 + lb->at[1] * (p->axes.y1 - p->axes.y0) + f->label_shift[i].y};
 }
 
-/* The ink box of label i as the still shows it (unshifted); 0 when it has no glyphs. */
-static int label_box(const Figure *f, const PanelState *p, int i, Rect *out)
+/* The ink box of label i as the still shows it, at its shift so far (see figure_int.h). */
+int place_label_box(const Figure *f, const PanelState *p, int i, Rect *out)
 {
     const SceneLabel *lb = &f->s->labels[i];
     char text[512];
@@ -345,7 +345,7 @@ static int place_labels(Figure *f, const DrawList *dl)
     memset(f->label_shift, 0, sizeof f->label_shift);
     memset(f->label_dropped, 0, sizeof f->label_dropped);
     for (int i = 0; i < f->s->n_labels; i++)
-        has[i] = label_box(f, &f->panels[f->s->labels[i].panel], i, &box[i]);
+        has[i] = place_label_box(f, &f->panels[f->s->labels[i].panel], i, &box[i]);
     Obstacles o = {0};
     int rc = 0;
     /* the legends of 'best', placed but not yet in the still */

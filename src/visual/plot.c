@@ -239,8 +239,9 @@ void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawLi
     drawlist_set_role(dl, ROLE_GRID);
     if (p->spec->grid)
         draw_grid(f, p, dl);
-    /* the level lines of a phase portrait are background, as the grid is */
+    /* the level lines and the flow's arrows of a phase portrait are background, as the grid is */
     phase_contours_draw(f, p, 0, clip, dl);
+    phase_field_draw(f, p, clip, dl);
     /* semantic order: closed forms over the runs, marks over both and over the frame
      * (figure_int.h) */
     figure_overlays_draw(f, p, 0, clip, dl);

@@ -196,6 +196,12 @@ fails "contours of an unknown name" "panel.phase.contours: unknown name 'foo'" \
     $M render $S --set panel.phase.contours=foo -o "$TMP/out.png"
 fails "contours = yes of a damped oscillator" "panel.phase.contours: oscillator conserves nothing with these parameters" \
     $M render scenes/oscillator_damped.scene --set panel.phase.contours=yes -o "$TMP/out.png"
+fails "field not arrows" "panel.phase.field: expected arrows (or yes) or no, not 'quiver'" \
+    $M render $S --set panel.phase.field=quiver -o "$TMP/out.png"
+fails "field on a world panel" "panel.orbit.field: only a plot panel takes field" \
+    $M render scenes/kepler_orbit.scene --set panel.orbit.field=arrows -o "$TMP/out.png"
+fails "nullclines of a four-state system" "panel.energy.nullclines: needs a system of two state variables" \
+    $M render scenes/kepler_orbit.scene --set panel.energy.nullclines=yes -o "$TMP/out.png"
 fails "contours over a curved axis" "panel.phase.contours: the panel's x and y must be independent and linear in the state variables" \
     $M render $S --set panel.phase.contours=E --set panel.phase.x='theta^2' -o "$TMP/out.png"
 

@@ -1095,6 +1095,82 @@ static void test_phase_contours(void)
     fixture_close(&fx);
 }
 
+/* The flow's arrows over shm_phase (x' = v, v' = -w0^2 x with w0 = 2: catalog S-37) and the
+ * nullclines of oscillator_damped's first run (x' = v, v' = -w0^2 x - c v with c = 0.5: S-58).
+ * The flow components are linear in the state, so linear interpolation along a grid edge puts
+ * the nullclines' points on them to rounding. */
+static void test_phase_flow(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    const char *const field[1] = {"panel.phase.field=arrows"};
+    if (!CHECK("flow: shm_phase with its field",
+               fixture_open_set(&fx, MECHANIM_ROOT "/scenes/shm_phase.scene", field, 1, times, 1) ==
+                   0)) {
+        fixture_close(&fx);
+        return;
+    }
+    const PanelState *p = &fx.fig->panels[0];
+    int along = p->n_field > 50, longer = 1;
+    double kx = (p->axes.x1 - p->axes.x0) / (p->xhi - p->xlo);
+    double ky = (p->axes.y1 - p->axes.y0) / (p->yhi - p->ylo);
+    for (int k = 0; k < p->n_field; k++) {
+        const FieldArrow *a = &p->field[k];
+        double x = 0.5 * (a->x0 + a->x1), v = 0.5 * (a->y0 + a->y1);
+        double fx0 = v * kx, fy0 = -4 * x * ky; /* the flow in px/s */
+        double ax = (a->x1 - a->x0) * kx, ay = (a->y1 - a->y0) * ky;
+        /* parallel and the same way: the cross product vanishes, the dot product is positive */
+        double cross = ax * fy0 - ay * fx0, dot = ax * fx0 + ay * fy0;
+        along &= fabs(cross) <= 1e-6 * hypot(ax, ay) * hypot(fx0, fy0) && dot > 0;
+        /* length grows with speed: an arrow farther out in the flow is no shorter */
+        for (int j = 0; j < p->n_field && longer; j++) {
+            const FieldArrow *b = &p->field[j];
+            double xb = 0.5 * (b->x0 + b->x1), vb = 0.5 * (b->y0 + b->y1);
+            double sa = hypot(fx0, fy0), sb = hypot(vb * kx, 4 * xb * ky);
+            double la = hypot(ax, ay), lb = hypot((b->x1 - b->x0) * kx, (b->y1 - b->y0) * ky);
+            if (sb > sa * 1.001)
+                longer &= lb >= la - 1e-6;
+        }
+    }
+    CHECK("flow: every arrow along x' = v, v' = -w0^2 x, the way it runs", along);
+    CHECK("flow: a faster cell's arrow is no shorter", longer);
+    DrawList dl;
+    if (CHECK("flow: a still", frame(&fx, NAN, 1, &dl) == 0)) {
+        Rect lb;
+        int has = place_label_box(fx.fig, p, 0, &lb), clear = has;
+        for (int i = 0; i < dl.n_items && clear; i++) {
+            const DrawItem *it = &dl.items[i];
+            if (it->role == ROLE_GRID && it->kind == DRAW_POLYGON && it->count == 3)
+                for (int q = 0; q < 3; q++) {
+                    Vec2 v = dl.pts[it->first + q];
+                    clear &= !(v.x > lb.x0 && v.x < lb.x1 && v.y > lb.y0 && v.y < lb.y1);
+                }
+        }
+        CHECK("flow: no arrowhead over the panel's label", clear);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+    const char *const null[1] = {"panel.phase.nullclines=yes"};
+    if (!CHECK("flow: oscillator_damped with nullclines",
+               fixture_open_set(&fx, MECHANIM_ROOT "/scenes/oscillator_damped.scene", null, 1,
+                                times, 1) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    p = &fx.fig->panels[1];
+    const ContourLines *n0 = &p->nullcline[0], *n1 = &p->nullcline[1];
+    double w0 = 0, w1 = 0;
+    for (int q = 0; q < n0->n_pts; q++)
+        w0 = fmax(w0, fabs(n0->y[q]));
+    for (int q = 0; q < n1->n_pts; q++)
+        w1 = fmax(w1, fabs(-4 * n1->x[q] - 0.5 * n1->y[q]));
+    CHECK("flow: the flow is vertical on v = 0", n0->n >= 1 && w0 < 1e-9);
+    CHECK("flow: horizontal on -w0^2 x - c v = 0", n1->n >= 1 && w1 < 1e-9);
+    CHECK("flow: the first run's parameters, with a warning",
+          figure_warning_count(fx.fig) >= 1 && strstr(figure_warning(fx.fig, 0), "differ"));
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1111,6 +1187,7 @@ int main(void)
     test_crisp_ticks();
     test_phase_aids();
     test_phase_contours();
+    test_phase_flow();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
