@@ -16,7 +16,7 @@
 static int panel_families(Loader *L, int sec, ScenePanel *p)
 {
     IniEntry *e = loader_take(L, sec, "families");
-    p->families_mask = ~0;
+    p->families_mask = p->sweep_param[0] ? 0 : ~0; /* a diagram of equilibria draws no runs */
     if (!e)
         return 0;
     char items[SCENE_MAX_FAMILIES + 1][VALUES_ITEM_MAX];

@@ -114,6 +114,40 @@ static int load_contours(Loader *L, int sec, ScenePanel *p)
     return loader_var_expr(L, e, p->contours, sizeof p->contours);
 }
 
+/* "equilibria = NAME, FROM, TO": a diagram of the equilibria against system parameter NAME
+ * swept from FROM to TO (a bifurcation diagram). The panel's y must hold the coordinate the
+ * search looks over: its ylim. */
+static int load_equilibria(Loader *L, int sec, ScenePanel *p)
+{
+    IniEntry *e = loader_take(L, sec, "equilibria");
+    if (!e)
+        return 0;
+    int rc = plane_tool(L, e, p);
+    if (rc)
+        return rc;
+    loader_where(L, e, p->plane_where, sizeof p->plane_where); /* the diagram's messages */
+    char items[3][VALUES_ITEM_MAX];
+    if (values_split(e->value, items, 3) != 3)
+        return loader_fail(L, e, "expected PARAMETER, FROM, TO");
+    const SystemClass *sys = L->s->sys;
+    int k = system_param_index(sys, items[0]);
+    if (k < 0)
+        return loader_fail(L, e, "%s has no parameter '%s'", sys->name, items[0]);
+    char w[320];
+    loader_where(L, e, w, sizeof w);
+    for (int i = 0; i < 2; i++)
+        if ((rc = scope_eval(L->s->scope, items[1 + i], w, &p->sweep[i], L->err, L->errsz)) < 0)
+            return rc;
+    if (!(isfinite(p->sweep[0]) && isfinite(p->sweep[1]) && p->sweep[1] > p->sweep[0]))
+        return loader_fail(L, e, "the range must be finite and rising, not %g to %g", p->sweep[0],
+                           p->sweep[1]);
+    if (!p->has_ylim)
+        return loader_fail(L, e, "needs ylim: the range of the coordinate the search looks over");
+    snprintf(p->sweep_param, sizeof p->sweep_param, "%.31s", items[0]); /* a parameter name */
+    p->sweep_index = k;
+    return 0;
+}
+
 int load_phase_tools(Loader *L, int sec, ScenePanel *p)
 {
     int rc = loader_bool(L, sec, "arrows", &p->arrows);
@@ -125,6 +159,8 @@ int load_phase_tools(Loader *L, int sec, ScenePanel *p)
         rc = load_levels(L, sec, p);
     if (!rc)
         rc = load_flow_tools(L, sec, p);
+    if (!rc)
+        rc = load_equilibria(L, sec, p);
     if (rc)
         return rc;
     const char *which = p->arrows ? "arrows" : "fixed_points";

@@ -137,6 +137,10 @@ typedef struct ScenePanel {
                                  horizontal ([panel] nullclines = yes); default no */
     int field;                /* plot: arrows of the flow over the window ([panel] field =
                                  arrows); default 0, none */
+    char sweep_param[32];     /* plot: the system parameter that a diagram of the equilibria
+                                 sweeps ([panel] equilibria = NAME, FROM, TO), "" for none */
+    int sweep_index;          /* its index among the system's parameters */
+    double sweep[2];          /* its range */
     char separatrix_label[96]; /* its legend entry: "separatrix", or the text given as the
                                   value of separatrix */
     double trail;            /* world: trail length in simulated seconds, 0 = whole path */

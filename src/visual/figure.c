@@ -179,6 +179,9 @@ static int prepare_panel(Figure *f, int i, char *err, size_t errsz)
         if (rc < 0)
             return rc;
     }
+    int rc = phase_branches_prepare(f, p, err, errsz);
+    if (rc < 0)
+        return rc;
     const float *r = p->spec->rect;
     p->box = (Rect){r[0] * f->width, r[1] * f->height, r[2] * f->width, r[3] * f->height};
     figure_panel_layout(f, p);
@@ -438,6 +441,7 @@ void figure_free(Figure **fp)
         contour_free(&p->contours), contour_free(&p->separatrix);
         contour_free(&p->nullcline[0]), contour_free(&p->nullcline[1]);
         free(p->field);
+        phase_branches_free(p);
     }
     shapes_free(f);
     labels_free(f);

@@ -41,6 +41,9 @@ typedef struct FieldArrow {
     double x0, y0, x1, y1;
 } FieldArrow;
 
+/* The most branches a diagram of equilibria draws (phase_branches.c). */
+#define FIGURE_MAX_BRANCHES 32
+
 /* A panel laid out: its boxes in px, its data window, ticks, and the series it draws. */
 typedef struct PanelState {
     const ScenePanel *spec;
@@ -70,6 +73,9 @@ typedef struct PanelState {
     } fixed[FIGURE_MAX_FIXED];
     ContourLines contours;   /* contours: the level lines, in data coordinates (phase_contours.c) */
     ContourLines separatrix; /* the lines of the levels through the saddles */
+    int n_branches; /* equilibria: the diagram's branches (phase_branches.c), x and y only */
+    Series branch[FIGURE_MAX_BRANCHES];
+    int branch_stable[FIGURE_MAX_BRANCHES];
     FieldArrow *field;         /* field: the flow's arrows (phase_field.c), n_field of them */
     int n_field;
     ContourLines nullcline[2]; /* nullclines: where dx/dt = 0 (the flow is vertical) and where
@@ -190,6 +196,14 @@ void phase_plane_point(const PhasePlane *pl, int nx, int ny, double i, double j,
  * phase_prepare); draw them (under the runs, with the grid). */
 int phase_field_prepare(Figure *f, PanelState *p, char *err, size_t errsz);
 void phase_field_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
+
+/* phase_branches.c: the branches of panel p's diagram of equilibria (before its layout: they
+ * are its data); free them; draw them; the stroke of a stable (1) or unstable (0) branch,
+ * unclipped (its legend sample's). */
+int phase_branches_prepare(Figure *f, PanelState *p, char *err, size_t errsz);
+void phase_branches_free(PanelState *p);
+void phase_branches_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
+void phase_branches_look(const Figure *f, int stable, Stroke *st);
 
 /* phase.c: whether members a and b run with the same parameters. */
 int phase_same_params(const Scene *s, int a, int b);

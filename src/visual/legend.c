@@ -38,6 +38,17 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
         if (p->overlay[k].n && s->overlays[k].label[0])
             out[n++] =
                 style_entry(s->overlays[k].label, &f->overlay_look[k], &s->overlays[k].style, f->u);
+    for (int st = 1; st >= 0 && n < MAX_ENTRIES; st--) {
+        int present = 0;
+        for (int b = 0; b < p->n_branches; b++)
+            present |= p->branch_stable[b] == st && p->branch[b].n >= 2;
+        if (present) {
+            Stroke k;
+            phase_branches_look(f, st, &k);
+            out[n++] = (Entry){st ? "stable" : "unstable", k.color, k.width, k.dash_on,
+                               k.dash_off, 0};
+        }
+    }
     static const char *const null_names[2] = {"nullcline: flow vertical",
                                               "nullcline: flow horizontal"};
     for (int k = 0; k < 2 && n < MAX_ENTRIES; k++)

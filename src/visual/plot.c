@@ -16,6 +16,11 @@ static void data_range(const Figure *f, const PanelState *p, int ycoord, double 
             if (isfinite(v[i]))
                 *lo = fmin(*lo, v[i]), *hi = fmax(*hi, v[i]);
     }
+    for (int b = 0; b < p->n_branches; b++) {
+        const double *v = ycoord ? p->branch[b].y : p->branch[b].x;
+        for (int i = 0; i < p->branch[b].n; i++)
+            *lo = fmin(*lo, v[i]), *hi = fmax(*hi, v[i]);
+    }
 }
 
 typedef struct Measure {
@@ -246,6 +251,7 @@ void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawLi
      * (figure_int.h) */
     figure_overlays_draw(f, p, 0, clip, dl);
     drawlist_set_role(dl, ROLE_DATA);
+    phase_branches_draw(f, p, clip, dl);
     draw_curves(f, p, t, clip, dl);
     figure_overlays_draw(f, p, 1, clip, dl);
     drawlist_set_role(dl, ROLE_OVERLAY);

@@ -202,6 +202,14 @@ fails "field on a world panel" "panel.orbit.field: only a plot panel takes field
     $M render scenes/kepler_orbit.scene --set panel.orbit.field=arrows -o "$TMP/out.png"
 fails "nullclines of a four-state system" "panel.energy.nullclines: needs a system of two state variables" \
     $M render scenes/kepler_orbit.scene --set panel.energy.nullclines=yes -o "$TMP/out.png"
+fails "equilibria of an unknown parameter" "panel.phase.equilibria: pendulum has no parameter 'q'" \
+    $M render $S --set panel.phase.equilibria=q,0,1 -o "$TMP/out.png"
+fails "equilibria over a falling range" "panel.phase.equilibria: the range must be finite and rising, not 2 to 1" \
+    $M render $S --set panel.phase.equilibria=g,2,1 -o "$TMP/out.png"
+fails "equilibria without ylim" "panel.phase.equilibria: needs ylim" \
+    $M render scenes/oscillator_damped.scene --set panel.phase.equilibria=w0,1,2 -o "$TMP/out.png"
+fails "equilibria over a curved y" "panel.phase.equilibria: the panel's y must be linear in the coordinate theta" \
+    $M render $S --set panel.phase.equilibria=g,1,2 --set panel.phase.y='theta^2' -o "$TMP/out.png"
 fails "contours over a curved axis" "panel.phase.contours: the panel's x and y must be independent and linear in the state variables" \
     $M render $S --set panel.phase.contours=E --set panel.phase.x='theta^2' -o "$TMP/out.png"
 

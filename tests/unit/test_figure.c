@@ -917,9 +917,14 @@ static void test_panel_titles(void)
                 if (!p->title.lines)
                     continue;
                 least = fminf(least, p->title.size), most = fmaxf(most, p->title.size);
-                if (p->spec->kind == PANEL_PLOT)
-                    over = fmaxf(over, figure_title_width(fx.fig, &p->title) -
-                                           (p->axes.x1 - p->axes.x0));
+                if (p->spec->kind == PANEL_PLOT) {
+                    float o = figure_title_width(fx.fig, &p->title) - (p->axes.x1 - p->axes.x0);
+                    if (o > 0.5f)
+                        printf("      %s at %dx%d: [panel.%s]'s title is %.1f px wider than its "
+                               "frame\n",
+                               scenes[k], sizes[z][0], sizes[z][1], p->spec->name, o);
+                    over = fmaxf(over, o);
+                }
             }
             snprintf(name, sizeof name, "%s at %dx%d: every panel title has one size", scenes[k],
                      sizes[z][0], sizes[z][1]);
@@ -1171,6 +1176,66 @@ static void test_phase_flow(void)
     fixture_close(&fx);
 }
 
+/* The pitchfork of bead_hoop's diagram of equilibria against the spin (catalog S-49): below
+ * omega_c = sqrt(g/a) the bottom is the one equilibrium in |theta| <= 100 deg and stable;
+ * above, the bottom is unstable and the stable ones are at cos(theta) = g/(a omega^2), that is
+ * theta = +-acos(1/x^2) with x = omega/omega_c. Newton's method stops at a residual of 1e-9
+ * of the right-hand side's size, about 1e-9 rad; 1e-4 deg is a safe bound. */
+static void test_phase_branches(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (!CHECK("pitchfork: bead_hoop",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/bead_hoop.scene", times, 1) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    const PanelState *p = &fx.fig->panels[2];
+    int below_ok = 1, arms_ok = 1, bottom_unstable = 1, n_stable = 0, n_unstable = 0;
+    double first_unstable = INFINITY;
+    for (int b = 0; b < p->n_branches; b++) {
+        const Series *s = &p->branch[b];
+        int st = p->branch_stable[b];
+        n_stable += st, n_unstable += !st;
+        for (int i = 0; i < s->n; i++) {
+            double x = s->x[i], y = s->y[i];
+            if (x < 0.999)
+                below_ok &= st && fabs(y) < 1e-6;
+            else if (x > 1.001 && st)
+                arms_ok &= fabs(fabs(y) - acos(1 / (x * x)) * 180 / 3.14159265358979) < 1e-4;
+            else if (x > 1.001)
+                bottom_unstable &= fabs(y) < 1e-6;
+            if (!st)
+                first_unstable = fmin(first_unstable, x);
+        }
+    }
+    CHECK("pitchfork: below omega_c only the stable bottom", below_ok);
+    CHECK("pitchfork: above it stable arms at cos theta = g/(a omega^2)", arms_ok);
+    CHECK("pitchfork: above it the bottom unstable", bottom_unstable);
+    /* the stable bottom runs on into one arm, the other arm leaves it, the unstable bottom
+     * starts at the split */
+    if (!CHECK("pitchfork: two stable branches and one unstable", n_stable == 2 && n_unstable == 1))
+        for (int b = 0; b < p->n_branches; b++)
+            printf("      branch %d: stable %d, %d points, x %g..%g, y %g..%g\n", b,
+                   p->branch_stable[b], p->branch[b].n, p->branch[b].x[0],
+                   p->branch[b].x[p->branch[b].n - 1], p->branch[b].y[0],
+                   p->branch[b].y[p->branch[b].n - 1]);
+    /* the sweep's step is 2/240 of omega_c */
+    CHECK("pitchfork: the bottom turns unstable at omega_c", fabs(first_unstable - 1) < 2.0 / 240 + 1e-9);
+    DrawList dl;
+    if (CHECK("pitchfork: a still", frame(&fx, NAN, 1, &dl) == 0)) {
+        int stable = 0, unstable = 0;
+        for (int i = 0; i < dl.n_items; i++)
+            if (dl.items[i].kind == DRAW_TEXT && dl.items[i].role == ROLE_LEGEND) {
+                stable += !strcmp(text_of(&dl, &dl.items[i]), "stable");
+                unstable += !strcmp(text_of(&dl, &dl.items[i]), "unstable");
+            }
+        CHECK("pitchfork: the legend names stable and unstable", stable == 1 && unstable == 1);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1188,6 +1253,7 @@ int main(void)
     test_phase_aids();
     test_phase_contours();
     test_phase_flow();
+    test_phase_branches();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
