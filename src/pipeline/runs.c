@@ -12,10 +12,22 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Uniform samples over [t0, t1] plus the extra times inside it, sorted and distinct. */
+/* How many times panel p's Poincare section takes in [t0, t1]. */
+static int strobes(const Scene *s, const ScenePanel *p)
+{
+    int n = 0;
+    while (p->poincare[0] > 0 && scene_strobe_time(p, n) <= s->t1)
+        n++;
+    return n;
+}
+
+/* Uniform samples over [t0, t1] plus the extra times inside it and the times of the panels'
+ * Poincare sections, sorted and distinct. */
 static int build_grid(const Scene *s, const double *extra, int n_extra, SceneRuns *out)
 {
     int n = s->samples + n_extra;
+    for (int i = 0; i < s->n_panels; i++)
+        n += strobes(s, &s->panels[i]);
     out->times = malloc((size_t)n * sizeof(double));
     if (!out->times)
         return -ENOMEM;
@@ -26,6 +38,9 @@ static int build_grid(const Scene *s, const double *extra, int n_extra, SceneRun
     for (int i = 0; i < n_extra; i++)
         if (extra[i] >= s->t0 && extra[i] <= s->t1)
             out->times[k++] = extra[i];
+    for (int i = 0; i < s->n_panels; i++)
+        for (int j = 0, m = strobes(s, &s->panels[i]); j < m; j++)
+            out->times[k++] = scene_strobe_time(&s->panels[i], j);
     qsort(out->times, (size_t)k, sizeof(double), cmp_double);
     int m = 0;
     for (int i = 0; i < k; i++)

@@ -148,6 +148,36 @@ static int load_equilibria(Loader *L, int sec, ScenePanel *p)
     return 0;
 }
 
+/* "poincare = PERIOD[, FROM]": FROM defaults to the start; at most MAX_STROBES points. */
+#define MAX_STROBES 20000
+static int load_poincare(Loader *L, int sec, ScenePanel *p)
+{
+    IniEntry *e = loader_take(L, sec, "poincare");
+    if (!e)
+        return 0;
+    if (p->kind != PANEL_PLOT)
+        return loader_fail(L, e, "only a plot panel takes poincare");
+    char items[2][VALUES_ITEM_MAX], w[320];
+    int n = values_split(e->value, items, 2), rc;
+    if (n < 1)
+        return loader_fail(L, e, "expected PERIOD or PERIOD, FROM");
+    loader_where(L, e, w, sizeof w);
+    double v[2] = {0, L->s->t0};
+    for (int i = 0; i < n; i++)
+        if ((rc = scope_eval(L->s->scope, items[i], w, &v[i], L->err, L->errsz)) < 0)
+            return rc;
+    if (!(isfinite(v[0]) && v[0] > 0))
+        return loader_fail(L, e, "the period must be a positive number of seconds, not %g", v[0]);
+    if (!isfinite(v[1]) || v[1] < L->s->t0 || v[1] > L->s->t1)
+        return loader_fail(L, e, "FROM must be inside the run's time, %g to %g s, not %g",
+                           L->s->t0, L->s->t1, v[1]);
+    if ((L->s->t1 - v[1]) / v[0] > MAX_STROBES)
+        return loader_fail(L, e, "more than %d points: the period %g s is too short for %g s",
+                           MAX_STROBES, v[0], L->s->t1 - v[1]);
+    p->poincare[0] = v[0], p->poincare[1] = v[1];
+    return 0;
+}
+
 int load_phase_tools(Loader *L, int sec, ScenePanel *p)
 {
     int rc = loader_bool(L, sec, "arrows", &p->arrows);
@@ -161,6 +191,8 @@ int load_phase_tools(Loader *L, int sec, ScenePanel *p)
         rc = load_flow_tools(L, sec, p);
     if (!rc)
         rc = load_equilibria(L, sec, p);
+    if (!rc)
+        rc = load_poincare(L, sec, p);
     if (rc)
         return rc;
     const char *which = p->arrows ? "arrows" : "fixed_points";

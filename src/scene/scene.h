@@ -141,6 +141,9 @@ typedef struct ScenePanel {
                                  sweeps ([panel] equilibria = NAME, FROM, TO), "" for none */
     int sweep_index;          /* its index among the system's parameters */
     double sweep[2];          /* its range */
+    double poincare[2];       /* plot: a stroboscopic Poincare section ([panel] poincare =
+                                 PERIOD[, FROM]): each run's state at FROM + k PERIOD marked;
+                                 period 0 = none (scene_strobe_time) */
     char separatrix_label[96]; /* its legend entry: "separatrix", or the text given as the
                                   value of separatrix */
     double trail;            /* world: trail length in simulated seconds, 0 = whole path */
@@ -152,6 +155,13 @@ typedef struct ScenePanel {
     char scalebar_label[64]; /* its label, e.g. "1 m" */
     int families_mask;       /* bit f set: family f is drawn in this panel */
 } ScenePanel;
+
+/* The k-th time of panel p's Poincare section (k >= 0). The run grid (pipeline/runs.c) and the
+ * figure both take their times from here, so that a sample is found at exactly this time. */
+static inline double scene_strobe_time(const ScenePanel *p, int k)
+{
+    return p->poincare[1] + k * p->poincare[0];
+}
 
 /* A parametric curve drawn in a panel: (x(s), y(s)) for s in range. */
 typedef struct SceneOverlay {

@@ -76,6 +76,7 @@ typedef struct PanelState {
     int n_branches; /* equilibria: the diagram's branches (phase_branches.c), x and y only */
     Series branch[FIGURE_MAX_BRANCHES];
     int branch_stable[FIGURE_MAX_BRANCHES];
+    char section_label[64];    /* poincare: its legend entry (phase_prepare), "" for none */
     FieldArrow *field;         /* field: the flow's arrows (phase_field.c), n_field of them */
     int n_field;
     ContourLines nullcline[2]; /* nullclines: where dx/dt = 0 (the flow is vertical) and where
@@ -204,6 +205,12 @@ int phase_branches_prepare(Figure *f, PanelState *p, char *err, size_t errsz);
 void phase_branches_free(PanelState *p);
 void phase_branches_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
 void phase_branches_look(const Figure *f, int stable, Stroke *st);
+
+/* phase_section.c: panel p's Poincare section up to time t (NAN: all), as dots in the runs'
+ * colours; their radius, px; set its legend entry's text (phase_prepare). */
+void phase_section_draw(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl);
+float phase_section_radius(const Figure *f);
+void phase_section_prepare(PanelState *p);
 
 /* phase.c: whether members a and b run with the same parameters. */
 int phase_same_params(const Scene *s, int a, int b);

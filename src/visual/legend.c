@@ -12,13 +12,14 @@ typedef struct Entry {
     Color color;
     float width, dash_on, dash_off;
     int glyph; /* 0: a line sample; else 1 + the FixedKind whose glyph is the sample */
+    int dot;   /* 1: a dot in ink (a Poincare section's) is the sample */
 } Entry;
 
 /* The entry of a curve of look l and style st (its width and opacity). */
 static Entry style_entry(const char *label, const CurveLook *l, const SceneStyle *st, float u)
 {
     Entry e = {label, color_alpha(l->color, st->alpha), fmaxf(1.0f, st->width * u), l->dash_on * u,
-               l->dash_off * u, 0};
+               l->dash_off * u, 0, 0};
     return e;
 }
 
@@ -46,7 +47,7 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
             Stroke k;
             phase_branches_look(f, st, &k);
             out[n++] = (Entry){st ? "stable" : "unstable", k.color, k.width, k.dash_on,
-                               k.dash_off, 0};
+                               k.dash_off, 0, 0};
         }
     }
     static const char *const null_names[2] = {"nullcline: flow vertical",
@@ -55,12 +56,14 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
         if (p->nullcline[k].n) {
             Stroke st;
             phase_contours_nullcline_look(f, k, &st);
-            out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0};
+            out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0, 0};
         }
     if (p->separatrix.n && n < MAX_ENTRIES)
         out[n++] = (Entry){.label = p->spec->separatrix_label,
                            .color = f->theme->ink,
                            .width = phase_contours_separatrix_width(f)};
+    if (n < MAX_ENTRIES && p->section_label[0])
+        out[n++] = (Entry){.label = p->section_label, .dot = 1};
     /* one entry per kind of equilibrium the panel marks (phase.c), in FixedKind order */
     for (int kind = 0; kind < FIXED_KIND_COUNT && n < MAX_ENTRIES; kind++) {
         int present = 0;
@@ -177,7 +180,10 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
             float y = y0 + pad + top + 0.5f * row - 0.1f * tfs;
             top += row;
             Vec2 seg[2] = {{x0 + pad, y}, {x0 + pad + swatch, y}};
-            if (e[i].glyph)
+            if (e[i].dot)
+                drawlist_disc(dl, (Vec2){x0 + pad + 0.5f * swatch, y}, phase_section_radius(f),
+                              f->theme->ink, f->theme->halo, fmaxf(1.0f, 0.8f * f->u), -1);
+            else if (e[i].glyph)
                 phase_glyph(f, dl, (FixedKind)(e[i].glyph - 1),
                             (Vec2){x0 + pad + 0.5f * swatch, y}, f->theme->ink, -1);
             else

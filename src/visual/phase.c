@@ -156,6 +156,7 @@ int phase_prepare(Figure *f, char *err, size_t errsz)
     for (int i = 0; i < f->n_panels; i++) {
         PanelState *p = &f->panels[i];
         p->n_fixed = 0;
+        phase_section_prepare(p);
         int rc = 0;
         if (p->spec->fixed_points && f->s->n_members > 0)
             rc = prepare_panel(f, p, err, errsz);

@@ -260,5 +260,6 @@ void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawLi
     draw_axes(f, p, dl);
     drawlist_set_role(dl, ROLE_MARK);
     phase_fixed_draw(f, p, clip, dl);
+    phase_section_draw(f, p, t, clip, dl);
     draw_marks(f, p, t, still, clip, dl);
 }

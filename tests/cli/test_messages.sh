@@ -210,6 +210,14 @@ fails "equilibria without ylim" "panel.phase.equilibria: needs ylim" \
     $M render scenes/oscillator_damped.scene --set panel.phase.equilibria=w0,1,2 -o "$TMP/out.png"
 fails "equilibria over a curved y" "panel.phase.equilibria: the panel's y must be linear in the coordinate theta" \
     $M render $S --set panel.phase.equilibria=g,1,2 --set panel.phase.y='theta^2' -o "$TMP/out.png"
+fails "poincare period not positive" "panel.phase.poincare: the period must be a positive number of seconds, not -1" \
+    $M render $S --set panel.phase.poincare=-1 -o "$TMP/out.png"
+fails "poincare from outside the run" "panel.phase.poincare: FROM must be inside the run's time" \
+    $M render $S --set panel.phase.poincare=1,99 -o "$TMP/out.png"
+fails "poincare with too many points" "panel.phase.poincare: more than 20000 points" \
+    $M render $S --set panel.phase.poincare=1e-6 -o "$TMP/out.png"
+fails "poincare on a world panel" "panel.orbit.poincare: only a plot panel takes poincare" \
+    $M render scenes/kepler_orbit.scene --set panel.orbit.poincare=1 -o "$TMP/out.png"
 fails "contours over a curved axis" "panel.phase.contours: the panel's x and y must be independent and linear in the state variables" \
     $M render $S --set panel.phase.contours=E --set panel.phase.x='theta^2' -o "$TMP/out.png"
 

@@ -1236,6 +1236,50 @@ static void test_phase_branches(void)
     fixture_close(&fx);
 }
 
+/* oscillator_forced's Poincare section (catalog S-59): x'' + c x' + w0^2 x = f0 cos(p t) from
+ * x = 1, v = 0. At t = k 2 pi/p the steady state x = A cos(p t - phi) is at (A cos phi,
+ * A p sin phi); the transient has decayed by e^{-c t/2}, to 1.4e-4 of its start by the last
+ * point (t = 58.9 s, c = 0.3), so 1e-3 m bounds the last point's distance from it. */
+static void test_phase_section(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (!CHECK("section: oscillator_forced",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/oscillator_forced.scene", times, 1) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    const PanelState *p = &fx.fig->panels[1];
+    const Series *se = &p->series[0];
+    double T = 2 * 3.14159265358979 / 1.6, w0 = 1, c = 0.3, f0 = 0.6, pf = 1.6;
+    int n = 0, last = -1;
+    for (int i = 0; i < se->n; i++) {
+        double k = floor(se->t[i] / T + 0.5);
+        if (fabs(se->t[i] - k * T) < 1e-12 * T)
+            n++, last = i;
+    }
+    /* 60 s holds 16 periods' starts: k = 0 .. 15 */
+    CHECK("section: the runs hold a sample at each of the 16 times", n == 16);
+    double A = f0 / sqrt((w0 * w0 - pf * pf) * (w0 * w0 - pf * pf) + pf * pf * c * c);
+    double phi = atan2(pf * c, w0 * w0 - pf * pf);
+    CHECK("section: the last point on the steady state (A cos phi, A p sin phi)",
+          last >= 0 && hypot(se->x[last] - A * cos(phi), se->y[last] - A * pf * sin(phi)) < 1e-3);
+    DrawList dl;
+    if (CHECK("section: a still", frame(&fx, NAN, 1, &dl) == 0)) {
+        int dots = 0, entry = 0;
+        for (int i = 0; i < dl.n_items; i++) {
+            const DrawItem *it = &dl.items[i];
+            dots += it->kind == DRAW_DISC && it->role == ROLE_MARK &&
+                    it->radius == phase_section_radius(fx.fig);
+            entry += it->kind == DRAW_TEXT && it->role == ROLE_LEGEND &&
+                     !strcmp(text_of(&dl, it), "Poincaré section, every 3.93 s");
+        }
+        CHECK("section: a dot at each time, and its legend entry", dots == 16 && entry == 1);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1254,6 +1298,7 @@ int main(void)
     test_phase_contours();
     test_phase_flow();
     test_phase_branches();
+    test_phase_section();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
