@@ -664,18 +664,82 @@ int figure_series_index_at(const Series *s, double t)
     return lo;
 }
 
-/* Emit the points [a, b] of s as one polyline (with trail alphas when fade > 0). */
+/* Clip segment a-b to rectangle r (Liang-Barsky): the parameters u0 <= u1 in [0, 1] of its
+ * part inside; 0 when none is. */
+static int clip_segment(Vec2 a, Vec2 b, Rect r, float *u0, float *u1)
+{
+    float dx = b.x - a.x, dy = b.y - a.y, lo = 0, hi = 1;
+    const float p[4] = {-dx, dx, -dy, dy}, q[4] = {a.x - r.x0, r.x1 - a.x, a.y - r.y0, r.y1 - a.y};
+    for (int k = 0; k < 4; k++) {
+        if (p[k] == 0) {
+            if (q[k] < 0)
+                return 0;
+            continue;
+        }
+        float u = q[k] / p[k];
+        if (p[k] < 0)
+            lo = fmaxf(lo, u);
+        else
+            hi = fminf(hi, u);
+        if (lo > hi)
+            return 0;
+    }
+    *u0 = lo, *u1 = hi;
+    return 1;
+}
+
+/* Emit the points [a, b] of s as polylines (with trail alphas when fade > 0), cut where they
+ * leave the stroke's clip rectangle: a curve that runs out of a plot's window ends on its
+ * frame, and no point of the draw list lies outside the area it may paint (a steep potential
+ * near r = 0 reached 10^4 px above the frame). */
 static void emit_run(DrawList *dl, const PanelState *p, const Series *s, int a, int b, double t,
                      double fade, Stroke st, Vec2 *pts, float *alpha)
 {
     int n = 0;
     for (int i = a; i <= b; i++) {
         pts[n] = panel_map(p, s->x[i], s->y[i]);
-        if (fade > 0)
-            alpha[n] = (float)fmax(0.0, 1.0 - (t - s->t[i]) / fade);
+        alpha[n] = fade > 0 ? (float)fmax(0.0, 1.0 - (t - s->t[i]) / fade) : 1;
         n++;
     }
-    drawlist_polyline(dl, pts, fade > 0 ? alpha : NULL, n, st);
+    if (st.clip < 0 || st.clip >= dl->n_clips) {
+        drawlist_polyline(dl, pts, fade > 0 ? alpha : NULL, n, st);
+        return;
+    }
+    const Rect r = dl->clips[st.clip];
+    Vec2 *out = malloc((size_t)2 * n * sizeof *out);
+    float *oa = malloc((size_t)2 * n * sizeof *oa);
+    if (!out || !oa) {
+        free(out), free(oa);
+        dl->oom = 1;
+        return;
+    }
+    int w = 0; /* points of the run being cut out */
+    for (int i = 0; i + 1 < n; i++) {
+        float u0, u1;
+        Vec2 pa = pts[i], pb = pts[i + 1];
+        float aa = alpha[i], ab = alpha[i + 1];
+        if (!clip_segment(pa, pb, r, &u0, &u1)) {
+            if (w >= 2)
+                drawlist_polyline(dl, out, fade > 0 ? oa : NULL, w, st);
+            w = 0;
+            continue;
+        }
+        Vec2 ca = u0 > 0 ? (Vec2){pa.x + u0 * (pb.x - pa.x), pa.y + u0 * (pb.y - pa.y)} : pa;
+        Vec2 cb = u1 < 1 ? (Vec2){pa.x + u1 * (pb.x - pa.x), pa.y + u1 * (pb.y - pa.y)} : pb;
+        if (w == 0 || u0 > 0) { /* a run begins where this segment enters */
+            if (w >= 2)
+                drawlist_polyline(dl, out, fade > 0 ? oa : NULL, w, st);
+            out[0] = ca, oa[0] = aa + u0 * (ab - aa), w = 1;
+        }
+        out[w] = cb, oa[w] = aa + u1 * (ab - aa), w++;
+        if (u1 < 1) { /* and ends where it leaves */
+            drawlist_polyline(dl, out, fade > 0 ? oa : NULL, w, st);
+            w = 0;
+        }
+    }
+    if (w >= 2)
+        drawlist_polyline(dl, out, fade > 0 ? oa : NULL, w, st);
+    free(out), free(oa);
 }
 
 void figure_series_draw(DrawList *dl, const PanelState *p, const Series *s, double t, double fade,

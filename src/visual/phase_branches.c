@@ -98,6 +98,40 @@ static int add_point(PanelState *p, double x, double y, int st, int col, const d
     return 0;
 }
 
+/* A stable and an unstable branch that both end at one value, close together, meet at a fold
+ * (a saddle-node: the two equilibria merge and vanish) between that value and the next: each
+ * is carried on to the point midway between their ends, so that the curve turns there rather
+ * than stopping short in two ends; when one stops a value before the other, it runs on to the
+ * other's end. (The buffers hold SWEEP_STEPS + 2 points: a branch holds at
+ * most one point per value, one it starts from, and this one.) */
+static void close_folds(PanelState *p, const int *last_col)
+{
+    double join = JOIN_FRACTION * (p->spec->ylim[1] - p->spec->ylim[0]);
+    int done[FIGURE_MAX_BRANCHES] = {0}; /* each end meets one other */
+    for (int a = 0; a < p->n_branches; a++)
+        for (int b = 0; b < p->n_branches; b++) {
+            Series *sa = &p->branch[a], *sb = &p->branch[b];
+            if (done[a] || done[b] || !p->branch_stable[a] || p->branch_stable[b] ||
+                abs(last_col[a] - last_col[b]) > 1 || last_col[a] == SWEEP_STEPS ||
+                last_col[b] == SWEEP_STEPS || sa->n < 2 || sb->n < 2)
+                continue;
+            double ya = sa->y[sa->n - 1], yb = sb->y[sb->n - 1];
+            if (fabs(ya - yb) >= 2 * join)
+                continue;
+            if (last_col[a] == last_col[b]) { /* both to the point midway */
+                double x = 0.5 * (sa->x[sa->n - 1] + sb->x[sb->n - 1]), y = 0.5 * (ya + yb);
+                sa->x[sa->n] = x, sa->y[sa->n++] = y;
+                sb->x[sb->n] = x, sb->y[sb->n++] = y;
+            } else { /* the one that stops a value sooner runs on to the other's end (the
+                        fold point itself, found as one of them) */
+                Series *early = last_col[a] < last_col[b] ? sa : sb, *late = early == sa ? sb : sa;
+                early->x[early->n] = late->x[late->n - 1];
+                early->y[early->n] = late->y[late->n - 1], early->n++;
+            }
+            done[a] = done[b] = 1;
+        }
+}
+
 static int sweep_branches(Sweep *sw)
 {
     const Scene *s = sw->f->s;
@@ -135,6 +169,7 @@ static int sweep_branches(Sweep *sw)
         memcpy(prev, cur, (size_t)nc * sizeof prev[0]);
         np = nc;
     }
+    close_folds(sw->p, last_col);
     return 0;
 }
 

@@ -273,8 +273,9 @@ static void test_kepler(void)
         fixture_close(&fx);
         return;
     }
-    /* one plot marker (the energy panel); the world panel's body is drawn in stills too */
-    common_checks("kepler", path, &fx, times[0], times[1], 1);
+    /* two plot markers (the energy panel's, and the (r, E) point on V_eff); the world panel's
+     * body is drawn in stills too */
+    common_checks("kepler", path, &fx, times[0], times[1], 2);
 
     /* t is clamped to the runs: a time past the end shows the end */
     DrawList end, past;
@@ -1236,6 +1237,38 @@ static void test_phase_branches(void)
     fixture_close(&fx);
 }
 
+/* rod_torque's equilibria against the torque (catalog S-95): cos theta_e = tau/tau_c, stable
+ * below the horizontal, unstable above, meeting at tau_c in a fold that the diagram closes. */
+static void test_phase_fold(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (!CHECK("fold: rod_torque",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/rod_torque.scene", times, 1) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    const PanelState *p = &fx.fig->panels[1];
+    int ok = p->n_branches == 2, st = -1, un = -1;
+    for (int b = 0; b < p->n_branches; b++) {
+        const Series *se = &p->branch[b];
+        *(p->branch_stable[b] ? &st : &un) = b;
+        /* the last point of each is the fold's, placed between two values */
+        for (int i = 0; i + 1 < se->n; i++) {
+            double want = (p->branch_stable[b] ? -1 : 1) * acos(fmin(1, se->x[i])) * 180 / 3.14159265358979;
+            ok &= fabs(se->y[i] - want) < 1e-4;
+        }
+    }
+    CHECK("fold: a stable and an unstable branch on cos theta_e = tau/tau_c", ok && st >= 0 && un >= 0);
+    if (st >= 0 && un >= 0) {
+        const Series *a = &p->branch[st], *b = &p->branch[un];
+        CHECK("fold: the two meet at tau_c, theta_e = 0",
+              a->x[a->n - 1] == b->x[b->n - 1] && a->y[a->n - 1] == b->y[b->n - 1] &&
+                  fabs(a->x[a->n - 1] - 1) < 1.25 / 240 + 1e-9 && fabs(a->y[a->n - 1]) < 10);
+    }
+    fixture_close(&fx);
+}
+
 /* oscillator_forced's Poincare section (catalog S-59): x'' + c x' + w0^2 x = f0 cos(p t) from
  * x = 1, v = 0. At t = k 2 pi/p the steady state x = A cos(p t - phi) is at (A cos phi,
  * A p sin phi); the transient has decayed by e^{-c t/2}, to 1.4e-4 of its start by the last
@@ -1280,6 +1313,40 @@ static void test_phase_section(void)
     fixture_close(&fx);
 }
 
+/* kepler_orbit's effective-potential panel (catalog S-77): the run's (r, E) stays on the level
+ * E = -GM/(2a) between the turning points a(1 - e) and a(1 + e), where V_eff = h^2/(2 r^2) -
+ * GM/r meets it. The samples are 1e-3 of a period apart: near an apsis r is quadratic in t,
+ * r - r_apsis ~ (v dt)^2/(2 r_apsis), under 1e-4 AU; the symplectic integrator holds E to
+ * 1e-8 (the energy panel), so 1e-6 of |E| bounds the level. */
+static void test_effective_potential(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (!CHECK("V_eff: kepler_orbit",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/kepler_orbit.scene", times, 1) == 0)) {
+        fixture_close(&fx);
+        return;
+    }
+    const PanelState *p = NULL;
+    for (int i = 0; i < fx.fig->n_panels; i++)
+        if (!strcmp(fx.fig->panels[i].spec->name, "veff"))
+            p = &fx.fig->panels[i];
+    const Series *se = p ? &p->series[0] : NULL;
+    double rmin = INFINITY, rmax = -INFINITY, worst = 0, GM = 4 * 3.14159265358979 * 3.14159265358979;
+    double E1 = -GM / 2, h2 = GM * (1 - 0.36);
+    for (int i = 0; se && i < se->n; i++) {
+        rmin = fmin(rmin, se->x[i]), rmax = fmax(rmax, se->x[i]);
+        worst = fmax(worst, fabs(se->y[i] - E1));
+    }
+    CHECK("V_eff: the run's energy on the level -GM/(2a)", se && worst < 1e-6 * fabs(E1));
+    CHECK("V_eff: r between the turning points a(1 - e) and a(1 + e)",
+          fabs(rmin - 0.4) < 1e-4 && fabs(rmax - 1.6) < 1e-4);
+    /* the turning points are where the level meets V_eff */
+    CHECK("V_eff: V_eff(r_min) = V_eff(r_max) = E", fabs(h2 / (2 * 0.16) - GM / 0.4 - E1) < 1e-9 &&
+                                                        fabs(h2 / (2 * 2.56) - GM / 1.6 - E1) < 1e-9);
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1298,7 +1365,9 @@ int main(void)
     test_phase_contours();
     test_phase_flow();
     test_phase_branches();
+    test_phase_fold();
     test_phase_section();
+    test_effective_potential();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
