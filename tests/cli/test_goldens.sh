@@ -166,6 +166,6 @@ fi
 $M check --self-test scenes/kepler_orbit.scene scenes/incline_projectile.scene > "$TMP/self" 2>&1
 rc=$?
 [ "$rc" -eq 0 ] && ok "golden self-test: every change caught (exit 0)" || bad "golden self-test: every change caught (exit 0)" "status $rc: $(head -4 "$TMP/self")"
-[ "$(grep -c 'record caught' "$TMP/self")" -ge 10 ] && grep -q "params\.[a-z]* +2 %" "$TMP/self" &&
+[ "$(grep -c 'record caught' "$TMP/self")" -ge 10 ] && grep -Eq "(system|params)\.[A-Za-z_0-9]* \+2 %" "$TMP/self" &&
     ok "golden self-test reports each change and the parameter it changed" ||
     bad "golden self-test reports each change and the parameter it changed" "$(head -8 "$TMP/self")"
