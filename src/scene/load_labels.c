@@ -28,20 +28,22 @@ static int is_run_var(const SystemClass *sys, const char *name)
 
 typedef struct FieldScan {
     const SystemClass *sys;
-    int dynamic;
+    int dynamic, time;
 } FieldScan;
 
 static void scan_name(void *ctx, const char *name)
 {
     FieldScan *fs = ctx;
     fs->dynamic |= is_run_var(fs->sys, name);
+    fs->time |= !strcmp(name, "t");
 }
 
 /* Check the {expr[:fmt]} fields of a label's text; *dynamic = 1 when one uses a run
- * variable. The fields follow scene_format's rule (braces after _ or ^ are markup). */
-static int label_fields(Loader *L, IniEntry *e, int *dynamic)
+ * variable, *time = 1 when one uses t. The fields follow scene_format's rule (braces after _
+ * or ^ are markup). */
+static int label_fields(Loader *L, IniEntry *e, int *dynamic, int *time)
 {
-    FieldScan fs = {L->s->sys, 0};
+    FieldScan fs = {L->s->sys, 0, 0};
     for (const char *p = e->value; *p; p++) {
         if (!scene_is_field(e->value, p))
             continue;
@@ -66,7 +68,7 @@ static int label_fields(Loader *L, IniEntry *e, int *dynamic)
         }
         p = close;
     }
-    *dynamic = fs.dynamic;
+    *dynamic = fs.dynamic, *time = fs.time;
     return 0;
 }
 
@@ -93,7 +95,7 @@ int load_label(Loader *L, int sec, SceneLabel *lb)
     if (!e) {
         return loader_sec_fail(L, sec, "needs 'text'");
     }
-    int rc2 = label_fields(L, e, &lb->dynamic);
+    int rc2 = label_fields(L, e, &lb->dynamic, &lb->shows_time);
     if (rc2 < 0)
         return rc2;
     if (lb->dynamic) { /* filled in per frame by the visual stage */

@@ -89,6 +89,18 @@ static int load_hold(Loader *L, int sec)
     return 0;
 }
 
+/* [time] clock = yes | no and unit = TEXT (the clock's unit, "s" by default). */
+static int load_clock(Loader *L, int sec)
+{
+    Scene *s = L->s;
+    s->clock = 1;
+    snprintf(s->time_unit, sizeof s->time_unit, "s");
+    int rc = loader_bool(L, sec, "clock", &s->clock);
+    if (!rc)
+        rc = loader_text(L, sec, "unit", s->time_unit, sizeof s->time_unit);
+    return rc;
+}
+
 int load_time(Loader *L)
 {
     Scene *s = L->s;
@@ -138,7 +150,8 @@ int load_time(Loader *L)
     } else {
         s->duration = 10, s->speed = span / 10;
     }
-    return load_hold(L, sec);
+    rc = load_hold(L, sec);
+    return rc ? rc : load_clock(L, sec);
 }
 
 /* Every run keeps `samples` points: their total is bounded (SCENE_MAX_CURVE_POINTS). */

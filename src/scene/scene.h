@@ -185,6 +185,7 @@ typedef struct SceneLabel {
     char text[256]; /* after substitution; a template when dynamic */
     int dynamic;    /* 1: its {expr} fields use the run's variables (t, the state...): the
                        visual stage fills them in for each frame from the first run */
+    int shows_time; /* 1: a field uses t (the label is a clock) */
     float size;     /* design px */
     int anchor;
     Color color;
@@ -246,6 +247,9 @@ typedef struct Scene {
     double duration; /* video seconds of the motion */
     double hold[2];  /* video seconds the first and the last frame stay on screen before and
                         after the motion ([time] hold), default SCENE_DEFAULT_HOLD each */
+    int clock;       /* animations show the time in a corner ([time] clock), default yes; a
+                        scene whose labels show t has its own and gets none */
+    char time_unit[16]; /* the clock's unit ([time] unit), default "s" */
     int fps;
     int samples;  /* curve resolution: samples per run over [t0, t1], at most SCENE_MAX_SAMPLES
                      and SCENE_MAX_CURVE_POINTS in all runs together */

@@ -416,7 +416,7 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
         figure_free(&f);
         return rc;
     }
-    if (place_legends(f) < 0) {
+    if (place_legends(f) < 0 || clock_prepare(f) < 0) {
         snprintf(err, errsz, "out of memory");
         figure_free(&f);
         return -ENOMEM;
@@ -468,6 +468,8 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
     }
     drawlist_set_role(dl, ROLE_TITLE);
     figure_title_draw(f, &f->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1, f->theme->title, dl);
+    if (!still)
+        clock_draw(f, t, dl);
     return dl->oom ? -ENOMEM : 0;
 }
 

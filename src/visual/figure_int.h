@@ -114,6 +114,10 @@ struct Figure {
     Vec2 label_shift[SCENE_MAX_LABELS]; /* px each label is moved from its `at` (place.c) */
     int label_dropped[SCENE_MAX_LABELS]; /* 1: no room for the label at this size (place.c) */
     TitleFit title;                      /* the figure's title fitted to the canvas */
+    int has_clock;                       /* animations show the time (clock.c) ... */
+    Vec2 clock_at;                       /* ... anchored here, in the corner with the least */
+    int clock_anchor;                    /*     under it */
+    float clock_size;
     int n_warnings;
     char warnings[FIGURE_MAX_WARNINGS][240];
     int n_text_shifts;                  /* decorations' and scale bars' texts moved (place.c) */
@@ -345,6 +349,12 @@ int place_label_box(const Figure *f, const PanelState *p, int i, Rect *out);
 /* How far place.c moved the decoration or scale-bar text `text` of panel p (px; 0, 0 when it
  * stays): its painter adds it to the text and to what goes with it (the bar of a scale bar). */
 Vec2 place_text_shift(const Figure *f, const PanelState *p, const char *text);
+
+/* clock.c: choose where the animation's clock goes (once the legends and labels are placed)
+ * or that there is none; 0 or -ENOMEM. Draw it at time t (frames only); its text at t. */
+int clock_prepare(Figure *f);
+void clock_draw(const Figure *f, double t, DrawList *dl);
+void clock_text(const Figure *f, double t, char *buf, size_t n);
 
 /* Check that the stock decorations of system sys (if it has any) read parameters and state
  * variables the system has, under the names and at the indices they assume. 0 or -EINVAL with

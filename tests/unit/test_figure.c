@@ -8,6 +8,7 @@
 #include "scene/scene.h"
 #include "text/font_layout.h"
 #include "visual/figure.h"
+#include "visual/boxes.h"
 #include "visual/figure_int.h" /* decor_check */
 
 #include <math.h>
@@ -43,6 +44,9 @@ static int fixture_open_set(Fixture *fx, const char *path, const char *const *ov
     for (int i = 0; !rc && i < fx->s->n_labels; i++)
         if (fx->s->labels[i].dynamic)
             fx->s->labels[i].dynamic = 0, strcpy(fx->s->labels[i].text, "clock");
+    /* the same for the animation's own clock (test_clock checks it) */
+    if (!rc && getenv("MECHANIM_TEST_CLOCK") == NULL)
+        fx->s->clock = 0;
     if (!rc)
         rc = runs_simulate(fx->s, times, n_times, &fx->runs, err, sizeof err);
     if (!rc)
@@ -1347,6 +1351,59 @@ static void test_effective_potential(void)
     fixture_close(&fx);
 }
 
+/* The animation's clock: on frames, not on stills; in a corner clear of the figure's text;
+ * none where a label shows t already, or where [time] clock = no. */
+static void test_clock(void)
+{
+    double times[1] = {0.5};
+    setenv("MECHANIM_TEST_CLOCK", "1", 1);
+    Fixture fx;
+    const char *path = MECHANIM_ROOT "/scenes/oscillator_forced.scene";
+    if (CHECK("clock: oscillator_forced", fixture_open(&fx, path, times, 1) == 0)) {
+        DrawList fr, st;
+        int ok = frame(&fx, 5.0, 0, &fr) == 0 && frame(&fx, NAN, 1, &st) == 0;
+        const DrawItem *clock = NULL;
+        for (int i = 0; ok && i < fr.n_items; i++)
+            if (fr.items[i].kind == DRAW_TEXT && !strcmp(text_of(&fr, &fr.items[i]), "t = 5.0 s"))
+                clock = &fr.items[i];
+        int in_still = 0;
+        for (int i = 0; ok && i < st.n_items; i++)
+            in_still += st.items[i].kind == DRAW_TEXT && !strncmp(text_of(&st, &st.items[i]), "t = ", 4);
+        CHECK("clock: a frame shows t = 5.0 s (tenths over a 60 s span)", clock != NULL);
+        CHECK("clock: a still shows none", ok && in_still == 0);
+        int clear = clock != NULL;
+        for (int i = 0; clock && i < fr.n_items; i++) {
+            const DrawItem *it = &fr.items[i];
+            if (it != clock && it->kind == DRAW_TEXT &&
+                boxes_overlap(it->box.bounds, clock->box.bounds) > 0)
+                clear = 0;
+        }
+        CHECK("clock: inside the canvas, over no other text",
+              clear && clock->box.bounds.x0 >= 0 && clock->box.bounds.y0 >= 0 &&
+                  clock->box.bounds.x1 <= W && clock->box.bounds.y1 <= H);
+        drawlist_free(&fr), drawlist_free(&st);
+    }
+    fixture_close(&fx);
+    /* kepler_orbit's label shows t/T: its own clock */
+    if (CHECK("clock: kepler_orbit", fixture_open(&fx, MECHANIM_ROOT "/scenes/kepler_orbit.scene",
+                                                  times, 1) == 0))
+        CHECK("clock: none where a label shows t", !fx.fig->has_clock);
+    fixture_close(&fx);
+    const char *const off[1] = {"time.clock=no"};
+    if (CHECK("clock: clock = no", fixture_open_set(&fx, path, off, 1, times, 1) == 0))
+        CHECK("clock: none when the scene says no", !fx.fig->has_clock);
+    fixture_close(&fx);
+    const char *const unit[1] = {"time.unit=yr"};
+    if (CHECK("clock: unit = yr", fixture_open_set(&fx, path, unit, 1, times, 1) == 0)) {
+        char text[64];
+        clock_text(fx.fig, -0.004, text, sizeof text);
+        CHECK("clock: its unit, and no minus on a time that rounds to zero",
+              !strcmp(text, "t = 0.0 yr"));
+    }
+    fixture_close(&fx);
+    unsetenv("MECHANIM_TEST_CLOCK");
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1368,6 +1425,7 @@ int main(void)
     test_phase_fold();
     test_phase_section();
     test_effective_potential();
+    test_clock();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
