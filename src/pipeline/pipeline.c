@@ -144,7 +144,7 @@ static int prepare_still(const Scene *s, Font *font, int width, int height, doub
     *fig = NULL;
     int rc = runs_simulate(s, t, 1, runs, err, errsz);
     if (!rc)
-        rc = figure_prepare(fig, s, runs->r, font, width, height, err, errsz);
+        rc = figure_prepare(fig, s, runs->r, (const double *const *)runs->sweep, font, width, height, err, errsz);
     if (rc < 0)
         runs_free(runs);
     return rc;
@@ -417,7 +417,7 @@ int pipeline_render(Pipeline *p, const Scene *s, const RenderJob *job, RenderSta
         rc = runs_simulate(s, fp.times, fp.n, &runs, err, errsz);
     double t_prep = now();
     if (!rc)
-        rc = figure_prepare(&fig, s, runs.r, p->font, st->width, st->height, err, errsz);
+        rc = figure_prepare(&fig, s, runs.r, (const double *const *)runs.sweep, p->font, st->width, st->height, err, errsz);
     if (!rc && image_alloc(&img, st->width, st->height) < 0)
         rc = -ENOMEM, snprintf(err, errsz, "out of memory");
     double t_frames = now();

@@ -1,5 +1,6 @@
 /* runs.c - the shared time grid and one sim_run per scene member. */
 #include "pipeline/runs.h"
+#include "pipeline/sweeps.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -75,11 +76,13 @@ int runs_simulate(const Scene *s, const double *extra, int n_extra, SceneRuns *o
             return rc;
         }
     }
-    return 0;
+    return sweeps_run(s, out->sweep, err, errsz);
 }
 
 void runs_free(SceneRuns *r)
 {
+    for (int i = 0; i < SCENE_MAX_SWEEPS; i++)
+        free(r->sweep[i]);
     for (int i = 0; r->r && i < r->n; i++)
         sim_result_free(&r->r[i]);
     free(r->r);

@@ -69,7 +69,7 @@ static int family_size(Loader *L, int sec)
 }
 
 /* Evaluate the member's system parameters and check their ranges. */
-static int member_params(Loader *L, SceneMember *m)
+int load_member_params(Loader *L, SceneMember *m)
 {
     const SystemClass *sys = L->s->sys;
     char msg[256];
@@ -90,7 +90,7 @@ static int member_params(Loader *L, SceneMember *m)
 }
 
 /* Evaluate the member's initial state: scene values, else the system's default state. */
-static int member_state(Loader *L, SceneMember *m)
+int load_member_state(Loader *L, SceneMember *m)
 {
     const SystemClass *sys = L->s->sys;
     int given[64] = {0};
@@ -140,9 +140,9 @@ static int add_member(Loader *L, int fam, int index, int sec, const char *label_
         return -ENOMEM;
     int rc = sec >= 0 ? apply_family_values(L, sec, index, m->scope) : 0;
     if (!rc)
-        rc = member_params(L, m);
+        rc = load_member_params(L, m);
     if (!rc)
-        rc = member_state(L, m);
+        rc = load_member_state(L, m);
     if (!rc)
         rc = scene_format(m->scope, label_tmpl, L->ini.path, m->label, sizeof m->label, L->err,
                           L->errsz);

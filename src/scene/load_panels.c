@@ -19,6 +19,10 @@ static int panel_families(Loader *L, int sec, ScenePanel *p)
     p->families_mask = p->sweep_param[0] ? 0 : ~0; /* a diagram of equilibria draws no runs */
     if (!e)
         return 0;
+    if (!strcmp(e->value, "none")) { /* a plot of overlays or sweeps only */
+        p->families_mask = 0;
+        return 0;
+    }
     char items[SCENE_MAX_FAMILIES + 1][VALUES_ITEM_MAX];
     int n = values_split(e->value, items, SCENE_MAX_FAMILIES);
     if (n < 0)

@@ -10,8 +10,8 @@
 static const char *const fixed_sections[] = {"scene",      "system", "params",     "initial",
                                              "integrator", "time",   "lagrangian", NULL};
 
-static const char *const prefixed_sections[] = {"family", "panel", "overlay",
-                                                "label",  "shape", NULL};
+static const char *const prefixed_sections[] = {"family", "panel", "overlay", "label",
+                                                "shape",  "sweep", NULL};
 
 /* Edit distance of a and b counting a swap of neighbours as one edit (optimal string alignment);
  * texts longer than 31 characters count as far from everything. */
@@ -81,7 +81,8 @@ static int section_problem(const char *name, char *msg, size_t n)
     }
     snprintf(msg, n,
              "unknown section [%s] (known: scene, system, lagrangian, params, initial, "
-             "integrator, time, family.NAME, panel.NAME, overlay.NAME, label.NAME, shape.NAME)",
+             "integrator, time, family.NAME, panel.NAME, overlay.NAME, label.NAME, shape.NAME, "
+             "sweep.NAME)",
              name);
     return -1;
 }

@@ -158,5 +158,11 @@ int load_phase_tools(Loader *L, int sec, ScenePanel *p);
 int load_overlay(Loader *L, int sec, SceneOverlay *o);
 int load_label(Loader *L, int sec, SceneLabel *lb);
 int load_shape(Loader *L, int sec, SceneShape *sh);
+/* load_sweeps.c: one [sweep.*], its runs' parameters and starts resolved. */
+int load_sweep(Loader *L, int sec, SceneSweep *sw);
+/* load_families.c: a run's system parameters (range-checked) and its start, from its scope:
+ * what m->scope defines into m->params and m->y0. */
+int load_member_params(Loader *L, SceneMember *m);
+int load_member_state(Loader *L, SceneMember *m);
 
 #endif

@@ -15,6 +15,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+const char *const scene_measure_names[MEASURE_COUNT] = {"amplitude", "max", "min", "mean",
+                                                         "final"};
+
 const char *const scene_legend_names[LEGEND_COUNT] = {"none",        "upper right", "upper left",
                                                       "lower right", "lower left",  "best"};
 
@@ -65,6 +68,11 @@ static int load_decorations(Loader *L)
                 return loader_sec_fail(L, sec, "is one shape too many (at most %d)",
                                        SCENE_MAX_SHAPES);
             rc = load_shape(L, sec, &s->shapes[s->n_shapes++]);
+        } else if (!strncmp(name, "sweep.", 6)) {
+            if (s->n_sweeps == SCENE_MAX_SWEEPS)
+                return loader_sec_fail(L, sec, "is one sweep too many (at most %d)",
+                                       SCENE_MAX_SWEEPS);
+            rc = load_sweep(L, sec, &s->sweeps[s->n_sweeps++]);
         } else if (!strncmp(name, "label.", 6)) {
             if (s->n_labels == SCENE_MAX_LABELS)
                 return loader_sec_fail(L, sec, "is one label too many (at most %d)",
@@ -238,6 +246,8 @@ void scene_free(Scene **sp)
         free(s->members[i].params);
         free(s->members[i].y0);
     }
+    for (int i = 0; i < s->n_sweeps; i++)
+        free(s->sweeps[i].x), free(s->sweeps[i].params), free(s->sweeps[i].y0);
     scope_free(&s->scope);
     lagsys_destroy(&s->sys_owned);
     free(s);

@@ -177,6 +177,49 @@ typedef struct SceneOverlay {
                   mechanism, as a background reference */
 } SceneOverlay;
 
+/* What a parameter sweep measures of each run ([sweep] measure = KIND of EXPR), over the
+ * samples from `after` to the end: half the range of EXPR (the amplitude of a steady
+ * oscillation), its largest or smallest value, its mean, or its last value. */
+typedef enum SweepMeasure {
+    MEASURE_AMPLITUDE,
+    MEASURE_MAX,
+    MEASURE_MIN,
+    MEASURE_MEAN,
+    MEASURE_FINAL,
+    MEASURE_COUNT
+} SweepMeasure;
+
+/* "amplitude", "max", ... indexed by SweepMeasure. */
+extern const char *const scene_measure_names[MEASURE_COUNT];
+
+#define SCENE_MAX_SWEEPS 4
+#define SWEEP_MAX_CURVES 8   /* values of `over` */
+#define SWEEP_MAX_POINTS 400 /* values of `vary` */
+
+/* A parameter sweep ([sweep.NAME]): one run for each of `count` values of parameter `vary`
+ * from range[0] to range[1] (and for each value of a second parameter `over`: one curve
+ * each), each run measured; a plot panel draws the measured values against x, one curve per
+ * value of `over`. The runs' parameters and starts are resolved when the scene loads, as a
+ * family's are; the pipeline runs them (pipeline/sweeps.c). */
+typedef struct SceneSweep {
+    char name[32];
+    int panel;
+    char vary[32];
+    double range[2];
+    int count;
+    char over[32];    /* "" for one curve */
+    int n_curves;     /* the values of `over`, or 1 */
+    SweepMeasure measure;
+    char expr[256];   /* what is measured: an expression of t, the state and derived quantities */
+    double after;     /* measured over the samples at t >= after */
+    char label[SWEEP_MAX_CURVES][160]; /* each curve's legend entry (after substitution) */
+    Color color[SWEEP_MAX_CURVES];
+    SceneStyle style;
+    double *x;       /* n_curves x count: the x of each point (`x`, by default the value) */
+    double *params;  /* n_curves x count x n_param: each run's parameters */
+    double *y0;      /* n_curves x count x n_state: each run's start */
+} SceneSweep;
+
 /* A text placed in a panel at fractional panel coordinates, with {expr:fmt} fields. */
 typedef struct SceneLabel {
     char name[32];
@@ -262,6 +305,8 @@ typedef struct Scene {
     ScenePanel panels[SCENE_MAX_PANELS];
     int n_overlays;
     SceneOverlay overlays[SCENE_MAX_OVERLAYS];
+    int n_sweeps;
+    SceneSweep sweeps[SCENE_MAX_SWEEPS];
     int n_labels;
     SceneLabel labels[SCENE_MAX_LABELS];
     int n_shapes;

@@ -371,8 +371,9 @@ static void prepare_looks(Figure *f)
         f->overlay_look[k] = curve_look(f, s->overlays[k].style.color, &s->overlays[k].style, &g);
 }
 
-int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *font, int width,
-                   int height, char *err, size_t errsz)
+int figure_prepare(Figure **out, const Scene *s, const SimResult *runs,
+                   const double *const *sweeps, Font *font, int width, int height, char *err,
+                   size_t errsz)
 {
     Figure *f = calloc(1, sizeof *f);
     *out = NULL;
@@ -380,7 +381,7 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *fo
         snprintf(err, errsz, "out of memory");
         return -ENOMEM;
     }
-    f->s = s, f->runs = runs, f->font = font;
+    f->s = s, f->runs = runs, f->sweeps = sweeps, f->font = font;
     f->theme = theme_get(s->theme);
     prepare_looks(f);
     f->width = width, f->height = height;

@@ -14,11 +14,14 @@
 
 typedef struct Figure Figure; /* opaque */
 
-/* Prepare the figure of scene `s` whose member m ran into runs[m], drawn at width x height px
- * (the scene's layout is scaled by min(width / s->width, height / s->height)). All arguments are
- * borrowed and must outlive the figure. Returns 0 or a negative code with a message in err. */
-int figure_prepare(Figure **out, const Scene *s, const SimResult *runs, Font *font, int width,
-                   int height, char *err, size_t errsz);
+/* Prepare the figure of scene `s` whose member m ran into runs[m] and whose sweep i measured
+ * sweeps[i] (n_curves x count values; sweeps may be NULL when the scene has none), drawn at
+ * width x height px (the scene's layout is scaled by min(width / s->width, height /
+ * s->height)). All arguments are borrowed and must outlive the figure. Returns 0 or a negative
+ * code with a message in err. */
+int figure_prepare(Figure **out, const Scene *s, const SimResult *runs,
+                   const double *const *sweeps, Font *font, int width, int height, char *err,
+                   size_t errsz);
 
 /* Build the draw list of the picture at simulated time t (clamped to the runs). `still` = 1 for
  * a single figure (no moving-point markers in plots), 0 for an animation frame. The list is

@@ -102,6 +102,7 @@ struct Figure {
     CurveLook member_look[SCENE_MAX_MEMBERS];
     CurveLook overlay_look[SCENE_MAX_OVERLAYS];
     const SimResult *runs;
+    const double *const *sweeps; /* each [sweep.*]'s measured values, or NULL (sweep.c) */
     Font *font;
     int width, height;
     float u;  /* design px -> output px */
@@ -215,6 +216,12 @@ void phase_branches_look(const Figure *f, int stable, Stroke *st);
 void phase_section_draw(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl);
 float phase_section_radius(const Figure *f);
 void phase_section_prepare(PanelState *p);
+
+/* sweep.c: widen [lo, hi] by the x (ycoord 0) or y (1) of the sweeps panel p draws; draw
+ * them; the stroke of sweep i's curve j. */
+void sweep_range(const Figure *f, const PanelState *p, int ycoord, double *lo, double *hi);
+void sweep_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
+Stroke sweep_stroke(const Figure *f, int i, int j, int clip);
 
 /* phase.c: whether members a and b run with the same parameters. */
 int phase_same_params(const Scene *s, int a, int b);

@@ -35,6 +35,13 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
             continue;
         out[n++] = style_entry(mem->label, &f->member_look[m], &fam->style, f->u);
     }
+    for (int i = 0; i < s->n_sweeps; i++)
+        for (int j = 0; s->sweeps[i].panel == p->index && j < s->sweeps[i].n_curves; j++)
+            if (s->sweeps[i].label[j][0] && n < MAX_ENTRIES) {
+                Stroke st = sweep_stroke(f, i, j, -1);
+                out[n++] = (Entry){s->sweeps[i].label[j], st.color, fmaxf(1.0f, st.width),
+                                   st.dash_on, st.dash_off, 0, 0};
+            }
     for (int k = 0; k < s->n_overlays && n < MAX_ENTRIES; k++)
         if (p->overlay[k].n && s->overlays[k].label[0])
             out[n++] =

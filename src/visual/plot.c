@@ -21,6 +21,7 @@ static void data_range(const Figure *f, const PanelState *p, int ycoord, double 
         for (int i = 0; i < p->branch[b].n; i++)
             *lo = fmin(*lo, v[i]), *hi = fmax(*hi, v[i]);
     }
+    sweep_range(f, p, ycoord, lo, hi);
 }
 
 typedef struct Measure {
@@ -252,6 +253,7 @@ void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawLi
     figure_overlays_draw(f, p, 0, clip, dl);
     drawlist_set_role(dl, ROLE_DATA);
     phase_branches_draw(f, p, clip, dl);
+    sweep_draw(f, p, clip, dl);
     draw_curves(f, p, t, clip, dl);
     figure_overlays_draw(f, p, 1, clip, dl);
     drawlist_set_role(dl, ROLE_OVERLAY);

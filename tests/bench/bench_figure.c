@@ -45,7 +45,7 @@ static int one(const char *path, int w, int h, double part[4])
         rc = runs_simulate(s, NULL, 0, &runs, err, sizeof err);
     double t2 = now_s();
     if (!rc)
-        rc = figure_prepare(&fig, s, runs.r, font, w, h, err, sizeof err);
+        rc = figure_prepare(&fig, s, runs.r, (const double *const *)runs.sweep, font, w, h, err, sizeof err);
     double t3 = now_s();
     if (!rc)
         rc = figure_frame(fig, s->t1, 1, &dl);

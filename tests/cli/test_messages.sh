@@ -218,6 +218,20 @@ fails "poincare with too many points" "panel.phase.poincare: more than 20000 poi
     $M render $S --set panel.phase.poincare=1e-6 -o "$TMP/out.png"
 fails "poincare on a world panel" "panel.orbit.poincare: only a plot panel takes poincare" \
     $M render scenes/kepler_orbit.scene --set panel.orbit.poincare=1 -o "$TMP/out.png"
+# parameter sweeps
+R=scenes/resonance.scene
+fails "sweep of an unknown name" "sweep.amplitude.vary: unknown name 'q'" \
+    $M render $R --set sweep.amplitude.vary=q,0,1 -o "$TMP/out.png"
+fails "sweep count out of range" "sweep.amplitude.count: count must be a whole number from 2 to 400, not 1" \
+    $M render $R --set sweep.amplitude.count=1 -o "$TMP/out.png"
+fails "sweep measure of an unknown kind" "sweep.amplitude.measure: expected 'KIND of EXPR'" \
+    $M render $R --set "sweep.amplitude.measure=peak of x" -o "$TMP/out.png"
+fails "sweep measure of a parameter" "sweep.amplitude.measure: measures an expression of t, the state and derived variables; 'c' is none of them" \
+    $M render $R --set "sweep.amplitude.measure=amplitude of c" -o "$TMP/out.png"
+fails "sweep measured after the end" "sweep.amplitude.after: after must be in [t0, t1)" \
+    $M render $R --set sweep.amplitude.after=500 -o "$TMP/out.png"
+fails "sweep over its own parameter" "sweep.amplitude.over: 'p' is the parameter that vary varies" \
+    $M render $R --set sweep.amplitude.over=p,1,2 -o "$TMP/out.png"
 fails "contours over a curved axis" "panel.phase.contours: the panel's x and y must be independent and linear in the state variables" \
     $M render $S --set panel.phase.contours=E --set panel.phase.x='theta^2' -o "$TMP/out.png"
 

@@ -50,7 +50,7 @@ static int fixture_open_set(Fixture *fx, const char *path, const char *const *ov
     if (!rc)
         rc = runs_simulate(fx->s, times, n_times, &fx->runs, err, sizeof err);
     if (!rc)
-        rc = figure_prepare(&fx->fig, fx->s, fx->runs.r, font, W, H, err, sizeof err);
+        rc = figure_prepare(&fx->fig, fx->s, fx->runs.r, (const double *const *)fx->runs.sweep, font, W, H, err, sizeof err);
     if (rc)
         printf("      %s: %s\n", path, err);
     return rc;
@@ -295,7 +295,7 @@ static void test_kepler(void)
     char err[256];
     DrawList small, large;
     frame(&fx, 1.0, 1, &small);
-    int rc = figure_prepare(&big, fx.s, fx.runs.r, font, 2 * W, 2 * H, err, sizeof err);
+    int rc = figure_prepare(&big, fx.s, fx.runs.r, (const double *const *)fx.runs.sweep, font, 2 * W, 2 * H, err, sizeof err);
     drawlist_init(&large, 1, 1, (Color){0, 0, 0, 1});
     if (rc == 0)
         figure_frame(big, 1.0, 1, &large);
@@ -662,7 +662,7 @@ static void test_share_scale(void)
     Figure *fig = NULL;
     int ok = scene_load(&s, path, ov, 2, err, sizeof err) == 0 &&
              runs_simulate(s, times, 1, &runs, err, sizeof err) == 0 &&
-             figure_prepare(&fig, s, runs.r, font, W, H, err, sizeof err) == 0;
+             figure_prepare(&fig, s, runs.r, (const double *const *)runs.sweep, font, W, H, err, sizeof err) == 0;
     if (ok) {
         a = &fig->panels[0], b = &fig->panels[1];
         ka = (a->axes.x1 - a->axes.x0) / (a->xhi - a->xlo);
@@ -907,7 +907,7 @@ static void test_panel_titles(void)
             if (!rc)
                 rc = runs_simulate(fx.s, times, 1, &fx.runs, err, sizeof err);
             if (!rc)
-                rc = figure_prepare(&fx.fig, fx.s, fx.runs.r, font, sizes[z][0], sizes[z][1], err,
+                rc = figure_prepare(&fx.fig, fx.s, fx.runs.r, (const double *const *)fx.runs.sweep, font, sizes[z][0], sizes[z][1], err,
                                     sizeof err);
             snprintf(name, sizeof name, "%s at %dx%d: prepares", scenes[k], sizes[z][0],
                      sizes[z][1]);

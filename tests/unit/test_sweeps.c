@@ -1,0 +1,94 @@
+/* test_sweeps.c - parameter sweeps (pipeline/sweeps.c): the measures on samples of known
+ * signals, and the resonance curves of scenes/resonance.scene against the closed forms of
+ * catalog S-59: the peak of A(p) = f0 / sqrt((w0^2 - p^2)^2 + c^2 p^2) at
+ * p_r = sqrt(w0^2 - c^2/2), of height A_max = f0 / (c sqrt(w0^2 - c^2/4)). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "check.h"
+#include "pipeline/runs.h"
+#include "pipeline/sweeps.h"
+#include "scene/scene.h"
+
+#ifndef MECHANIM_ROOT
+#define MECHANIM_ROOT "."
+#endif
+
+static const double PI = 3.14159265358979323846;
+
+static void test_measures(void)
+{
+    /* 2.5 + 1.5 sin(2 pi t / T + 0.3), 40 samples a period over 5.13 periods */
+    enum { N = 206 };
+    double v[N];
+    for (int i = 0; i < N; i++)
+        v[i] = 2.5 + 1.5 * sin(2 * PI * i / 40.0 + 0.3);
+    /* the largest sample misses the crest by up to 1 - cos(pi/40) = 3e-3 of the amplitude;
+     * the parabola through it and its neighbours by about (pi/20)^4/24 ~ 3e-5 of it */
+    CHECK_NEAR("measure: amplitude of a sampled sinusoid", sweeps_measure(MEASURE_AMPLITUDE, v, N), 1.5, 1e-4);
+    CHECK_NEAR("measure: its maximum", sweeps_measure(MEASURE_MAX, v, N), 4.0, 1e-4);
+    CHECK_NEAR("measure: its minimum", sweeps_measure(MEASURE_MIN, v, N), 1.0, 1e-4);
+    /* the mean over 5.13 periods is 2.5 plus the partial period's part, at most 1.5/(5 pi) */
+    CHECK("measure: its mean", fabs(sweeps_measure(MEASURE_MEAN, v, N) - 2.5) < 0.1);
+    CHECK_NEAR("measure: the final value", sweeps_measure(MEASURE_FINAL, v, N), v[N - 1], 0);
+    double up[3] = {1, 2, 3};
+    CHECK_NEAR("measure: a maximum at the end is the last sample", sweeps_measure(MEASURE_MAX, up, 3), 3, 0);
+    CHECK("measure: nothing to measure is NaN", isnan(sweeps_measure(MEASURE_MAX, up, 0)));
+}
+
+static void test_resonance(void)
+{
+    Scene *s = NULL;
+    SceneRuns runs;
+    char err[512] = "";
+    int rc = scene_load(&s, MECHANIM_ROOT "/scenes/resonance.scene", NULL, 0, err, sizeof err);
+    if (!rc)
+        rc = runs_simulate(s, NULL, 0, &runs, err, sizeof err);
+    if (!CHECK("resonance: loads and runs", rc == 0)) {
+        printf("      %s\n", err);
+        scene_free(&s);
+        return;
+    }
+    const SceneSweep *sw = &s->sweeps[0];
+    CHECK("resonance: three curves of 201 points", s->n_sweeps == 1 && sw->n_curves == 3 &&
+                                                       sw->count == 201);
+    const double w0 = 1, f0 = 0.2, cs[3] = {0.15, 0.3, 0.6};
+    for (int j = 0; j < 3; j++) {
+        const double *a = runs.sweep[0] + j * sw->count, *x = sw->x + j * sw->count;
+        int k = 0;
+        for (int i = 1; i < sw->count; i++)
+            if (a[i] > a[k])
+                k = i;
+        /* the peak between points: the parabola through the largest and its neighbours */
+        double d = a[k - 1] - 2 * a[k] + a[k + 1], u = 0.5 * (a[k - 1] - a[k + 1]) / d;
+        double h = x[1] - x[0], pr = x[k] + u * h, amax = a[k] - 0.25 * (a[k - 1] - a[k + 1]) * u;
+        double c = cs[j], want_pr = sqrt(w0 * w0 - c * c / 2);
+        double want_a = f0 / (c * sqrt(w0 * w0 - c * c / 4));
+        char name[128];
+        /* the transient left at t = 110 s is e^{-c 110/2} of it: 2.6e-4 at c = 0.15, and the
+         * parabola's error at the sharpest peak (width ~c = 0.15, spacing 0.01) ~ 1e-4 */
+        snprintf(name, sizeof name, "resonance: c = %g: A_max = f0/(c sqrt(w0^2 - c^2/4))", c);
+        CHECK(name, fabs(amax / want_a - 1) < 1e-3);
+        /* A is flat at its peak, so the parabola's vertex finds p_r to a fraction of h */
+        snprintf(name, sizeof name, "resonance: c = %g: the peak at p_r = sqrt(w0^2 - c^2/2)", c);
+        CHECK(name, fabs(pr - want_pr) < 0.2 * h);
+        /* every point on the closed form */
+        double worst = 0;
+        for (int i = 0; i < sw->count; i++) {
+            double p = x[i], want = f0 / sqrt((w0 * w0 - p * p) * (w0 * w0 - p * p) + c * c * p * p);
+            worst = fmax(worst, fabs(a[i] / want - 1));
+        }
+        snprintf(name, sizeof name, "resonance: c = %g: every point within 1e-3 of A(p)", c);
+        CHECK(name, worst < 1e-3);
+    }
+    runs_free(&runs);
+    scene_free(&s);
+}
+
+int main(void)
+{
+    test_measures();
+    test_resonance();
+    return check_exit();
+}
