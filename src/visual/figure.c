@@ -272,14 +272,16 @@ static int dash_kind(float on, float w)
 /* The grey theme's looks of a figure as they are handed out: each curve's grey and dash kind
  * so far, and the curves that took a look of the sequence, by colour and dash kind of their
  * own, with the look's index and whether they keep their own dashes. */
+/* every curve that takes a look: runs, overlays and sweep curves */
+#define GREY_CURVES (SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS + SCENE_MAX_SWEEPS * SWEEP_MAX_CURVES)
 typedef struct GreyLooks {
-    float grey[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS + 1]; /* + 1: a separatrix */
-    int kind[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS + 1];
+    float grey[GREY_CURVES + 1]; /* + 1: a separatrix */
+    int kind[GREY_CURVES + 1];
     int n_taken;
-    Color color[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
-    int own_kind[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
-    int look[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
-    int keeps_dash[SCENE_MAX_MEMBERS + SCENE_MAX_OVERLAYS];
+    Color color[GREY_CURVES];
+    int own_kind[GREY_CURVES];
+    int look[GREY_CURVES];
+    int keeps_dash[GREY_CURVES];
     int n;
 } GreyLooks;
 
@@ -369,6 +371,9 @@ static void prepare_looks(Figure *f)
             curve_look(f, s->members[m].color, &s->families[s->members[m].family].style, &g);
     for (int k = 0; k < s->n_overlays; k++)
         f->overlay_look[k] = curve_look(f, s->overlays[k].style.color, &s->overlays[k].style, &g);
+    for (int i = 0; i < s->n_sweeps; i++)
+        for (int j = 0; j < s->sweeps[i].n_curves; j++)
+            f->sweep_look[i][j] = curve_look(f, s->sweeps[i].color[j], &s->sweeps[i].style, &g);
 }
 
 int figure_prepare(Figure **out, const Scene *s, const SimResult *runs,

@@ -101,6 +101,7 @@ struct Figure {
     const Theme *theme; /* the scene's theme: every painter's own colours come from it */
     CurveLook member_look[SCENE_MAX_MEMBERS];
     CurveLook overlay_look[SCENE_MAX_OVERLAYS];
+    CurveLook sweep_look[SCENE_MAX_SWEEPS][SWEEP_MAX_CURVES];
     const SimResult *runs;
     const double *const *sweeps; /* each [sweep.*]'s measured values, or NULL (sweep.c) */
     Font *font;

@@ -37,10 +37,11 @@ void sweep_range(const Figure *f, const PanelState *p, int ycoord, double *lo, d
 Stroke sweep_stroke(const Figure *f, int i, int j, int clip)
 {
     const SceneSweep *sw = &f->s->sweeps[i];
-    return (Stroke){.color = color_alpha(figure_color(f, sw->color[j]), sw->style.alpha),
+    const CurveLook *l = &f->sweep_look[i][j]; /* its colour and dashes under the theme */
+    return (Stroke){.color = color_alpha(l->color, sw->style.alpha),
                     .width = sw->style.width * f->u,
-                    .dash_on = sw->style.dash_on * f->u,
-                    .dash_off = sw->style.dash_off * f->u,
+                    .dash_on = l->dash_on * f->u,
+                    .dash_off = l->dash_off * f->u,
                     .clip = clip};
 }
 
