@@ -61,6 +61,8 @@ typedef struct PanelState {
     TitleFit title;  /* the panel's title fitted to its box (its layout) */
     float title_cap; /* largest title size, px, so that every panel title of the figure has one
                         size (match_titles); 0 = none */
+    float legend_room; /* px kept free right of a plot's frame for a legend with no room
+                          inside it (place_legends), 0 = none */
     double headroom; /* automatic y limits: the data range is widened upwards by this fraction
                         to make room for a legend that had none (place_legends) */
     int n_fixed;     /* fixed_points: the equilibria in the window (phase_prepare) */
@@ -73,6 +75,7 @@ typedef struct PanelState {
     } fixed[FIGURE_MAX_FIXED];
     ContourLines contours;   /* contours: the level lines, in data coordinates (phase_contours.c) */
     ContourLines separatrix; /* the lines of the levels through the saddles */
+    char contours_label[64]; /* the level lines' legend entry ("E = const"), or "" */
     int n_branches; /* equilibria: the diagram's branches (phase_branches.c), x and y only */
     Series branch[FIGURE_MAX_BRANCHES];
     int branch_stable[FIGURE_MAX_BRANCHES];
@@ -232,6 +235,8 @@ int phase_contours_prepare(Figure *f, PanelState *p, char *err, size_t errsz);
 /* phase_contours.c: draw panel p's level lines (layer 0: thin, under the runs) or its
  * nullclines and separatrices (layer 1: over them). */
 void phase_contours_draw(const Figure *f, const PanelState *p, int layer, int clip, DrawList *dl);
+/* phase_contours.c: the colour of the level lines (also their legend sample's). */
+Color phase_contours_color(const Figure *f);
 /* phase_contours.c: the stroke of nullcline 0 (dx/dt = 0) or 1 (dy/dt = 0), unclipped (also
  * its legend sample's). */
 void phase_contours_nullcline_look(const Figure *f, int which, Stroke *st);

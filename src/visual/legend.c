@@ -69,8 +69,20 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
         out[n++] = (Entry){.label = p->spec->separatrix_label,
                            .color = f->theme->ink,
                            .width = phase_contours_separatrix_width(f)};
-    if (n < MAX_ENTRIES && p->section_label[0])
-        out[n++] = (Entry){.label = p->section_label, .dot = 1};
+    if (n < MAX_ENTRIES && p->section_label[0]) {
+        /* the dots take their runs' colours: one run's is the sample's, several runs' ink */
+        int only = -1, runs = 0;
+        for (int m = 0; m < s->n_members; m++)
+            if (p->series[m].n)
+                only = m, runs++;
+        Color c = runs == 1 ? figure_member_stroke(f, only, -1).color : f->theme->ink;
+        c.a = 1;
+        out[n++] = (Entry){.label = p->section_label, .color = c, .dot = 1};
+    }
+    if (n < MAX_ENTRIES && p->contours.n && p->contours_label[0])
+        out[n++] = (Entry){.label = p->contours_label,
+                           .color = phase_contours_color(f),
+                           .width = fmaxf(1.0f, f->u)};
     /* one entry per kind of equilibrium the panel marks (phase.c), in FixedKind order */
     for (int kind = 0; kind < FIXED_KIND_COUNT && n < MAX_ENTRIES; kind++) {
         int present = 0;
@@ -165,6 +177,26 @@ int legend_candidates(const Figure *f, const PanelState *p, Rect *out)
     return n;
 }
 
+/* A label's backing: the background, nearly opaque, under its ink box grown by 0.2 em, so
+ * that grid lines, level lines and a field's arrows do not run through its letters (the
+ * labels are placed clear of the data; what they may sit on is background). */
+static void label_backing(const Figure *f, DrawList *dl, const char *text, Vec2 at, float size,
+                          int anchor)
+{
+    DrawList one;
+    drawlist_init(&one, f->width, f->height, f->s->background);
+    if (drawlist_text(&one, f->font, text, at, size, anchor, FONT_REGULAR, 0, f->theme->ink, -1) ==
+            0 &&
+        one.n_items == 1 && one.items[0].glyph_count > 0) {
+        Rect b = one.items[0].box.bounds;
+        float g = 0.2f * size;
+        Vec2 q[4] = {{b.x0 - g, b.y0 - g}, {b.x1 + g, b.y0 - g}, {b.x1 + g, b.y1 + g},
+                     {b.x0 - g, b.y1 + g}};
+        drawlist_polygon(dl, q, 4, color_alpha(f->s->background, 0.85f), -1);
+    }
+    drawlist_free(&one);
+}
+
 void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
 {
     Entry e[MAX_ENTRIES];
@@ -189,7 +221,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
             Vec2 seg[2] = {{x0 + pad, y}, {x0 + pad + swatch, y}};
             if (e[i].dot)
                 drawlist_disc(dl, (Vec2){x0 + pad + 0.5f * swatch, y}, phase_section_radius(f),
-                              f->theme->ink, f->theme->halo, fmaxf(1.0f, 0.8f * f->u), -1);
+                              e[i].color, f->theme->halo, fmaxf(1.0f, 0.8f * f->u), -1);
             else if (e[i].glyph)
                 phase_glyph(f, dl, (FixedKind)(e[i].glyph - 1),
                             (Vec2){x0 + pad + 0.5f * swatch, y}, f->theme->ink, -1);
@@ -211,6 +243,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
             continue;
         char text[512];
         labels_text(f, i, t, text, sizeof text);
+        label_backing(f, dl, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor);
         drawlist_text(dl, f->font, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor,
                       FONT_REGULAR, 0, figure_color(f, lb->color), -1);
     }

@@ -345,6 +345,29 @@ static Color seen(Color c, Color bg)
                    c.a * c.b + (1 - c.a) * bg.b, 1};
 }
 
+/* A background line: a phase portrait's level lines, drawn with the grid (polylines of more
+ * than two points, where grid lines have two). */
+static int background_line(const DrawItem *it)
+{
+    return it->role == ROLE_GRID && it->kind == DRAW_POLYLINE && it->count > 2;
+}
+
+/* Whether legend sample s names background lines: its colour is drawn by them and by no run
+ * or overlay. */
+static int background_entry(const DrawList *dl, const DrawItem *s)
+{
+    int bg = 0;
+    for (int k = 0; k < dl->n_items; k++) {
+        const DrawItem *it = &dl->items[k];
+        if (it->color.r != s->color.r || it->color.g != s->color.g || it->color.b != s->color.b)
+            continue;
+        if (it->role == ROLE_DATA || it->role == ROLE_OVERLAY)
+            return 0;
+        bg |= background_line(it);
+    }
+    return bg;
+}
+
 /* Two entries of one legend whose colours are too close (in any of three visions), and
  * entries whose colour no curve of the plot has. */
 static void check_legends(const DrawList *dl, double min_de, double min_cvd, Out *o)
@@ -369,16 +392,27 @@ static void check_legends(const DrawList *dl, double min_de, double min_cvd, Out
             int drawn = 0;
             for (int k = 0; k < dl->n_items && !drawn; k++) {
                 const DrawItem *it = &dl->items[k];
-                drawn = (it->role == ROLE_DATA || it->role == ROLE_OVERLAY) &&
+                drawn = (it->role == ROLE_DATA || it->role == ROLE_OVERLAY ||
+                         background_line(it)) &&
                         it->color.r == ca.r && it->color.g == ca.g && it->color.b == ca.b;
             }
             if (!drawn)
                 add(o, panel, ROLE_LEGEND, e[a].text->center,
                     "legend entry '%s' has no curve of its colour in the figure",
                     text_of(dl, e[a].text));
+            /* the level lines of a phase portrait are background, drawn with the grid over
+             * the whole plane in a hairline: no object that a run's colour could be taken for */
+            if (background_entry(dl, e[a].sample))
+                continue;
             for (int b = a + 1; b < n; b++) {
-                /* the same colour with another dash pattern is told apart by the dashes */
-                if (e[b].glyph || e[a].sample->dash_on != e[b].sample->dash_on)
+                if (!e[b].glyph && background_entry(dl, e[b].sample))
+                    continue;
+                /* the same colour with another dash pattern is told apart by the dashes, and a
+                 * line of twice the width or more (a hairline of level lines beside a run)
+                 * by its weight */
+                float wa = e[a].sample->width, wb = e[b].sample->width;
+                if (e[b].glyph || e[a].sample->dash_on != e[b].sample->dash_on ||
+                    fmaxf(wa, wb) >= 1.8f * fminf(wa, wb))
                     continue;
                 Color sa = seen(ca, dl->background), cb = seen(e[b].sample->color, dl->background);
                 double d[3] = {

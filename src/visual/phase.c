@@ -17,6 +17,7 @@
 #define ARROW_MIN 3.0f
 #define ARROW_APART 0.7f
 #define ARROW_MAX 256 /* arrows on one run's curve */
+#define ARROW_LOOP 12.0f
 
 /* The arrows placed on one run's curve so far. */
 typedef struct Placed {
@@ -62,6 +63,26 @@ static void state_box(const Figure *f, const PanelState *p, double lo[2], double
     }
 }
 
+/* Mark an equilibrium of `kind` at (x, y) of panel p, when it is inside the window and not
+ * marked there already. */
+static void add_point(PanelState *p, double x, double y, FixedKind kind, int member)
+{
+    double wx = p->xhi - p->xlo, wy = p->yhi - p->ylo;
+    int inside = x >= p->xlo - 1e-9 * wx && x <= p->xhi + 1e-9 * wx && y >= p->ylo - 1e-9 * wy &&
+                 y <= p->yhi + 1e-9 * wy;
+    int dup = 0;
+    for (int j = 0; j < p->n_fixed && !dup; j++)
+        dup = fabs(p->fixed[j].x - x) < 1e-6 * wx && fabs(p->fixed[j].y - y) < 1e-6 * wy &&
+              p->fixed[j].kind == kind;
+    if (!inside || dup || !isfinite(x) || !isfinite(y) || p->n_fixed >= FIGURE_MAX_FIXED)
+        return;
+    p->fixed[p->n_fixed].x = x, p->fixed[p->n_fixed].y = y;
+    p->fixed[p->n_fixed].kind = kind;
+    p->fixed[p->n_fixed].member = member;
+    p->fixed[p->n_fixed].shadowed = 0;
+    p->n_fixed++;
+}
+
 /* Add the equilibria of member m's parameters to panel p: found in the runs' state box, mapped
  * through the panel's own x and y expressions (an angle in degrees, a scaled velocity), folded
  * as its curves are, kept inside its window, and merged where they land on one point of the
@@ -88,19 +109,13 @@ static int add_member(Figure *f, PanelState *p, int m, int member, char *err, si
             x = figure_wrap(x, sp->xwrap);
         if (sp->has_ywrap)
             y = figure_wrap(y, sp->ywrap);
-        int inside = x >= p->xlo - 1e-9 * wx && x <= p->xhi + 1e-9 * wx &&
-                     y >= p->ylo - 1e-9 * wy && y <= p->yhi + 1e-9 * wy;
-        int dup = 0;
-        for (int j = 0; j < p->n_fixed && !dup; j++)
-            dup = fabs(p->fixed[j].x - x) < 1e-6 * wx && fabs(p->fixed[j].y - y) < 1e-6 * wy &&
-                  p->fixed[j].kind == fp[k].kind;
-        if (!inside || dup || !isfinite(x) || !isfinite(y))
-            continue;
-        p->fixed[p->n_fixed].x = x, p->fixed[p->n_fixed].y = y;
-        p->fixed[p->n_fixed].kind = fp[k].kind;
-        p->fixed[p->n_fixed].member = member;
-        p->fixed[p->n_fixed].shadowed = 0;
-        p->n_fixed++;
+        add_point(p, x, y, fp[k].kind, member);
+        /* a point on the fold (the pendulum's top at theta = -pi) is also at the window's
+         * other edge (theta = +pi): it is marked at both */
+        if (sp->has_xwrap && fabs(x - sp->xwrap[0]) < 1e-9 * wx)
+            add_point(p, sp->xwrap[1], y, fp[k].kind, member);
+        if (sp->has_ywrap && fabs(y - sp->ywrap[0]) < 1e-9 * wy)
+            add_point(p, x, sp->ywrap[1], fp[k].kind, member);
     }
     expr_free(&ex), expr_free(&ey), varenv_free(&v);
     return rc;
@@ -239,10 +254,15 @@ static void arrows_on(const Figure *f, DrawList *dl, int item, Placed *pl)
     float total = len[it.count - 1], every = ARROW_EVERY * f->fs;
     /* sized to the text, so that a thin line's arrows stay visible and a wide band's stay
      * arrows: 2.5 line widths, between 0.65 and 0.9 em */
-    float head = fminf(fmaxf(2.5f * it.width, 0.65f * f->fs), 0.9f * f->fs), half = 0.42f * head;
+    float head = fminf(fmaxf(2.5f * it.width, 0.65f * f->fs), 0.9f * f->fs);
+    /* on a small loop (an orbit round a centre, tens of px long) the curve turns within an
+     * arrowhead's length, and the head would stand across it: a curve shorter than
+     * ARROW_LOOP heads gets a smaller one, and none when that is under half an em */
+    head = fminf(head, total / ARROW_LOOP);
+    float half = 0.42f * head;
     Color c = it.color;
     c.a = 1;
-    if (total >= ARROW_MIN * f->fs) {
+    if (total >= ARROW_MIN * f->fs && head >= 0.5f * f->fs) {
         int n = (int)fmaxf(1, floorf(total / every + 0.5f));
         for (int k = 0; k < n; k++) {
             float s = total * (k + 0.5f) / n;

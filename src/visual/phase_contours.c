@@ -196,6 +196,13 @@ int phase_contours_prepare(Figure *f, PanelState *p, char *err, size_t errsz)
                  sp->plane_where, f->s->sys->name);
         rc = -EINVAL;
     }
+    /* the legend names the quantity when it is the system's own (E = const); an expression
+     * of the scene's is named by its levels only */
+    p->contours_label[0] = 0;
+    if (!rc && src != sp->contours)
+        snprintf(p->contours_label, sizeof p->contours_label, "%s = const", src);
+    else if (!rc && src[0])
+        snprintf(p->contours_label, sizeof p->contours_label, "level lines");
     if (!rc && src[0])
         rc = varenv_compile(&pl.v, src, sp->plane_where, &q, err, errsz);
     if (!rc && q)
@@ -229,6 +236,14 @@ static void draw_lines(DrawList *dl, const PanelState *p, const ContourLines *c,
     }
 }
 
+Color phase_contours_color(const Figure *f)
+{
+    /* halfway between the grid's grey and the muted ink: under the runs, over the grid */
+    const Theme *th = f->theme;
+    return (Color){0.5f * (th->grid.r + th->muted.r), 0.5f * (th->grid.g + th->muted.g),
+                   0.5f * (th->grid.b + th->muted.b), 1};
+}
+
 void phase_contours_nullcline_look(const Figure *f, int which, Stroke *st)
 {
     /* in the muted ink, told apart by their dashes: dashed where the flow is vertical, dotted
@@ -243,11 +258,9 @@ void phase_contours_draw(const Figure *f, const PanelState *p, int layer, int cl
 {
     const Theme *th = f->theme;
     if (layer == 0) {
-        /* halfway between the grid's grey and the muted ink: under the runs, over the grid */
-        Color c = {0.5f * (th->grid.r + th->muted.r), 0.5f * (th->grid.g + th->muted.g),
-                   0.5f * (th->grid.b + th->muted.b), 1};
-        draw_lines(dl, p, &p->contours,
-                   (Stroke){.color = c, .width = fmaxf(1.0f, f->u), .clip = clip});
+            draw_lines(dl, p, &p->contours,
+                   (Stroke){.color = phase_contours_color(f), .width = fmaxf(1.0f, f->u),
+                            .clip = clip});
         return;
     }
     for (int k = 0; k < 2; k++) {

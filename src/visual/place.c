@@ -413,8 +413,9 @@ int place_legends(Figure *f)
         return 0;
     /* The still without the legends still to place, labels and fixed legends included. When a
      * 'best' legend finds no clear place in a panel whose y limits are automatic, the panel is
-     * laid out again with headroom above the data for the legend's height, and the still is
-     * drawn again: one more pass. */
+     * laid out again with headroom above the data for the legend's height; in a plot whose
+     * limits are fixed, with its frame narrowed by the legend's width, the legend beside it.
+     * The still is drawn again: one more pass. */
     DrawList dl;
     drawlist_init(&dl, f->width, f->height, f->s->background);
     int rc = 0;
@@ -434,11 +435,27 @@ int place_legends(Figure *f)
             if (p->spec->legend != LEGEND_BEST || w <= 0)
                 continue;
             double near;
+            if (p->legend_room > 0) { /* beside the frame, at its top */
+                float x0 = p->axes.x1 + 0.6f * f->fs;
+                p->legend = (Rect){x0, p->axes.y0, x0 + w, p->axes.y0 + h};
+                p->has_legend = 1;
+                continue;
+            }
             p->legend = best_place(f, p, &dl, boxes, &near);
             p->has_legend = 1;
             float axes_h = p->axes.y1 - p->axes.y0, need = h + 1.5f * f->fs;
+            float box_w = p->box.x1 - p->box.x0;
             if (pass == 0 && near > 0 && auto_y(p) && need < 0.5f * axes_h) {
                 p->headroom = need / (axes_h - need);
+                p->has_legend = 0;
+                figure_panel_layout(f, p);
+                again = 1;
+            } else if (pass == 0 && p->spec->kind == PANEL_PLOT && w + 0.6f * f->fs < 0.3f * box_w &&
+                       h < axes_h && score(&dl, boxes, p->legend, f->fs) > 0) {
+                /* fixed limits, or no headroom to be had, and the best place still covers
+                 * data: the frame narrows and the legend goes beside it, as matplotlib's
+                 * bbox_to_anchor does by hand */
+                p->legend_room = w + 0.6f * f->fs;
                 p->has_legend = 0;
                 figure_panel_layout(f, p);
                 again = 1;

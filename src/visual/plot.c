@@ -99,7 +99,7 @@ void plot_layout(Figure *f, PanelState *p)
         figure_fit_panel_title(f, p, width);
         top = figure_content_top(f, p) + pad + figure_title_room(f, &p->title, 0.55f);
         bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) - 1.25f * tfs - tick;
-        right = p->box.x1 - pad - 0.8f * fs;
+        right = p->box.x1 - pad - 0.8f * fs - p->legend_room;
         choose(f, p->ylo, p->yhi, bottom - top, 1, sp->yticks, &p->yt);
         if (p->yt.offset_label[0])
             top += 1.3f * tfs;
