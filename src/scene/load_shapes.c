@@ -7,8 +7,8 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char *const shape_kinds[] = {"polygon", "line", "rod", "spring", "arrow",
-                                          "plane",   "disc", "box", "pivot",  NULL};
+static const char *const shape_kinds[] = {"polygon", "line", "rod",   "spring", "arrow", "plane",
+                                          "disc",    "box",  "pivot", "wheel",  "arc",   NULL};
 
 /* "x1, y1; x2, y2; ...": `want` points (0 = 2 to 8), each expression checked, into sh->expr. */
 static int shape_points(Loader *L, IniEntry *e, SceneShape *sh, int want)
@@ -63,9 +63,23 @@ static int shape_geometry(Loader *L, int sec, SceneShape *sh)
             rc = loader_var_text(L, r, wh[1], sh->size[1], sizeof sh->size[1]);
     } else if (!rc && r) {
         rc = loader_var_text(L, r, r->value, sh->size[0], sizeof sh->size[0]);
-    } else if (!rc && (k == SHAPE_DISC || k == SHAPE_BOX)) {
+    } else if (!rc && (k == SHAPE_DISC || k == SHAPE_BOX || k == SHAPE_WHEEL || k == SHAPE_ARC)) {
         return loader_fail(L, e, "a %s also needs '%s'", shape_kinds[k],
                            k == SHAPE_BOX ? "size" : "radius");
+    }
+    if (!rc && k == SHAPE_ARC) { /* angles = a0, a1 */
+        IniEntry *a = loader_take(L, sec, "angles");
+        char ab[3][VALUES_ITEM_MAX];
+        if (!a)
+            return loader_fail(L, e, "an arc also needs 'angles = from, to' (rad)");
+        if (values_split(a->value, ab, 2) != 2)
+            return loader_fail(L, a, "expected from, to (rad)");
+        rc = loader_var_text(L, a, ab[0], sh->angle, sizeof sh->angle);
+        if (!rc)
+            rc = loader_var_text(L, a, ab[1], sh->angle_to, sizeof sh->angle_to);
+        if (!rc)
+            rc = loader_text(L, sec, "label", sh->label, sizeof sh->label);
+        return rc;
     }
     if (!rc)
         rc = loader_opt_var_expr(L, sec, "angle", sh->angle, sizeof sh->angle);
@@ -83,8 +97,8 @@ int load_shape(Loader *L, int sec, SceneShape *sh)
     if ((int)sh->kind < 0) {
         if (e)
             return loader_fail(L, e,
-                               "expected polygon, line, rod, spring, arrow, plane, disc, box or "
-                               "pivot, not '%s'",
+                               "expected polygon, line, rod, spring, arrow, plane, disc, box, "
+                               "pivot, wheel or arc, not '%s'",
                                e->value);
         return loader_sec_fail(L, sec, "needs 'kind'");
     }
@@ -101,7 +115,9 @@ int load_shape(Loader *L, int sec, SceneShape *sh)
         rc = loader_num(L, sec, "coils", &coils);
     if (!rc)
         rc = loader_color(L, sec, "color", &sh->color);
-    if (!rc)
+    IniEntry *ef = loader_take(L, sec, "fill");
+    sh->fill_run = ef && !strcmp(ef->value, "run");
+    if (!rc && !sh->fill_run)
         rc = loader_color(L, sec, "fill", &sh->fill);
     if (rc)
         return rc;
@@ -114,6 +130,14 @@ int load_shape(Loader *L, int sec, SceneShape *sh)
         if (strcmp(e->value, "all") && strcmp(e->value, "first"))
             return loader_fail(L, e, "expected all or first");
         sh->first_only = !strcmp(e->value, "first");
+    }
+    sh->family = -1;
+    if ((e = loader_take(L, sec, "family"))) {
+        for (int i = 0; i < L->s->n_families; i++)
+            if (!strcmp(L->s->families[i].name, e->value))
+                sh->family = i;
+        if (sh->family < 0)
+            return loader_fail(L, e, "no [family.%s] section", e->value);
     }
     if (L->s->panels[sh->panel].kind != PANEL_WORLD)
         return loader_fail(L, loader_take(L, sec, "panel"), "shapes go in world panels");

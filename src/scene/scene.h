@@ -246,6 +246,8 @@ typedef enum ShapeKind {
     SHAPE_DISC,    /* at = x, y   radius = r (world)  a body, a pulley */
     SHAPE_BOX,     /* at, size = w, h, angle          a block */
     SHAPE_PIVOT,   /* at                              a fixed support */
+    SHAPE_WHEEL,   /* at, radius, angle (turned)      a rolling body: disc, spokes, rim mark */
+    SHAPE_ARC,     /* at, radius, angles = a0, a1     an angle marked at a vertex, labelled */
 } ShapeKind;
 
 typedef struct SceneShape {
@@ -255,11 +257,15 @@ typedef struct SceneShape {
     int n_exprs; /* coordinate expressions, x and y alternating */
     char expr[SCENE_SHAPE_EXPRS][160];
     char size[2][160]; /* radius, or box width and height (world) */
-    char angle[160];   /* box angle (rad), "" = 0 */
+    char angle[160];   /* box angle, a wheel's turn, an arc's first angle (rad), "" = 0 */
+    char angle_to[160]; /* an arc's second angle (rad) */
+    char label[96];     /* an arc's label, set outside it at its middle ("" for none) */
     double coils;      /* spring coils, default 8 */
     float width;       /* stroke width in design px, default 2 */
     Color color, fill;
     int first_only; /* 1: only for the first run ("runs = first") */
+    int family;     /* only for the runs of this family ("family = NAME"), -1: every run's */
+    int fill_run;   /* 1: filled in each run's own colour ("fill = run") */
 } SceneShape;
 
 /* Seconds an animation holds its first and its last frame by default: a class sees the set-up

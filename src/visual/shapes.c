@@ -1,5 +1,5 @@
 /* shapes.c - the [shape.*] items of world panels: polygons, lines, rods, springs, arrows,
- * planes, discs, boxes and pivots whose positions are expressions of each run's variables,
+ * planes, discs, boxes, pivots, wheels and angle arcs whose positions are expressions of each run's variables,
  * evaluated at the frame's time, so a mechanism moves with its coordinates. */
 #include "visual/figure_int.h"
 
@@ -18,7 +18,7 @@ struct ShapeRun {
     VarEnv env;
     Expr *e[SCENE_SHAPE_EXPRS];
     Expr *size[2];
-    Expr *angle;
+    Expr *angle, *angle_to;
 };
 
 static int compile_run(Figure *f, ShapeRun *r, char *err, size_t errsz)
@@ -36,6 +36,8 @@ static int compile_run(Figure *f, ShapeRun *r, char *err, size_t errsz)
             rc = varenv_compile(&r->env, sh->size[i], what, &r->size[i], err, errsz);
     if (!rc && sh->angle[0])
         rc = varenv_compile(&r->env, sh->angle, what, &r->angle, err, errsz);
+    if (!rc && sh->angle_to[0])
+        rc = varenv_compile(&r->env, sh->angle_to, what, &r->angle_to, err, errsz);
     if (!rc)
         varenv_set_state(&r->env, m->params, s->t0, m->y0, 1);
     return rc;
@@ -46,13 +48,16 @@ int shapes_prepare(Figure *f, char *err, size_t errsz)
     const Scene *s = f->s;
     int n = 0;
     for (int k = 0; k < s->n_shapes; k++)
-        n += s->shapes[k].first_only ? 1 : s->n_members;
+        n += s->shapes[k].first_only ? 1 : s->n_members; /* at most */
     f->shape_runs = calloc((size_t)n + 1, sizeof(ShapeRun));
     if (!f->shape_runs)
         return -ENOMEM;
     for (int k = 0; k < s->n_shapes; k++) {
-        int members = s->shapes[k].first_only ? 1 : s->n_members;
-        for (int m = 0; m < members; m++) {
+        const SceneShape *sh = &s->shapes[k];
+        for (int m = 0, done = 0; m < s->n_members && !(sh->first_only && done); m++) {
+            if (sh->family >= 0 && s->members[m].family != sh->family)
+                continue;
+            done = 1;
             ShapeRun *r = &f->shape_runs[f->n_shape_runs++];
             r->shape = &s->shapes[k], r->member = m;
             int rc = compile_run(f, r, err, errsz);
@@ -70,6 +75,7 @@ void shapes_free(Figure *f)
         for (int k = 0; k < SCENE_SHAPE_EXPRS; k++)
             expr_free(&r->e[k]);
         expr_free(&r->size[0]), expr_free(&r->size[1]), expr_free(&r->angle);
+        expr_free(&r->angle_to);
         varenv_free(&r->env);
     }
     free(f->shape_runs);
@@ -153,11 +159,50 @@ static void pivot(DrawList *dl, const Theme *t, Vec2 o, double a, float u, Color
     drawlist_disc(dl, o, 3.5f * u, t->halo, c, 1.2f * u, clip);
 }
 
+/* A rolling body at o of radius rad px turned by a (rad, counter-clockwise): its disc, two
+ * spokes and a dot on the rim at angle a, so that its turning shows against its sliding. */
+static void wheel(DrawList *dl, const Theme *t, Vec2 o, float rad, double a, Color fill, Color c,
+                  float w, int clip)
+{
+    drawlist_disc(dl, o, rad, fill, c, w, clip);
+    for (int k = 0; k < 2; k++) {
+        double b = a + k * 1.5707963267948966;
+        float dx = (float)cos(b) * rad, dy = -(float)sin(b) * rad;
+        segment(dl, (Vec2){o.x - dx, o.y - dy}, (Vec2){o.x + dx, o.y + dy}, c, fmaxf(1, 0.6f * w),
+                clip);
+    }
+    Vec2 mark = {o.x + (float)cos(a) * 0.7f * rad, o.y - (float)sin(a) * 0.7f * rad};
+    drawlist_disc(dl, mark, fmaxf(1.5f, 0.16f * rad), c, t->halo, fmaxf(1, 0.5f * w), clip);
+}
+
+/* An angle from a0 to a1 (rad, counter-clockwise from +x) at vertex o, radius rad px, with its
+ * label outside the arc's middle. */
+static void arc(const Figure *f, DrawList *dl, Vec2 o, float rad, double a0, double a1,
+                const char *label, Color c, float w, int clip)
+{
+    Vec2 pts[49];
+    for (int i = 0; i <= 48; i++) {
+        double a = a0 + (a1 - a0) * i / 48;
+        pts[i] = (Vec2){o.x + (float)cos(a) * rad, o.y - (float)sin(a) * rad};
+    }
+    drawlist_polyline(dl, pts, NULL, 49, (Stroke){.color = c, .width = w, .clip = clip});
+    if (label[0]) {
+        double m = 0.5 * (a0 + a1);
+        float d = rad + 0.75f * f->fs;
+        drawlist_text(dl, f->font, label, (Vec2){o.x + (float)cos(m) * d, o.y - (float)sin(m) * d},
+                      f->fs, ANCHOR_HCENTER | ANCHOR_VCENTER, FONT_REGULAR, 0, c, -1);
+    }
+}
+
 static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip, DrawList *dl)
 {
     const SceneShape *sh = r->shape;
     float u = f->u, w = sh->width * u, k = px_per_unit(p);
     Color ink = figure_color(f, sh->color), fill = figure_color(f, sh->fill);
+    if (sh->fill_run) { /* the run's own colour, opaque: the body is its curve's */
+        fill = figure_member_stroke(f, r->member, clip).color;
+        fill.a = 1;
+    }
     Vec2 pt[SCENE_SHAPE_EXPRS / 2];
     int n = sh->n_exprs / 2;
     for (int i = 0; i < n; i++)
@@ -201,6 +246,14 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
     case SHAPE_PIVOT:
         pivot(dl, f->theme, pt[0], value(r, r->angle, -1.5707963267948966), u, ink, clip);
         break;
+    case SHAPE_WHEEL:
+        wheel(dl, f->theme, pt[0], (float)value(r, r->size[0], 0) * k, value(r, r->angle, 0), fill,
+              ink, w, clip);
+        break;
+    case SHAPE_ARC:
+        arc(f, dl, pt[0], (float)value(r, r->size[0], 0) * k, value(r, r->angle, 0),
+            value(r, r->angle_to, 0), sh->label, ink, w, clip);
+        break;
     }
 }
 
@@ -226,7 +279,8 @@ void shapes_extent(const Figure *f, int panel, double *b)
         for (int k = 0;; k += 16) {
             int last = k >= run->n;
             figure_env_at(f, r->member, last ? INFINITY : run->t[k], &r->env);
-            double rad = r->size[0] && r->shape->kind == SHAPE_DISC ? value(r, r->size[0], 0) : 0;
+            int round = r->shape->kind == SHAPE_DISC || r->shape->kind == SHAPE_WHEEL;
+            double rad = r->size[0] && round ? value(r, r->size[0], 0) : 0;
             for (int j = 0; j + 1 < r->shape->n_exprs; j += 2) {
                 double x = value(r, r->e[j], 0), y = value(r, r->e[j + 1], 0);
                 if (!isfinite(x) || !isfinite(y))
