@@ -3,12 +3,8 @@
 
 #include <math.h>
 
-int boxes_segment_hits(Vec2 a, Vec2 b, Rect r)
+int boxes_clip_segment(Vec2 a, Vec2 b, Rect r, float *u0, float *u1)
 {
-    /* most segments of a figure lie wholly to one side of a box: the cheap answer first */
-    if ((a.x < r.x0 && b.x < r.x0) || (a.x > r.x1 && b.x > r.x1) || (a.y < r.y0 && b.y < r.y0) ||
-        (a.y > r.y1 && b.y > r.y1))
-        return 0;
     float t0 = 0, t1 = 1, dx = b.x - a.x, dy = b.y - a.y;
     float p[4] = {-dx, dx, -dy, dy}, q[4] = {a.x - r.x0, r.x1 - a.x, a.y - r.y0, r.y1 - a.y};
     for (int i = 0; i < 4; i++) {
@@ -25,7 +21,18 @@ int boxes_segment_hits(Vec2 a, Vec2 b, Rect r)
         if (t0 > t1)
             return 0;
     }
+    *u0 = t0, *u1 = t1;
     return 1;
+}
+
+int boxes_segment_hits(Vec2 a, Vec2 b, Rect r)
+{
+    /* most segments of a figure lie wholly to one side of a box: the cheap answer first */
+    if ((a.x < r.x0 && b.x < r.x0) || (a.x > r.x1 && b.x > r.x1) || (a.y < r.y0 && b.y < r.y0) ||
+        (a.y > r.y1 && b.y > r.y1))
+        return 0;
+    float u0, u1;
+    return boxes_clip_segment(a, b, r, &u0, &u1);
 }
 
 float boxes_overlap(Rect a, Rect b)

@@ -6,6 +6,10 @@
 
 #include "visual/drawlist.h"
 
+/* Clip segment ab to rectangle r (Liang-Barsky): the parameters u0 <= u1 in [0, 1] of its part
+ * inside (a + u (b - a)); 0 when no part is inside. */
+int boxes_clip_segment(Vec2 a, Vec2 b, Rect r, float *u0, float *u1);
+
 /* Whether segment ab crosses or touches rectangle r (Liang-Barsky clipping). */
 int boxes_segment_hits(Vec2 a, Vec2 b, Rect r);
 

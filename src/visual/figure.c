@@ -1,5 +1,6 @@
 /* figure.c - preparing a figure (panel series in data coordinates, limits, layout) and building
  * the draw list of one frame. The panel painters live in plot.c, world.c, legend.c, decor.c. */
+#include "visual/boxes.h"
 #include "visual/figure_int.h"
 
 #include "core/angle.h"
@@ -672,30 +673,6 @@ int figure_series_index_at(const Series *s, double t)
     return lo;
 }
 
-/* Clip segment a-b to rectangle r (Liang-Barsky): the parameters u0 <= u1 in [0, 1] of its
- * part inside; 0 when none is. */
-static int clip_segment(Vec2 a, Vec2 b, Rect r, float *u0, float *u1)
-{
-    float dx = b.x - a.x, dy = b.y - a.y, lo = 0, hi = 1;
-    const float p[4] = {-dx, dx, -dy, dy}, q[4] = {a.x - r.x0, r.x1 - a.x, a.y - r.y0, r.y1 - a.y};
-    for (int k = 0; k < 4; k++) {
-        if (p[k] == 0) {
-            if (q[k] < 0)
-                return 0;
-            continue;
-        }
-        float u = q[k] / p[k];
-        if (p[k] < 0)
-            lo = fmaxf(lo, u);
-        else
-            hi = fminf(hi, u);
-        if (lo > hi)
-            return 0;
-    }
-    *u0 = lo, *u1 = hi;
-    return 1;
-}
-
 /* Emit the points [a, b] of s as polylines (with trail alphas when fade > 0), cut where they
  * leave the stroke's clip rectangle: a curve that runs out of a plot's window ends on its
  * frame, and no point of the draw list lies outside the area it may paint (a steep potential
@@ -726,7 +703,7 @@ static void emit_run(DrawList *dl, const PanelState *p, const Series *s, int a, 
         float u0, u1;
         Vec2 pa = pts[i], pb = pts[i + 1];
         float aa = alpha[i], ab = alpha[i + 1];
-        if (!clip_segment(pa, pb, r, &u0, &u1)) {
+        if (!boxes_clip_segment(pa, pb, r, &u0, &u1)) {
             if (w >= 2)
                 drawlist_polyline(dl, out, fade > 0 ? oa : NULL, w, st);
             w = 0;
