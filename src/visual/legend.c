@@ -70,14 +70,7 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
                            .color = f->theme->ink,
                            .width = phase_contours_separatrix_width(f)};
     if (n < MAX_ENTRIES && p->section_label[0]) {
-        /* the dots take their runs' colours: one run's is the sample's, several runs' ink */
-        int only = -1, runs = 0;
-        for (int m = 0; m < s->n_members; m++)
-            if (p->series[m].n)
-                only = m, runs++;
-        Color c = runs == 1 ? figure_member_stroke(f, only, -1).color : f->theme->ink;
-        c.a = 1;
-        out[n++] = (Entry){.label = p->section_label, .color = c, .dot = 1};
+        out[n++] = (Entry){.label = p->section_label, .color = f->theme->ink, .dot = 1};
     }
     if (n < MAX_ENTRIES && p->contours.n && p->contours_label[0])
         out[n++] = (Entry){.label = p->contours_label,

@@ -1,5 +1,5 @@
 /* phase_section.c - a stroboscopic Poincare section over a plot ([panel] poincare = PERIOD,
- * FROM): each run's point at the times FROM + k PERIOD, marked with a dot in its colour. For a
+ * FROM): each run's point at the times FROM + k PERIOD, marked with a dot in ink. For a
  * system driven at that period the dots stand still once the motion has settled into the
  * steady state, and step towards it during the transient. The run grid holds those times
  * exactly (pipeline/runs.c takes them from scene_strobe_time), so the dots are states from the
@@ -30,8 +30,9 @@ void phase_section_draw(const Figure *f, const PanelState *p, double t, int clip
     float r = phase_section_radius(f), w = fmaxf(1.0f, 0.8f * f->u);
     for (int m = 0; m < f->s->n_members; m++) {
         const Series *se = &p->series[m];
-        Color c = figure_member_stroke(f, m, clip).color;
-        c.a = 1;
+        /* in ink, not the run's colour: the dots must stand out from the curve they sit on
+         * (the review could not tell the converged dots from the trajectory) */
+        Color c = f->theme->ink;
         for (int i = 0; i < se->n && !(se->t[i] > t); i++)
             if (on_section(sp, se->t[i]) && isfinite(se->x[i]) && isfinite(se->y[i])) {
                 Vec2 at = panel_map(p, se->x[i], se->y[i]);

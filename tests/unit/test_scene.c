@@ -426,7 +426,7 @@ static void test_shipped(void)
                                                  s->families[0].n_members == 6 &&
                                                  s->families[1].n_members == 6);
         CHECK("pendulum: legend once", s->families[0].legend_once && s->families[1].legend_once);
-        CHECK_NEAR("pendulum: libration 5 starts at 165 deg", s->members[5].y0[0], 165 * pi / 180,
+        CHECK_NEAR("pendulum: libration 5 starts at 145 deg", s->members[5].y0[0], 145 * pi / 180,
                    1e-15);
         CHECK_NEAR("pendulum: rotation 3 starts at -2.25 w0", s->members[9].y0[1],
                    -2.25 * sqrt(9.8), 1e-14);

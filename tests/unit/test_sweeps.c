@@ -51,8 +51,8 @@ static void test_resonance(void)
         return;
     }
     const SceneSweep *sw = &s->sweeps[0];
-    CHECK("resonance: three curves of 201 points", s->n_sweeps == 1 && sw->n_curves == 3 &&
-                                                       sw->count == 201);
+    CHECK("resonance: three curves of 400 points", s->n_sweeps == 1 && sw->n_curves == 3 &&
+                                                       sw->count == 400);
     const double w0 = 1, f0 = 0.2, cs[3] = {0.15, 0.3, 0.6};
     for (int j = 0; j < 3; j++) {
         const double *a = runs.sweep[0] + j * sw->count, *x = sw->x + j * sw->count;
@@ -66,7 +66,7 @@ static void test_resonance(void)
         double c = cs[j], want_pr = sqrt(w0 * w0 - c * c / 2);
         double want_a = f0 / (c * sqrt(w0 * w0 - c * c / 4));
         char name[128];
-        /* the transient left at t = 110 s is e^{-c 110/2} of it: 2.6e-4 at c = 0.15, and the
+        /* the transient left at t = 130 s is e^{-c 130/2} of it: 5.8e-5 at c = 0.15, and the
          * parabola's error at the sharpest peak (width ~c = 0.15, spacing 0.01) ~ 1e-4 */
         snprintf(name, sizeof name, "resonance: c = %g: A_max = f0/(c sqrt(w0^2 - c^2/4))", c);
         CHECK(name, fabs(amax / want_a - 1) < 1e-3);
