@@ -482,17 +482,18 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
 
 /* --- shared helpers ------------------------------------------------------------------------ */
 
-/* The width of markup in bold at size px; its ink above and below the baseline in *up, *down
- * (either may be NULL). */
-static float bold_measure(const Figure *f, const char *markup, float size, float *up, float *down)
+/* The width of a title's markup at size px, in bold or regular (t->bold); its ink above and
+ * below the baseline in *up, *down (either may be NULL). */
+static float title_measure(const Figure *f, const TitleFit *t, const char *markup, float size,
+                           float *up, float *down)
 {
     TextLayout l;
     if (up)
         *up = 0;
     if (down)
         *down = 0;
-    if (!f->font || !markup[0] ||
-        font_layout(f->font, markup, size, FONT_BOLD | (f->s->serif ? FONT_SERIF : 0), &l) < 0)
+    int face = (t->bold ? FONT_BOLD : FONT_REGULAR) | (f->s->serif ? FONT_SERIF : 0);
+    if (!f->font || !markup[0] || font_layout(f->font, markup, size, face, &l) < 0)
         return 0;
     float w = l.width;
     if (up)
@@ -503,27 +504,28 @@ static float bold_measure(const Figure *f, const char *markup, float size, float
     return w;
 }
 
-static float bold_width(const Figure *f, const char *markup, float size)
+static float title_width_of(const Figure *f, const TitleFit *t, const char *markup, float size)
 {
-    return bold_measure(f, markup, size, NULL, NULL);
+    return title_measure(f, t, markup, size, NULL, NULL);
 }
 
 /* figure_fit_title with the floor `least` (px) it may shrink to. */
 static void fit_title(const Figure *f, const char *text, float size, float least, float width,
-                      TitleFit *out)
+                      int bold, TitleFit *out)
 {
     memset(out, 0, sizeof *out);
+    out->bold = bold;
     least = fminf(least, size);
     out->size = size, out->lines = text[0] ? 1 : 0, out->leading = 1.2f * size;
     snprintf(out->line[0], sizeof out->line[0], "%s", text);
-    if (!text[0] || bold_width(f, text, size) <= width)
+    if (!text[0] || title_width_of(f, out, text, size) <= width)
         return;
     /* shrink, down to the floor */
-    float s = fmaxf(least, size * width / bold_width(f, text, size));
-    while (s - 0.5f >= least && bold_width(f, text, s) > width)
+    float s = fmaxf(least, size * width / title_width_of(f, out, text, size));
+    while (s - 0.5f >= least && title_width_of(f, out, text, s) > width)
         s -= 0.5f; /* glyphs are set at whole-pixel sizes: the estimate can fall just over */
     out->size = s;
-    if (bold_width(f, text, s) <= width)
+    if (title_width_of(f, out, text, s) <= width)
         return;
     /* else two lines, split at the space (outside braces) that makes the longer one shortest */
     size_t n = strlen(text);
@@ -536,7 +538,7 @@ static void fit_title(const Figure *f, const char *text, float size, float least
             continue;
         snprintf(a, sizeof a, "%.*s", (int)i, text);
         snprintf(b, sizeof b, "%s", text + i + 1);
-        float w = fmaxf(bold_width(f, a, size), bold_width(f, b, size));
+        float w = fmaxf(title_width_of(f, out, a, size), title_width_of(f, out, b, size));
         if (w < best_w)
             best_w = w, best = (int)i;
     }
@@ -550,15 +552,15 @@ static void fit_title(const Figure *f, const char *text, float size, float least
     while (out->size - 0.5f >= least && figure_title_width(f, out) > width)
         out->size -= 0.5f;
     float down, up;
-    bold_measure(f, out->line[0], out->size, NULL, &down);
-    bold_measure(f, out->line[1], out->size, &up, NULL);
+    title_measure(f, out, out->line[0], out->size, NULL, &down);
+    title_measure(f, out, out->line[1], out->size, &up, NULL);
     out->leading = fmaxf(1.2f * out->size, down + up + 0.2f * out->size);
 }
 
 void figure_fit_title(const Figure *f, const char *text, float size, float width, TitleFit *out)
 {
     /* down to 0.8 of the size and never below the minimum text size */
-    fit_title(f, text, size, fmaxf(FIGURE_MIN_TEXT_PX, 0.8f * size), width, out);
+    fit_title(f, text, size, fmaxf(FIGURE_MIN_TEXT_PX, 0.8f * size), width, 1, out);
 }
 
 void figure_fit_panel_title(const Figure *f, PanelState *p, float width)
@@ -567,14 +569,14 @@ void figure_fit_panel_title(const Figure *f, PanelState *p, float width)
      * takes a smaller one's size may still shrink from there to the same floor */
     float size = 1.05f * f->fs, least = fmaxf(FIGURE_MIN_TEXT_PX, 0.8f * size);
     fit_title(f, p->spec->title, p->title_cap > 0 ? fminf(size, p->title_cap) : size, least, width,
-              &p->title);
+              0, &p->title);
 }
 
 float figure_title_width(const Figure *f, const TitleFit *t)
 {
     float w = 0;
     for (int i = 0; i < t->lines; i++)
-        w = fmaxf(w, bold_width(f, t->line[i], t->size));
+        w = fmaxf(w, title_width_of(f, t, t->line[i], t->size));
     return w;
 }
 
@@ -590,7 +592,8 @@ void figure_title_draw(const Figure *f, const TitleFit *t, Vec2 at, int top, Col
     for (int i = 0; i < t->lines; i++) {
         float dy = top ? t->leading * (float)i : -t->leading * (float)(t->lines - 1 - i);
         drawlist_text(dl, f->font, t->line[i], (Vec2){at.x, at.y + dy}, t->size,
-                      ANCHOR_HCENTER | (top ? ANCHOR_TOP : ANCHOR_BOTTOM), FONT_BOLD, 0, c, -1);
+                      ANCHOR_HCENTER | (top ? ANCHOR_TOP : ANCHOR_BOTTOM),
+                      t->bold ? FONT_BOLD : FONT_REGULAR, 0, c, -1);
     }
 }
 

@@ -27,6 +27,7 @@ typedef struct Series {
 /* A title fitted to the width it may take: its size (its own, or smaller down to 0.8 of it and
  * never below FIGURE_MIN_TEXT_PX) and one line, or two split at a space (figure_fit_title). */
 typedef struct TitleFit {
+    int bold; /* the figure's title is bold; a panel's is regular, under it in rank */
     float size;
     int lines;
     float leading; /* baseline to baseline of two lines, px: 1.2 em, or more for tall ink */
@@ -275,7 +276,7 @@ static inline Vec2 figure_snap2(Vec2 p, float w)
     return (Vec2){figure_snap(p.x, w), figure_snap(p.y, w)};
 }
 
-/* Fit `text` in bold at `size` px into `width` px (see TitleFit). */
+/* Fit the figure's title `text`, bold, at `size` px into `width` px (see TitleFit). */
 void figure_fit_title(const Figure *f, const char *text, float size, float width, TitleFit *out);
 /* Fit panel p's title into `width` px (the width of the frame it heads) into p->title: at the
  * panel titles' size (1.05 em), or at p->title_cap when the figure's titles were matched to a
