@@ -131,13 +131,21 @@ int load_shape(Loader *L, int sec, SceneShape *sh)
             return loader_fail(L, e, "expected all or first");
         sh->first_only = !strcmp(e->value, "first");
     }
-    sh->family = -1;
+    sh->families = 0;
     if ((e = loader_take(L, sec, "family"))) {
-        for (int i = 0; i < L->s->n_families; i++)
-            if (!strcmp(L->s->families[i].name, e->value))
-                sh->family = i;
-        if (sh->family < 0)
-            return loader_fail(L, e, "no [family.%s] section", e->value);
+        char items[SCENE_MAX_FAMILIES + 1][VALUES_ITEM_MAX];
+        int n = values_split(e->value, items, SCENE_MAX_FAMILIES);
+        if (n < 1)
+            return loader_fail(L, e, "expected one to %d family names", SCENE_MAX_FAMILIES);
+        for (int k = 0; k < n; k++) {
+            int found = -1;
+            for (int i = 0; i < L->s->n_families; i++)
+                if (!strcmp(L->s->families[i].name, items[k]))
+                    found = i;
+            if (found < 0)
+                return loader_fail(L, e, "no [family.%s] section", items[k]);
+            sh->families |= 1 << found;
+        }
     }
     if (L->s->panels[sh->panel].kind != PANEL_WORLD)
         return loader_fail(L, loader_take(L, sec, "panel"), "shapes go in world panels");

@@ -264,7 +264,7 @@ typedef struct SceneShape {
     float width;       /* stroke width in design px, default 2 */
     Color color, fill;
     int first_only; /* 1: only for the first run ("runs = first") */
-    int family;     /* only for the runs of this family ("family = NAME"), -1: every run's */
+    int families;   /* bit f: for the runs of family f ("family = NAME, ..."); 0: every run's */
     int fill_run;   /* 1: filled in each run's own colour ("fill = run") */
 } SceneShape;
 

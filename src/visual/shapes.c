@@ -55,7 +55,7 @@ int shapes_prepare(Figure *f, char *err, size_t errsz)
     for (int k = 0; k < s->n_shapes; k++) {
         const SceneShape *sh = &s->shapes[k];
         for (int m = 0, done = 0; m < s->n_members && !(sh->first_only && done); m++) {
-            if (sh->family >= 0 && s->members[m].family != sh->family)
+            if (sh->families && !(sh->families & (1 << s->members[m].family)))
                 continue;
             done = 1;
             ShapeRun *r = &f->shape_runs[f->n_shape_runs++];
