@@ -9,23 +9,6 @@
 #include <stdio.h>
 #include <string.h>
 
-/* 1 when `name` is one of the run's time-varying variables: t, a state or derived variable,
- * or one of those with _0. */
-static int is_run_var(const SystemClass *sys, const char *name)
-{
-    char base[64];
-    snprintf(base, sizeof base, "%s", name);
-    size_t n = strlen(base);
-    if (n > 2 && !strcmp(base + n - 2, "_0"))
-        return 0; /* initial values are constants of the run */
-    if (!strcmp(name, "t") || system_state_index(sys, base) >= 0)
-        return 1;
-    for (int j = 0; j < sys->n_derived; j++)
-        if (!strcmp(sys->derived_vars[j].name, base))
-            return 1;
-    return 0;
-}
-
 typedef struct FieldScan {
     const SystemClass *sys;
     int dynamic, time;
@@ -34,7 +17,7 @@ typedef struct FieldScan {
 static void scan_name(void *ctx, const char *name)
 {
     FieldScan *fs = ctx;
-    fs->dynamic |= is_run_var(fs->sys, name);
+    fs->dynamic |= loader_is_run_var(fs->sys, name);
     fs->time |= !strcmp(name, "t");
 }
 

@@ -23,21 +23,8 @@ static int panel_families(Loader *L, int sec, ScenePanel *p)
         p->families_mask = 0;
         return 0;
     }
-    char items[SCENE_MAX_FAMILIES + 1][VALUES_ITEM_MAX];
-    int n = values_split(e->value, items, SCENE_MAX_FAMILIES);
-    if (n < 0)
-        return loader_fail(L, e, "more than %d families", SCENE_MAX_FAMILIES);
-    p->families_mask = 0;
-    for (int i = 0; i < n; i++) {
-        int f = -1;
-        for (int k = 0; k < L->s->n_families; k++)
-            if (!strcmp(L->s->families[k].name, items[i]))
-                f = k;
-        if (f < 0)
-            return loader_fail(L, e, "no [family.%s] section", items[i]);
-        p->families_mask |= 1 << f;
-    }
-    return 0;
+    int n;
+    return loader_families(L, e, &p->families_mask, &n);
 }
 
 static int var_name_of(const SystemClass *sys, int idx, char *buf, size_t n)

@@ -133,19 +133,11 @@ int load_shape(Loader *L, int sec, SceneShape *sh)
     }
     sh->families = 0;
     if ((e = loader_take(L, sec, "family"))) {
-        char items[SCENE_MAX_FAMILIES + 1][VALUES_ITEM_MAX];
-        int n = values_split(e->value, items, SCENE_MAX_FAMILIES);
+        int n, rc2 = loader_families(L, e, &sh->families, &n);
+        if (rc2)
+            return rc2;
         if (n < 1)
             return loader_fail(L, e, "expected one to %d family names", SCENE_MAX_FAMILIES);
-        for (int k = 0; k < n; k++) {
-            int found = -1;
-            for (int i = 0; i < L->s->n_families; i++)
-                if (!strcmp(L->s->families[i].name, items[k]))
-                    found = i;
-            if (found < 0)
-                return loader_fail(L, e, "no [family.%s] section", items[k]);
-            sh->families |= 1 << found;
-        }
     }
     if (L->s->panels[sh->panel].kind != PANEL_WORLD)
         return loader_fail(L, loader_take(L, sec, "panel"), "shapes go in world panels");

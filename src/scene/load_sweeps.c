@@ -58,10 +58,7 @@ typedef struct NameCheck {
 static void check_name(void *ctx, const char *name)
 {
     NameCheck *nc = ctx;
-    int ok = !strcmp(name, "t") || system_state_index(nc->sys, name) >= 0;
-    for (int j = 0; !ok && j < nc->sys->n_derived; j++)
-        ok = !strcmp(nc->sys->derived_vars[j].name, name);
-    if (!ok && !nc->bad[0])
+    if (!loader_is_run_var(nc->sys, name) && !nc->bad[0])
         snprintf(nc->bad, sizeof nc->bad, "%s", name);
 }
 

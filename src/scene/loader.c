@@ -276,3 +276,37 @@ int loader_range_error(Loader *L, Scope *sc, const SysParam *sp, double v)
              sp->max * k, ang ? " deg" : "");
     return -ERANGE;
 }
+
+int loader_families(Loader *L, IniEntry *e, int *mask, int *count)
+{
+    char items[SCENE_MAX_FAMILIES + 1][VALUES_ITEM_MAX];
+    int n = values_split(e->value, items, SCENE_MAX_FAMILIES);
+    if (n < 0)
+        return loader_fail(L, e, "more than %d families", SCENE_MAX_FAMILIES);
+    *mask = 0, *count = n;
+    for (int i = 0; i < n; i++) {
+        int f = -1;
+        for (int k = 0; k < L->s->n_families; k++)
+            if (!strcmp(L->s->families[k].name, items[i]))
+                f = k;
+        if (f < 0)
+            return loader_fail(L, e, "no [family.%s] section", items[i]);
+        *mask |= 1 << f;
+    }
+    return 0;
+}
+
+int loader_is_run_var(const SystemClass *sys, const char *name)
+{
+    char base[64];
+    snprintf(base, sizeof base, "%s", name);
+    size_t n = strlen(base);
+    if (n > 2 && !strcmp(base + n - 2, "_0"))
+        return 0; /* initial values are constants of the run */
+    if (!strcmp(name, "t") || system_state_index(sys, base) >= 0)
+        return 1;
+    for (int j = 0; j < sys->n_derived; j++)
+        if (!strcmp(sys->derived_vars[j].name, base))
+            return 1;
+    return 0;
+}

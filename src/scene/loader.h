@@ -94,6 +94,11 @@ int loader_var_text(Loader *L, IniEntry *e, const char *text, char *buf, size_t 
 int loader_var_expr(Loader *L, IniEntry *e, char *buf, size_t n);
 /* loader_var_expr of an optional key. */
 int loader_opt_var_expr(Loader *L, int sec, const char *key, char *buf, size_t n);
+/* The families entry e names ("a, b, ..."): their bits in *mask, how many in *count. */
+int loader_families(Loader *L, IniEntry *e, int *mask, int *count);
+/* 1 when `name` is one of a run's time-varying variables: t, a state or derived variable (not
+ * one with _0, a constant of the run). */
+int loader_is_run_var(const SystemClass *sys, const char *name);
 /* The panel that section sec's "panel = NAME" names (the only panel when there is one). */
 int loader_panel_ref(Loader *L, int sec, int *panel);
 
