@@ -41,6 +41,7 @@ static int shape_points(Loader *L, IniEntry *e, SceneShape *sh, int want)
 static int shape_geometry(Loader *L, int sec, SceneShape *sh)
 {
     int k = sh->kind, rc = 0;
+    sh->label_side = -1;
     const char *need = k == SHAPE_POLYGON ? "points" : k >= SHAPE_DISC ? "at" : "from";
     IniEntry *e = loader_take(L, sec, need);
     if (!e) {
@@ -83,6 +84,19 @@ static int shape_geometry(Loader *L, int sec, SceneShape *sh)
     }
     if (!rc)
         rc = loader_opt_var_expr(L, sec, "angle", sh->angle, sizeof sh->angle);
+    if (!rc)
+        rc = loader_text(L, sec, "label", sh->label, sizeof sh->label);
+    IniEntry *side = rc ? NULL : loader_take(L, sec, "label_side");
+    if (side) {
+        static const char *const sides[] = {"right", "left", "above", "below", "inside", NULL};
+        for (int i = 0; sides[i]; i++)
+            if (!strcmp(side->value, sides[i]))
+                sh->label_side = i;
+        if (sh->label_side < 0 && strcmp(side->value, "auto"))
+            return loader_fail(L, side, "expected auto, right, left, above, below or inside");
+        if (!sh->label[0])
+            return loader_fail(L, side, "label_side needs a 'label'");
+    }
     return rc;
 }
 

@@ -259,7 +259,10 @@ typedef struct SceneShape {
     char size[2][160]; /* radius, or box width and height (world) */
     char angle[160];   /* box angle, a wheel's turn, an arc's first angle (rad), "" = 0 */
     char angle_to[160]; /* an arc's second angle (rad) */
-    char label[96];     /* an arc's label, set outside it at its middle ("" for none) */
+    char label[96];     /* an arc's label, set outside it at its middle; any other shape's,
+                           set in place beside the body ("" for none) */
+    int label_side;     /* where a body's label goes: -1 the clearest side (auto), else 0..4
+                           right, left, above, below, inside (on its centre) */
     double coils;      /* spring coils, default 8 */
     float width;       /* stroke width in design px, default 2 */
     Color color, fill;

@@ -472,6 +472,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
         else
             world_draw(f, p, t, still, dl);
         legend_draw(f, p, t, dl);
+        shapes_labels_draw(f, p, t, dl);
     }
     drawlist_set_role(dl, ROLE_TITLE);
     figure_title_draw(f, &f->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1, f->theme->title, dl);
@@ -659,6 +660,19 @@ float figure_text_height(const Figure *f, const char *markup, float size)
     float h = l.ascent + l.descent;
     font_layout_free(&l);
     return h;
+}
+
+int figure_text_box(const Figure *f, const char *text, Vec2 at, float size, int anchor, Rect *out)
+{
+    DrawList one;
+    drawlist_init(&one, f->width, f->height, f->s->background);
+    int ok = drawlist_text(&one, f->font, text, at, size, anchor, FONT_REGULAR, 0, f->theme->ink,
+                           -1) == 0 &&
+             one.n_items == 1 && one.items[0].glyph_count > 0;
+    if (ok)
+        *out = one.items[0].box.bounds;
+    drawlist_free(&one);
+    return ok;
 }
 
 int figure_series_index_at(const Series *s, double t)

@@ -301,6 +301,9 @@ void figure_warn(Figure *f, const char *fmt, ...);
 /* Text extent helpers (font_layout based); return 0 for an empty or bad label. */
 float figure_text_width(const Figure *f, const char *markup, float size);
 float figure_text_height(const Figure *f, const char *markup, float size);
+/* The ink box of text set at `at` with size px and anchor (ANCHOR_*), as drawlist_text sets
+ * it; 0 when it has no ink (no font, an empty text). */
+int figure_text_box(const Figure *f, const char *text, Vec2 at, float size, int anchor, Rect *out);
 
 /* Index of the last sample of s at or before time t (-1 when none). */
 int figure_series_index_at(const Series *s, double t);
@@ -344,6 +347,9 @@ void world_layout(Figure *f, PanelState *p);
 void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 /* The legend of panel p and its labels at time t. */
 void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
+/* The near-opaque background box under a label's text set at `at`, drawn before the text. */
+void legend_backing(const Figure *f, DrawList *dl, const char *text, Vec2 at, float size,
+                    int anchor);
 /* The size of panel p's legend (0 x 0 when it has no entries). */
 void legend_size_of(const Figure *f, const PanelState *p, float *w, float *h);
 /* The box of p's legend at the fixed position its panel names (a corner). */
@@ -397,6 +403,15 @@ int shapes_prepare(Figure *f, char *err, size_t errsz);
 void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl);
 void shapes_extent(const Figure *f, int panel, double *b);
 void shapes_free(Figure *f);
+/* Bodies' labels in place ([shape] label): shape run i's label has how many candidate places
+ * (0: it has none; 1: its label_side is fixed; else the sides tried, right first); the text's
+ * ink box at candidate k at time t; keep candidate k; draw those of panel p at time t (those
+ * given a place only). */
+#define SHAPES_LABEL_SIDES 8 /* a body label's places around it, per distance (shapes.c) */
+int shapes_label_places(const Figure *f, int i);
+int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out);
+void shapes_label_keep(Figure *f, int i, int k);
+void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
 
 /* Colour c of the scene (a label's, a shape's, a decoration's) as the figure's theme shows it. */
 static inline Color figure_color(const Figure *f, Color c)

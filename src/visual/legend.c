@@ -173,21 +173,16 @@ int legend_candidates(const Figure *f, const PanelState *p, Rect *out)
 /* A label's backing: the background, nearly opaque, under its ink box grown by 0.2 em, so
  * that grid lines, level lines and a field's arrows do not run through its letters (the
  * labels are placed clear of the data; what they may sit on is background). */
-static void label_backing(const Figure *f, DrawList *dl, const char *text, Vec2 at, float size,
-                          int anchor)
+void legend_backing(const Figure *f, DrawList *dl, const char *text, Vec2 at, float size,
+                    int anchor)
 {
-    DrawList one;
-    drawlist_init(&one, f->width, f->height, f->s->background);
-    if (drawlist_text(&one, f->font, text, at, size, anchor, FONT_REGULAR, 0, f->theme->ink, -1) ==
-            0 &&
-        one.n_items == 1 && one.items[0].glyph_count > 0) {
-        Rect b = one.items[0].box.bounds;
-        float g = 0.2f * size;
-        Vec2 q[4] = {{b.x0 - g, b.y0 - g}, {b.x1 + g, b.y0 - g}, {b.x1 + g, b.y1 + g},
-                     {b.x0 - g, b.y1 + g}};
-        drawlist_polygon(dl, q, 4, color_alpha(f->s->background, 0.85f), -1);
-    }
-    drawlist_free(&one);
+    Rect b;
+    if (!figure_text_box(f, text, at, size, anchor, &b))
+        return;
+    float g = 0.2f * size;
+    Vec2 q[4] = {{b.x0 - g, b.y0 - g}, {b.x1 + g, b.y0 - g}, {b.x1 + g, b.y1 + g},
+                 {b.x0 - g, b.y1 + g}};
+    drawlist_polygon(dl, q, 4, color_alpha(f->s->background, 0.85f), -1);
 }
 
 void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
@@ -236,7 +231,7 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
             continue;
         char text[512];
         labels_text(f, i, t, text, sizeof text);
-        label_backing(f, dl, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor);
+        legend_backing(f, dl, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor);
         drawlist_text(dl, f->font, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor,
                       FONT_REGULAR, 0, figure_color(f, lb->color), -1);
     }

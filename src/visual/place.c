@@ -208,15 +208,7 @@ int place_label_box(const Figure *f, const PanelState *p, int i, Rect *out)
     const SceneLabel *lb = &f->s->labels[i];
     char text[512];
     labels_text(f, i, f->s->t1, text, sizeof text);
-    DrawList one;
-    drawlist_init(&one, f->width, f->height, f->s->background);
-    int ok = drawlist_text(&one, f->font, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor,
-                           FONT_REGULAR, 0, lb->color, -1) == 0 &&
-             one.n_items == 1 && one.items[0].glyph_count > 0;
-    if (ok)
-        *out = one.items[0].box.bounds;
-    drawlist_free(&one);
-    return ok;
+    return figure_text_box(f, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor, out);
 }
 
 /* Labels i.. that form a block with label i: the next labels of the same panel, each with the
@@ -338,6 +330,89 @@ static int place_texts(Figure *f, const DrawList *dl, Obstacles *o)
     return 0;
 }
 
+/* Bodies' labels ([shape] label): each on the side of its body that covers the least, by a
+ * quarter em around it, then clear by a whole em, then the first in order (right), inside
+ * the canvas. A body moves, so between sides
+ * equally clear in the still, the one clearest over earlier frames of the run (its start and
+ * middle) wins: it keeps clear of the mechanism all the way where it can. Placed before the
+ * free labels, which then keep clear of them. dl is the still. */
+#define BODY_TIMES 3
+
+/* Side k of shape run i's label: in frame j of dls (at times[j]) what it covers (hits[j]) and
+ * whether something lies within an em (wide[j]). 0 when a frame puts it off the canvas. */
+static int body_side_score(const Figure *f, const DrawList *dls, const double *times, int i, int k,
+                           Obstacles *o, int *hits, int *wide)
+{
+    float pad = 0.25f * f->fs;
+    for (int j = 0; j < BODY_TIMES; j++) {
+        Rect c;
+        if (!shapes_label_box(f, i, k, times[j], &c))
+            return 0;
+        if (c.x0 < pad || c.y0 < pad || c.x1 > (float)f->width - pad ||
+            c.y1 > (float)f->height - pad)
+            return 0;
+        int keep_seg = o->n_seg, keep_box = o->n_box, keep_disc = o->n_disc;
+        int rc = gather(&dls[j], grow(c, 4 * pad), -1, -1, o);
+        if (rc == 0)
+            hits[j] = covered(o, grow(c, pad), INT_MAX), wide[j] = covered(o, grow(c, 4 * pad), 0);
+        o->n_seg = keep_seg, o->n_box = keep_box, o->n_disc = keep_disc;
+        if (rc < 0)
+            return rc;
+    }
+    return 1;
+}
+
+static int place_body_labels(Figure *f, const DrawList *dl, Obstacles *o)
+{
+    int any = 0;
+    for (int i = 0; i < f->n_shape_runs; i++)
+        any += shapes_label_places(f, i) > 1;
+    double times[BODY_TIMES] = {f->s->t0, 0.5 * (f->s->t0 + f->s->t1), f->s->t1};
+    DrawList dls[BODY_TIMES];
+    int rc = 0;
+    for (int j = 0; j < BODY_TIMES - 1; j++) {
+        drawlist_init(&dls[j], f->width, f->height, f->s->background);
+        if (any && rc == 0)
+            rc = figure_frame(f, times[j], 0, &dls[j]);
+    }
+    dls[BODY_TIMES - 1] = *dl;
+    for (int i = 0; rc == 0 && i < f->n_shape_runs; i++) {
+        int n = shapes_label_places(f, i), best = -1, best_key[4] = {0};
+        for (int k = 0; rc == 0 && n > 1 && k < n; k++) {
+            int hits[BODY_TIMES] = {0}, wide[BODY_TIMES] = {0};
+            rc = body_side_score(f, dls, times, i, k, o, hits, wide);
+            if (rc <= 0)
+                continue;
+            rc = 0;
+            /* ranked by: covering in the still, how far out (its ring of places), covering
+             * earlier, near ink in the still */
+            int key[4] = {hits[BODY_TIMES - 1], k / SHAPES_LABEL_SIDES, 0, wide[BODY_TIMES - 1] > 0}, better = 0;
+            for (int j = 0; j < BODY_TIMES - 1; j++)
+                key[2] += hits[j];
+            for (int q = 0; q < 4 && best >= 0; q++)
+                if (key[q] != best_key[q]) {
+                    better = key[q] < best_key[q];
+                    break;
+                }
+            if (best < 0 || better)
+                best = k, memcpy(best_key, key, sizeof key);
+        }
+        if (best < 0)
+            best = 0;
+        if (rc < 0)
+            break;
+        if (n == 0)
+            continue;
+        shapes_label_keep(f, i, best);
+        Rect c;
+        if (shapes_label_box(f, i, best, f->s->t1, &c))
+            rc = push_box(o, c);
+    }
+    for (int j = 0; j < BODY_TIMES - 1; j++)
+        drawlist_free(&dls[j]);
+    return rc;
+}
+
 static int place_labels(Figure *f, const DrawList *dl)
 {
     Rect box[SCENE_MAX_LABELS];
@@ -352,6 +427,8 @@ static int place_labels(Figure *f, const DrawList *dl)
     for (int i = 0; rc == 0 && i < f->n_panels; i++)
         if (f->panels[i].has_legend && f->panels[i].spec->legend == LEGEND_BEST)
             rc = push_box(&o, f->panels[i].legend);
+    if (rc == 0)
+        rc = place_body_labels(f, dl, &o);
     for (int i = 0; rc == 0 && i < f->s->n_labels;) {
         if (!has[i]) {
             i++;
@@ -409,7 +486,10 @@ int place_legends(Figure *f)
         p->legend = legend_fixed_box(f, p);
         p->has_legend = 1;
     }
-    if (!any_best && f->s->n_labels == 0)
+    int body_labels = 0;
+    for (int i = 0; i < f->n_shape_runs; i++)
+        body_labels += shapes_label_places(f, i) > 0;
+    if (!any_best && f->s->n_labels == 0 && body_labels == 0)
         return 0;
     /* The still without the legends still to place, labels and fixed legends included. When a
      * 'best' legend finds no clear place in a panel whose y limits are automatic, the panel is

@@ -19,6 +19,7 @@ struct ShapeRun {
     Expr *e[SCENE_SHAPE_EXPRS];
     Expr *size[2];
     Expr *angle, *angle_to;
+    int side; /* where its label goes (see LABEL_SIDES), chosen once by place.c; -1 none yet */
 };
 
 static int compile_run(Figure *f, ShapeRun *r, char *err, size_t errsz)
@@ -59,7 +60,7 @@ int shapes_prepare(Figure *f, char *err, size_t errsz)
                 continue;
             done = 1;
             ShapeRun *r = &f->shape_runs[f->n_shape_runs++];
-            r->shape = &s->shapes[k], r->member = m;
+            r->shape = &s->shapes[k], r->member = m, r->side = -1;
             int rc = compile_run(f, r, err, errsz);
             if (rc < 0)
                 return rc;
@@ -91,6 +92,26 @@ static double value(const ShapeRun *r, const Expr *e, double def)
 static float px_per_unit(const PanelState *p)
 {
     return (float)((p->axes.x1 - p->axes.x0) / (p->xhi - p->xlo));
+}
+
+/* Shape run r's points in panel p's pixels, as its env holds them; their count. */
+static int points(const PanelState *p, const ShapeRun *r, Vec2 *pt)
+{
+    int n = r->shape->n_exprs / 2;
+    for (int i = 0; i < n; i++)
+        pt[i] = panel_map(p, value(r, r->e[2 * i], 0), value(r, r->e[2 * i + 1], 0));
+    return n;
+}
+
+/* The four corners of box run r centred at o (px), k px per world unit. */
+static void box_corners(const ShapeRun *r, Vec2 o, float k, Vec2 *box)
+{
+    double bw = value(r, r->size[0], 0) * k / 2, bh = value(r, r->size[1], 0) * k / 2;
+    double a = value(r, r->angle, 0), ca = cos(a), sa = sin(a);
+    for (int i = 0; i < 4; i++) {
+        double x = (i == 1 || i == 2) ? bw : -bw, y = i >= 2 ? bh : -bh;
+        box[i] = (Vec2){o.x + (float)(x * ca - y * sa), o.y - (float)(x * sa + y * ca)};
+    }
 }
 
 static void segment(DrawList *dl, Vec2 a, Vec2 b, Color c, float w, int clip)
@@ -204,9 +225,7 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         fill.a = 1;
     }
     Vec2 pt[SCENE_SHAPE_EXPRS / 2];
-    int n = sh->n_exprs / 2;
-    for (int i = 0; i < n; i++)
-        pt[i] = panel_map(p, value(r, r->e[2 * i], 0), value(r, r->e[2 * i + 1], 0));
+    int n = points(p, r, pt);
     switch (sh->kind) {
     case SHAPE_POLYGON: {
         Vec2 loop[SCENE_SHAPE_EXPRS / 2 + 1];
@@ -231,13 +250,8 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         drawlist_disc(dl, pt[0], (float)value(r, r->size[0], 0) * k, fill, ink, w, clip);
         break;
     case SHAPE_BOX: {
-        double bw = value(r, r->size[0], 0) * k / 2, bh = value(r, r->size[1], 0) * k / 2;
-        double a = value(r, r->angle, 0), ca = cos(a), sa = sin(a);
         Vec2 box[5];
-        for (int i = 0; i < 4; i++) {
-            double x = (i == 1 || i == 2) ? bw : -bw, y = i >= 2 ? bh : -bh;
-            box[i] = (Vec2){pt[0].x + (float)(x * ca - y * sa), pt[0].y - (float)(x * sa + y * ca)};
-        }
+        box_corners(r, pt[0], k, box);
         box[4] = box[0];
         drawlist_polygon(dl, box, 4, fill, clip);
         drawlist_polyline(dl, box, NULL, 5, (Stroke){.color = ink, .width = w, .clip = clip});
@@ -292,4 +306,137 @@ void shapes_extent(const Figure *f, int panel, double *b)
                 break;
         }
     }
+}
+
+/* ---- bodies' labels in place ----
+ * A body ([shape] label = M_1) is named beside itself rather than by a colour key: the text
+ * sits a third of an em off the body's pixel box, on the side place.c finds clearest in the
+ * still (right, left, above, below, then the corners), and keeps that side as the body moves.
+ * Where every side is taken (bodies side by side) it goes further out, 1.6 or 3 em, with a
+ * leader line to the body. A string, rod or spring is named beside its middle, a vector beside
+ * its tip. A place k is side k % LABEL_SIDES of ring k / LABEL_SIDES. Placed clear of ink,
+ * and often on a body's fill (inside), a body's label has no backing. */
+
+#define LABEL_SIDES SHAPES_LABEL_SIDES
+#define LABEL_RINGS 3
+static const float ring_gap[LABEL_RINGS] = {0.35f, 1.6f, 3.0f}; /* em */
+#define PLACE_INSIDE (LABEL_SIDES * LABEL_RINGS) /* on the body's centre */
+
+static const int side_anchor[LABEL_SIDES] = {
+    ANCHOR_LEFT | ANCHOR_VCENTER,  ANCHOR_RIGHT | ANCHOR_VCENTER, ANCHOR_HCENTER | ANCHOR_BOTTOM,
+    ANCHOR_HCENTER | ANCHOR_TOP,   ANCHOR_LEFT | ANCHOR_BOTTOM,   ANCHOR_RIGHT | ANCHOR_BOTTOM,
+    ANCHOR_LEFT | ANCHOR_TOP,      ANCHOR_RIGHT | ANCHOR_TOP,
+};
+/* each side's direction from the box: x, y in -1, 0, 1 (y down) */
+static const signed char side_dir[LABEL_SIDES][2] = {{1, 0},  {-1, 0}, {0, -1}, {0, 1},
+                                                     {1, -1}, {-1, -1}, {1, 1},  {-1, 1}};
+
+/* The pixel box that run r's label keeps clear of, as its env holds it, and its centre (a
+ * polygon's: the mean of its corners, inside a triangle). */
+static Rect body_box(const Figure *f, const PanelState *p, const ShapeRun *r, Vec2 *centre)
+{
+    const SceneShape *sh = r->shape;
+    float k = px_per_unit(p), w = 0.5f * sh->width * f->u;
+    Vec2 pt[SCENE_SHAPE_EXPRS / 2 + 4];
+    int n = points(p, r, pt);
+    float grow = w;
+    switch (sh->kind) {
+    case SHAPE_DISC:
+    case SHAPE_WHEEL: grow += (float)value(r, r->size[0], 0) * k; break;
+    case SHAPE_BOX: box_corners(r, pt[0], k, pt), n = 4; break;
+    case SHAPE_PIVOT: grow += 3.5f * f->u; break;
+    case SHAPE_ARROW: pt[0] = pt[1], n = 1; break; /* its tip */
+    case SHAPE_POLYGON: break;
+    default: /* a string, rod, spring or plane: its middle */
+        pt[0] = (Vec2){0.5f * (pt[0].x + pt[1].x), 0.5f * (pt[0].y + pt[1].y)}, n = 1;
+        grow += sh->kind == SHAPE_ROD ? 2 * f->u : sh->kind == SHAPE_SPRING ? 6 * f->u : 0;
+        break;
+    }
+    Rect b = {pt[0].x, pt[0].y, pt[0].x, pt[0].y};
+    Vec2 sum = {0, 0};
+    for (int i = 0; i < n; i++) {
+        b = (Rect){fminf(b.x0, pt[i].x), fminf(b.y0, pt[i].y), fmaxf(b.x1, pt[i].x),
+                   fmaxf(b.y1, pt[i].y)};
+        sum.x += pt[i].x, sum.y += pt[i].y;
+    }
+    *centre = (Vec2){sum.x / (float)n, sum.y / (float)n};
+    return (Rect){b.x0 - grow, b.y0 - grow, b.x1 + grow, b.y1 + grow};
+}
+
+/* Where label place k of body box b (centre c) sets its text's anchor point. */
+static Vec2 side_at(const Figure *f, Rect b, Vec2 c, int k)
+{
+    if (k == PLACE_INSIDE)
+        return c;
+    int side = k % LABEL_SIDES;
+    float g = ring_gap[k / LABEL_SIDES] * f->fs, cx = 0.5f * (b.x0 + b.x1), cy = 0.5f * (b.y0 + b.y1);
+    int dx = side_dir[side][0], dy = side_dir[side][1];
+    /* a corner place is pulled in a little: the text's corner, not its edge, meets the box */
+    float gd = dx && dy ? 0.5f * g : g;
+    return (Vec2){dx > 0 ? b.x1 + gd : dx < 0 ? b.x0 - gd : cx,
+                  dy > 0 ? b.y1 + gd : dy < 0 ? b.y0 - gd : cy};
+}
+
+static int has_label(const ShapeRun *r)
+{
+    return r->shape->label[0] && r->shape->kind != SHAPE_ARC;
+}
+
+int shapes_label_places(const Figure *f, int i)
+{
+    const ShapeRun *r = &f->shape_runs[i];
+    return !has_label(r) ? 0 : r->shape->label_side >= 0 ? 1 : LABEL_SIDES * LABEL_RINGS;
+}
+
+/* The place of candidate k: the side a scene fixed, else k. The scene's sides right, left,
+ * above, below are places 0..3; inside is PLACE_INSIDE. */
+
+static int side_of(const ShapeRun *r, int k)
+{
+    int fixed = r->shape->label_side;
+    return fixed == 4 ? PLACE_INSIDE : fixed >= 0 ? fixed : k;
+}
+
+static int place_anchor(int place)
+{
+    return place == PLACE_INSIDE ? ANCHOR_HCENTER | ANCHOR_VCENTER : side_anchor[place % LABEL_SIDES];
+}
+
+int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
+{
+    ShapeRun *r = &f->shape_runs[i];
+    const PanelState *p = &f->panels[r->shape->panel];
+    figure_env_at(f, r->member, t, &r->env);
+    int place = side_of(r, k);
+    Vec2 c;
+    Rect b = body_box(f, p, r, &c);
+    return figure_text_box(f, r->shape->label, side_at(f, b, c, place), f->fs, place_anchor(place),
+                           out);
+}
+
+void shapes_label_keep(Figure *f, int i, int k)
+{
+    f->shape_runs[i].side = side_of(&f->shape_runs[i], k);
+}
+
+void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
+{
+    DrawRole was = dl->role;
+    drawlist_set_role(dl, ROLE_LABEL);
+    for (int i = 0; i < f->n_shape_runs; i++) {
+        ShapeRun *r = &f->shape_runs[i];
+        if (r->shape->panel != p->index || r->side < 0 || !has_label(r))
+            continue;
+        figure_env_at(f, r->member, t, &r->env);
+        Vec2 c;
+        Rect b = body_box(f, p, r, &c);
+        Vec2 at = side_at(f, b, c, r->side);
+        int anchor = place_anchor(r->side);
+        drawlist_text(dl, f->font, r->shape->label, at, f->fs, anchor, FONT_REGULAR, 0,
+                      f->theme->ink, -1);
+        if (r->side >= LABEL_SIDES && r->side != PLACE_INSIDE) /* set off: a leader to the body */
+            figure_leader(f, dl, dl->n_items - 1, c,
+                          0.5f * hypotf(b.x1 - b.x0, b.y1 - b.y0) + 2 * f->u);
+    }
+    drawlist_set_role(dl, was);
 }

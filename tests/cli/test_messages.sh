@@ -232,12 +232,17 @@ fails "sweep measured after the end" "sweep.amplitude.after: after must be in [t
     $M render $R --set sweep.amplitude.after=500 -o "$TMP/out.png"
 fails "sweep over its own parameter" "sweep.amplitude.over: 'p' is the parameter that vary varies" \
     $M render $R --set sweep.amplitude.over=p,1,2 -o "$TMP/out.png"
-# mechanism shapes: an arc needs two angles, a shape's family must exist
+# mechanism shapes: an arc needs two angles, a shape's family must exist, a body's label goes
+# on a side that exists and needs a text
 RI=scenes/rolling_incline.scene
 fails "arc with one angle" "shape.theta.angles: expected from, to (rad)" \
     $M render $RI --set shape.theta.angles=1 -o "$TMP/out.png"
-fails "shape of an unknown family" "shape.wheel.family: no [family.nope] section" \
-    $M render $RI --set shape.wheel.family=nope -o "$TMP/out.png"
+fails "shape of an unknown family" "shape.sphere.family: no [family.nope] section" \
+    $M render $RI --set shape.sphere.family=nope -o "$TMP/out.png"
+fails "label on no side" "shape.sphere.label_side: expected auto, right, left, above, below or inside" \
+    $M render $RI --set shape.sphere.label_side=top -o "$TMP/out.png"
+fails "label side with no label" "shape.plane.label_side: label_side needs a 'label'" \
+    $M render $RI --set shape.plane.label_side=left -o "$TMP/out.png"
 fails "contours over a curved axis" "panel.phase.contours: the panel's x and y must be independent and linear in the state variables" \
     $M render $S --set panel.phase.contours=E --set panel.phase.x='theta^2' -o "$TMP/out.png"
 

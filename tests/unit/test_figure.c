@@ -1404,6 +1404,81 @@ static void test_clock(void)
     unsetenv("MECHANIM_TEST_CLOCK");
 }
 
+/* Bodies named in place ([shape] label): every body's label is drawn once on every frame, over
+ * no other text and no ink of the mechanism, in the still and (atwood_double, whose masses
+ * pass each other's strings) at the start of the motion too; a label pushed off a crowded
+ * body (rolling_incline's race) has a leader that ends at its text. */
+static int body_label_clear(const DrawList *dl, const DrawItem *lb)
+{
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it == lb)
+            continue;
+        if (it->kind == DRAW_TEXT && it->glyph_count &&
+            boxes_overlap(it->box.bounds, lb->box.bounds) > 0)
+            return 0;
+        if (it->role == ROLE_SHAPE && it->kind == DRAW_POLYLINE)
+            for (int k = 0; k + 1 < it->count; k++)
+                if (boxes_segment_hits(dl->pts[it->first + k], dl->pts[it->first + k + 1],
+                                       lb->box.bounds))
+                    return 0;
+    }
+    return 1;
+}
+
+static void check_body_labels(const char *scene, const char *const *names, int n, double t,
+                              int still, int want_leader)
+{
+    double times[1] = {0.5};
+    char path[512], what[160];
+    snprintf(path, sizeof path, MECHANIM_ROOT "/scenes/%s.scene", scene);
+    Fixture fx;
+    snprintf(what, sizeof what, "body labels: %s", scene);
+    if (CHECK(what, fixture_open(&fx, path, times, 1) == 0)) {
+        DrawList dl;
+        int ok = frame(&fx, still ? NAN : t, still, &dl) == 0, leaders = 0, ended = 1;
+        for (int k = 0; ok && k < n; k++) {
+            int found = 0, clear = 1;
+            for (int i = 0; i < dl.n_items; i++) {
+                const DrawItem *it = &dl.items[i];
+                if (it->kind != DRAW_TEXT || it->role != ROLE_LABEL || strcmp(text_of(&dl, it), names[k]))
+                    continue;
+                found++;
+                clear = clear && body_label_clear(&dl, it);
+                const DrawItem *next = i + 1 < dl.n_items ? &dl.items[i + 1] : NULL;
+                if (next && next->role == ROLE_LABEL && next->kind == DRAW_POLYLINE) {
+                    Vec2 e = dl.pts[next->first + next->count - 1];
+                    Rect b = it->box.bounds;
+                    float g = 0.5f * fx.fig->fs;
+                    leaders++;
+                    ended = ended && e.x > b.x0 - g && e.x < b.x1 + g && e.y > b.y0 - g &&
+                            e.y < b.y1 + g;
+                }
+            }
+            snprintf(what, sizeof what, "body labels: %s %s at %s: drawn once, clear", scene,
+                     names[k], still ? "the end" : "the start");
+            CHECK(what, found == 1 && clear);
+        }
+        if (want_leader) {
+            snprintf(what, sizeof what, "body labels: %s: a crowded body's label has a leader to its text", scene);
+            CHECK(what, leaders > 0 && ended);
+        }
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+}
+
+static void test_body_labels(void)
+{
+    const char *const atwood[] = {"M_1", "M_2", "m_1", "m_2"};
+    check_body_labels("atwood_double", atwood, 4, 0, 1, 0);
+    check_body_labels("atwood_double", atwood, 4, 0, 0, 0);
+    const char *const race[] = {"sphere", "cylinder", "hoop", "slipping sphere", "block"};
+    check_body_labels("rolling_incline", race, 5, 0, 1, 1);
+    const char *const wedge[] = {"M", "m", "X"};
+    check_body_labels("lagrange_wedge", wedge, 3, 0, 1, 0);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1426,6 +1501,7 @@ int main(void)
     test_phase_section();
     test_effective_potential();
     test_clock();
+    test_body_labels();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
