@@ -1473,7 +1473,7 @@ static void test_body_labels(void)
     const char *const atwood[] = {"M_1", "M_2", "m_1", "m_2"};
     check_body_labels("atwood_double", atwood, 4, 0, 1, 0);
     check_body_labels("atwood_double", atwood, 4, 0, 0, 0);
-    const char *const race[] = {"sphere", "cylinder", "hoop", "slipping sphere", "block"};
+    const char *const race[] = {"sphere", "cylinder", "hoop", "slipping", "block"};
     check_body_labels("rolling_incline", race, 5, 0, 1, 1);
     const char *const wedge[] = {"M", "m", "X"};
     check_body_labels("lagrange_wedge", wedge, 3, 0, 1, 0);
