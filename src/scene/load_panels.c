@@ -213,6 +213,19 @@ static int load_panel(Loader *L, int sec)
     p->legend = LEGEND_NONE;
     p->show_path = 1;
     p->trace = 1;
+    p->members_mask = ~(uint64_t)0, p->cell_group = -1;
+    if (!rc)
+        rc = loader_text(L, sec, "multiples", p->multiples, sizeof p->multiples);
+    double columns = 0;
+    if (!rc)
+        rc = loader_num(L, sec, "columns", &columns);
+    if (!rc && (e = loader_take(L, sec, "columns"))) {
+        if (!p->multiples[0])
+            return loader_fail(L, e, "columns is for a panel of small multiples (multiples = ...)");
+        if (!(columns >= 1 && columns <= SCENE_MAX_PANELS && columns == floor(columns)))
+            return loader_fail(L, e, "columns must be a whole number from 1 to %d", SCENE_MAX_PANELS);
+    }
+    p->columns = (int)columns;
     if (!rc)
         rc = loader_text(L, sec, "title", p->title, sizeof p->title);
     if (!rc)
@@ -344,5 +357,6 @@ int load_panels(Loader *L)
                  L->ini.path);
         return -EINVAL;
     }
-    return auto_layout(L);
+    int rc = auto_layout(L);
+    return rc ? rc : load_multiples(L);
 }

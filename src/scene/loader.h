@@ -158,6 +158,9 @@ int load_panels(Loader *L);
 /* The phase-portrait keys of plot panel p, section sec: arrows, fixed_points, contours,
  * levels, separatrix (load_phase.c). */
 int load_phase_tools(Loader *L, int sec, ScenePanel *p);
+/* load_multiples.c: split each panel with `multiples` into its grid of cells, in place (after
+ * the automatic layout gave every panel its rect). */
+int load_multiples(Loader *L);
 /* load_overlays.c, load_labels.c, load_shapes.c: one [overlay.*], [label.*] or [shape.*]
  * section, index sec, into *o, *lb or *sh. */
 int load_overlay(Loader *L, int sec, SceneOverlay *o);

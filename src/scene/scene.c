@@ -86,7 +86,7 @@ static int load_decorations(Loader *L)
 }
 
 /* Titles, axis labels and overlay labels may hold {expr} fields: evaluate them with the first run's
- * values. */
+ * values (a small-multiples cell's title: with its own first run's). */
 static int format_titles(Loader *L)
 {
     Scene *s = L->s;
@@ -94,9 +94,10 @@ static int format_titles(Loader *L)
     size_t sizes[1 + 3 * SCENE_MAX_PANELS + SCENE_MAX_OVERLAYS];
     int n = 0;
     texts[n] = s->title, sizes[n++] = sizeof s->title;
+    int who[1 + 3 * SCENE_MAX_PANELS + SCENE_MAX_OVERLAYS] = {0}; /* whose values fill it */
     for (int i = 0; i < s->n_panels; i++) {
         ScenePanel *p = &s->panels[i];
-        texts[n] = p->title, sizes[n++] = sizeof p->title;
+        who[n] = p->title_member, texts[n] = p->title, sizes[n++] = sizeof p->title;
         texts[n] = p->xlabel, sizes[n++] = sizeof p->xlabel;
         texts[n] = p->ylabel, sizes[n++] = sizeof p->ylabel;
     }
@@ -105,8 +106,8 @@ static int format_titles(Loader *L)
     for (int i = 0; i < n; i++) {
         char out[256], tmpl[256];
         snprintf(tmpl, sizeof tmpl, "%s", texts[i]);
-        int rc =
-            scene_format(s->members[0].scope, tmpl, L->ini.path, out, sizes[i], L->err, L->errsz);
+        int rc = scene_format(s->members[who[i]].scope, tmpl, L->ini.path, out, sizes[i], L->err,
+                              L->errsz);
         if (rc < 0)
             return rc;
         snprintf(texts[i], sizes[i], "%s", out);

@@ -5,6 +5,7 @@
 #define MECHANIM_SCENE_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "scene/ini.h"
 #include "scene/scope.h"
@@ -13,7 +14,7 @@
 #include "core/geom2d.h" /* Color, ANCHOR_* */
 #include "scene/theme.h" /* ThemeKind */
 
-#define SCENE_MAX_PANELS 8
+#define SCENE_MAX_PANELS 16 /* small multiples included: each cell is a panel */
 #define SCENE_MAX_FAMILIES 8
 #define SCENE_MAX_MEMBERS 64
 #define SCENE_MAX_OVERLAYS 16
@@ -154,6 +155,18 @@ typedef struct ScenePanel {
     double scalebar;         /* world: length of a scale bar in data units, 0 = none */
     char scalebar_label[64]; /* its label, e.g. "1 m" */
     int families_mask;       /* bit f set: family f is drawn in this panel */
+    /* Small multiples ([panel] multiples = family | NAME, columns = N): the panel is split, in
+     * its rect, into a grid of cells, one per family or per value of NAME among its runs; each
+     * cell is a panel of its own (load_multiples.c) with these set. */
+    char multiples[32];      /* "family", a parameter's name, or "" for an ordinary panel */
+    int columns;             /* the grid's columns (0: chosen from the count) */
+    uint64_t members_mask;   /* bit m set: member m may be drawn here (all for a plain panel) */
+    int cell_group;          /* a cell: the index of its grid's first cell; -1 otherwise */
+    int cell_row, cell_col;  /* its place in the grid */
+    int cell_rows, cell_cols;
+    int title_member;        /* the member whose values fill the title's {fields} (0) */
+    int inner_x, inner_y;    /* a cell with a cell below it (left of it): no x (y) tick labels
+                                or axis label, which the outer cells show for the grid */
 } ScenePanel;
 
 /* The k-th time of panel p's Poincare section (k >= 0). The run grid (pipeline/runs.c) and the

@@ -167,7 +167,8 @@ static int prepare_panel(Figure *f, int i, char *err, size_t errsz)
     if (!p->series || !p->overlay)
         return -ENOMEM;
     for (int m = 0; m < s->n_members; m++) {
-        if (!(p->spec->families_mask & (1 << s->members[m].family)))
+        if (!(p->spec->families_mask & (1 << s->members[m].family)) ||
+            !(p->spec->members_mask & ((uint64_t)1 << m)))
             continue;
         int rc = member_series(f, p->spec, m, &p->series[m], err, errsz);
         if (rc < 0)
@@ -255,9 +256,63 @@ static void share_limits(Figure *f)
  * depends on its ticks, and they on its limits) takes the shared limits again, and a title that
  * then needs a smaller size lowers them all once more: sizes only go down, to the floor, so a
  * few rounds settle it. */
+/* Small multiples (load_multiples.c): the plot cells of a grid get frames of one size. Each
+ * column's cells take the widest left and right margins of the column (the left column's
+ * hold the y tick labels), each row the tallest top and bottom margins, and the frames share
+ * what is left of the grid's rect equally; the cells are laid out again in their new boxes
+ * (twice: a frame of another height may take other ticks, and so other margins). */
+static void equal_cells(Figure *f)
+{
+    for (int g = 0; g < f->n_panels; g++) {
+        const ScenePanel *first = f->panels[g].spec;
+        if (first->cell_group != g || first->kind != PANEL_PLOT)
+            continue;
+        int rows = first->cell_rows, cols = first->cell_cols, end = g;
+        while (end < f->n_panels && f->panels[end].spec->cell_group == g)
+            end++;
+        for (int pass = 0; pass < 2; pass++) {
+            float left[SCENE_MAX_PANELS] = {0}, right[SCENE_MAX_PANELS] = {0};
+            float top[SCENE_MAX_PANELS] = {0}, bottom[SCENE_MAX_PANELS] = {0};
+            Rect grid = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+            for (int i = g; i < end; i++) {
+                const PanelState *p = &f->panels[i];
+                const float *r = p->spec->rect;
+                int row = p->spec->cell_row, col = p->spec->cell_col;
+                grid = (Rect){fminf(grid.x0, r[0] * f->width), fminf(grid.y0, r[1] * f->height),
+                              fmaxf(grid.x1, r[2] * f->width), fmaxf(grid.y1, r[3] * f->height)};
+                left[col] = fmaxf(left[col], p->axes.x0 - p->box.x0);
+                right[col] = fmaxf(right[col], p->box.x1 - p->axes.x1);
+                top[row] = fmaxf(top[row], p->axes.y0 - p->box.y0);
+                bottom[row] = fmaxf(bottom[row], p->box.y1 - p->axes.y1);
+            }
+            float margins_x = 0, margins_y = 0;
+            for (int c = 0; c < cols; c++)
+                margins_x += left[c] + right[c];
+            for (int r = 0; r < rows; r++)
+                margins_y += top[r] + bottom[r];
+            float fw = (grid.x1 - grid.x0 - margins_x) / (float)cols;
+            float fh = (grid.y1 - grid.y0 - margins_y) / (float)rows;
+            if (!(fw > 0 && fh > 0))
+                break;
+            for (int i = g; i < end; i++) {
+                PanelState *p = &f->panels[i];
+                int row = p->spec->cell_row, col = p->spec->cell_col;
+                float x = grid.x0, y = grid.y0;
+                for (int c = 0; c < col; c++)
+                    x += left[c] + fw + right[c];
+                for (int r = 0; r < row; r++)
+                    y += top[r] + fh + bottom[r];
+                p->box = (Rect){x, y, x + left[col] + fw + right[col], y + top[row] + fh + bottom[row]};
+                figure_panel_layout(f, p);
+            }
+        }
+    }
+}
+
 void figure_share_panels(Figure *f)
 {
     share_limits(f);
+    equal_cells(f);
     for (int round = 0; round < 4 && match_titles(f); round++)
         share_limits(f);
 }

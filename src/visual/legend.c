@@ -4,6 +4,7 @@
 #include "visual/figure_int.h"
 
 #include <math.h>
+#include <string.h>
 
 #define MAX_ENTRIES 24
 
@@ -23,15 +24,40 @@ static Entry style_entry(const char *label, const CurveLook *l, const SceneStyle
     return e;
 }
 
+/* One entry per kind of equilibrium marked (bit k of `kinds`: FixedKind k; phase.c), in
+ * FixedKind order, after the n entries of out; a focus and a node of the same stability have
+ * one glyph (filled or open), so together they share one entry. The new count. */
+static int glyph_entries(int kinds, Entry *out, int n)
+{
+    static const char *const both[2] = {"unstable focus or node", "stable focus or node"};
+    for (int kind = 0; kind < FIXED_KIND_COUNT && n < MAX_ENTRIES; kind++) {
+        if (!(kinds & (1 << kind)))
+            continue;
+        int focus = kind == FIXED_STABLE_FOCUS || kind == FIXED_UNSTABLE_FOCUS;
+        int node = kind == FIXED_STABLE_NODE ? FIXED_STABLE_FOCUS
+                   : kind == FIXED_UNSTABLE_NODE ? FIXED_UNSTABLE_FOCUS : -1;
+        if (node >= 0 && (kinds & (1 << node)))
+            continue; /* named with its focus */
+        int pair = kind == FIXED_STABLE_FOCUS ? FIXED_STABLE_NODE : FIXED_UNSTABLE_NODE;
+        const char *label = focus && (kinds & (1 << pair)) ? both[kind == FIXED_STABLE_FOCUS]
+                                                          : fixedpoints_kind_name((FixedKind)kind);
+        out[n++] = (Entry){.label = label, .glyph = 1 + kind};
+    }
+    return n;
+}
+
 /* The entries of panel p, in scene order. */
-static int collect(const Figure *f, const PanelState *p, Entry *out)
+static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
 {
     const Scene *s = f->s;
     int n = 0;
     for (int m = 0; m < s->n_members && n < MAX_ENTRIES; m++) {
         const SceneMember *mem = &s->members[m];
         const SceneFamily *fam = &s->families[mem->family];
-        if (p->series[m].n == 0 || !mem->label[0] || (fam->legend_once && mem->index > 0))
+        /* small multiples of families: a cell's title names its family's runs */
+        int titled = p->spec->cell_group >= 0 && !strcmp(p->spec->multiples, "family");
+        if (p->series[m].n == 0 || !mem->label[0] || (fam->legend_once && mem->index > 0) ||
+            titled)
             continue;
         out[n++] = style_entry(mem->label, &f->member_look[m], &fam->style, f->u);
     }
@@ -76,15 +102,35 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
         out[n++] = (Entry){.label = p->contours_label,
                            .color = phase_contours_color(f),
                            .width = fmaxf(1.0f, f->u)};
-    /* one entry per kind of equilibrium the panel marks (phase.c), in FixedKind order */
-    for (int kind = 0; kind < FIXED_KIND_COUNT && n < MAX_ENTRIES; kind++) {
-        int present = 0;
-        for (int k = 0; k < p->n_fixed; k++)
-            present |= p->fixed[k].kind == (FixedKind)kind;
-        if (present)
-            out[n++] = (Entry){.label = fixedpoints_kind_name((FixedKind)kind), .glyph = 1 + kind};
+    int kinds = 0;
+    for (int k = 0; k < p->n_fixed; k++)
+        kinds |= 1 << p->fixed[k].kind;
+    return glyph_entries(kinds, out, n);
+}
+
+/* The entries of p's legend: its own; for a cell of small multiples (which holds the grid's one
+ * legend), those of every cell of its grid, each once, the kinds of equilibria last in their
+ * order. */
+static int collect(const Figure *f, const PanelState *p, Entry *out)
+{
+    int g = p->spec->cell_group;
+    if (g < 0)
+        return collect_panel(f, p, out);
+    int n = 0, glyphs = 0;
+    for (int i = g; i < f->n_panels && f->panels[i].spec->cell_group == g; i++) {
+        Entry e[MAX_ENTRIES];
+        int k = collect_panel(f, &f->panels[i], e);
+        for (int j = 0; j < k; j++) {
+            int seen = 0;
+            for (int q = 0; q < n && !seen; q++)
+                seen = !strcmp(out[q].label, e[j].label);
+            if (e[j].glyph)
+                glyphs |= 1 << (e[j].glyph - 1);
+            else if (!seen && n < MAX_ENTRIES)
+                out[n++] = e[j];
+        }
     }
-    return n;
+    return glyph_entries(glyphs, out, n);
 }
 
 /* The height of entry e's row: 1.35 em of the legend's text, or more when its ink is taller

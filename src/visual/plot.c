@@ -98,15 +98,17 @@ void plot_layout(Figure *f, PanelState *p)
     for (int pass = 0; pass < 4; pass++) {
         figure_fit_panel_title(f, p, width);
         top = figure_content_top(f, p) + pad + figure_title_room(f, &p->title, 0.55f);
-        bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) - 1.25f * tfs - tick;
+        bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) -
+                 (sp->inner_x ? 0 : 1.25f * tfs) - tick;
         right = p->box.x1 - pad - 0.8f * fs - p->legend_room;
         choose(f, p->ylo, p->yhi, bottom - top, 1, sp->yticks, &p->yt);
         if (p->yt.offset_label[0])
             top += 1.3f * tfs;
         float yw = 0;
-        for (int i = 0; i < p->yt.n; i++)
+        for (int i = 0; i < p->yt.n && !sp->inner_y; i++)
             yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
-        left = p->box.x0 + pad + (sp->ylabel[0] ? 1.5f * fs : 0) + yw + tick + 0.35f * fs;
+        left = p->box.x0 + pad + (sp->ylabel[0] ? 1.5f * fs : 0) + yw + tick +
+               (sp->inner_y ? 0 : 0.35f * fs);
         if (figure_title_width(f, &p->title) <= right - left)
             break;
         width = fminf(width, right - left);
@@ -163,8 +165,9 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
     for (int i = 0; i < p->xt.n; i++) {
         float x = tick_x(p, p->xt.value[i], w);
         line(dl, (Vec2){x, a.y1}, (Vec2){x, a.y1 + tick}, ink, w);
-        drawlist_text(dl, f->font, p->xt.label[i], (Vec2){x, a.y1 + tick + 0.25f * tfs}, tfs,
-                      ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, ink, -1);
+        if (!sp->inner_x) /* an inner cell of small multiples: the outer ones label the axis */
+            drawlist_text(dl, f->font, p->xt.label[i], (Vec2){x, a.y1 + tick + 0.25f * tfs}, tfs,
+                          ANCHOR_HCENTER | ANCHOR_TOP, FONT_REGULAR, 0, ink, -1);
     }
     /* minor ticks only where asked: on every axis they made the frame busy (the review) */
     for (int i = 0; sp->minor_ticks && i < p->xt.n_minor; i++) {
@@ -175,6 +178,8 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
     for (int i = 0; i < p->yt.n; i++) {
         float y = tick_y(p, p->yt.value[i], w);
         line(dl, (Vec2){a.x0 - tick, y}, (Vec2){a.x0, y}, ink, w);
+        if (sp->inner_y)
+            continue;
         drawlist_text(dl, f->font, p->yt.label[i], (Vec2){a.x0 - tick - 0.3f * fs, y}, tfs,
                       ANCHOR_RIGHT | ANCHOR_VCENTER, FONT_REGULAR, 0, ink, -1);
         yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));

@@ -243,6 +243,17 @@ fails "label on no side" "shape.sphere.label_side: expected auto, right, left, a
     $M render $RI --set shape.sphere.label_side=top -o "$TMP/out.png"
 fails "label side with no label" "shape.plane.label_side: label_side needs a 'label'" \
     $M render $RI --set shape.plane.label_side=left -o "$TMP/out.png"
+# small multiples: split by family or a parameter the runs have, columns only with multiples,
+# at most 16 panels in all
+DM=scenes/damping_multiples.scene
+fails "multiples of an unknown name" "panel.phase.multiples: expected family or the name of a parameter, not 'zeta'" \
+    $M render $DM --set panel.phase.multiples=zeta -o "$TMP/out.png"
+fails "columns without multiples" "panel.phase.columns: columns is for a panel of small multiples (multiples = ...)" \
+    $M render $S --set panel.phase.columns=2 -o "$TMP/out.png"
+fails "columns out of range" "panel.phase.columns: columns must be a whole number from 1 to 16" \
+    $M render $DM --set panel.phase.columns=2.5 -o "$TMP/out.png"
+fails "multiples over too many panels" "panel.phase.multiples: more than 16 cells" \
+    $M render $DM --set panel.phase.multiples=x --set family.under.x=1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21 --set family.under.v=0 -o "$TMP/out.png"
 fails "contours over a curved axis" "panel.phase.contours: the panel's x and y must be independent and linear in the state variables" \
     $M render $S --set panel.phase.contours=E --set panel.phase.x='theta^2' -o "$TMP/out.png"
 

@@ -1479,6 +1479,70 @@ static void test_body_labels(void)
     check_body_labels("lagrange_wedge", wedge, 3, 0, 1, 0);
 }
 
+/* Small multiples ([panel] multiples): damping_multiples splits its phase plane into one cell
+ * per family; the cells share their limits, have frames of one size (to the pixel their edges
+ * snap to), label only the outer axes, hold one legend, and each finds its own equilibrium:
+ * a centre for c = 0, a stable focus for c = 1 < 2 w0, stable nodes for c = 2 w0 and 7 (the
+ * eigenvalues -c/2 +- sqrt(c^2/4 - w0^2) of S-58). Split by a parameter instead, the cells are
+ * titled by its values. */
+static void test_multiples(void)
+{
+    double times[1] = {0.5};
+    const char *path = MECHANIM_ROOT "/scenes/damping_multiples.scene";
+    Fixture fx;
+    if (CHECK("multiples: damping_multiples", fixture_open(&fx, path, times, 1) == 0)) {
+        const Figure *f = fx.fig;
+        CHECK("multiples: four cells", f->n_panels == 4 && f->s->panels[3].cell_group == 0 &&
+                                           f->s->panels[0].cell_cols == 2);
+        int same = 1, legends = 0;
+        for (int i = 0; i < f->n_panels; i++) {
+            const PanelState *p = &f->panels[i], *q = &f->panels[0];
+            same = same && fabsf((p->axes.x1 - p->axes.x0) - (q->axes.x1 - q->axes.x0)) <= 1 &&
+                   fabsf((p->axes.y1 - p->axes.y0) - (q->axes.y1 - q->axes.y0)) <= 1 &&
+                   p->xlo == q->xlo && p->xhi == q->xhi && p->ylo == q->ylo && p->yhi == q->yhi;
+            legends += p->has_legend;
+        }
+        CHECK("multiples: frames of one size, limits shared", same);
+        CHECK("multiples: one legend", legends == 1 && f->panels[1].has_legend);
+        FixedKind want[4] = {FIXED_CENTRE, FIXED_STABLE_FOCUS, FIXED_STABLE_NODE,
+                             FIXED_STABLE_NODE};
+        int classes = 1;
+        for (int i = 0; i < 4; i++)
+            classes = classes && f->panels[i].n_fixed == 1 && f->panels[i].fixed[0].kind == want[i] &&
+                      fabs(f->panels[i].fixed[0].x) < 1e-9 && fabs(f->panels[i].fixed[0].y) < 1e-9;
+        CHECK("multiples: each cell's equilibrium at the origin: centre, focus, node, node", classes);
+        DrawList dl;
+        int ok = frame(&fx, NAN, 1, &dl) == 0;
+        /* tick labels: x only under the bottom row, y only left of the left column */
+        int misplaced = 0, xlabels = 0;
+        for (int i = 0; ok && i < dl.n_items; i++) {
+            const DrawItem *it = &dl.items[i];
+            if (it->kind != DRAW_TEXT || it->role != ROLE_FRAME)
+                continue;
+            const char *t = text_of(&dl, it);
+            xlabels += !strcmp(t, "x (m)");
+            for (int k = 0; k < 4; k++) {
+                Rect a = f->panels[k].axes;
+                int below = it->center.y > a.y1 && it->center.y < a.y1 + 2 * f->fs &&
+                            it->center.x > a.x0 && it->center.x < a.x1;
+                int left = it->center.x < a.x0 && it->center.x > a.x0 - 3 * f->fs &&
+                           it->center.y > a.y0 && it->center.y < a.y1;
+                misplaced += (below && f->s->panels[k].inner_x) || (left && f->s->panels[k].inner_y);
+            }
+        }
+        CHECK("multiples: only the outer cells carry tick labels", ok && misplaced == 0);
+        CHECK("multiples: the x axis label under each column, once", xlabels == 2);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+    const char *const by_c[1] = {"panel.phase.multiples=c"};
+    if (CHECK("multiples: by a parameter", fixture_open_set(&fx, path, by_c, 1, times, 1) == 0))
+        CHECK("multiples: cells titled by the values",
+              fx.s->n_panels == 4 && !strcmp(fx.s->panels[0].title, "c = 0") &&
+                  !strcmp(fx.s->panels[3].title, "c = 7"));
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1502,6 +1566,7 @@ int main(void)
     test_effective_potential();
     test_clock();
     test_body_labels();
+    test_multiples();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
