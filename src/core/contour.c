@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 typedef struct Grid {
     const double *z;
@@ -203,6 +204,20 @@ int contour_trace(const double *z, int nx, int ny, double level, ContourLines *o
     }
     free(used), free(fwd), free(back), free(segs), free(on_edge);
     return rc;
+}
+
+int contour_add_line(ContourLines *out, const double *x, const double *y, int n, double level,
+                     int closed)
+{
+    int rc = n > 0 ? reserve(out, n) : 0;
+    if (rc < 0 || n <= 0)
+        return rc;
+    memcpy(out->x + out->n_pts, x, (size_t)n * sizeof *x);
+    memcpy(out->y + out->n_pts, y, (size_t)n * sizeof *y);
+    out->first[out->n] = out->n_pts, out->count[out->n] = n;
+    out->closed[out->n] = closed, out->level[out->n] = level;
+    out->n_pts += n, out->n++;
+    return 0;
 }
 
 void contour_free(ContourLines *out)

@@ -28,6 +28,10 @@ typedef struct ContourLines {
 int contour_trace(const double *z, int nx, int ny, double level, ContourLines *out);
 
 /* Release out's arrays and zero it. */
+/* Append one line of n points (x[i], y[i]) to out, of level `level` (any tag), closed or not:
+ * for polylines made elsewhere (streamlines) kept in the same form. Returns 0 or -ENOMEM. */
+int contour_add_line(ContourLines *out, const double *x, const double *y, int n, double level,
+                     int closed);
 void contour_free(ContourLines *out);
 
 #endif

@@ -35,7 +35,7 @@ static int plane_tool(Loader *L, IniEntry *e, ScenePanel *p)
     return 0;
 }
 
-/* "nullclines = yes" and "field = arrows | no". */
+/* "nullclines = yes" and "field = arrows | streamlines | no". */
 static int load_flow_tools(Loader *L, int sec, ScenePanel *p)
 {
     int rc = loader_bool(L, sec, "nullclines", &p->nullclines);
@@ -45,9 +45,10 @@ static int load_flow_tools(Loader *L, int sec, ScenePanel *p)
     if (rc || !(e = loader_take(L, sec, "field")))
         return rc;
     int b = values_bool(e->value);
-    if (b < 0 && strcmp(e->value, "arrows"))
-        return loader_fail(L, e, "expected arrows (or yes) or no, not '%s'", e->value);
-    p->field = b != 0;
+    if (b < 0 && strcmp(e->value, "arrows") && strcmp(e->value, "streamlines"))
+        return loader_fail(L, e, "expected arrows (or yes), streamlines or no, not '%s'", e->value);
+    p->field = !strcmp(e->value, "streamlines") ? FIELD_STREAMLINES : b != 0 ? FIELD_ARROWS
+                                                                           : FIELD_NONE;
     return p->field ? plane_tool(L, e, p) : 0;
 }
 

@@ -92,6 +92,8 @@ typedef enum SceneTicks { SCENE_TICKS_DECIMAL, SCENE_TICKS_PI, SCENE_TICKS_DEG }
  * plots the union of their x or y ranges, world panels one scale (px per data unit). */
 enum { SHARE_X = 1, SHARE_Y = 2, SHARE_SCALE = 4 };
 
+enum { FIELD_NONE, FIELD_ARROWS, FIELD_STREAMLINES };
+
 typedef struct ScenePanel {
     char name[32];
     PanelKind kind;
@@ -136,8 +138,8 @@ typedef struct ScenePanel {
                                  saddles (the default with contours) */
     int nullclines;           /* plot: draw where the flow is vertical and where it is
                                  horizontal ([panel] nullclines = yes); default no */
-    int field;                /* plot: arrows of the flow over the window ([panel] field =
-                                 arrows); default 0, none */
+    int field;                /* plot: the flow over the window ([panel] field): FIELD_ARROWS
+                                 or FIELD_STREAMLINES; default 0, none */
     char sweep_param[32];     /* plot: the system parameter that a diagram of the equilibria
                                  sweeps ([panel] equilibria = NAME, FROM, TO), "" for none */
     int sweep_index;          /* its index among the system's parameters */

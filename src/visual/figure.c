@@ -503,6 +503,7 @@ void figure_free(Figure **fp)
         contour_free(&p->contours), contour_free(&p->separatrix);
         contour_free(&p->nullcline[0]), contour_free(&p->nullcline[1]);
         free(p->field);
+        contour_free(&p->streams);
         phase_branches_free(p);
     }
     shapes_free(f);

@@ -83,6 +83,8 @@ typedef struct PanelState {
     char section_label[64];    /* poincare: its legend entry (phase_prepare), "" for none */
     FieldArrow *field;         /* field: the flow's arrows (phase_field.c), n_field of them */
     int n_field;
+    ContourLines streams;      /* field = streamlines: the flow's lines along it, in data
+                                  coordinates (phase_stream.c) */
     ContourLines nullcline[2]; /* nullclines: where dx/dt = 0 (the flow is vertical) and where
                                   dy/dt = 0 (horizontal), in data coordinates */
 } PanelState;
@@ -207,6 +209,11 @@ void phase_plane_point(const PhasePlane *pl, int nx, int ny, double i, double j,
  * phase_prepare); draw them (under the runs, with the grid). */
 int phase_field_prepare(Figure *f, PanelState *p, char *err, size_t errsz);
 void phase_field_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
+/* Streamlines (field = streamlines): trace the flow of plane pl over panel p's window into out;
+ * draw p's in colour c, leaving the boxes keep[0..n_keep) clear (phase_stream.c). */
+int phase_stream_trace(PhasePlane *pl, const PanelState *p, ContourLines *out);
+void phase_stream_draw(const Figure *f, const PanelState *p, Color c, const Rect *keep, int n_keep,
+                       int clip, DrawList *dl);
 
 /* phase_branches.c: the branches of panel p's diagram of equilibria (before its layout: they
  * are its data); free them; draw them; the stroke of a stable (1) or unstable (0) branch,

@@ -1,4 +1,5 @@
-/* phase_field.c - the flow of a phase portrait as a field of arrows ([panel] field = arrows):
+/* phase_field.c - the flow of a phase portrait as a field of arrows ([panel] field = arrows),
+ * or as streamlines (field = streamlines, traced by phase_stream.c, drawn in the same grey):
  * on a regular grid over the window, one arrow per cell along the system's right-hand side as
  * the panel shows it (phase_plane.c), its length growing with the square root of the speed
  * (so that slow regions still show their direction), drawn faintly under the runs. */
@@ -88,12 +89,14 @@ int phase_field_prepare(Figure *f, PanelState *p, char *err, size_t errsz)
 {
     free(p->field);
     p->field = NULL, p->n_field = 0;
+    contour_free(&p->streams);
     if (!p->spec->field || f->s->n_members == 0)
         return 0;
     PhasePlane pl;
     int rc = phase_plane_open(f, p, &pl, err, errsz);
     if (!rc)
-        rc = field_arrows(&pl, p);
+        rc = p->spec->field == FIELD_STREAMLINES ? phase_stream_trace(&pl, p, &p->streams)
+                                                : field_arrows(&pl, p);
     phase_plane_close(&pl);
     return rc;
 }
@@ -117,13 +120,19 @@ static int clear_boxes(const Figure *f, const PanelState *p, Rect *out, int max)
 
 void phase_field_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl)
 {
-    if (p->n_field == 0)
+    if (p->n_field == 0 && p->streams.n == 0)
         return;
     const Theme *th = f->theme;
     Rect keep[SCENE_MAX_LABELS + 1];
     int n_keep = clear_boxes(f, p, keep, SCENE_MAX_LABELS + 1);
     Color c = {0.5f * (th->grid.r + th->muted.r), 0.5f * (th->grid.g + th->muted.g),
                0.5f * (th->grid.b + th->muted.b), 1};
+    if (p->streams.n) { /* long lines carry more ink than arrows: nearer the grid's colour */
+        Color sc = {0.65f * th->grid.r + 0.35f * th->muted.r, 0.65f * th->grid.g + 0.35f * th->muted.g,
+                    0.65f * th->grid.b + 0.35f * th->muted.b, 1};
+        phase_stream_draw(f, p, sc, keep, n_keep, clip, dl);
+        return;
+    }
     float w = fmaxf(1.0f, f->u);
     for (int k = 0; k < p->n_field; k++) {
         Vec2 a = panel_map(p, p->field[k].x0, p->field[k].y0);

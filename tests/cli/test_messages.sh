@@ -196,7 +196,7 @@ fails "contours of an unknown name" "panel.phase.contours: unknown name 'foo'" \
     $M render $S --set panel.phase.contours=foo -o "$TMP/out.png"
 fails "contours = yes of a damped oscillator" "panel.phase.contours: oscillator conserves nothing with these parameters" \
     $M render scenes/oscillator_damped.scene --set panel.phase.contours=yes -o "$TMP/out.png"
-fails "field not arrows" "panel.phase.field: expected arrows (or yes) or no, not 'quiver'" \
+fails "field not arrows" "panel.phase.field: expected arrows (or yes), streamlines or no, not 'quiver'" \
     $M render $S --set panel.phase.field=quiver -o "$TMP/out.png"
 fails "field on a world panel" "panel.orbit.field: only a plot panel takes field" \
     $M render scenes/kepler_orbit.scene --set panel.orbit.field=arrows -o "$TMP/out.png"

@@ -1543,6 +1543,99 @@ static void test_multiples(void)
     fixture_close(&fx);
 }
 
+/* Streamlines (field = streamlines) of the harmonic oscillator x' = v, v' = -w0^2 x (w0 = 2,
+ * shm_phase): each line keeps its energy E = (v^2 + w0^2 x^2) / 2 to 1 % (midpoint steps of
+ * 0.15 of the spacing, 5 px on these axes, over lines of a few hundred steps: the drift
+ * measured is 0.33 %), goes the way the flow goes, keeps half the spacing from every
+ * other line (less one step: the test is at the points), and the lines cover the window: every
+ * seed of the spacing's grid lies within a spacing of one. Damped (damping_multiples, c = 1),
+ * the energy never grows along a line by more than a step's error, 1e-3 of the largest E in
+ * the window. */
+static double stream_energy(double x, double v, double w0)
+{
+    return 0.5 * (v * v + w0 * w0 * x * x);
+}
+
+static void test_streamlines(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    const char *const field[1] = {"panel.phase.field=streamlines"};
+    if (CHECK("streamlines: shm_phase",
+              fixture_open_set(&fx, MECHANIM_ROOT "/scenes/shm_phase.scene", field, 1, times, 1) ==
+                  0)) {
+        const PanelState *p = &fx.fig->panels[0];
+        const ContourLines *s = &p->streams;
+        double kx = (p->axes.x1 - p->axes.x0) / (p->xhi - p->xlo);
+        double ky = (p->axes.y1 - p->axes.y0) / (p->yhi - p->ylo);
+        double sep = 2.2 * fx.fig->fs, worst = 0;
+        int along = 1, apart = 1, closed = 0;
+        for (int k = 0; k < s->n; k++) {
+            int a = s->first[k], n = s->count[k];
+            double e0 = stream_energy(s->x[a], s->y[a], 2);
+            closed += s->closed[k];
+            for (int i = 1; i < n; i++) {
+                double x = s->x[a + i], v = s->y[a + i];
+                worst = fmax(worst, fabs(stream_energy(x, v, 2) - e0) / e0);
+                double dx = (x - s->x[a + i - 1]) * kx, dy = (v - s->y[a + i - 1]) * ky;
+                along &= dx * v * kx + dy * (-4 * x) * ky > 0 || (s->closed[k] && i == n - 1);
+            }
+        }
+        for (int k = 0; k < s->n && apart; k++)
+            for (int j = k + 1; j < s->n && apart; j++)
+                for (int i = 0; i < s->count[k] && apart; i += 2)
+                    for (int q = 0; q < s->count[j]; q += 2) {
+                        double dx = (s->x[s->first[k] + i] - s->x[s->first[j] + q]) * kx;
+                        double dy = (s->y[s->first[k] + i] - s->y[s->first[j] + q]) * ky;
+                        if (hypot(dx, dy) < (0.5 - 0.15) * sep)
+                            apart = 0;
+                    }
+        int seeds = 0, covered = 0;
+        for (double Y = 0.25 * sep; Y < p->axes.y1 - p->axes.y0; Y += sep)
+            for (double X = 0.25 * sep; X < p->axes.x1 - p->axes.x0; X += sep) {
+                double x = p->xlo + X / kx, v = p->ylo + Y / ky, best = INFINITY;
+                for (int i = 0; i < s->n_pts; i++)
+                    best = fmin(best, hypot((s->x[i] - x) * kx, (s->y[i] - v) * ky));
+                seeds++, covered += best <= 1.05 * sep;
+            }
+        printf("      %d streamlines (%d closed), energy drift %.2e, %d of %d seeds covered\n", s->n,
+               closed, worst, covered, seeds);
+        CHECK("streamlines: ten or more, the closed orbits closed", s->n >= 10 && closed >= 3);
+        CHECK("streamlines: each on its ellipse, E within 1 %", worst < 0.01);
+        CHECK("streamlines: the way the flow goes", along);
+        CHECK("streamlines: half a spacing apart", apart);
+        CHECK("streamlines: the window covered", covered >= seeds * 95 / 100);
+        DrawList dl;
+        if (frame(&fx, NAN, 1, &dl) == 0) {
+            int heads = 0;
+            for (int i = 0; i < dl.n_items; i++)
+                heads += dl.items[i].kind == DRAW_POLYGON && dl.items[i].count == 3 &&
+                         dl.items[i].role == ROLE_GRID;
+            CHECK("streamlines: drawn with arrowheads", heads > 0);
+        }
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+    if (CHECK("streamlines: damping_multiples",
+              fixture_open(&fx, MECHANIM_ROOT "/scenes/damping_multiples.scene", times, 1) == 0)) {
+        const ContourLines *s = &fx.fig->panels[1].streams; /* c = 1 */
+        int falls = s->n > 5;
+        double rise = 0;
+        for (int k = 0; k < s->n; k++)
+            for (int i = 1; i < s->count[k]; i++) {
+                int a = s->first[k] + i;
+                double e1 = stream_energy(s->x[a], s->y[a], 2);
+                double e0 = stream_energy(s->x[a - 1], s->y[a - 1], 2);
+                rise = fmax(rise, (e1 - e0) / 26.0); /* E at the window's corner */
+            }
+        printf("      %d streamlines, largest rise of E in one step %.2e of the window's\n", s->n,
+               rise);
+        falls &= rise <= 1e-3;
+        CHECK("streamlines: damped, the energy never grows along a line", falls);
+    }
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1567,6 +1660,7 @@ int main(void)
     test_clock();
     test_body_labels();
     test_multiples();
+    test_streamlines();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
