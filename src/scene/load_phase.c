@@ -189,6 +189,11 @@ int load_phase_tools(Loader *L, int sec, ScenePanel *p)
     if (!rc)
         rc = load_levels(L, sec, p);
     if (!rc)
+        rc = loader_bool(L, sec, "level_labels", &p->level_labels);
+    IniEntry *ll = rc ? NULL : loader_take(L, sec, "level_labels");
+    if (ll && p->level_labels && !p->contours[0])
+        return loader_fail(L, ll, "level_labels needs contours (the levels they label)");
+    if (!rc)
         rc = load_flow_tools(L, sec, p);
     if (!rc)
         rc = load_equilibria(L, sec, p);

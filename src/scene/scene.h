@@ -131,6 +131,8 @@ typedef struct ScenePanel {
     int n_levels;             /* contours: how many automatic levels (levels = N, default 8), or
                                  -1 when level[] lists them (levels = a, b, ...) */
     double level[SCENE_MAX_LEVELS]; /* contours: the levels listed, n_level_values of them */
+    int level_labels;         /* contours: each level's value written on one of its lines
+                                 ([panel] level_labels = yes); default no */
     int n_level_values;
     int separatrix;           /* plot: draw the level through each saddle of the contoured
                                  quantity distinctly ([panel] separatrix): 0 no, 1 yes (a

@@ -37,6 +37,9 @@ typedef struct TitleFit {
 /* The most equilibria a phase portrait marks. */
 #define FIGURE_MAX_FIXED 16
 
+/* The most level values a panel writes on its contours (phase_contours.c). */
+#define FIGURE_MAX_LEVEL_LABELS 24
+
 /* An arrow of a phase portrait's vector field, tail to tip in data coordinates. */
 typedef struct FieldArrow {
     double x0, y0, x1, y1;
@@ -83,6 +86,13 @@ typedef struct PanelState {
     char section_label[64];    /* poincare: its legend entry (phase_prepare), "" for none */
     FieldArrow *field;         /* field: the flow's arrows (phase_field.c), n_field of them */
     int n_field;
+    int n_level_labels;        /* level_labels: the levels' values set on their lines, placed
+                                  once (place.c) in px, the line cut under each */
+    struct LevelLabel {
+        char text[24];
+        Vec2 at;  /* the text's centre */
+        Rect box; /* its ink */
+    } level_label[FIGURE_MAX_LEVEL_LABELS];
     ContourLines streams;      /* field = streamlines: the flow's lines along it, in data
                                   coordinates (phase_stream.c) */
     ContourLines nullcline[2]; /* nullclines: where dx/dt = 0 (the flow is vertical) and where
@@ -242,6 +252,14 @@ int phase_same_params(const Scene *s, int a, int b);
 int phase_contours_prepare(Figure *f, PanelState *p, char *err, size_t errsz);
 /* phase_contours.c: draw panel p's level lines (layer 0: thin, under the runs) or its
  * nullclines and separatrices (layer 1: over them). */
+/* Level labels ([panel] level_labels): the text of level v ("−9.8"); the places along panel
+ * p's lines of level index k (of its distinct levels, in order; how many levels there are goes
+ * to *n_levels) where its label may go, as px points at least 3 em apart and 1.5 em inside
+ * the axes, from each line's middle outwards; how many (at most max). */
+void phase_contours_level_text(double v, char *buf, size_t n);
+float phase_contours_label_size(const Figure *f); /* their text's size, px */
+int phase_contours_label_places(const Figure *f, const PanelState *p, int k, int *n_levels,
+                                double *level, Vec2 *out, int max);
 void phase_contours_draw(const Figure *f, const PanelState *p, int layer, int clip, DrawList *dl);
 /* phase_contours.c: the colour of the level lines (also their legend sample's). */
 Color phase_contours_color(const Figure *f);

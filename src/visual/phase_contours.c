@@ -13,6 +13,7 @@
 #include "visual/figure_int.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -219,13 +220,25 @@ float phase_contours_separatrix_width(const Figure *f)
     return fmaxf(1.5f, 2.5f * f->u);
 }
 
-static void draw_lines(DrawList *dl, const PanelState *p, const ContourLines *c, Stroke st)
+/* Lines c of panel p, left out where they pass under boxes cut[0..n_cut) (a level's label). */
+static void draw_lines(DrawList *dl, const PanelState *p, const ContourLines *c, Stroke st,
+                       const Rect *cut, int n_cut)
 {
     for (int k = 0; k < c->n; k++) {
         Vec2 pts[1024];
         int n = 0;
         for (int q = c->first[k]; q < c->first[k] + c->count[k]; q++) {
-            pts[n++] = panel_map(p, c->x[q], c->y[q]);
+            Vec2 v = panel_map(p, c->x[q], c->y[q]);
+            int under = 0;
+            for (int b = 0; b < n_cut && !under; b++)
+                under = v.x > cut[b].x0 && v.x < cut[b].x1 && v.y > cut[b].y0 && v.y < cut[b].y1;
+            if (under) { /* the line stops at the box and goes on past it */
+                if (n >= 2)
+                    drawlist_polyline(dl, pts, NULL, n, st);
+                n = 0;
+                continue;
+            }
+            pts[n++] = v;
             if (n == 1024) { /* a long line goes out in pieces that share their ends */
                 drawlist_polyline(dl, pts, NULL, n, st);
                 pts[0] = pts[n - 1], n = 1;
@@ -234,6 +247,71 @@ static void draw_lines(DrawList *dl, const PanelState *p, const ContourLines *c,
         if (n >= 2)
             drawlist_polyline(dl, pts, NULL, n, st);
     }
+}
+
+float phase_contours_label_size(const Figure *f)
+{
+    return fmaxf(0.8f * f->fs, FIGURE_MIN_TEXT_PX);
+}
+
+void phase_contours_level_text(double v, char *buf, size_t n)
+{
+    char num[32];
+    snprintf(num, sizeof num, "%.3g", fabs(v) < 1e-12 ? 0.0 : v);
+    snprintf(buf, n, "%s%s", num[0] == '-' ? "\xe2\x88\x92" : "", num + (num[0] == '-'));
+}
+
+int phase_contours_label_places(const Figure *f, const PanelState *p, int k, int *n_levels,
+                                double *level, Vec2 *out, int max)
+{
+    const ContourLines *c = &p->contours;
+    /* the distinct levels, in the order they were traced (ascending) */
+    int which = -1, count = 0;
+    for (int i = 0; i < c->n; i++)
+        if (i == 0 || c->level[i] != c->level[i - 1]) {
+            if (count == k)
+                which = i;
+            count++;
+        }
+    *n_levels = count;
+    if (which < 0)
+        return 0;
+    *level = c->level[which];
+    float em = f->fs, in = 1.5f * em;
+    Rect room = {p->axes.x0 + in, p->axes.y0 + in, p->axes.x1 - in, p->axes.y1 - in};
+    int n = 0;
+    for (int i = which; i < c->n && c->level[i] == *level && n < max; i++) {
+        int m = c->count[i], a = c->first[i];
+        float *len = malloc((size_t)m * sizeof *len);
+        Vec2 *pt = malloc((size_t)m * sizeof *pt);
+        if (!len || !pt) {
+            free(len), free(pt);
+            return n;
+        }
+        for (int q = 0; q < m; q++) {
+            pt[q] = panel_map(p, c->x[a + q], c->y[a + q]);
+            len[q] = q ? len[q - 1] + hypotf(pt[q].x - pt[q - 1].x, pt[q].y - pt[q - 1].y) : 0;
+        }
+        float total = m ? len[m - 1] : 0;
+        /* from the middle outwards, every 3 em */
+        for (int step = 0; total > 6 * em && n < max && step < 64; step++) {
+            float off = 3 * em * (float)((step + 1) / 2) * (step % 2 ? 1 : -1);
+            float want = 0.5f * total + off;
+            if (want < in || want > total - in) {
+                if (fabsf(off) > 0.5f * total)
+                    break;
+                continue;
+            }
+            int q = 0;
+            while (q + 1 < m && len[q + 1] < want)
+                q++;
+            Vec2 v = pt[q];
+            if (v.x > room.x0 && v.x < room.x1 && v.y > room.y0 && v.y < room.y1)
+                out[n++] = v;
+        }
+        free(len), free(pt);
+    }
+    return n;
 }
 
 Color phase_contours_color(const Figure *f)
@@ -258,17 +336,32 @@ void phase_contours_draw(const Figure *f, const PanelState *p, int layer, int cl
 {
     const Theme *th = f->theme;
     if (layer == 0) {
-            draw_lines(dl, p, &p->contours,
+        Rect cut[FIGURE_MAX_LEVEL_LABELS];
+        float g = 0.2f * f->fs;
+        for (int i = 0; i < p->n_level_labels; i++) {
+            Rect b = p->level_label[i].box;
+            cut[i] = (Rect){b.x0 - g, b.y0 - g, b.x1 + g, b.y1 + g};
+        }
+        draw_lines(dl, p, &p->contours,
                    (Stroke){.color = phase_contours_color(f), .width = fmaxf(1.0f, f->u),
-                            .clip = clip});
+                            .clip = clip},
+                   cut, p->n_level_labels);
+        DrawRole was = dl->role;
+        drawlist_set_role(dl, ROLE_LABEL);
+        for (int i = 0; i < p->n_level_labels; i++)
+            drawlist_text(dl, f->font, p->level_label[i].text, p->level_label[i].at,
+                          phase_contours_label_size(f), ANCHOR_HCENTER | ANCHOR_VCENTER,
+                          FONT_REGULAR, 0, th->muted, -1);
+        drawlist_set_role(dl, was);
         return;
     }
     for (int k = 0; k < 2; k++) {
         Stroke st;
         phase_contours_nullcline_look(f, k, &st);
         st.clip = clip;
-        draw_lines(dl, p, &p->nullcline[k], st);
+        draw_lines(dl, p, &p->nullcline[k], st, NULL, 0);
     }
     draw_lines(dl, p, &p->separatrix,
-               (Stroke){.color = th->ink, .width = phase_contours_separatrix_width(f), .clip = clip});
+               (Stroke){.color = th->ink, .width = phase_contours_separatrix_width(f), .clip = clip},
+               NULL, 0);
 }

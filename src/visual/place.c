@@ -413,6 +413,53 @@ static int place_body_labels(Figure *f, const DrawList *dl, Obstacles *o)
     return rc;
 }
 
+/* Level labels ([panel] level_labels): each level's value on one of its lines, at the place
+ * (phase_contours_label_places: from each line's middle out) that covers no ink of the still
+ * (runs, separatrix, marks, texts, the legend) and has the least within an em; a level with no
+ * clear place goes unlabelled. The line is cut under the text when it is drawn. */
+static int place_level_labels(Figure *f, const DrawList *dl, Obstacles *o)
+{
+    float pad = 0.25f * f->fs, size = phase_contours_label_size(f);
+    for (int i = 0; i < f->n_panels; i++) {
+        PanelState *p = &f->panels[i];
+        p->n_level_labels = 0;
+        if (!p->spec->level_labels || p->contours.n == 0)
+            continue;
+        int n_levels = 1;
+        for (int k = 0; k < n_levels && p->n_level_labels < FIGURE_MAX_LEVEL_LABELS; k++) {
+            Vec2 at[32];
+            double level;
+            int n = phase_contours_label_places(f, p, k, &n_levels, &level, at, 32);
+            struct LevelLabel best;
+            memset(&best, 0, sizeof best);
+            int best_hits = INT_MAX, best_wide = INT_MAX;
+            phase_contours_level_text(level, best.text, sizeof best.text);
+            for (int c = 0; c < n; c++) {
+                Rect box;
+                if (!figure_text_box(f, best.text, at[c], size, ANCHOR_HCENTER | ANCHOR_VCENTER,
+                                     &box))
+                    continue;
+                int keep_seg = o->n_seg, keep_box = o->n_box, keep_disc = o->n_disc;
+                int rc = gather(dl, grow(box, 4 * pad), -1, -1, o);
+                int hits = rc < 0 ? 0 : covered(o, grow(box, pad), INT_MAX);
+                int wide = rc < 0 ? 0 : covered(o, grow(box, 4 * pad), INT_MAX);
+                o->n_seg = keep_seg, o->n_box = keep_box, o->n_disc = keep_disc;
+                if (rc < 0)
+                    return rc;
+                if (hits < best_hits || (hits == best_hits && wide < best_wide))
+                    best_hits = hits, best_wide = wide, best.at = at[c], best.box = box;
+            }
+            if (best_hits != 0)
+                continue;
+            p->level_label[p->n_level_labels++] = best;
+            int rc = push_box(o, best.box);
+            if (rc < 0)
+                return rc;
+        }
+    }
+    return 0;
+}
+
 static int place_labels(Figure *f, const DrawList *dl)
 {
     Rect box[SCENE_MAX_LABELS];
@@ -429,6 +476,8 @@ static int place_labels(Figure *f, const DrawList *dl)
             rc = push_box(&o, f->panels[i].legend);
     if (rc == 0)
         rc = place_body_labels(f, dl, &o);
+    if (rc == 0)
+        rc = place_level_labels(f, dl, &o);
     for (int i = 0; rc == 0 && i < f->s->n_labels;) {
         if (!has[i]) {
             i++;
@@ -489,6 +538,8 @@ int place_legends(Figure *f)
     int body_labels = 0;
     for (int i = 0; i < f->n_shape_runs; i++)
         body_labels += shapes_label_places(f, i) > 0;
+    for (int i = 0; i < f->n_panels; i++)
+        body_labels += f->panels[i].spec->level_labels;
     if (!any_best && f->s->n_labels == 0 && body_labels == 0)
         return 0;
     /* The still without the legends still to place, labels and fixed legends included. When a

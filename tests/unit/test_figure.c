@@ -1089,17 +1089,45 @@ static void test_phase_contours(void)
     CHECK("contours: the separatrix drawn over the runs", sep_items >= sep->n);
     CHECK("contours: the level lines drawn with the grid", grey_items >= lv->n);
     CHECK("contours: the separatrix has its legend entry", entry == 1);
+    /* level_labels: each label is its level's value, set on a point of that level (E within
+     * the contours' 0.005 J/kg), over no run's ink, and the level line is cut under it */
+    int labels = p->n_level_labels, on_level = labels >= 4, clear = 1, cut = 1;
+    double kx = (p->axes.x1 - p->axes.x0) / (p->xhi - p->xlo);
+    double ky = (p->axes.y1 - p->axes.y0) / (p->yhi - p->ylo);
+    for (int i = 0; i < labels; i++) {
+        const struct LevelLabel *l = &p->level_label[i];
+        double th = p->xlo + (l->at.x - p->axes.x0) / kx, om = p->yhi - (l->at.y - p->axes.y0) / ky;
+        double e = pendulum_energy(th, om);
+        char want[24];
+        double level = 10 * round(e / 10);
+        phase_contours_level_text(level, want, sizeof want);
+        /* the centre is a contour vertex mapped to px and back: within a pixel of the level */
+        on_level &= !strcmp(l->text, want) && fabs(e - level) < 0.5 * fabs(om) * 2 / ky + CONTOUR_TOL;
+        for (int j = 0; j < dl.n_items; j++) {
+            const DrawItem *it = &dl.items[j];
+            for (int k = 0; it->kind == DRAW_POLYLINE && k + 1 < it->count; k++) {
+                int hit = boxes_segment_hits(dl.pts[it->first + k], dl.pts[it->first + k + 1], l->box);
+                clear &= !(hit && it->role == ROLE_DATA);
+                cut &= !(hit && it->role == ROLE_GRID && it->count > 2);
+            }
+        }
+    }
+    printf("      %d level labels\n", labels);
+    CHECK("contours: level labels name their levels, on them", on_level);
+    CHECK("contours: level labels over no run", clear);
+    CHECK("contours: the level line is cut under its label", cut);
     drawlist_free(&dl);
     fixture_close(&fx);
     /* separatrix asked for without contours: it alone, of the system's conserved quantity */
-    const char *const alone[1] = {"panel.phase.contours=no"};
+    const char *const alone[2] = {"panel.phase.contours=no", "panel.phase.level_labels=no"};
     if (CHECK("contours: a figure with the separatrix alone",
-              fixture_open_set(&fx, path, alone, 1, times, 1) == 0))
+              fixture_open_set(&fx, path, alone, 2, times, 1) == 0))
         CHECK("contours: the separatrix alone, no other level",
               fx.fig->panels[0].contours.n == 0 && fx.fig->panels[0].separatrix.n >= 1);
     fixture_close(&fx);
-    const char *const off[2] = {"panel.phase.contours=no", "panel.phase.separatrix=no"};
-    if (CHECK("contours: a figure without", fixture_open_set(&fx, path, off, 2, times, 1) == 0))
+    const char *const off[3] = {"panel.phase.contours=no", "panel.phase.separatrix=no",
+                                "panel.phase.level_labels=no"};
+    if (CHECK("contours: a figure without", fixture_open_set(&fx, path, off, 3, times, 1) == 0))
         CHECK("contours: none unless asked", fx.fig->panels[0].contours.n == 0 &&
                                                  fx.fig->panels[0].separatrix.n == 0);
     fixture_close(&fx);
