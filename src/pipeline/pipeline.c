@@ -208,6 +208,42 @@ int pipeline_drawlist_warn(const Scene *s, Font *font, int width, int height, do
     return rc;
 }
 
+int pipeline_drawlists_warn(const Scene *s, Font *font, int width, int height, int n_frames,
+                            DrawList *dls, double *times, PipelineWarnFn warn, void *warn_user,
+                            char *err, size_t errsz)
+{
+    for (int k = 0; k <= n_frames; k++)
+        drawlist_init(&dls[k], width, height, s->background);
+    times[0] = s->t1;
+    for (int k = 1; k <= n_frames; k++)
+        times[k] = n_frames > 1 ? s->t0 + (s->t1 - s->t0) * (k - 1) / (n_frames - 1) : s->t0;
+    SceneRuns runs;
+    Figure *fig = NULL;
+    int rc = runs_simulate(s, times, n_frames + 1, &runs, err, errsz);
+    if (!rc)
+        rc = figure_prepare(&fig, s, runs.r, (const double *const *)runs.sweep, font, width,
+                            height, err, errsz);
+    if (rc < 0) {
+        if (!fig)
+            runs_free(&runs);
+        for (int k = 0; k <= n_frames; k++)
+            drawlist_free(&dls[k]);
+        return rc;
+    }
+    pass_warnings(fig, warn, warn_user);
+    for (int k = 0; rc == 0 && k <= n_frames; k++)
+        if (figure_frame(fig, times[k], k == 0, &dls[k]) < 0) {
+            snprintf(err, errsz, "out of memory building the draw list");
+            rc = -ENOMEM;
+        }
+    figure_free(&fig);
+    runs_free(&runs);
+    if (rc < 0)
+        for (int k = 0; k <= n_frames; k++)
+            drawlist_free(&dls[k]);
+    return rc;
+}
+
 void pipeline_default_output(const Scene *s, char *buf, size_t n)
 {
     if (!strcmp(s->output, "frames"))

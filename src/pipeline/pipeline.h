@@ -53,6 +53,15 @@ int pipeline_drawlist_warn(const Scene *s, Font *font, int width, int height, do
                            DrawList *out, PipelineWarnFn warn, void *warn_user, char *err,
                            size_t errsz);
 
+/* The draw lists of the still (dls[0], at the end of the runs) and of n_frames frames of the
+ * animation (dls[1..n_frames], their times evenly spaced from the start to the end of the
+ * runs, into times[1..n_frames]; times[0] is the still's) from one figure, laid out as a
+ * render lays them out: for the lint of animations. dls[] are initialised here (free each with
+ * drawlist_free). Returns 0 or a negative code with a message. */
+int pipeline_drawlists_warn(const Scene *s, Font *font, int width, int height, int n_frames,
+                            DrawList *dls, double *times, PipelineWarnFn warn, void *warn_user,
+                            char *err, size_t errsz);
+
 /* What to render and where. Zero means default for every field. */
 typedef struct RenderJob {
     const char *output; /* file, directory/ or pattern, "-" for standard output;

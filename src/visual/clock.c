@@ -1,7 +1,8 @@
 /* clock.c - the clock of an animation: "t = 1.25 s" in the corner of the canvas with the
  * least under it, on every frame (not on stills), unless the scene turns it off ([time]
- * clock = no) or one of its labels shows t already (its own clock). The corner is chosen once,
- * from the still with its legends and labels placed, so the clock never jumps. */
+ * clock = no) or one of its labels shows t already (its own clock). The corner (or, where
+ * every corner holds something, a place along an edge) is chosen once, from the still with its
+ * legends and labels placed, so the clock never jumps. */
 #include "visual/boxes.h"
 #include "visual/figure_int.h"
 
@@ -13,6 +14,8 @@
 /* The clock's size, em, and how far from the canvas's edges it sits. */
 #define CLOCK_EM 0.95f
 #define CLOCK_INSET_EM 0.6f
+/* Places along each edge tried when every corner is taken. */
+#define CLOCK_EDGE_PLACES 7
 
 /* Decimals that show the time without a wall of digits: whole seconds over a span of 100 or
  * more, tenths over 10 or more, else hundredths. */
@@ -76,21 +79,31 @@ int clock_prepare(Figure *f)
     DrawList dl;
     drawlist_init(&dl, f->width, f->height, f->s->background);
     int rc = figure_frame(f, f->s->t1, 1, &dl);
-    /* top left, top right, bottom left, bottom right: ties go in that order */
-    const int anchors[4] = {ANCHOR_LEFT | ANCHOR_TOP, ANCHOR_RIGHT | ANCHOR_TOP,
-                            ANCHOR_LEFT | ANCHOR_BOTTOM, ANCHOR_RIGHT | ANCHOR_BOTTOM};
+    /* the corners, top left, top right, bottom left, bottom right (ties go in that order),
+     * then along the top and bottom edges and down the sides: a small canvas may have text
+     * in every corner */
     double best = INFINITY;
-    for (int c = 0; rc == 0 && c < 4; c++) {
-        int right = c & 1, bottom = c >> 1;
-        Rect r = {right ? f->width - m - w : m, bottom ? f->height - m - h : m,
-                  right ? f->width - m : m + w, bottom ? f->height - m : m + h};
+    for (int c = 0; rc == 0 && c < 4 + 4 * CLOCK_EDGE_PLACES; c++) {
+        int right, bottom;
+        float x0, y0;
+        if (c < 4) {
+            right = c & 1, bottom = c >> 1;
+            x0 = right ? f->width - m - w : m, y0 = bottom ? f->height - m - h : m;
+        } else {
+            int e = (c - 4) / CLOCK_EDGE_PLACES, k = (c - 4) % CLOCK_EDGE_PLACES;
+            float a = (k + 1.0f) / (CLOCK_EDGE_PLACES + 1.0f);
+            right = e == 3, bottom = e == 1;
+            x0 = e < 2 ? m + a * (f->width - 2 * m - w) : right ? f->width - m - w : m;
+            y0 = e < 2 ? (bottom ? f->height - m - h : m) : m + a * (f->height - 2 * m - h);
+        }
+        Rect r = {x0, y0, x0 + w, y0 + h};
         double sc = cover(&dl, (Rect){r.x0 - 0.3f * f->fs, r.y0 - 0.3f * f->fs,
                                       r.x1 + 0.3f * f->fs, r.y1 + 0.3f * f->fs},
                           f->fs);
         if (sc < best) {
             best = sc;
             f->clock_at = (Vec2){right ? r.x1 : r.x0, bottom ? r.y1 : r.y0};
-            f->clock_anchor = anchors[c];
+            f->clock_anchor = (right ? ANCHOR_RIGHT : ANCHOR_LEFT) | (bottom ? ANCHOR_BOTTOM : ANCHOR_TOP);
         }
     }
     drawlist_free(&dl);

@@ -430,7 +430,7 @@ void shapes_extent(const Figure *f, int panel, double *b);
 void shapes_free(Figure *f);
 /* Bodies' labels in place ([shape] label): shape run i's label has how many candidate places
  * (0: it has none; 1: its label_side is fixed; else the sides tried, right first); the text's
- * ink box at candidate k at time t; keep candidate k; draw those of panel p at time t (those
+ * ink box at candidate k (-1: the place kept) at time t; keep candidate k; draw those of panel p at time t (those
  * given a place only). */
 #define SHAPES_LABEL_SIDES 8 /* a body label's places around it, per distance (shapes.c) */
 int shapes_label_places(const Figure *f, int i);

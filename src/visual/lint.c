@@ -33,7 +33,7 @@ static void add(Out *o, int panel, DrawRole role, Vec2 at, const char *fmt, ...)
         o->v = v, o->cap = cap;
     }
     LintFinding *f = &o->v[o->n++];
-    f->panel = panel, f->role = role, f->x = at.x, f->y = at.y;
+    f->panel = panel, f->role = role, f->x = at.x, f->y = at.y, f->frame = 0;
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(f->what, sizeof f->what, fmt, ap);
@@ -370,7 +370,7 @@ static int background_entry(const DrawList *dl, const DrawItem *s)
 
 /* Two entries of one legend whose colours are too close (in any of three visions), and
  * entries whose colour no curve of the plot has. */
-static void check_legends(const DrawList *dl, double min_de, double min_cvd, Out *o)
+static void check_legends(const DrawList *dl, double min_de, double min_cvd, int frame, Out *o)
 {
     for (int i = 0; i < dl->n_items;) {
         if (dl->items[i].role != ROLE_LEGEND || dl->items[i].kind != DRAW_POLYGON) {
@@ -383,7 +383,7 @@ static void check_legends(const DrawList *dl, double min_de, double min_cvd, Out
         for (int a = 0; a < n; a++) {
             Color ca = e[a].sample->color;
             if (e[a].glyph) {
-                if (!glyph_drawn(dl, e[a].sample))
+                if (!frame && !glyph_drawn(dl, e[a].sample))
                     add(o, panel, ROLE_LEGEND, e[a].text->center,
                         "legend entry '%s' has no mark of its sample's shape in the figure",
                         text_of(dl, e[a].text));
@@ -396,7 +396,7 @@ static void check_legends(const DrawList *dl, double min_de, double min_cvd, Out
                          background_line(it)) &&
                         it->color.r == ca.r && it->color.g == ca.g && it->color.b == ca.b;
             }
-            if (!drawn)
+            if (!drawn && !frame) /* a frame may come before the curve's first point */
                 add(o, panel, ROLE_LEGEND, e[a].text->center,
                     "legend entry '%s' has no curve of its colour in the figure",
                     text_of(dl, e[a].text));
@@ -542,9 +542,55 @@ int lint_drawlist(const DrawList *dl, const LintOptions *opt, LintFinding **out,
     if (opt->check_min_size)
         check_min_size(dl, opt->min_text_px > 0 ? opt->min_text_px : 9, &o);
     check_legends(dl, opt->min_delta_e > 0 ? opt->min_delta_e : LINT_MIN_DELTA_E,
-                  opt->min_delta_e_cvd > 0 ? opt->min_delta_e_cvd : LINT_MIN_DELTA_E_CVD, &o);
+                  opt->min_delta_e_cvd > 0 ? opt->min_delta_e_cvd : LINT_MIN_DELTA_E_CVD, opt->frame,
+                  &o);
     check_hidden_overlays(dl, &o);
     check_precision(dl, &o);
     *out = o.v, *n = o.n;
     return o.oom ? -ENOMEM : o.n - before;
+}
+
+/* Whether two findings' texts name the same fault: equal but for their numbers. */
+static int same_fault(const char *a, const char *b)
+{
+    for (;;) {
+        while (*a >= '0' && *a <= '9')
+            a++;
+        while (*b >= '0' && *b <= '9')
+            b++;
+        if (*a != *b)
+            return 0;
+        if (!*a)
+            return 1;
+        a++, b++;
+    }
+}
+
+int lint_frames(const DrawList *dls, int n, const LintOptions *opt, LintFinding **out, int *n_out)
+{
+    LintOptions o = opt ? *opt : (LintOptions){0};
+    int start = *n_out;
+    for (int k = 0; k < n; k++) {
+        int before = *n_out;
+        o.frame = k > 0;
+        int rc = lint_drawlist(&dls[k], &o, out, n_out);
+        if (rc < 0)
+            return rc;
+        /* keep the new ones that no earlier list had */
+        int kept = before;
+        for (int i = before; i < *n_out; i++) {
+            LintFinding *g = &(*out)[i];
+            int dup = 0;
+            for (int j = start; j < before && !dup; j++) {
+                const LintFinding *h = &(*out)[j];
+                dup = h->panel == g->panel && h->role == g->role && same_fault(h->what, g->what);
+            }
+            if (!dup) {
+                g->frame = k;
+                (*out)[kept++] = *g;
+            }
+        }
+        *n_out = kept;
+    }
+    return *n_out - start;
 }

@@ -21,6 +21,8 @@ typedef struct LintOptions {
                                entries in normal vision; 0 = LINT_MIN_DELTA_E */
     double min_delta_e_cvd; /* ... as a deuteranope or a protanope sees them (simulated);
                                0 = LINT_MIN_DELTA_E_CVD */
+    int frame;              /* 1: dl is a frame of an animation, not the still: a legend entry
+                               whose curve has not begun yet is no fault */
 } LintOptions;
 
 /* The default colour thresholds, set on the Okabe-Ito palette (CIEDE2000 in normal vision /
@@ -44,6 +46,7 @@ typedef struct LintFinding {
     DrawRole role;  /* the role of the element at fault */
     float x, y;     /* where, device px */
     char what[240]; /* e.g. "label 'g/2' overlaps the data (7 segments)" */
+    int frame;      /* lint_frames: the draw list it was found in (0: the still) */
 } LintFinding;
 
 /* Check dl. Appends findings to *out (malloc'd, *n of them; caller frees *out with free()).
@@ -52,6 +55,14 @@ int lint_drawlist(const DrawList *dl, const LintOptions *opt, LintFinding **out,
 
 /* The CIEDE2000 colour difference of two sRGB colours (alpha ignored). */
 double lint_delta_e(Color a, Color b);
+
+/* Check the still dls[0] and the frames of its animation dls[1..n_frames) (checked with
+ * opt->frame set). Each fault is reported once: where the still has it, from the still, else
+ * from the first frame that has it; the same fault is the same text but for its numbers (a
+ * label over 3 segments of a trail in one frame, 5 in the next; the clock's time). Appends to
+ * *out as lint_drawlist does, each finding with its frame. Returns the number appended, or
+ * -ENOMEM. */
+int lint_frames(const DrawList *dls, int n, const LintOptions *opt, LintFinding **out, int *n_out);
 
 /* c as a dichromat sees it (Machado, Oliveira and Fernandes 2009, severity 1): kind 'd'
  * deuteranopia, 'p' protanopia. */

@@ -229,16 +229,24 @@ static int label_block(const Figure *f, int i, const Rect *box, const int *has)
 }
 
 /* The shift that moves r (an ink box in panel p) to the nearest place that covers nothing of
- * dl but items skip0..skip1, else the least; the box placed is added to o. */
-static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, Rect r, int skip0,
-                 int skip1, Obstacles *o, Vec2 *shift, int *left_over)
+ * dl but items skip0..skip1, else the least; between places that cover as little of the still,
+ * the one that covers least of the frames more[0..n_more) (a trail passing by). The box placed
+ * is added to o; *left_over is what it covers of the still. */
+static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, const DrawList *more,
+                 int n_more, Rect r, int skip0, int skip1, Obstacles *o, Vec2 *shift,
+                 int *left_over)
 {
     float step = LABEL_STEP * f->fs, reach = LABEL_REACH * f->fs, pad = 0.25f * f->fs;
     Rect region = {r.x0 - reach - pad, r.y0 - reach - pad, r.x1 + reach + pad, r.y1 + reach + pad};
     int keep_seg = o->n_seg, keep_box = o->n_box, keep_disc = o->n_disc;
+    Obstacles later = {0};
     int rc = gather(dl, region, skip0, skip1, o);
-    if (rc < 0)
+    for (int j = 0; rc == 0 && j < n_more; j++)
+        rc = gather(&more[j], region, -1, -1, &later);
+    if (rc < 0) {
+        free(later.seg), free(later.box), free(later.disc);
         return rc;
+    }
     /* it stays inside the axes it starts in; a text set outside them (notes under a plot) may
      * go anywhere on the canvas */
     Vec2 c0 = {0.5f * (r.x0 + r.x1), 0.5f * (r.y0 + r.y1)};
@@ -246,12 +254,14 @@ static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, Rect 
     Rect room = in_axes ? (Rect){p->axes.x0 + pad, p->axes.y0 + pad, p->axes.x1 - pad,
                                  p->axes.y1 - pad}
                         : (Rect){pad, pad, (float)f->width - pad, (float)f->height - pad};
-    /* ranked by what the box covers with a quarter em around it, then whether it is clear by
-     * a whole em (so it does not sit flush against a curve), then by the distance moved */
-    int best = covered(o, grow(r, pad), INT_MAX), best_wide = covered(o, grow(r, 4 * pad), 0) > 0;
+    /* ranked by what the box covers of the still with a quarter em around it, then of the
+     * frames, then whether it is clear by a whole em (so it does not sit flush against a
+     * curve), then by the distance moved */
+    int best = covered(o, grow(r, pad), INT_MAX), best_f = covered(&later, grow(r, pad), INT_MAX);
+    int best_wide = covered(o, grow(r, 4 * pad), 0) > 0;
     float best_dx = 0, best_dy = 0, best_d2 = 0;
     int steps = (int)(LABEL_REACH / LABEL_STEP);
-    int moving = best > 0; /* a clear text stays put */
+    int moving = best > 0 || best_f > 0; /* a clear text stays put */
     for (int iy = -steps; moving && iy <= steps; iy++)
         for (int ix = -steps; ix <= steps; ix++) {
             float dx = ix * step, dy = iy * step, d2 = dx * dx + dy * dy;
@@ -261,10 +271,16 @@ static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, Rect 
             int hits = covered(o, grow(c, pad), best);
             if (hits > best)
                 continue;
+            int hf = covered(&later, grow(c, pad), hits < best ? INT_MAX : best_f);
+            if (hits == best && hf > best_f)
+                continue;
             int wide = covered(o, grow(c, 4 * pad), 0) > 0;
-            if (hits < best || wide < best_wide || (wide == best_wide && d2 < best_d2))
-                best = hits, best_wide = wide, best_dx = dx, best_dy = dy, best_d2 = d2;
+            if (hits < best || hf < best_f || wide < best_wide ||
+                (wide == best_wide && d2 < best_d2))
+                best = hits, best_f = hf, best_wide = wide, best_dx = dx, best_dy = dy,
+                best_d2 = d2;
         }
+    free(later.seg), free(later.box), free(later.disc);
     *shift = (Vec2){best_dx, best_dy};
     if (left_over)
         *left_over = best;
@@ -321,7 +337,7 @@ static int place_texts(Figure *f, const DrawList *dl, Obstacles *o)
         if (hits == 0)
             continue;
         Vec2 shift;
-        if ((rc = nudge(f, p, dl, r, first, i, o, &shift, NULL)) < 0)
+        if ((rc = nudge(f, p, dl, NULL, 0, r, first, i, o, &shift, NULL)) < 0)
             return rc;
         f->text_shift[f->n_text_shifts].panel = panel;
         snprintf(f->text_shift[f->n_text_shifts].text, sizeof f->text_shift[0].text, "%s", text);
@@ -332,11 +348,11 @@ static int place_texts(Figure *f, const DrawList *dl, Obstacles *o)
 
 /* Bodies' labels ([shape] label): each on the side of its body that covers the least, by a
  * quarter em around it, then clear by a whole em, then the first in order (right), inside
- * the canvas. A body moves, so between sides
- * equally clear in the still, the one clearest over earlier frames of the run (its start and
- * middle) wins: it keeps clear of the mechanism all the way where it can. Placed before the
- * free labels, which then keep clear of them. dl is the still. */
-#define BODY_TIMES 3
+ * the canvas. A body moves, so between sides equally clear in the still, the one clearest
+ * over earlier frames of the run (PLACE_TIMES - 1 of them from its start) wins: it keeps clear
+ * of the mechanism all the way where it can. Placed before the free labels, which then keep
+ * clear of them. dl is the still. */
+#define PLACE_TIMES 11
 
 /* Side k of shape run i's label: in frame j of dls (at times[j]) what it covers (hits[j]) and
  * whether something lies within an em (wide[j]). 0 when a frame puts it off the canvas. */
@@ -344,7 +360,7 @@ static int body_side_score(const Figure *f, const DrawList *dls, const double *t
                            Obstacles *o, int *hits, int *wide)
 {
     float pad = 0.25f * f->fs;
-    for (int j = 0; j < BODY_TIMES; j++) {
+    for (int j = 0; j < PLACE_TIMES; j++) {
         Rect c;
         if (!shapes_label_box(f, i, k, times[j], &c))
             return 0;
@@ -362,32 +378,24 @@ static int body_side_score(const Figure *f, const DrawList *dls, const double *t
     return 1;
 }
 
-static int place_body_labels(Figure *f, const DrawList *dl, Obstacles *o)
+static int place_body_labels(Figure *f, const DrawList *dls, const double *times, Obstacles *o)
 {
-    int any = 0;
-    for (int i = 0; i < f->n_shape_runs; i++)
-        any += shapes_label_places(f, i) > 1;
-    double times[BODY_TIMES] = {f->s->t0, 0.5 * (f->s->t0 + f->s->t1), f->s->t1};
-    DrawList dls[BODY_TIMES];
     int rc = 0;
-    for (int j = 0; j < BODY_TIMES - 1; j++) {
-        drawlist_init(&dls[j], f->width, f->height, f->s->background);
-        if (any && rc == 0)
-            rc = figure_frame(f, times[j], 0, &dls[j]);
-    }
-    dls[BODY_TIMES - 1] = *dl;
     for (int i = 0; rc == 0 && i < f->n_shape_runs; i++) {
         int n = shapes_label_places(f, i), best = -1, best_key[4] = {0};
         for (int k = 0; rc == 0 && n > 1 && k < n; k++) {
-            int hits[BODY_TIMES] = {0}, wide[BODY_TIMES] = {0};
+            int hits[PLACE_TIMES] = {0}, wide[PLACE_TIMES] = {0};
             rc = body_side_score(f, dls, times, i, k, o, hits, wide);
             if (rc <= 0)
                 continue;
             rc = 0;
-            /* ranked by: covering in the still, how far out (its ring of places), covering
-             * earlier, near ink in the still */
-            int key[4] = {hits[BODY_TIMES - 1], k / SHAPES_LABEL_SIDES, 0, wide[BODY_TIMES - 1] > 0}, better = 0;
-            for (int j = 0; j < BODY_TIMES - 1; j++)
+            /* ranked by: covering in the still, how far out (its ring of places: beside the
+             * body reads best, a leader line is a cost), covering in earlier frames, near ink
+             * in the still */
+            int key[4] = {hits[PLACE_TIMES - 1], k / SHAPES_LABEL_SIDES, 0,
+                          wide[PLACE_TIMES - 1] > 0},
+                better = 0;
+            for (int j = 0; j < PLACE_TIMES - 1; j++)
                 key[2] += hits[j];
             for (int q = 0; q < 4 && best >= 0; q++)
                 if (key[q] != best_key[q]) {
@@ -408,8 +416,13 @@ static int place_body_labels(Figure *f, const DrawList *dl, Obstacles *o)
         if (shapes_label_box(f, i, best, f->s->t1, &c))
             rc = push_box(o, c);
     }
-    for (int j = 0; j < BODY_TIMES - 1; j++)
-        drawlist_free(&dls[j]);
+    /* where each goes over the run: the free labels keep clear of all of it */
+    for (int i = 0; rc == 0 && i < f->n_shape_runs; i++)
+        for (int j = 0; rc == 0 && shapes_label_places(f, i) > 0 && j < PLACE_TIMES - 1; j++) {
+            Rect c;
+            if (shapes_label_box(f, i, -1, times[j], &c))
+                rc = push_box(o, c);
+        }
     return rc;
 }
 
@@ -470,12 +483,29 @@ static int place_labels(Figure *f, const DrawList *dl)
         has[i] = place_label_box(f, &f->panels[f->s->labels[i].panel], i, &box[i]);
     Obstacles o = {0};
     int rc = 0;
+    /* frames of the animation besides the still (evenly spaced from its start), whose trails and
+     * moving bodies the labels also keep clear of: they are placed once for the whole clip */
+    double times[PLACE_TIMES];
+    for (int j = 0; j < PLACE_TIMES; j++)
+        times[j] = f->s->t0 + (f->s->t1 - f->s->t0) * j / (PLACE_TIMES - 1);
+    DrawList frames[PLACE_TIMES];
+    /* only a world panel has things that go where the still has none (bodies, trails); a
+     * plot's frames are parts of its still */
+    int moves = 0;
+    for (int i = 0; i < f->n_panels; i++)
+        moves |= f->panels[i].spec->kind == PANEL_WORLD;
+    for (int j = 0; j < PLACE_TIMES - 1; j++) {
+        drawlist_init(&frames[j], f->width, f->height, f->s->background);
+        if (rc == 0 && moves)
+            rc = figure_frame(f, times[j], 0, &frames[j]);
+    }
+    frames[PLACE_TIMES - 1] = *dl;
     /* the legends of 'best', placed but not yet in the still */
     for (int i = 0; rc == 0 && i < f->n_panels; i++)
         if (f->panels[i].has_legend && f->panels[i].spec->legend == LEGEND_BEST)
             rc = push_box(&o, f->panels[i].legend);
     if (rc == 0)
-        rc = place_body_labels(f, dl, &o);
+        rc = place_body_labels(f, frames, times, &o);
     if (rc == 0)
         rc = place_level_labels(f, dl, &o);
     for (int i = 0; rc == 0 && i < f->s->n_labels;) {
@@ -489,7 +519,8 @@ static int place_labels(Figure *f, const DrawList *dl)
             r = united(r, box[k]);
         Vec2 shift;
         int left_over = 0;
-        rc = nudge(f, &f->panels[f->s->labels[i].panel], dl, r, -1, -1, &o, &shift, &left_over);
+        rc = nudge(f, &f->panels[f->s->labels[i].panel], dl, frames, PLACE_TIMES - 1, r, -1, -1, &o,
+                   &shift, &left_over);
         for (int k = i; k < i + n; k++) {
             f->label_shift[k] = shift;
             /* a label that text raised to the minimum size made too big for any clear place */
@@ -505,6 +536,8 @@ static int place_labels(Figure *f, const DrawList *dl)
     }
     if (rc == 0)
         rc = place_texts(f, dl, &o);
+    for (int j = 0; j < PLACE_TIMES - 1; j++)
+        drawlist_free(&frames[j]);
     free(o.seg);
     free(o.box);
     free(o.disc);

@@ -3,6 +3,8 @@
  * evaluated at the frame's time, so a mechanism moves with its coordinates. */
 #include "visual/figure_int.h"
 
+#include "visual/boxes.h"
+
 #include "visual/varenv.h"
 
 #include <errno.h>
@@ -407,7 +409,9 @@ int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
     ShapeRun *r = &f->shape_runs[i];
     const PanelState *p = &f->panels[r->shape->panel];
     figure_env_at(f, r->member, t, &r->env);
-    int place = side_of(r, k);
+    int place = k < 0 ? r->side : side_of(r, k);
+    if (place < 0)
+        return 0;
     Vec2 c;
     Rect b = body_box(f, p, r, &c);
     return figure_text_box(f, r->shape->label, side_at(f, b, c, place), f->fs, place_anchor(place),
@@ -423,6 +427,12 @@ void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList
 {
     DrawRole was = dl->role;
     drawlist_set_role(dl, ROLE_LABEL);
+    /* bodies that stand on one another (a race at its start) would stack their labels: of
+     * bodies whose boxes are more than half the same (their intersection over their union; a
+     * block on a wedge is not), the first one's is shown; and of labels that would overlap,
+     * the first */
+    Rect drawn[SCENE_MAX_SHAPES], bodies[SCENE_MAX_SHAPES];
+    int n_drawn = 0;
     for (int i = 0; i < f->n_shape_runs; i++) {
         ShapeRun *r = &f->shape_runs[i];
         if (r->shape->panel != p->index || r->side < 0 || !has_label(r))
@@ -431,7 +441,22 @@ void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList
         Vec2 c;
         Rect b = body_box(f, p, r, &c);
         Vec2 at = side_at(f, b, c, r->side);
-        int anchor = place_anchor(r->side);
+        int anchor = place_anchor(r->side), overlaps = 0;
+        Rect box;
+        if (figure_text_box(f, r->shape->label, at, f->fs, anchor, &box)) {
+            for (int k = 0; k < n_drawn && !overlaps; k++) {
+                float bw = fminf(b.x1, bodies[k].x1) - fmaxf(b.x0, bodies[k].x0);
+                float bh = fminf(b.y1, bodies[k].y1) - fmaxf(b.y0, bodies[k].y0);
+                float both = (b.x1 - b.x0) * (b.y1 - b.y0) +
+                             (bodies[k].x1 - bodies[k].x0) * (bodies[k].y1 - bodies[k].y0);
+                overlaps = boxes_overlap(box, drawn[k]) > 0 ||
+                           (bw > 0 && bh > 0 && bw * bh > 0.5f * (both - bw * bh));
+            }
+            if (overlaps)
+                continue;
+            if (n_drawn < SCENE_MAX_SHAPES)
+                drawn[n_drawn] = box, bodies[n_drawn++] = b;
+        }
         drawlist_text(dl, f->font, r->shape->label, at, f->fs, anchor, FONT_REGULAR, 0,
                       f->theme->ink, -1);
         if (r->side >= LABEL_SIDES && r->side != PLACE_INSIDE) /* set off: a leader to the body */

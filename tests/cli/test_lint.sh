@@ -33,6 +33,10 @@ expect_exit 2 "lint of a missing scene: exit 2" $M lint "$TMP/none.scene"
 one_line "lint of a missing scene: one line"
 expect_exit 2 "lint with no scene: exit 2" $M lint
 expect_exit 2 "lint with a bad --size: exit 2" $M lint scenes/kepler_orbit.scene --size 0x0
+# frames of the animation are linted too (the purpose-made cases are in test_lint.c)
+expect_exit 0 "lint of the still only (--frames 0): exit 0" $M lint scenes/rolling_incline.scene --frames 0
+expect_exit 2 "lint with too many frames: exit 2" $M lint scenes/kepler_orbit.scene --frames 101
+one_line "lint with too many frames: one line"
 # No figure text is set below 9 px at any size (visual/figure_int.h, FIGURE_MIN_TEXT_PX): with
 # font_size 8, the 6 px of 960x540 and the 4 px of 640x360 are raised to it, so the lint's
 # minimum-size rule (tested on purpose-made draw lists in test_lint.c) finds nothing.

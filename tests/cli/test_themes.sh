@@ -84,9 +84,11 @@ expect_exit 2 "--set scene.theme=sepia: exit 2" $M render $S --set scene.theme=s
 stderr_has "--set scene.theme: named" "--set scene.theme: expected light, dark or grey, not 'sepia'"
 
 # --- every scene lint-clean under the themes and the shipped styles ------------------------
+# (the still only: a theme changes colours, not where things go, and test_lint.sh checks the
+# frames of the same layout in the light theme)
 for theme in dark grey; do
     for size in 1280x720 960x540 640x360; do
-        $M lint --size $size --set scene.theme=$theme scenes/*.scene > "$TMP/all" 2>/dev/null # warnings of what a small size leaves out are not findings
+        $M lint --size $size --frames 0 --set scene.theme=$theme scenes/*.scene > "$TMP/all" 2>/dev/null # warnings of what a small size leaves out are not findings
         rc=$?
         [ $rc -eq 0 ] && [ ! -s "$TMP/all" ] && ok "every scene is lint-clean in $theme at $size" ||
             bad "every scene is lint-clean in $theme at $size (exit $rc)" "$(head -c 600 "$TMP/all")"

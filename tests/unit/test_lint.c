@@ -278,6 +278,54 @@ static void test_hidden_overlay(void)
     drawlist_free(&dl);
 }
 
+/* lint_frames: a still and the frames of its animation. A trail that crosses a label only
+ * in frames 2 and 3 (over 3 segments, then 5) is one finding, from frame 2; a fault the still
+ * has is reported from the still only; a legend entry whose curve has not begun in a frame is
+ * no fault there, while the still without it is. */
+static void frame_list(DrawList *dl, float trail_y, int trail_n, int with_curve)
+{
+    int clip = panel(dl);
+    Color c[1] = {hex(0x0072B2)};
+    const char *names[1] = {"run"};
+    if (with_curve)
+        curve(dl, clip, 250, c[0], 2, ROLE_DATA);
+    if (trail_n > 0) {
+        Vec2 pts[8];
+        for (int i = 0; i < trail_n; i++)
+            pts[i] = (Vec2){200 + 10.0f * i, trail_y};
+        drawlist_set_role(dl, ROLE_DATA);
+        drawlist_polyline(dl, pts, NULL, trail_n, (Stroke){.color = c[0], .width = 2, .clip = clip});
+    }
+    label(dl, "a note", 205, 100, 14);
+    legend(dl, 420, 40, c, names, 1);
+}
+
+static void test_frames(void)
+{
+    DrawList dls[4];
+    frame_list(&dls[0], 0, 0, 1);   /* the still: the curve, no trail */
+    frame_list(&dls[1], 0, 0, 0);   /* the first frame: nothing drawn yet */
+    frame_list(&dls[2], 100, 4, 0); /* the trail through the note */
+    frame_list(&dls[3], 100, 6, 0);
+    LintFinding *f = NULL;
+    int n = 0, rc = lint_frames(dls, 4, NULL, &f, &n);
+    CHECK("frames: the trail under a note in frames 2 and 3 is one finding, from frame 2",
+          rc == 1 && n == 1 && f[0].frame == 2 && strstr(f[0].what, "covers the data"));
+    free(f), f = NULL, n = 0;
+    CHECK("frames: the still alone is clean", lint_frames(dls, 1, NULL, &f, &n) == 0);
+    free(f), f = NULL, n = 0;
+    /* the still without its curve: its legend entry names nothing, found in the still */
+    rc = lint_frames(&dls[1], 1, NULL, &f, &n);
+    CHECK("frames: a legend entry with no curve is a fault in a still", rc == 1 && f[0].frame == 0);
+    free(f), f = NULL, n = 0;
+    DrawList pair[2] = {dls[0], dls[1]};
+    CHECK("frames: ... and none in a frame before its curve begins",
+          lint_frames(pair, 2, NULL, &f, &n) == 0);
+    free(f);
+    for (int k = 0; k < 4; k++)
+        drawlist_free(&dls[k]);
+}
+
 int main(void)
 {
     if (!fonttest_open(&font))
@@ -292,6 +340,7 @@ int main(void)
     test_disc_ink();
     test_precision();
     test_hidden_overlay();
+    test_frames();
     font_close(&font);
     return check_exit();
 }
