@@ -249,7 +249,11 @@ typedef struct SceneLabel {
     float size;     /* design px */
     int anchor;
     Color color;
+    int show;       /* LABEL_SHOW_*: on every picture (default), on stills only, or on the
+                       frames of an animation only ([label] show) */
 } SceneLabel;
+
+enum { LABEL_SHOW_ALWAYS, LABEL_SHOW_STILL, LABEL_SHOW_ANIMATION };
 
 /* What a [shape.NAME] draws in a world panel, at positions that are expressions of the run's
  * variables (so a mechanism moves with its coordinates). */

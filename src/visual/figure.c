@@ -527,7 +527,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
             plot_draw(f, p, t, still, dl);
         else
             world_draw(f, p, t, still, dl);
-        legend_draw(f, p, t, dl);
+        legend_draw(f, p, t, still, dl);
         shapes_labels_draw(f, p, t, dl);
     }
     drawlist_set_role(dl, ROLE_TITLE);

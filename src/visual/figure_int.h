@@ -370,8 +370,9 @@ void plot_layout(Figure *f, PanelState *p);
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 void world_layout(Figure *f, PanelState *p);
 void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
-/* The legend of panel p and its labels at time t. */
-void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
+/* The legend of panel p and its labels at time t, on a still (still = 1) or a frame: a label
+ * shown on the other kind of picture only ([label] show) is left out. */
+void legend_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 /* The near-opaque background box under a label's text set at `at`, drawn before the text. */
 void legend_backing(const Figure *f, DrawList *dl, const char *text, Vec2 at, float size,
                     int anchor);

@@ -231,7 +231,7 @@ void legend_backing(const Figure *f, DrawList *dl, const char *text, Vec2 at, fl
     drawlist_polygon(dl, q, 4, color_alpha(f->s->background, 0.85f), -1);
 }
 
-void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
+void legend_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
 {
     Entry e[MAX_ENTRIES];
     int n = p->has_legend ? collect(f, p, e) : 0;
@@ -273,7 +273,8 @@ void legend_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
     drawlist_set_role(dl, ROLE_LABEL);
     for (int i = 0; i < f->s->n_labels; i++) {
         const SceneLabel *lb = &f->s->labels[i];
-        if (lb->panel != p->index || f->label_dropped[i])
+        if (lb->panel != p->index || f->label_dropped[i] ||
+            lb->show == (still ? LABEL_SHOW_ANIMATION : LABEL_SHOW_STILL))
             continue;
         char text[512];
         labels_text(f, i, t, text, sizeof text);

@@ -192,6 +192,8 @@ fails "levels past the list's room" "panel.phase.levels: expected a count or a l
     $M render $S --set panel.phase.levels=1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17 -o "$TMP/out.png"
 fails "levels without contours" "panel.phase.levels: levels needs contours" \
     $M render $S --set panel.phase.contours=no --set panel.phase.separatrix=no --set panel.phase.levels=4 -o "$TMP/out.png"
+fails "label shown on no kind of picture" "label.stop.show: expected always, still or animation, not 'never'" \
+    $M render scenes/atwood_double.scene --set label.stop.show=never -o "$TMP/out.png"
 fails "level labels without contours" "[panel.phase] level_labels: level_labels needs contours (the levels they label)" \
     $M render $S --set panel.phase.contours=no --set panel.phase.separatrix=no -o "$TMP/out.png"
 fails "contours of an unknown name" "panel.phase.contours: unknown name 'foo'" \

@@ -1664,6 +1664,39 @@ static void test_streamlines(void)
     fixture_close(&fx);
 }
 
+/* [label] show: atwood_double's note of when m_1 reaches its pulley is on the still only
+ * (show = still); set to show = animation, on the frames only. */
+static int has_text(const DrawList *dl, const char *prefix)
+{
+    for (int i = 0; i < dl->n_items; i++)
+        if (dl->items[i].kind == DRAW_TEXT && !strncmp(text_of(dl, &dl->items[i]), prefix, strlen(prefix)))
+            return 1;
+    return 0;
+}
+
+static void test_label_show(void)
+{
+    double times[1] = {0.5};
+    const char *path = MECHANIM_ROOT "/scenes/atwood_double.scene", *note = "m_1 reaches";
+    Fixture fx;
+    DrawList st, fr;
+    if (CHECK("label show: atwood_double", fixture_open(&fx, path, times, 1) == 0 &&
+                                              frame(&fx, NAN, 1, &st) == 0 &&
+                                              frame(&fx, 0.5, 0, &fr) == 0)) {
+        CHECK("label show = still: on the still, not on a frame", has_text(&st, note) && !has_text(&fr, note));
+        drawlist_free(&st), drawlist_free(&fr);
+    }
+    fixture_close(&fx);
+    const char *const anim[1] = {"label.stop.show=animation"};
+    if (CHECK("label show: animation", fixture_open_set(&fx, path, anim, 1, times, 1) == 0 &&
+                                           frame(&fx, NAN, 1, &st) == 0 &&
+                                           frame(&fx, 0.5, 0, &fr) == 0)) {
+        CHECK("label show = animation: on a frame, not on the still", !has_text(&st, note) && has_text(&fr, note));
+        drawlist_free(&st), drawlist_free(&fr);
+    }
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1689,6 +1722,7 @@ int main(void)
     test_body_labels();
     test_multiples();
     test_streamlines();
+    test_label_show();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
