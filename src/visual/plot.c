@@ -43,15 +43,18 @@ static TickUnits units_of(SceneTicks t)
     return t == SCENE_TICKS_PI ? TICKS_PI : t == SCENE_TICKS_DEG ? TICKS_DEG : TICKS_DECIMAL;
 }
 
+/* The ticks of an axis from lo to hi over px; its label names the unit of a degree axis
+ * ("θ (°)": the loader makes an axis one only then), so its tick labels are bare numbers. */
 static void choose(const Figure *f, double lo, double hi, float px, int vertical, SceneTicks units,
-                   TickSet *out)
+                   const char *label, TickSet *out)
 {
     Measure m = {f, 0.85f * f->fs, vertical};
     TickOptions o = {.axis_px = px,
                      .min_gap_px = vertical ? 0.6f * f->fs : 0.9f * f->fs,
                      .measure = measure,
                      .measure_ctx = &m,
-                     .units = units_of(units)};
+                     .units = units_of(units),
+                     .bare_degrees = strstr(label, "\xc2\xb0") != NULL || strstr(label, "\\deg") != NULL};
     if (ticks_choose(lo, hi, &o, out) < 0)
         memset(out, 0, sizeof *out);
 }
@@ -101,7 +104,7 @@ void plot_layout(Figure *f, PanelState *p)
         bottom = p->box.y1 - pad - (sp->xlabel[0] ? 1.4f * fs : 0) -
                  (sp->inner_x ? 0 : 1.25f * tfs) - tick;
         right = p->box.x1 - pad - 0.8f * fs - p->legend_room;
-        choose(f, p->ylo, p->yhi, bottom - top, 1, sp->yticks, &p->yt);
+        choose(f, p->ylo, p->yhi, bottom - top, 1, sp->yticks, sp->ylabel, &p->yt);
         if (p->yt.offset_label[0])
             top += 1.3f * tfs;
         float yw = 0;
@@ -113,7 +116,7 @@ void plot_layout(Figure *f, PanelState *p)
             break;
         width = fminf(width, right - left);
     }
-    choose(f, p->xlo, p->xhi, right - left, 0, sp->xticks, &p->xt);
+    choose(f, p->xlo, p->xhi, right - left, 0, sp->xticks, sp->xlabel, &p->xt);
     /* the frame's edges on pixel boundaries so that it is crisp (figure_snap) */
     float w = figure_crisp_width(f->u);
     p->axes = (Rect){figure_snap(left, w), figure_snap(top, w), figure_snap(right, w),

@@ -26,6 +26,7 @@ typedef struct Opts {
     void *ctx;
     int max_ticks;
     const char *suffix; /* appended to every decimal label: "" or a degree sign */
+    const char *degree; /* after a whole-degree label: the degree sign, or "" (bare) */
 } Opts;
 
 /* x * 10^e; exact (correctly rounded) for |e| <= 22 and integer x below 2^53. */
@@ -326,8 +327,8 @@ static int make_deg(double lo, double hi, long long step, const Opts *o, TickSet
     for (int j = 0; j < t->n; j++) {
         long long v = (i0 + j) * step;
         t->value[j] = (double)v;
-        snprintf(t->label[j], TICKS_LABEL_SIZE, "%s%lld" DEGREE_UTF8, v < 0 ? MINUS_UTF8 : "",
-                 v < 0 ? -v : v);
+        snprintf(t->label[j], TICKS_LABEL_SIZE, "%s%lld%s", v < 0 ? MINUS_UTF8 : "",
+                 v < 0 ? -v : v, o->degree);
     }
     return t->n;
 }
@@ -394,6 +395,7 @@ static int resolve_opts(const TickOptions *opt, Opts *o)
         return -EINVAL;
     o->axis_px = opt->axis_px > 0.0f ? opt->axis_px : 400.0;
     o->gap = opt->min_gap_px > 0.0f ? opt->min_gap_px : 8.0;
+    o->degree = opt->bare_degrees ? "" : DEGREE_UTF8;
     o->measure = opt->measure ? opt->measure : default_measure;
     o->ctx = opt->measure ? opt->measure_ctx : NULL;
     o->suffix = "";
@@ -421,7 +423,7 @@ int ticks_choose(double lo, double hi, const TickOptions *opt, TickSet *out)
     if (units == TICKS_DEG && choose_deg(lo, hi, &o, out))
         return 0;
     if (units == TICKS_DEG)
-        o.suffix = DEGREE_UTF8;
+        o.suffix = o.degree;
     choose_decimal(lo, hi, &o, out);
     return 0;
 }

@@ -33,6 +33,8 @@ typedef struct TickOptions {
                               when no step gives two that fit; decimal ticks with a degree
                               sign ("0.5°") for ranges under 2°. Both: decimal beyond 1e15 */
     int max_ticks;         /* at most this many major ticks, default 10, clamped to 2..32 */
+    int bare_degrees;      /* TICKS_DEG: 1 = the labels without the degree sign ("30"), for
+                              an axis whose own label gives the unit ("θ (°)"); default 0 */
 } TickOptions;
 
 /* A chosen set of ticks. Labels are UTF-8 markup for font_layout. */

@@ -244,6 +244,18 @@ static void test_deg(void)
     t = choose(-90, 90, 200, TICKS_DEG);
     const char *d[] = {MINUS "90" DEG, MINUS "45" DEG, "0" DEG, "45" DEG, "90" DEG};
     CHECK("deg [-90,90] on 200 px: 45° steps, true minus", labels_are(&t, d, 5));
+    /* bare: the axis label gives the unit ("θ (°)"), so the ticks are the same steps without
+     * the sign, also the decimal ones of a narrow range */
+    TickOptions bare = {.axis_px = 200, .units = TICKS_DEG, .bare_degrees = 1};
+    TickSet tb;
+    int signless = ticks_choose(-90, 90, &bare, &tb) == 0 && tb.n >= 3;
+    for (int i = 0; signless && i < tb.n; i++)
+        signless = !strstr(tb.label[i], DEG);
+    /* shorter labels fit a denser step of the degree sequence */
+    CHECK("deg bare [-90,90] on 200 px: degree steps without the sign",
+          signless && (tb.step == 30 || tb.step == 45) && !strcmp(tb.label[0], MINUS "90"));
+    CHECK("deg bare [0,1]: decimal steps without the sign",
+          ticks_choose(0, 1, &bare, &tb) == 0 && tb.n >= 2 && !strstr(tb.label[1], DEG));
     t = choose(-200, 10, 400, TICKS_DEG);
     CHECK("deg [-200,10]: 30° steps from -180° (decimal would take 25)",
           t.step == 30.0 && t.n == 7 && t.value[0] == -180.0 &&
