@@ -1,6 +1,8 @@
 /* sweeps.c - the runs of a scene's parameter sweeps ([sweep.*]) and what is measured of each:
  * one run per point, sampled from `after` to the end, and the measure (the amplitude, largest,
- * smallest, mean or last value of an expression of the run's variables) over those samples.
+ * smallest, mean or last value, or the period, of an expression of the run's variables) over
+ * those samples, or the expression at the run's first terminal event (found by the
+ * integrator's root finder, not between samples).
  *
  * The samples are the integrator's dense output at requested times (sim_run), 2000 over the
  * measured span or the scene's `samples` if more. An extremum between samples is found from
@@ -60,11 +62,34 @@ static double extremum(const double *v, int n, int sign)
     return vertex(v[k - 1], v[k], v[k + 1]);
 }
 
-double sweeps_measure(SweepMeasure kind, const double *v, int n)
+/* The mean time between upward crossings of v's mean level m, each crossing placed by linear
+ * interpolation between the samples around it: for a smooth signal sampled finely the error is
+ * second order in the step at a crossing, where the signal is straightest. */
+static double period(const double *t, const double *v, int n)
+{
+    double m = 0;
+    for (int i = 0; i < n; i++)
+        m += v[i];
+    m /= n;
+    double first = NAN, last = NAN;
+    int crossings = 0;
+    for (int i = 1; i < n; i++)
+        if (v[i - 1] < m && v[i] >= m) {
+            double c = t[i - 1] + (t[i] - t[i - 1]) * (m - v[i - 1]) / (v[i] - v[i - 1]);
+            if (crossings++ == 0)
+                first = c;
+            last = c;
+        }
+    return crossings >= 2 ? (last - first) / (crossings - 1) : NAN;
+}
+
+double sweeps_measure(SweepMeasure kind, const double *t, const double *v, int n)
 {
     if (n < 1)
         return NAN;
     switch (kind) {
+    case MEASURE_PERIOD: return period(t, v, n);
+    case MEASURE_EVENT: return NAN;
     case MEASURE_AMPLITUDE: return 0.5 * (extremum(v, n, 1) - extremum(v, n, -1));
     case MEASURE_MAX: return extremum(v, n, 1);
     case MEASURE_MIN: return extremum(v, n, -1);
@@ -77,6 +102,15 @@ double sweeps_measure(SweepMeasure kind, const double *v, int n)
     case MEASURE_FINAL:
     default: return v[n - 1];
     }
+}
+
+/* The first terminal event of run r (a landing, a collision), or NULL. */
+static const SimEvent *first_terminal(const SystemClass *sys, const SimResult *r)
+{
+    for (int i = 0; i < r->n_events; i++)
+        if (sys->event_defs[r->events[i].which].terminal)
+            return &r->events[i];
+    return NULL;
 }
 
 /* Run and measure sweep sw's points into out (n_curves x count values). */
@@ -116,7 +150,15 @@ static int sweep_one(const Scene *s, const SceneSweep *sw, double *out, char *er
                         sys->derived(sys, p, r.t[i], slots + 1, slots + 1 + sys->n_state);
                     v[i] = expr_eval(e, slots);
                 }
-                out[at] = sweeps_measure(sw->measure, v, r.n);
+                out[at] = sweeps_measure(sw->measure, r.t, v, r.n);
+                const SimEvent *ev = first_terminal(sys, &r);
+                if (sw->measure == MEASURE_EVENT && ev) {
+                    slots[0] = ev->t;
+                    memcpy(slots + 1, ev->y, (size_t)sys->n_state * sizeof *slots);
+                    if (sys->derived)
+                        sys->derived(sys, p, ev->t, slots + 1, slots + 1 + sys->n_state);
+                    out[at] = expr_eval(e, slots);
+                }
             }
             sim_result_free(&r);
         }

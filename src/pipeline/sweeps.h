@@ -11,8 +11,11 @@
  * the scene, the sweep and the value whose run failed. */
 int sweeps_run(const Scene *s, double **out, char *err, size_t errsz);
 
-/* The measure `kind` of samples v[0..n), evenly spaced in time (extrema refined by a parabola
- * through their neighbours); NAN when n < 1. */
-double sweeps_measure(SweepMeasure kind, const double *v, int n);
+/* The measure `kind` of samples v[0..n) at times t[0..n), evenly spaced (extrema refined by a
+ * parabola through their neighbours; a period from the crossings of the samples' mean, each
+ * found by linear interpolation); NAN when n < 1, or for a period with fewer than two upward
+ * crossings. MEASURE_EVENT is not a measure of samples: NAN (sweeps_run takes it from the
+ * run's event). */
+double sweeps_measure(SweepMeasure kind, const double *t, const double *v, int n);
 
 #endif

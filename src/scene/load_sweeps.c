@@ -68,7 +68,7 @@ static int load_measure(Loader *L, int sec, SceneSweep *sw)
     IniEntry *e = loader_take(L, sec, "measure");
     if (!e)
         return loader_sec_fail(L, sec, "needs 'measure = KIND of EXPR' (amplitude, max, min, "
-                                       "mean or final)");
+                                       "mean, final, period or event)");
     const char *of = strstr(e->value, " of ");
     int kind = -1;
     for (int k = 0; of && k < MEASURE_COUNT; k++)
@@ -77,8 +77,8 @@ static int load_measure(Loader *L, int sec, SceneSweep *sw)
             kind = k;
     if (kind < 0)
         return loader_fail(L, e,
-                           "expected 'KIND of EXPR' with KIND amplitude, max, min, mean or final, "
-                           "not '%s'",
+                           "expected 'KIND of EXPR' with KIND amplitude, max, min, mean, final, "
+                           "period or event, not '%s'",
                            e->value);
     sw->measure = (SweepMeasure)kind;
     sw->after = L->s->t0;

@@ -15,8 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char *const scene_measure_names[MEASURE_COUNT] = {"amplitude", "max", "min", "mean",
-                                                         "final"};
+const char *const scene_measure_names[MEASURE_COUNT] = {"amplitude", "max",    "min",  "mean",
+                                                         "final",     "period", "event"};
 
 const char *const scene_legend_names[LEGEND_COUNT] = {"none",        "upper right", "upper left",
                                                       "lower right", "lower left",  "best"};

@@ -196,13 +196,17 @@ typedef struct SceneOverlay {
 
 /* What a parameter sweep measures of each run ([sweep] measure = KIND of EXPR), over the
  * samples from `after` to the end: half the range of EXPR (the amplitude of a steady
- * oscillation), its largest or smallest value, its mean, or its last value. */
+ * oscillation), its largest or smallest value, its mean, its last value, its period (the mean
+ * time between its upward crossings of its mean), or its value at the run's first terminal
+ * event (a landing: the range). */
 typedef enum SweepMeasure {
     MEASURE_AMPLITUDE,
     MEASURE_MAX,
     MEASURE_MIN,
     MEASURE_MEAN,
     MEASURE_FINAL,
+    MEASURE_PERIOD,
+    MEASURE_EVENT,
     MEASURE_COUNT
 } SweepMeasure;
 

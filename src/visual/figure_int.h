@@ -437,6 +437,7 @@ void shapes_free(Figure *f);
 int shapes_label_places(const Figure *f, int i);
 int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out);
 void shapes_label_keep(Figure *f, int i, int k);
+const char *shapes_name(const Figure *f, int i); /* shape run i's [shape.NAME] */
 void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
 
 /* Colour c of the scene (a label's, a shape's, a decoration's) as the figure's theme shows it. */

@@ -383,7 +383,7 @@ static int place_body_labels(Figure *f, const DrawList *dls, const double *times
     int rc = 0;
     for (int i = 0; rc == 0 && i < f->n_shape_runs; i++) {
         int n = shapes_label_places(f, i), best = -1, best_key[4] = {0};
-        for (int k = 0; rc == 0 && n > 1 && k < n; k++) {
+        for (int k = 0; rc == 0 && k < n; k++) {
             int hits[PLACE_TIMES] = {0}, wide[PLACE_TIMES] = {0};
             rc = body_side_score(f, dls, times, i, k, o, hits, wide);
             if (rc <= 0)
@@ -411,6 +411,14 @@ static int place_body_labels(Figure *f, const DrawList *dls, const double *times
             break;
         if (n == 0)
             continue;
+        /* text raised to the minimum size (a small canvas): a label with no clear place, in
+         * the still or over the run, goes, as a free label does */
+        if (best_key[0] + best_key[2] > 0 && f->s->font_size * f->u < FIGURE_MIN_TEXT_PX / 0.85f) {
+            figure_warn(f, "[shape.%s] label left out: no room for it at %dx%d with text of at "
+                           "least %.0f px",
+                        shapes_name(f, i), f->width, f->height, FIGURE_MIN_TEXT_PX);
+            continue;
+        }
         shapes_label_keep(f, i, best);
         Rect c;
         if (shapes_label_box(f, i, best, f->s->t1, &c))

@@ -418,6 +418,11 @@ int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
                            out);
 }
 
+const char *shapes_name(const Figure *f, int i)
+{
+    return f->shape_runs[i].shape->name;
+}
+
 void shapes_label_keep(Figure *f, int i, int k)
 {
     f->shape_runs[i].side = side_of(&f->shape_runs[i], k);
@@ -429,11 +434,12 @@ void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList
     drawlist_set_role(dl, ROLE_LABEL);
     /* bodies that stand on one another (a race at its start) would stack their labels: of
      * bodies whose boxes are more than half the same (their intersection over their union; a
-     * block on a wedge is not), the first one's is shown; and of labels that would overlap,
-     * the first */
+     * block on a wedge is not), the label of the one drawn last, on top, is shown; and of
+     * labels that would overlap, the later body's */
     Rect drawn[SCENE_MAX_SHAPES], bodies[SCENE_MAX_SHAPES];
     int n_drawn = 0;
-    for (int i = 0; i < f->n_shape_runs; i++) {
+    /* the last drawn first: of bodies on one another, the one on top is the one seen */
+    for (int i = f->n_shape_runs - 1; i >= 0; i--) {
         ShapeRun *r = &f->shape_runs[i];
         if (r->shape->panel != p->index || r->side < 0 || !has_label(r))
             continue;

@@ -412,10 +412,11 @@ static void test_foucault_unwrap(void)
     CHECK_NEAR("foucault: it starts at 0°", se->y[0], 0, 1e-9);
     /* -Ω sin λ T_prec / 2 = -180°; the bob's swing adds a wobble of a few degrees */
     CHECK_NEAR("foucault: it ends near -180°", se->y[se->n - 1], -180, 5);
+    /* the axis label gives the unit ("(°)"), so the ticks are bare numbers */
     CHECK("foucault: degree ticks from -180° to 0°", p->yt.n >= 3 && p->yt.value[0] == -180 &&
                                                          p->yt.value[p->yt.n - 1] == 0 &&
                                                          !strcmp(p->yt.label[0], "\xe2\x88\x92"
-                                                                                 "180\xc2\xb0"));
+                                                                                 "180"));
     CHECK("foucault: the limits hold the line with a small margin",
           p->ylo < -180 && p->ylo > -195 && p->yhi > 0 && p->yhi < 15);
     fixture_close(&fx);
@@ -1455,14 +1456,14 @@ static int body_label_clear(const DrawList *dl, const DrawItem *lb)
 }
 
 static void check_body_labels(const char *scene, const char *const *names, int n, double t,
-                              int still, int want_leader)
+                              int still, int want_leader, const char *const *ov, int n_ov)
 {
     double times[1] = {0.5};
     char path[512], what[160];
     snprintf(path, sizeof path, MECHANIM_ROOT "/scenes/%s.scene", scene);
     Fixture fx;
     snprintf(what, sizeof what, "body labels: %s", scene);
-    if (CHECK(what, fixture_open(&fx, path, times, 1) == 0)) {
+    if (CHECK(what, fixture_open_set(&fx, path, ov, n_ov, times, 1) == 0)) {
         DrawList dl;
         int ok = frame(&fx, still ? NAN : t, still, &dl) == 0, leaders = 0, ended = 1;
         for (int k = 0; ok && k < n; k++) {
@@ -1499,12 +1500,15 @@ static void check_body_labels(const char *scene, const char *const *names, int n
 static void test_body_labels(void)
 {
     const char *const atwood[] = {"M_1", "M_2", "m_1", "m_2"};
-    check_body_labels("atwood_double", atwood, 4, 0, 1, 0);
-    check_body_labels("atwood_double", atwood, 4, 0, 0, 0);
+    check_body_labels("atwood_double", atwood, 4, 0, 1, 0, NULL, 0);
+    check_body_labels("atwood_double", atwood, 4, 0, 0, 0, NULL, 0);
     const char *const race[] = {"sphere", "cylinder", "hoop", "slipping", "block"};
-    check_body_labels("rolling_incline", race, 5, 0, 1, 1);
+    check_body_labels("rolling_incline", race, 5, 0, 1, 0, NULL, 0);
+    /* the race in one lane: the bodies crowd, and some labels go out with leaders */
+    const char *const one_lane[] = {"params.lane_gap=0"};
+    check_body_labels("rolling_incline", race, 5, 0, 1, 1, one_lane, 1);
     const char *const wedge[] = {"M", "m", "X"};
-    check_body_labels("lagrange_wedge", wedge, 3, 0, 1, 0);
+    check_body_labels("lagrange_wedge", wedge, 3, 0, 1, 0, NULL, 0);
 }
 
 /* Small multiples ([panel] multiples): damping_multiples splits its phase plane into one cell

@@ -21,20 +21,24 @@ static void test_measures(void)
 {
     /* 2.5 + 1.5 sin(2 pi t / T + 0.3), 40 samples a period over 5.13 periods */
     enum { N = 206 };
-    double v[N];
+    double v[N], t[N];
     for (int i = 0; i < N; i++)
-        v[i] = 2.5 + 1.5 * sin(2 * PI * i / 40.0 + 0.3);
+        v[i] = 2.5 + 1.5 * sin(2 * PI * i / 40.0 + 0.3), t[i] = i / 40.0;
     /* the largest sample misses the crest by up to 1 - cos(pi/40) = 3e-3 of the amplitude;
      * the parabola through it and its neighbours by about (pi/20)^4/24 ~ 3e-5 of it */
-    CHECK_NEAR("measure: amplitude of a sampled sinusoid", sweeps_measure(MEASURE_AMPLITUDE, v, N), 1.5, 1e-4);
-    CHECK_NEAR("measure: its maximum", sweeps_measure(MEASURE_MAX, v, N), 4.0, 1e-4);
-    CHECK_NEAR("measure: its minimum", sweeps_measure(MEASURE_MIN, v, N), 1.0, 1e-4);
+    CHECK_NEAR("measure: amplitude of a sampled sinusoid", sweeps_measure(MEASURE_AMPLITUDE, t, v, N), 1.5, 1e-4);
+    CHECK_NEAR("measure: its maximum", sweeps_measure(MEASURE_MAX, t, v, N), 4.0, 1e-4);
+    CHECK_NEAR("measure: its minimum", sweeps_measure(MEASURE_MIN, t, v, N), 1.0, 1e-4);
     /* the mean over 5.13 periods is 2.5 plus the partial period's part, at most 1.5/(5 pi) */
-    CHECK("measure: its mean", fabs(sweeps_measure(MEASURE_MEAN, v, N) - 2.5) < 0.1);
-    CHECK_NEAR("measure: the final value", sweeps_measure(MEASURE_FINAL, v, N), v[N - 1], 0);
-    double up[3] = {1, 2, 3};
-    CHECK_NEAR("measure: a maximum at the end is the last sample", sweeps_measure(MEASURE_MAX, up, 3), 3, 0);
-    CHECK("measure: nothing to measure is NaN", isnan(sweeps_measure(MEASURE_MAX, up, 0)));
+    CHECK("measure: its mean", fabs(sweeps_measure(MEASURE_MEAN, t, v, N) - 2.5) < 0.1);
+    CHECK_NEAR("measure: the final value", sweeps_measure(MEASURE_FINAL, t, v, N), v[N - 1], 0);
+    /* the period of 1: the mean over 5.13 periods is off 2.5 by up to 0.1, which moves each
+     * upward crossing by the same time in a steady sinusoid: the spacing stays 1 */
+    CHECK_NEAR("measure: its period", sweeps_measure(MEASURE_PERIOD, t, v, N), 1.0, 1e-6);
+    double up[3] = {1, 2, 3}, tu[3] = {0, 1, 2};
+    CHECK_NEAR("measure: a maximum at the end is the last sample", sweeps_measure(MEASURE_MAX, tu, up, 3), 3, 0);
+    CHECK("measure: nothing to measure is NaN", isnan(sweeps_measure(MEASURE_MAX, tu, up, 0)));
+    CHECK("measure: no period of a ramp", isnan(sweeps_measure(MEASURE_PERIOD, tu, up, 3)));
 }
 
 static void test_resonance(void)
