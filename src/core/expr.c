@@ -20,8 +20,28 @@ const ExprFuncInfo expr_func_info[] = {
     [F_LOG10] = {"log10", 1}, [F_SQRT] = {"sqrt", 1},   [F_ABS] = {"abs", 1},
     [F_MIN] = {"min", 2},     [F_MAX] = {"max", 2},     [F_POW] = {"pow", 2},
     [F_HYPOT] = {"hypot", 2}, [F_FLOOR] = {"floor", 1}, [F_CEIL] = {"ceil", 1},
-    [F_SIGN] = {"sign", 1},
+    [F_SIGN] = {"sign", 1},   [F_ELLIPK] = {"ellipk", 1}, [F_ELLIPE] = {"ellipe", 1},
 };
+
+/* The complete elliptic integrals of the first (which 0) and second kind of modulus k, by the
+ * arithmetic-geometric mean: a0 = 1, b0 = sqrt(1 - k^2), c0 = k; K = pi / (2 a_n) and
+ * E = K (1 - sum 2^(n-1) c_n^2), converging quadratically (to rounding in about 6 rounds for
+ * k < 0.99999). K(1) is infinite; |k| > 1 gives NaN. */
+static double elliptic(double k, int which)
+{
+    if (!(fabs(k) <= 1))
+        return NAN;
+    if (fabs(k) == 1)
+        return which ? 1 : INFINITY;
+    double a = 1, b = sqrt(1 - k * k), c = k, sum = 0.5 * c * c, w = 0.5;
+    for (int i = 0; i < 40 && fabs(a - b) > 1e-16 * a; i++) {
+        double an = 0.5 * (a + b);
+        c = 0.5 * (a - b), b = sqrt(a * b), a = an, w *= 2;
+        sum += w * c * c;
+    }
+    double K = EXPR_PI / (2 * a);
+    return which ? K * (1 - sum) : K;
+}
 
 /* Parser state: the text, the cursor, the nesting depth, and the first error. */
 typedef struct Parser {
@@ -376,6 +396,8 @@ static double call_eval(int f, double a, double b)
     case F_FLOOR: return floor(a);
     case F_CEIL: return ceil(a);
     case F_SIGN: return (a > 0) - (a < 0);
+    case F_ELLIPK: return elliptic(a, 0);
+    case F_ELLIPE: return elliptic(a, 1);
     }
     return NAN;
 }

@@ -40,7 +40,9 @@ typedef enum ExprFunc {
     F_HYPOT,
     F_FLOOR,
     F_CEIL,
-    F_SIGN
+    F_SIGN,
+    F_ELLIPK,
+    F_ELLIPE
 } ExprFunc;
 
 struct Expr {
@@ -68,6 +70,6 @@ typedef struct ExprFuncInfo {
     int nargs;
 } ExprFuncInfo;
 extern const ExprFuncInfo expr_func_info[];
-#define EXPR_N_FUNCS (F_SIGN + 1)
+#define EXPR_N_FUNCS (F_ELLIPE + 1)
 
 #endif

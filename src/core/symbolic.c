@@ -290,6 +290,12 @@ static Expr *dcall1(Sym *cx, int f, const Expr *u)
     case F_LOG10: return sym_div(sym_number(1), sym_mul(C(u), sym_number(LN10)));
     case F_SQRT: return sym_div(sym_number(0.5), call1(F_SQRT, C(u)));
     case F_ABS: return call1(F_SIGN, C(u));
+    case F_ELLIPK: /* E / (k (1 - k^2)) - K / k */
+        return sym_sub(sym_div(call1(F_ELLIPE, C(u)),
+                               sym_mul(C(u), sym_sub(sym_number(1), sym_pow(C(u), sym_number(2))))),
+                       sym_div(call1(F_ELLIPK, C(u)), C(u)));
+    case F_ELLIPE: /* (E - K) / k */
+        return sym_div(sym_sub(call1(F_ELLIPE, C(u)), call1(F_ELLIPK, C(u))), C(u));
     default: return sym_number(0); /* floor, ceil, sign: zero almost everywhere */
     }
 }

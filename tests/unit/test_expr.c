@@ -69,6 +69,17 @@ static void test_functions(void)
     CHECK("floor(-1.5) = -2, ceil(-1.5) = -1",
           eval("floor(-1.5)") == -2 && eval("ceil(-1.5)") == -1);
     CHECK_NEAR("abs(-2.5) = 2.5", eval("abs(-2.5)"), 2.5, 0);
+    /* complete elliptic integrals (the pendulum's period, catalog S-40): K(0) = E(0) = pi/2;
+     * at k = 1/sqrt(2), K = Gamma(1/4)^2 / (4 sqrt(pi)) = 1.854074677301372 and
+     * E = 1.350643881047675 (Abramowitz and Stegun 17.3.11, 17.3.13); Legendre's relation
+     * E K' + E' K - K K' = pi/2 for k = 0.6, k' = 0.8 ties the two kinds together */
+    CHECK_NEAR("ellipk(0) = ellipe(0) = pi/2", eval("ellipk(0) - pi/2") + eval("ellipe(0) - pi/2"), 0, 1e-15);
+    CHECK_NEAR("ellipk(1/sqrt(2))", eval("ellipk(1/sqrt(2))"), 1.854074677301372, 1e-14);
+    CHECK_NEAR("ellipe(1/sqrt(2))", eval("ellipe(1/sqrt(2))"), 1.350643881047675, 1e-14);
+    CHECK_NEAR("Legendre's relation at k = 0.6",
+               eval("ellipe(0.6)*ellipk(0.8) + ellipe(0.8)*ellipk(0.6) - ellipk(0.6)*ellipk(0.8)"),
+               pi / 2, 1e-14);
+    CHECK("ellipk(1) is infinite, ellipk(2) NaN", isinf(eval("ellipk(1)")) && isnan(eval("ellipk(2)")));
     CHECK_NEAR("log10(1000) = 3", eval("log10(1000)"), 3, 1e-15);
     CHECK_NEAR("log(exp(2)) = 2", eval("log(exp(2))"), 2, 1e-15);
     CHECK_NEAR("sqrt(2)^2 = 2", eval("sqrt(2)^2"), 2, 1e-15);

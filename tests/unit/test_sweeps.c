@@ -90,9 +90,93 @@ static void test_resonance(void)
     scene_free(&s);
 }
 
+/* The pendulum's period against its amplitude (scenes/pendulum_period.scene, catalog S-40):
+ * each run's measured period against the exact T = 4 sqrt(l/g) K(sin(theta0/2)), computed
+ * here by the arithmetic-geometric mean independently of the expression language's ellipk.
+ * The crossings are placed by linear interpolation between samples 0.02 s apart, where theta
+ * is straightest: the worst relative error over 2-175 degrees measured 1e-7; held to 1e-5. */
+static double agm_period(double theta0, double g, double l)
+{
+    double a = 1, b = cos(theta0 / 2); /* sqrt(1 - k^2) with k = sin(theta0/2) */
+    for (int i = 0; i < 30; i++) {
+        double an = 0.5 * (a + b);
+        b = sqrt(a * b), a = an;
+    }
+    return 4 * sqrt(l / g) * PI / (2 * a);
+}
+
+static void test_period(void)
+{
+    Scene *s = NULL;
+    SceneRuns runs;
+    char err[512] = "";
+    int rc = scene_load(&s, MECHANIM_ROOT "/scenes/pendulum_period.scene", NULL, 0, err, sizeof err);
+    if (!rc)
+        rc = runs_simulate(s, NULL, 0, &runs, err, sizeof err);
+    if (!CHECK("period: loads and runs", rc == 0)) {
+        printf("      %s\n", err);
+        scene_free(&s);
+        return;
+    }
+    const SceneSweep *sw = &s->sweeps[0];
+    double worst = 0, deg = PI / 180;
+    for (int k = 0; k < sw->count; k++) {
+        double th0 = sw->x[k] * deg, T = runs.sweep[0][k];
+        worst = fmax(worst, fabs(T - agm_period(th0, 9.8, 1)) / agm_period(th0, 9.8, 1));
+    }
+    printf("      %d amplitudes, worst relative error %.2e\n", sw->count, worst);
+    CHECK("period: every measured period on 4 sqrt(l/g) K(sin(theta0/2))", worst < 1e-5);
+    CHECK("period: it grows from T0 to 2.9 T0 at 175 degrees",
+          fabs(runs.sweep[0][0] / (2 * PI / sqrt(9.8)) - 1) < 1e-3 &&
+              runs.sweep[0][sw->count - 1] / (2 * PI / sqrt(9.8)) > 2.8);
+    runs_free(&runs);
+    scene_free(&s);
+}
+
+/* The range along an inclined plane (scenes/incline_range.scene, catalog S-31), measured at
+ * each run's landing event (measure = event of s): against r = 2 u^2 cos(a) sin(a - b) /
+ * (g cos^2 b) for b = 0, 15, 30 degrees, and the best elevation at 45 degrees + b/2 to within
+ * the sweep's step of 0.5 degrees. The landing is the event finder's root, so the range is as
+ * good as the integration: held to 1e-6 m. */
+static void test_event_range(void)
+{
+    Scene *s = NULL;
+    SceneRuns runs;
+    char err[512] = "";
+    int rc = scene_load(&s, MECHANIM_ROOT "/scenes/incline_range.scene", NULL, 0, err, sizeof err);
+    if (!rc)
+        rc = runs_simulate(s, NULL, 0, &runs, err, sizeof err);
+    if (!CHECK("event: incline_range loads and runs", rc == 0)) {
+        printf("      %s\n", err);
+        scene_free(&s);
+        return;
+    }
+    const SceneSweep *sw = &s->sweeps[0];
+    double deg = PI / 180, u = 20, g = 9.8, worst = 0;
+    int best_ok = sw->n_curves == 3;
+    for (int j = 0; j < sw->n_curves; j++) {
+        double b = 15 * deg * j, top = -1, at = 0;
+        for (int k = 0; k < sw->count; k++) {
+            double a = sw->x[j * sw->count + k] * deg, r = runs.sweep[0][j * sw->count + k];
+            double want = 2 * u * u * cos(a) * sin(a - b) / (g * cos(b) * cos(b));
+            worst = fmax(worst, fabs(r - want));
+            if (r > top)
+                top = r, at = a / deg;
+        }
+        best_ok &= fabs(at - (45 + 7.5 * j)) <= 0.5 + 1e-9;
+    }
+    printf("      worst range error %.2e m\n", worst);
+    CHECK("event: each range is r(alpha) at the landing", worst < 1e-6);
+    CHECK("event: the best elevation at 45 deg + beta/2", best_ok);
+    runs_free(&runs);
+    scene_free(&s);
+}
+
 int main(void)
 {
     test_measures();
     test_resonance();
+    test_period();
+    test_event_range();
     return check_exit();
 }

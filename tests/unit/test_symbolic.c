@@ -97,6 +97,7 @@ int main(void)
         "max(x, y) + min(x, 2*y)",
         "abs(x - 1)",
         "1/x^3 + x^-2",
+        "ellipk(0.9*sin(x)) + ellipe(0.9*sin(x))", /* the pendulum's period, S-40 */
     };
     for (size_t i = 0; i < sizeof derivs / sizeof derivs[0]; i++)
         check_derivative(derivs[i]);
