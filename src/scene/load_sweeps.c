@@ -178,6 +178,8 @@ int load_sweep(Loader *L, int sec, SceneSweep *sw)
         rc = loader_text(L, sec, "label", label, sizeof label);
     if (!rc)
         rc = loader_style(L, sec, &sw->style);
+    if (!rc)
+        rc = loader_bool(L, sec, "peaks", &sw->peaks);
     if (rc)
         return rc;
     if (L->s->panels[sw->panel].kind != PANEL_PLOT)

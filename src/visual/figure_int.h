@@ -243,6 +243,9 @@ void phase_section_prepare(PanelState *p);
  * them; the stroke of sweep i's curve j. */
 void sweep_range(const Figure *f, const PanelState *p, int ycoord, double *lo, double *hi);
 void sweep_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
+/* The peak of curve j of sweep i: its largest value refined by the parabola through the
+ * point and its neighbours, into *x, *y; 0 when the largest is at an end of the sweep. */
+int sweep_peak(const Figure *f, int i, int j, double *x, double *y);
 Stroke sweep_stroke(const Figure *f, int i, int j, int clip);
 
 /* phase.c: whether members a and b run with the same parameters. */

@@ -200,7 +200,14 @@ int phase_contours_prepare(Figure *f, PanelState *p, char *err, size_t errsz)
     /* the legend names the quantity when it is the system's own (E = const); an expression
      * of the scene's is named by its levels only */
     p->contours_label[0] = 0;
-    if (!rc && src != sp->contours)
+    const char *unit = "";
+    for (int j = 0; !rc && src != sp->contours && j < f->s->sys->n_derived; j++)
+        if (!strcmp(f->s->sys->derived_vars[j].name, src))
+            unit = f->s->sys->derived_vars[j].unit;
+    if (!rc && src != sp->contours && sp->level_labels && unit[0])
+        /* the values on the lines are in the quantity's unit: say which */
+        snprintf(p->contours_label, sizeof p->contours_label, "%s = const (%s)", src, unit);
+    else if (!rc && src != sp->contours)
         snprintf(p->contours_label, sizeof p->contours_label, "%s = const", src);
     else if (!rc && src[0])
         snprintf(p->contours_label, sizeof p->contours_label, "level lines");

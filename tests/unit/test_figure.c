@@ -1701,6 +1701,35 @@ static void test_label_show(void)
     fixture_close(&fx);
 }
 
+/* [sweep] peaks: resonance's three curves get a dot each at their peak, placed by a parabola
+ * through the largest point and its neighbours: within a tenth of the sweep's step of
+ * p_r = sqrt(w0^2 - c^2/2) (w0 = 1; the step is 2.05/399), and at A_max = f0 / (c sqrt(w0^2 -
+ * c^2/4)) to 1e-3 of it (catalog S-59). */
+static void test_sweep_peaks(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (CHECK("peaks: resonance", fixture_open(&fx, MECHANIM_ROOT "/scenes/resonance.scene", times, 1) == 0)) {
+        const double cs[3] = {0.15, 0.3, 0.6}, step = 2.05 / 399;
+        int ok = 1;
+        for (int j = 0; j < 3; j++) {
+            double x, y, pr = sqrt(1 - cs[j] * cs[j] / 2);
+            double amax = 0.2 / (cs[j] * sqrt(1 - cs[j] * cs[j] / 4));
+            ok &= sweep_peak(fx.fig, 0, j, &x, &y) && fabs(x - pr) < 0.1 * step &&
+                  fabs(y - amax) < 1e-3 * amax;
+        }
+        CHECK("peaks: each at p_r, of height A_max", ok);
+        DrawList dl;
+        int dots = 0;
+        if (frame(&fx, NAN, 1, &dl) == 0)
+            for (int i = 0; i < dl.n_items; i++)
+                dots += dl.items[i].kind == DRAW_DISC && dl.items[i].role == ROLE_MARK;
+        CHECK("peaks: three dots drawn", dots == 3);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1727,6 +1756,7 @@ int main(void)
     test_multiples();
     test_streamlines();
     test_label_show();
+    test_sweep_peaks();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
