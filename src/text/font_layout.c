@@ -680,12 +680,13 @@ static int parse_sqrt(Lay *L, const char **s, const Ctx *c)
 }
 
 /* \frac{a}{b}: numerator over denominator at script size, centred, with a fraction rule on the
- * math axis (the middle of the minus sign). */
-static int parse_frac(Lay *L, const char **s, const Ctx *c)
+ * math axis (the middle of the minus sign); \dfrac (display, 1) keeps the text's own size, for
+ * an equation set on a line of its own. */
+static int parse_frac(Lay *L, const char **s, const Ctx *c, int display)
 {
     double pen0 = L->pen;
     Ctx fc = *c;
-    fc.px = script_px(L, c->px);
+    fc.px = display ? c->px : script_px(L, c->px);
     fc.nest++;
     int g[3], r[3];
     double w[2];
@@ -780,8 +781,8 @@ static int parse_command(Lay *L, const char **s, const Ctx *c)
     for (size_t i = 0; i < sizeof accents / sizeof accents[0]; i++)
         if (name_is(p, n, accents[i].name))
             return parse_accent(L, s, c, accents[i].cp, accents[i].small);
-    if (name_is(p, n, "frac"))
-        return parse_frac(L, s, c);
+    if (name_is(p, n, "frac") || name_is(p, n, "dfrac"))
+        return parse_frac(L, s, c, p[0] == 'd');
     if (name_is(p, n, "sqrt"))
         return parse_sqrt(L, s, c);
     if (name_is(p, n, "mathrm") || name_is(p, n, "text"))

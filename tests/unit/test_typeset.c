@@ -182,6 +182,17 @@ static void test_rules(void)
         CHECK("frac: parts at script size", l.glyphs[0].pixel_size == 14);
     }
     font_layout_free(&l);
+    /* \dfrac: the same stack at the text's own size, for an equation on a line of its own */
+    ok = font_layout(font, "\\dfrac{a}{bcd}", 20, 0, &l) == 0 && l.n_rules == 1 && l.n == 4;
+    if (CHECK("dfrac: a rule and four glyphs", ok)) {
+        float num[4], d0[4];
+        glyph_ink(&l.glyphs[0], num);
+        glyph_ink(&l.glyphs[1], d0);
+        CHECK("dfrac: parts at the text's size, numerator over the rule, denominator under",
+              l.glyphs[0].pixel_size == 20 && l.glyphs[3].pixel_size == 20 &&
+                  num[3] <= l.rules[0].y && d0[2] >= l.rules[0].y + l.rules[0].h);
+    }
+    font_layout_free(&l);
     CHECK("frac: inline a/b stays as typed", cp_at("a/b", 1) == '/');
 }
 
