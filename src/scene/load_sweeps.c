@@ -178,8 +178,12 @@ int load_sweep(Loader *L, int sec, SceneSweep *sw)
         rc = loader_text(L, sec, "label", label, sizeof label);
     if (!rc)
         rc = loader_style(L, sec, &sw->style);
-    if (!rc)
-        rc = loader_bool(L, sec, "peaks", &sw->peaks);
+    IniEntry *ep = rc ? NULL : loader_take(L, sec, "peaks");
+    if (ep) { /* yes, no, or the legend entry of the dots */
+        int b = values_bool(ep->value);
+        sw->peaks = b != 0;
+        snprintf(sw->peaks_label, sizeof sw->peaks_label, "%s", b < 0 ? ep->value : "peak");
+    }
     if (rc)
         return rc;
     if (L->s->panels[sw->panel].kind != PANEL_PLOT)

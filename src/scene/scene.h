@@ -236,7 +236,9 @@ typedef struct SceneSweep {
     char label[SWEEP_MAX_CURVES][160]; /* each curve's legend entry (after substitution) */
     Color color[SWEEP_MAX_CURVES];
     SceneStyle style;
-    int peaks;       /* 1: each curve's largest value marked with a dot ([sweep] peaks = yes) */
+    int peaks;       /* 1: each curve's largest value marked with a dot ([sweep] peaks = yes
+                        or a text, the dots' legend entry: "peak" for yes) */
+    char peaks_label[64];
     double *x;       /* n_curves x count: the x of each point (`x`, by default the value) */
     double *params;  /* n_curves x count x n_param: each run's parameters */
     double *y0;      /* n_curves x count x n_state: each run's start */

@@ -68,6 +68,11 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
                 out[n++] = (Entry){s->sweeps[i].label[j], st.color, fmaxf(1.0f, st.width),
                                    st.dash_on, st.dash_off, 0, 0};
             }
+    for (int i = 0; i < s->n_sweeps && n < MAX_ENTRIES; i++)
+        if (s->sweeps[i].panel == p->index && s->sweeps[i].peaks) {
+            out[n++] = (Entry){.label = s->sweeps[i].peaks_label, .color = f->theme->ink, .dot = 1};
+            break; /* one entry for the dots of every sweep in the panel */
+        }
     for (int k = 0; k < s->n_overlays && n < MAX_ENTRIES; k++)
         if (p->overlay[k].n && s->overlays[k].label[0])
             out[n++] =

@@ -83,7 +83,7 @@ void sweep_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl)
                 Color c = sweep_stroke(f, i, j, clip).color;
                 c.a = 1;
                 Vec2 at = panel_map(p, x, y);
-                drawlist_disc(dl, at, 4.5f * f->u, c, f->theme->halo, fmaxf(1.0f, f->u),
+                drawlist_disc(dl, at, phase_section_radius(f), c, f->theme->halo, fmaxf(1.0f, f->u),
                               figure_mark_clip(p, at, clip));
             }
         drawlist_set_role(dl, was);

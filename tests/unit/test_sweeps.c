@@ -136,7 +136,7 @@ static void test_period(void)
 /* The range along an inclined plane (scenes/incline_range.scene, catalog S-31), measured at
  * each run's landing event (measure = event of s): against r = 2 u^2 cos(a) sin(a - b) /
  * (g cos^2 b) for b = 0, 15, 30 degrees, and the best elevation at 45 degrees + b/2 to within
- * the sweep's step of 0.5 degrees. The landing is the event finder's root, so the range is as
+ * the sweep's step (each curve spans b to 90 degrees in 120 runs: at most 0.74 degrees). The landing is the event finder's root, so the range is as
  * good as the integration: held to 1e-6 m. */
 static void test_event_range(void)
 {
@@ -163,7 +163,7 @@ static void test_event_range(void)
             if (r > top)
                 top = r, at = a / deg;
         }
-        best_ok &= fabs(at - (45 + 7.5 * j)) <= 0.5 + 1e-9;
+        best_ok &= fabs(at - (45 + 7.5 * j)) <= 0.98 * (90 - 15.0 * j) / 119 + 1e-9;
     }
     printf("      worst range error %.2e m\n", worst);
     CHECK("event: each range is r(alpha) at the landing", worst < 1e-6);
