@@ -1703,14 +1703,14 @@ static void test_label_show(void)
 
 /* [sweep] peaks: resonance's three curves get a dot each at their peak, placed by a parabola
  * through the largest point and its neighbours: within a tenth of the sweep's step of
- * p_r = sqrt(w0^2 - c^2/2) (w0 = 1; the step is 2.05/399), and at A_max = f0 / (c sqrt(w0^2 -
+ * p_r = sqrt(w0^2 - c^2/2) (w0 = 1; the step is 2.05/199), and at A_max = f0 / (c sqrt(w0^2 -
  * c^2/4)) to 1e-3 of it (catalog S-59). */
 static void test_sweep_peaks(void)
 {
     double times[1] = {0.5};
     Fixture fx;
     if (CHECK("peaks: resonance", fixture_open(&fx, MECHANIM_ROOT "/scenes/resonance.scene", times, 1) == 0)) {
-        const double cs[3] = {0.15, 0.3, 0.6}, step = 2.05 / 399;
+        const double cs[3] = {0.15, 0.3, 0.6}, step = 2.05 / 199;
         int ok = 1;
         for (int j = 0; j < 3; j++) {
             double x, y, pr = sqrt(1 - cs[j] * cs[j] / 2);

@@ -55,8 +55,8 @@ static void test_resonance(void)
         return;
     }
     const SceneSweep *sw = &s->sweeps[0];
-    CHECK("resonance: three curves of 400 points", s->n_sweeps == 1 && sw->n_curves == 3 &&
-                                                       sw->count == 400);
+    CHECK("resonance: three curves of 200 points", s->n_sweeps == 1 && sw->n_curves == 3 &&
+                                                       sw->count == 200);
     const double w0 = 1, f0 = 0.2, cs[3] = {0.15, 0.3, 0.6};
     for (int j = 0; j < 3; j++) {
         const double *a = runs.sweep[0] + j * sw->count, *x = sw->x + j * sw->count;
