@@ -77,26 +77,24 @@ static int near(const Tracer *t, double X, double Y, double r, int line, int seq
     return 0;
 }
 
+/* *p resized to cap elements of size bytes; 0, or -ENOMEM leaving *p as it was. */
+static int resize(void **p, int cap, size_t size)
+{
+    void *q = realloc(*p, (size_t)cap * size);
+    if (!q)
+        return -ENOMEM;
+    *p = q;
+    return 0;
+}
+
 static int add_point(Tracer *t, double X, double Y, int line, int seq)
 {
     if (t->n == t->cap) {
         int cap = t->cap ? 2 * t->cap : 4096;
-        int *nx = realloc(t->next, (size_t)cap * sizeof *nx);
-        if (nx)
-            t->next = nx;
-        int *ln = realloc(t->line, (size_t)cap * sizeof *ln);
-        if (ln)
-            t->line = ln;
-        int *sq = realloc(t->seq, (size_t)cap * sizeof *sq);
-        if (sq)
-            t->seq = sq;
-        double *xs = realloc(t->x, (size_t)cap * sizeof *xs);
-        if (xs)
-            t->x = xs;
-        double *ys = realloc(t->y, (size_t)cap * sizeof *ys);
-        if (ys)
-            t->y = ys;
-        if (!nx || !ln || !sq || !xs || !ys)
+        if (resize((void **)&t->next, cap, sizeof *t->next) ||
+            resize((void **)&t->line, cap, sizeof *t->line) ||
+            resize((void **)&t->seq, cap, sizeof *t->seq) ||
+            resize((void **)&t->x, cap, sizeof *t->x) || resize((void **)&t->y, cap, sizeof *t->y))
             return -ENOMEM;
         t->cap = cap;
     }

@@ -41,19 +41,30 @@ static void test_measures(void)
     CHECK("measure: no period of a ramp", isnan(sweeps_measure(MEASURE_PERIOD, tu, up, 3)));
 }
 
+/* Load shipped scene `name` and run it (its sweeps with it); 0 when it failed, said as check
+ * `what`. */
+static int open_scene(const char *name, const char *what, Scene **s, SceneRuns *runs)
+{
+    char path[512], err[512] = "";
+    snprintf(path, sizeof path, MECHANIM_ROOT "/scenes/%s.scene", name);
+    *s = NULL;
+    int rc = scene_load(s, path, NULL, 0, err, sizeof err);
+    if (!rc)
+        rc = runs_simulate(*s, NULL, 0, runs, err, sizeof err);
+    if (!CHECK(what, rc == 0)) {
+        printf("      %s\n", err);
+        scene_free(s);
+        return 0;
+    }
+    return 1;
+}
+
 static void test_resonance(void)
 {
-    Scene *s = NULL;
+    Scene *s;
     SceneRuns runs;
-    char err[512] = "";
-    int rc = scene_load(&s, MECHANIM_ROOT "/scenes/resonance.scene", NULL, 0, err, sizeof err);
-    if (!rc)
-        rc = runs_simulate(s, NULL, 0, &runs, err, sizeof err);
-    if (!CHECK("resonance: loads and runs", rc == 0)) {
-        printf("      %s\n", err);
-        scene_free(&s);
+    if (!open_scene("resonance", "resonance: loads and runs", &s, &runs))
         return;
-    }
     const SceneSweep *sw = &s->sweeps[0];
     CHECK("resonance: three curves of 200 points", s->n_sweeps == 1 && sw->n_curves == 3 &&
                                                        sw->count == 200);
@@ -107,17 +118,10 @@ static double agm_period(double theta0, double g, double l)
 
 static void test_period(void)
 {
-    Scene *s = NULL;
+    Scene *s;
     SceneRuns runs;
-    char err[512] = "";
-    int rc = scene_load(&s, MECHANIM_ROOT "/scenes/pendulum_period.scene", NULL, 0, err, sizeof err);
-    if (!rc)
-        rc = runs_simulate(s, NULL, 0, &runs, err, sizeof err);
-    if (!CHECK("period: loads and runs", rc == 0)) {
-        printf("      %s\n", err);
-        scene_free(&s);
+    if (!open_scene("pendulum_period", "period: loads and runs", &s, &runs))
         return;
-    }
     const SceneSweep *sw = &s->sweeps[0];
     double worst = 0, deg = PI / 180;
     for (int k = 0; k < sw->count; k++) {
@@ -140,17 +144,10 @@ static void test_period(void)
  * good as the integration: held to 1e-6 m. */
 static void test_event_range(void)
 {
-    Scene *s = NULL;
+    Scene *s;
     SceneRuns runs;
-    char err[512] = "";
-    int rc = scene_load(&s, MECHANIM_ROOT "/scenes/incline_range.scene", NULL, 0, err, sizeof err);
-    if (!rc)
-        rc = runs_simulate(s, NULL, 0, &runs, err, sizeof err);
-    if (!CHECK("event: incline_range loads and runs", rc == 0)) {
-        printf("      %s\n", err);
-        scene_free(&s);
+    if (!open_scene("incline_range", "event: incline_range loads and runs", &s, &runs))
         return;
-    }
     const SceneSweep *sw = &s->sweeps[0];
     double deg = PI / 180, u = 20, g = 9.8, worst = 0;
     int best_ok = sw->n_curves == 3;
