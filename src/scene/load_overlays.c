@@ -31,6 +31,8 @@ int load_overlay(Loader *L, int sec, SceneOverlay *o)
         o->above = 0;
     if (!rc)
         rc = loader_bool(L, sec, "above", &o->above);
+    if (!rc)
+        rc = loader_bool(L, sec, "reveal", &o->reveal);
     if (rc)
         return rc;
     if (!has_range || !(o->range[1] > o->range[0])) {

@@ -192,6 +192,8 @@ typedef struct SceneOverlay {
     SceneStyle style;
     int above; /* 1 (default): drawn over the runs; 0 ("above = no"): under them and the
                   mechanism, as a background reference */
+    int reveal; /* 1 ("reveal = yes"): its parameter is time, and an animation's frame draws
+                   it up to the frame's time, as the runs are; stills draw it whole */
 } SceneOverlay;
 
 /* What a parameter sweep measures of each run ([sweep] measure = KIND of EXPR), over the

@@ -141,7 +141,7 @@ static int overlay_series(Figure *f, const SceneOverlay *o, Series *out, char *e
         int ps = varenv_param_slot(&v);
         for (int i = 0; i < o->samples; i++) {
             v.slots[ps] = o->range[0] + (o->range[1] - o->range[0]) * i / (o->samples - 1);
-            out->t[i] = NAN;
+            out->t[i] = o->reveal ? v.slots[ps] : NAN; /* reveal: the parameter is a time */
             out->x[i] = expr_eval(ex, v.slots);
             out->y[i] = expr_eval(ey, v.slots);
             const ScenePanel *sp = &s->panels[o->panel];
@@ -880,7 +880,8 @@ void figure_event_marks(const Figure *f, const PanelState *p, int m, double t, i
     }
 }
 
-void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl)
+void figure_overlays_draw(const Figure *f, const PanelState *p, int above, double t, int still,
+                          int clip, DrawList *dl)
 {
     DrawRole was = dl->role;
     drawlist_set_role(dl, ROLE_OVERLAY);
@@ -889,7 +890,8 @@ void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int c
         const SceneStyle *st = &s->overlays[k].style;
         const CurveLook *l = &f->overlay_look[k];
         if (p->overlay[k].n && s->overlays[k].above == above)
-            figure_series_draw(dl, p, &p->overlay[k], NAN, 0,
+            figure_series_draw(dl, p, &p->overlay[k],
+                               s->overlays[k].reveal && !still ? t : NAN, 0,
                                (Stroke){.color = color_alpha(l->color, st->alpha),
                                         .width = st->width * f->u,
                                         .dash_on = l->dash_on * f->u,

@@ -360,8 +360,10 @@ int figure_mark_clip(const PanelState *p, Vec2 at, int clip);
 void figure_event_marks(const Figure *f, const PanelState *p, int m, double t, int clip,
                         DrawList *dl);
 
-/* Draw the overlays of panel p that go under (above = 0) or over (above = 1) the runs. */
-void figure_overlays_draw(const Figure *f, const PanelState *p, int above, int clip, DrawList *dl);
+/* Draw the overlays of panel p that go under (above = 0) or over (above = 1) the runs, on a
+ * still or the frame at time t (an overlay with reveal = yes is drawn there up to t). */
+void figure_overlays_draw(const Figure *f, const PanelState *p, int above, double t, int still,
+                          int clip, DrawList *dl);
 
 /* Painters. figure_panel_layout is plot_layout or world_layout by the panel's kind. */
 void figure_panel_layout(Figure *f, PanelState *p);

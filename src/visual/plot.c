@@ -258,12 +258,12 @@ void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawLi
     phase_field_draw(f, p, clip, dl);
     /* semantic order: closed forms over the runs, marks over both and over the frame
      * (figure_int.h) */
-    figure_overlays_draw(f, p, 0, clip, dl);
+    figure_overlays_draw(f, p, 0, t, still, clip, dl);
     drawlist_set_role(dl, ROLE_DATA);
     phase_branches_draw(f, p, clip, dl);
     sweep_draw(f, p, clip, dl);
     draw_curves(f, p, t, clip, dl);
-    figure_overlays_draw(f, p, 1, clip, dl);
+    figure_overlays_draw(f, p, 1, t, still, clip, dl);
     drawlist_set_role(dl, ROLE_OVERLAY);
     phase_contours_draw(f, p, 1, clip, dl);
     drawlist_set_role(dl, ROLE_FRAME);

@@ -1730,6 +1730,35 @@ static void test_sweep_peaks(void)
     fixture_close(&fx);
 }
 
+/* [overlay] reveal: incline_block's closed forms are functions of time, drawn in a frame up
+ * to its time (at t = 0.5 s no overlay point lies past x = 0.5 s) and whole on the still. */
+static void test_overlay_reveal(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (CHECK("reveal: incline_block", fixture_open(&fx, MECHANIM_ROOT "/scenes/incline_block.scene", times, 1) == 0)) {
+        const PanelState *p = &fx.fig->panels[1]; /* position */
+        DrawList fr, st;
+        int ok = frame(&fx, 0.5, 0, &fr) == 0 && frame(&fx, NAN, 1, &st) == 0;
+        float cut = panel_map(p, 0.5, 0).x + 1.0f, last_fr = 0, last_st = 0;
+        for (int i = 0; ok && i < fr.n_items; i++)
+            if (fr.items[i].role == ROLE_OVERLAY && fr.items[i].kind == DRAW_POLYLINE &&
+                fr.items[i].clip >= 0 && fr.items[i].count > 2)
+                for (int k = 0; k < fr.items[i].count; k++)
+                    if (fr.pts[fr.items[i].first + k].y > p->axes.y0 && fr.pts[fr.items[i].first + k].y < p->axes.y1)
+                        last_fr = fmaxf(last_fr, fr.pts[fr.items[i].first + k].x);
+        for (int i = 0; ok && i < st.n_items; i++)
+            if (st.items[i].role == ROLE_OVERLAY && st.items[i].kind == DRAW_POLYLINE &&
+                st.items[i].clip >= 0 && st.items[i].count > 2)
+                for (int k = 0; k < st.items[i].count; k++)
+                    last_st = fmaxf(last_st, st.pts[st.items[i].first + k].x);
+        CHECK("reveal: a frame draws the closed form up to its time", ok && last_fr > 0 && last_fr <= cut);
+        CHECK("reveal: the still draws it whole", last_st > cut + 100);
+        drawlist_free(&fr), drawlist_free(&st);
+    }
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1757,6 +1786,7 @@ int main(void)
     test_streamlines();
     test_label_show();
     test_sweep_peaks();
+    test_overlay_reveal();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
