@@ -9,8 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const family_keys[] = {"color",       "width", "opacity", "dash", "marker",
-                                          "mark_events", "label", "legend",  NULL};
+static const char *const family_keys[] = {"color",       "width",      "opacity", "dash",
+                                          "marker",      "mark_events", "mark_start", "label",
+                                          "legend",      NULL};
 
 static int is_family_key(const char *k)
 {

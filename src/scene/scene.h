@@ -39,6 +39,7 @@ typedef struct SceneStyle {
     float alpha;     /* curve opacity multiplier (key "opacity"), default 1 */
     int marker;      /* 1: draw the current point (animation) and end point as a dot */
     int mark_events; /* 1: mark the points of terminal events (landing) */
+    int mark_start;  /* 1: mark where each run starts with an open circle (plots) */
 } SceneStyle;
 
 /* A group of runs that differ in some values (e.g. the elevation of a projectile). */

@@ -226,8 +226,8 @@ static void draw_curves(const Figure *f, const PanelState *p, double t, int clip
         }
 }
 
-/* Every member's event marks and (in animations) its moving marker, drawn whole where their
- * centre is inside the axes. */
+/* Every member's event marks, start circles (mark_start) and (in animations) its moving
+ * marker, drawn whole where their centre is inside the axes. */
 static void draw_marks(const Figure *f, const PanelState *p, double t, int still, int clip,
                        DrawList *dl)
 {
@@ -238,6 +238,14 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int still
         if (se->n == 0)
             continue;
         figure_event_marks(f, p, m, t, clip, dl);
+        if (st->mark_start && isfinite(se->x[0]) && isfinite(se->y[0])) {
+            /* where the run starts: an open circle in its colour, under the moving marker */
+            Vec2 at = panel_map(p, se->x[0], se->y[0]);
+            Color c = figure_member_stroke(f, m, clip).color;
+            c.a = 1;
+            drawlist_disc(dl, at, 0.8f * figure_mark_radius(f, st), f->s->background, c,
+                          fmaxf(1.0f, 1.2f * f->u), figure_mark_clip(p, at, clip));
+        }
         int i = figure_series_index_at(se, t);
         if (!still && st->marker && i >= 0) {
             Vec2 at = panel_map(p, se->x[i], se->y[i]);

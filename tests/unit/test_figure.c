@@ -1759,6 +1759,44 @@ static void test_overlay_reveal(void)
     fixture_close(&fx);
 }
 
+/* [family] mark_start: damping_multiples marks each of its 12 runs' start, (1.5, 0), (-2, 0)
+ * or (0, 3.5) in every cell, with an open circle there. */
+static void test_mark_start(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (CHECK("start marks: damping_multiples", fixture_open(&fx, MECHANIM_ROOT "/scenes/damping_multiples.scene", times, 1) == 0)) {
+        DrawList dl;
+        int n = 0, placed = 1;
+        if (frame(&fx, NAN, 1, &dl) == 0)
+            for (int i = 0; i < dl.n_items; i++) {
+                const DrawItem *it = &dl.items[i];
+                if (it->kind != DRAW_DISC || it->role != ROLE_MARK ||
+                    memcmp(&it->color, &fx.s->background, sizeof it->color))
+                    continue;
+                int origin = 0; /* the c = 0 cell's centre glyph is open too */
+                for (int c = 0; c < fx.fig->n_panels; c++) {
+                    Vec2 o = panel_map(&fx.fig->panels[c], 0, 0);
+                    origin |= hypotf(o.x - it->center.x, o.y - it->center.y) < 0.5f;
+                }
+                if (origin)
+                    continue;
+                n++;
+                int near = 0;
+                const double starts[3][2] = {{1.5, 0}, {-2, 0}, {0, 3.5}};
+                for (int c = 0; c < fx.fig->n_panels; c++)
+                    for (int k = 0; k < 3; k++) {
+                        Vec2 at = panel_map(&fx.fig->panels[c], starts[k][0], starts[k][1]);
+                        near |= hypotf(at.x - it->center.x, at.y - it->center.y) < 0.5f;
+                    }
+                placed &= near;
+            }
+        CHECK("start marks: one open circle at each run's start", n == 12 && placed);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+}
+
 int main(void)
 {
     test_decor_names();
@@ -1787,6 +1825,7 @@ int main(void)
     test_label_show();
     test_sweep_peaks();
     test_overlay_reveal();
+    test_mark_start();
     test_foucault_unwrap();
     test_unwrapped_events();
     test_theme_light();
