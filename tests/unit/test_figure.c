@@ -1678,27 +1678,29 @@ static int has_text(const DrawList *dl, const char *prefix)
     return 0;
 }
 
-static void test_label_show(void)
+/* atwood_double with the --set overrides ov[0..n_ov): whether its note is on the still and
+ * on a frame as want_still and want_frame say, checked as `what`. */
+static void check_label_show(const char *what, const char *const *ov, int n_ov, int want_still,
+                             int want_frame)
 {
     double times[1] = {0.5};
     const char *path = MECHANIM_ROOT "/scenes/atwood_double.scene", *note = "m_1 reaches";
     Fixture fx;
     DrawList st, fr;
-    if (CHECK("label show: atwood_double", fixture_open(&fx, path, times, 1) == 0 &&
+    if (CHECK("label show: atwood_double", fixture_open_set(&fx, path, ov, n_ov, times, 1) == 0 &&
                                               frame(&fx, NAN, 1, &st) == 0 &&
                                               frame(&fx, 0.5, 0, &fr) == 0)) {
-        CHECK("label show = still: on the still, not on a frame", has_text(&st, note) && !has_text(&fr, note));
+        CHECK(what, has_text(&st, note) == want_still && has_text(&fr, note) == want_frame);
         drawlist_free(&st), drawlist_free(&fr);
     }
     fixture_close(&fx);
+}
+
+static void test_label_show(void)
+{
+    check_label_show("label show = still: on the still, not on a frame", NULL, 0, 1, 0);
     const char *const anim[1] = {"label.stop.show=animation"};
-    if (CHECK("label show: animation", fixture_open_set(&fx, path, anim, 1, times, 1) == 0 &&
-                                           frame(&fx, NAN, 1, &st) == 0 &&
-                                           frame(&fx, 0.5, 0, &fr) == 0)) {
-        CHECK("label show = animation: on a frame, not on the still", !has_text(&st, note) && has_text(&fr, note));
-        drawlist_free(&st), drawlist_free(&fr);
-    }
-    fixture_close(&fx);
+    check_label_show("label show = animation: on a frame, not on the still", anim, 1, 0, 1);
 }
 
 /* [sweep] peaks: resonance's three curves get a dot each at their peak, placed by a parabola
@@ -1732,6 +1734,23 @@ static void test_sweep_peaks(void)
 
 /* [overlay] reveal: incline_block's closed forms are functions of time, drawn in a frame up
  * to its time (at t = 0.5 s no overlay point lies past x = 0.5 s) and whole on the still. */
+/* The rightmost point of dl's overlay curves within panel p's height (0 when none). */
+static float overlay_right_end(const DrawList *dl, const PanelState *p)
+{
+    float last = 0;
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->role != ROLE_OVERLAY || it->kind != DRAW_POLYLINE || it->clip < 0 || it->count <= 2)
+            continue;
+        for (int k = 0; k < it->count; k++) {
+            Vec2 q = dl->pts[it->first + k];
+            if (q.y > p->axes.y0 && q.y < p->axes.y1)
+                last = fmaxf(last, q.x);
+        }
+    }
+    return last;
+}
+
 static void test_overlay_reveal(void)
 {
     double times[1] = {0.5};
@@ -1740,18 +1759,8 @@ static void test_overlay_reveal(void)
         const PanelState *p = &fx.fig->panels[1]; /* position */
         DrawList fr, st;
         int ok = frame(&fx, 0.5, 0, &fr) == 0 && frame(&fx, NAN, 1, &st) == 0;
-        float cut = panel_map(p, 0.5, 0).x + 1.0f, last_fr = 0, last_st = 0;
-        for (int i = 0; ok && i < fr.n_items; i++)
-            if (fr.items[i].role == ROLE_OVERLAY && fr.items[i].kind == DRAW_POLYLINE &&
-                fr.items[i].clip >= 0 && fr.items[i].count > 2)
-                for (int k = 0; k < fr.items[i].count; k++)
-                    if (fr.pts[fr.items[i].first + k].y > p->axes.y0 && fr.pts[fr.items[i].first + k].y < p->axes.y1)
-                        last_fr = fmaxf(last_fr, fr.pts[fr.items[i].first + k].x);
-        for (int i = 0; ok && i < st.n_items; i++)
-            if (st.items[i].role == ROLE_OVERLAY && st.items[i].kind == DRAW_POLYLINE &&
-                st.items[i].clip >= 0 && st.items[i].count > 2)
-                for (int k = 0; k < st.items[i].count; k++)
-                    last_st = fmaxf(last_st, st.pts[st.items[i].first + k].x);
+        float cut = panel_map(p, 0.5, 0).x + 1.0f;
+        float last_fr = ok ? overlay_right_end(&fr, p) : 0, last_st = ok ? overlay_right_end(&st, p) : 0;
         CHECK("reveal: a frame draws the closed form up to its time", ok && last_fr > 0 && last_fr <= cut);
         CHECK("reveal: the still draws it whole", last_st > cut + 100);
         drawlist_free(&fr), drawlist_free(&st);
