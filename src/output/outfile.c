@@ -99,9 +99,14 @@ static int create_temp(OutFile *f)
         char sfx[7];
         suffix6(sfx, n);
         snprintf(f->tmp_path, sizeof f->tmp_path, "%s.tmp-%s", f->target, sfx);
+        pending_lock(); /* made and registered at once: a signal's clean-up sees it */
         int fd = open(f->tmp_path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
+        int code = errno;
+        if (fd >= 0)
             f->pending_id = pending_add(f->tmp_path, PENDING_FILE);
+        pending_unlock();
+        errno = code;
+        if (fd >= 0) {
             /* replacing a file keeps its permission bits, as cp does */
             if (f->keep_mode >= 0)
                 fchmod(fd, (mode_t)f->keep_mode);

@@ -28,13 +28,12 @@ int pending_add(const char *path, PendingKind kind)
         return -ENOMEM;
     memcpy(e->path, path, n);
     e->kind = kind;
-    pthread_mutex_lock(&lock);
     e->id = ++last_id;
     e->next = newest;
     newest = e;
-    pthread_mutex_unlock(&lock);
     return e->id;
 }
+
 
 void pending_forget(int id)
 {

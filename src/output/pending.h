@@ -1,7 +1,9 @@
 /* pending.h - the temporary outputs a process has under way (temp files, hidden frame
  * directories, directories made for them), so that a signal can remove them all before the
  * process exits. Every function is thread-safe; a commit that must not be seen half done by
- * the clean-up (a rename, moving a frame directory into place) holds pending_lock around it. */
+ * the clean-up (a rename, moving a frame directory into place) holds pending_lock around it,
+ * and so does the making of an output: made and registered under the lock, it is either
+ * there before the clean-up runs (and removed by it) or never made. */
 #ifndef MECHANIM_PENDING_H
 #define MECHANIM_PENDING_H
 
@@ -11,15 +13,16 @@ typedef enum PendingKind {
     PENDING_DIR   /* unlink every file directly inside, then remove the directory */
 } PendingKind;
 
-/* Remember `path` (copied) for the clean-up. Returns an id > 0 for pending_forget, or
- * -ENOMEM (the output then goes on, unprotected against signals). */
+/* Remember `path` (copied) for the clean-up; the caller holds pending_lock and has just made
+ * the output. Returns an id > 0 for pending_forget, or -ENOMEM (the output then goes on,
+ * unprotected against signals). */
 int pending_add(const char *path, PendingKind kind);
 
 /* Forget entry `id` (the output was committed or removed). Ignores ids <= 0. */
 void pending_forget(int id);
 
-/* Hold off the clean-up while a commit moves outputs into place. Not recursive; never call
- * pending_add or pending_forget while holding it. */
+/* Hold off the clean-up while an output is made or a commit moves outputs into place. Not
+ * recursive; never call pending_forget while holding it. */
 void pending_lock(void);
 void pending_unlock(void);
 

@@ -118,13 +118,15 @@ static int frames_parse_path(FramesSink *s, const char *path)
 /* Make the target directory (registered when made here) and the hidden one inside it. */
 static int frames_make_dirs(FramesSink *s, char *err, size_t errsz)
 {
+    pending_lock(); /* each directory made and registered at once (see pending.h) */
     int rc = make_dirs(s->dir, &s->created_dir);
+    if (rc >= 0 && s->created_dir)
+        s->dir_id = pending_add(s->dir, PENDING_DIR);
+    pending_unlock();
     if (rc < 0) {
         snprintf(err, errsz, "cannot create directory '%s': %s", s->dir, strerror(-rc));
         return rc;
     }
-    if (s->created_dir)
-        s->dir_id = pending_add(s->dir, PENDING_DIR);
     const char *name = strrchr(s->pattern, '/');
     name = name ? name + 1 : s->pattern;
     size_t n = strlen(s->dir) + 24, m = n + strlen(name) + 2;
@@ -135,13 +137,17 @@ static int frames_make_dirs(FramesSink *s, char *err, size_t errsz)
         return -ENOMEM;
     }
     snprintf(s->hidden, n, "%s/.mechanim-XXXXXX", s->dir);
-    if (!mkdtemp(s->hidden)) {
-        rc = -errno;
+    pending_lock();
+    char *made = mkdtemp(s->hidden);
+    rc = made ? 0 : -errno;
+    if (made)
+        s->hidden_id = pending_add(s->hidden, PENDING_DIR);
+    pending_unlock();
+    if (!made) {
         snprintf(err, errsz, "cannot write frames into '%s': %s", s->dir, strerror(-rc));
         s->hidden[0] = '\0';
         return rc;
     }
-    s->hidden_id = pending_add(s->hidden, PENDING_DIR);
     snprintf(s->hidden_pattern, m, "%s/%s", s->hidden, name);
     return 0;
 }
