@@ -74,15 +74,9 @@ int load_label(Loader *L, int sec, SceneLabel *lb)
     if (e && values_anchor(e->value, &lb->anchor) < 0)
         return loader_fail(L, e, "expected e.g. 'left top', 'center', 'right bottom'");
     lb->show = LABEL_SHOW_ALWAYS;
-    if ((e = loader_take(L, sec, "show"))) {
-        static const char *const shows[] = {"always", "still", "animation"};
-        lb->show = -1;
-        for (int i = 0; i < 3; i++)
-            if (!strcmp(e->value, shows[i]))
-                lb->show = i;
-        if (lb->show < 0)
-            return loader_fail(L, e, "expected always, still or animation, not '%s'", e->value);
-    }
+    int rc_show = loader_choice(L, sec, "show", scene_label_shows, &lb->show);
+    if (rc_show)
+        return rc_show;
     lb->at[0] = (float)at[0], lb->at[1] = (float)at[1], lb->size = (float)size;
     e = loader_take(L, sec, "text");
     if (!e) {

@@ -97,6 +97,11 @@ static int shape_geometry(Loader *L, int sec, SceneShape *sh)
         if (!sh->label[0])
             return loader_fail(L, side, "label_side needs a 'label'");
     }
+    IniEntry *show = rc ? NULL : inifile_find(&L->ini, sec, "label_show");
+    if (show && !sh->label[0])
+        return loader_fail(L, show, "label_show needs a 'label'");
+    if (!rc)
+        rc = loader_choice(L, sec, "label_show", scene_label_shows, &sh->label_show);
     return rc;
 }
 

@@ -98,6 +98,25 @@ int loader_bool(Loader *L, int sec, const char *key, int *v)
     return 0;
 }
 
+int loader_choice(Loader *L, int sec, const char *key, const char *const *names, int *v)
+{
+    IniEntry *e = loader_take(L, sec, key);
+    if (!e)
+        return 0;
+    int n = 0;
+    for (; names[n]; n++)
+        if (!strcmp(e->value, names[n])) {
+            *v = n;
+            return 0;
+        }
+    char list[256] = "";
+    size_t len = 0;
+    for (int i = 0; i < n && len < sizeof list; i++)
+        len += (size_t)snprintf(list + len, sizeof list - len, "%s%s",
+                                i == 0 ? "" : i == n - 1 ? " or " : ", ", names[i]);
+    return loader_fail(L, e, "expected %s, not '%s'", list, e->value);
+}
+
 int loader_color(Loader *L, int sec, const char *key, Color *c)
 {
     IniEntry *e = loader_take(L, sec, key);

@@ -65,6 +65,9 @@ int loader_num(Loader *L, int sec, const char *key, double *v);
 int loader_text(Loader *L, int sec, const char *key, char *buf, size_t n);
 /* An optional yes/no. */
 int loader_bool(Loader *L, int sec, const char *key, int *v);
+/* An optional choice among names (NULL-terminated): *v becomes the index of the one given;
+ * anything else fails with "expected a, b or c, not 'x'". */
+int loader_choice(Loader *L, int sec, const char *key, const char *const *names, int *v);
 /* An optional colour: a palette name, C0..C7 or #rrggbb. */
 int loader_color(Loader *L, int sec, const char *key, Color *c);
 /* An optional list of exactly n numbers "a, b[, ...]" evaluated in the base scope;

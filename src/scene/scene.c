@@ -18,6 +18,7 @@
 const char *const scene_measure_names[MEASURE_COUNT] = {"amplitude", "max",    "min",  "mean",
                                                          "final",     "period", "event"};
 
+const char *const scene_label_shows[] = {"always", "still", "animation", NULL};
 const char *const scene_legend_names[LEGEND_COUNT] = {"none",        "upper right", "upper left",
                                                       "lower right", "lower left",  "best"};
 

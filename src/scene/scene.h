@@ -264,6 +264,7 @@ typedef struct SceneLabel {
 } SceneLabel;
 
 enum { LABEL_SHOW_ALWAYS, LABEL_SHOW_STILL, LABEL_SHOW_ANIMATION };
+extern const char *const scene_label_shows[]; /* their names in a scene: always, still, animation */
 
 /* What a [shape.NAME] draws in a world panel, at positions that are expressions of the run's
  * variables (so a mechanism moves with its coordinates). */
@@ -294,6 +295,7 @@ typedef struct SceneShape {
                            set in place beside the body ("" for none) */
     int label_side;     /* where a body's label goes: -1 the clearest side (auto), else 0..4
                            right, left, above, below, inside (on its centre) */
+    int label_show;     /* LABEL_SHOW_*: the label on every picture, stills or animations only */
     double coils;      /* spring coils, default 8 */
     float width;       /* stroke width in design px, default 2 */
     Color color, fill;

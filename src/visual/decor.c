@@ -299,10 +299,13 @@ int decor_check_all(char *err, size_t errsz)
 
 void decor_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl)
 {
-    /* a panel that draws its own mechanism ([shape.*] sections) gets no stock decorations */
-    for (int i = 0; i < f->s->n_shapes; i++)
-        if (f->s->shapes[i].panel == p->index)
+    /* a panel that draws its own mechanism ([shape.*] bodies, supports, strings) gets no stock
+     * decorations; vectors and angle arcs only annotate, and keep them */
+    for (int i = 0; i < f->s->n_shapes; i++) {
+        const SceneShape *sh = &f->s->shapes[i];
+        if (sh->panel == p->index && sh->kind != SHAPE_ARROW && sh->kind != SHAPE_ARC)
             return;
+    }
     const Decor *d = find(f);
     DrawRole was = dl->role;
     drawlist_set_role(dl, ROLE_DECOR);

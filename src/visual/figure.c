@@ -528,7 +528,7 @@ int figure_frame(const Figure *f, double t, int still, DrawList *dl)
         else
             world_draw(f, p, t, still, dl);
         legend_draw(f, p, t, still, dl);
-        shapes_labels_draw(f, p, t, dl);
+        shapes_labels_draw(f, p, t, still, dl);
     }
     drawlist_set_role(dl, ROLE_TITLE);
     figure_title_draw(f, &f->title, (Vec2){f->width * 0.5f, 0.6f * f->fs}, 1, f->theme->title, dl);

@@ -437,13 +437,14 @@ void shapes_free(Figure *f);
 /* Bodies' labels in place ([shape] label): shape run i's label has how many candidate places
  * (0: it has none; 1: its label_side is fixed; else the sides tried, right first); the text's
  * ink box at candidate k (-1: the place kept) at time t; keep candidate k; draw those of panel p at time t (those
- * given a place only). */
-#define SHAPES_LABEL_SIDES 8 /* a body label's places around it, per distance (shapes.c) */
+ * given a place only, and shown on that kind of picture: [shape] label_show). */
 int shapes_label_places(const Figure *f, int i);
+int shapes_label_ring(const Figure *f, int i, int k); /* candidate k's distance: 0 beside */
 int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out);
 void shapes_label_keep(Figure *f, int i, int k);
 const char *shapes_name(const Figure *f, int i); /* shape run i's [shape.NAME] */
-void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList *dl);
+int shapes_label_shown(const Figure *f, int i, int still); /* on a still (1) or a frame (0) */
+void shapes_labels_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 
 /* Colour c of the scene (a label's, a shape's, a decoration's) as the figure's theme shows it. */
 static inline Color figure_color(const Figure *f, Color c)

@@ -392,10 +392,10 @@ static int place_body_labels(Figure *f, const DrawList *dls, const double *times
             /* ranked by: covering in the still, how far out (its ring of places: beside the
              * body reads best, a leader line is a cost), covering in earlier frames, near ink
              * in the still */
-            int key[4] = {hits[PLACE_TIMES - 1], k / SHAPES_LABEL_SIDES, 0,
-                          wide[PLACE_TIMES - 1] > 0},
-                better = 0;
-            for (int j = 0; j < PLACE_TIMES - 1; j++)
+            int key[4] = {0, shapes_label_ring(f, i, k), 0, 0}, better = 0;
+            if (shapes_label_shown(f, i, 1)) /* a label of animations only: the still aside */
+                key[0] = hits[PLACE_TIMES - 1], key[3] = wide[PLACE_TIMES - 1] > 0;
+            for (int j = 0; j < PLACE_TIMES - 1 && shapes_label_shown(f, i, 0); j++)
                 key[2] += hits[j];
             for (int q = 0; q < 4 && best >= 0; q++)
                 if (key[q] != best_key[q]) {
@@ -421,12 +421,14 @@ static int place_body_labels(Figure *f, const DrawList *dls, const double *times
         }
         shapes_label_keep(f, i, best);
         Rect c;
-        if (shapes_label_box(f, i, best, f->s->t1, &c))
+        if (shapes_label_shown(f, i, 1) && shapes_label_box(f, i, best, f->s->t1, &c))
             rc = push_box(o, c);
     }
     /* where each goes over the run: the free labels keep clear of all of it */
     for (int i = 0; rc == 0 && i < f->n_shape_runs; i++)
-        for (int j = 0; rc == 0 && shapes_label_places(f, i) > 0 && j < PLACE_TIMES - 1; j++) {
+        for (int j = 0; rc == 0 && shapes_label_places(f, i) > 0 && shapes_label_shown(f, i, 0) &&
+                        j < PLACE_TIMES - 1;
+             j++) {
             Rect c;
             if (shapes_label_box(f, i, -1, times[j], &c))
                 rc = push_box(o, c);

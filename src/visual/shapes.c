@@ -316,13 +316,18 @@ void shapes_extent(const Figure *f, int panel, double *b)
  * still (right, left, above, below, then the corners), and keeps that side as the body moves.
  * Where every side is taken (bodies side by side) it goes further out, 1.6 or 3 em, with a
  * leader line to the body. A string, rod or spring is named beside its middle, a vector beside
- * its tip. A place k is side k % LABEL_SIDES of ring k / LABEL_SIDES. Placed clear of ink,
- * and often on a body's fill (inside), a body's label has no backing. */
+ * its tip: first on a side that turns with it on each frame, ahead of the tip or to its left
+ * or right (a velocity's "ahead" lies on its own path), so that a turning vector never runs
+ * its shaft through its name. A place k is side k % LABEL_SIDES of ring k / LABEL_SIDES. Placed clear of ink, and often on a body's fill (inside), a body's label
+ * has no backing. */
 
-#define LABEL_SIDES SHAPES_LABEL_SIDES
+#define LABEL_SIDES 8 /* places around a body, per distance */
 #define LABEL_RINGS 3
 static const float ring_gap[LABEL_RINGS] = {0.35f, 1.6f, 3.0f}; /* em */
 #define PLACE_INSIDE (LABEL_SIDES * LABEL_RINGS) /* on the body's centre */
+/* a vector's places that turn with it: beyond its tip, to the left of it, to the right */
+#define PLACE_AHEAD (PLACE_INSIDE + 1)
+#define VECTOR_PLACES 3
 
 static const int side_anchor[LABEL_SIDES] = {
     ANCHOR_LEFT | ANCHOR_VCENTER,  ANCHOR_RIGHT | ANCHOR_VCENTER, ANCHOR_HCENTER | ANCHOR_BOTTOM,
@@ -384,19 +389,59 @@ static int has_label(const ShapeRun *r)
     return r->shape->label[0] && r->shape->kind != SHAPE_ARC;
 }
 
+static int is_vector(const ShapeRun *r)
+{
+    return r->shape->kind == SHAPE_ARROW;
+}
+
 int shapes_label_places(const Figure *f, int i)
 {
     const ShapeRun *r = &f->shape_runs[i];
-    return !has_label(r) ? 0 : r->shape->label_side >= 0 ? 1 : LABEL_SIDES * LABEL_RINGS;
+    return !has_label(r)                ? 0
+           : r->shape->label_side >= 0 ? 1
+                                        : LABEL_SIDES * LABEL_RINGS + VECTOR_PLACES * is_vector(r);
 }
 
-/* The place of candidate k: the side a scene fixed, else k. The scene's sides right, left,
- * above, below are places 0..3; inside is PLACE_INSIDE. */
-
+/* The place of candidate k: the side a scene fixed, else k (a vector's candidates 0..2 are
+ * those that turn with it, PLACE_AHEAD + k, and k its place k - VECTOR_PLACES). The scene's
+ * sides right, left, above, below are places 0..3; inside is PLACE_INSIDE. */
 static int side_of(const ShapeRun *r, int k)
 {
     int fixed = r->shape->label_side;
-    return fixed == 4 ? PLACE_INSIDE : fixed >= 0 ? fixed : k;
+    if (fixed >= 0)
+        return fixed == 4 ? PLACE_INSIDE : fixed;
+    return !is_vector(r) ? k : k < VECTOR_PLACES ? PLACE_AHEAD + k : k - VECTOR_PLACES;
+}
+
+int shapes_label_ring(const Figure *f, int i, int k)
+{
+    int place = side_of(&f->shape_runs[i], k);
+    return place >= PLACE_INSIDE ? 0 : place / LABEL_SIDES;
+}
+
+/* Place `place` on this frame: a place that turns with a vector is the side (of ring 0)
+ * whose direction is nearest the vector's, turned a quarter to its left or right. */
+static int resolve(const PanelState *p, const ShapeRun *r, int place)
+{
+    if (place < PLACE_AHEAD)
+        return place;
+    Vec2 pt[SCENE_SHAPE_EXPRS / 2 + 4];
+    points(p, r, pt);
+    float dx = pt[1].x - pt[0].x, dy = pt[1].y - pt[0].y, best = -2;
+    if (place != PLACE_AHEAD) { /* left on the screen (y down) is (dy, -dx) */
+        float turn = place == PLACE_AHEAD + 1 ? 1.0f : -1.0f, x = dx;
+        dx = turn * dy, dy = -turn * x;
+    }
+    int side = 0;
+    if (!(hypotf(dx, dy) > 1e-3f))
+        return 0;
+    for (int k = 0; k < LABEL_SIDES; k++) {
+        float sx = side_dir[k][0], sy = side_dir[k][1];
+        float cosine = (dx * sx + dy * sy) / (hypotf(dx, dy) * hypotf(sx, sy));
+        if (cosine > best)
+            best = cosine, side = k;
+    }
+    return side;
 }
 
 static int place_anchor(int place)
@@ -412,6 +457,7 @@ int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
     int place = k < 0 ? r->side : side_of(r, k);
     if (place < 0)
         return 0;
+    place = resolve(p, r, place);
     Vec2 c;
     Rect b = body_box(f, p, r, &c);
     return figure_text_box(f, r->shape->label, side_at(f, b, c, place), f->fs, place_anchor(place),
@@ -428,7 +474,13 @@ void shapes_label_keep(Figure *f, int i, int k)
     f->shape_runs[i].side = side_of(&f->shape_runs[i], k);
 }
 
-void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList *dl)
+int shapes_label_shown(const Figure *f, int i, int still)
+{
+    int show = f->shape_runs[i].shape->label_show;
+    return show == LABEL_SHOW_ALWAYS || show == (still ? LABEL_SHOW_STILL : LABEL_SHOW_ANIMATION);
+}
+
+void shapes_labels_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
 {
     DrawRole was = dl->role;
     drawlist_set_role(dl, ROLE_LABEL);
@@ -441,13 +493,15 @@ void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList
     /* the last drawn first: of bodies on one another, the one on top is the one seen */
     for (int i = f->n_shape_runs - 1; i >= 0; i--) {
         ShapeRun *r = &f->shape_runs[i];
-        if (r->shape->panel != p->index || r->side < 0 || !has_label(r))
+        if (r->shape->panel != p->index || r->side < 0 || !has_label(r) ||
+            !shapes_label_shown(f, i, still))
             continue;
         figure_env_at(f, r->member, t, &r->env);
         Vec2 c;
         Rect b = body_box(f, p, r, &c);
-        Vec2 at = side_at(f, b, c, r->side);
-        int anchor = place_anchor(r->side), overlaps = 0;
+        int place = resolve(p, r, r->side);
+        Vec2 at = side_at(f, b, c, place);
+        int anchor = place_anchor(place), overlaps = 0;
         Rect box;
         if (figure_text_box(f, r->shape->label, at, f->fs, anchor, &box)) {
             for (int k = 0; k < n_drawn && !overlaps; k++) {
@@ -465,7 +519,7 @@ void shapes_labels_draw(const Figure *f, const PanelState *p, double t, DrawList
         }
         drawlist_text(dl, f->font, r->shape->label, at, f->fs, anchor, FONT_REGULAR, 0,
                       f->theme->ink, -1);
-        if (r->side >= LABEL_SIDES && r->side != PLACE_INSIDE) /* set off: a leader to the body */
+        if (place >= LABEL_SIDES && place != PLACE_INSIDE) /* set off: a leader to the body */
             figure_leader(f, dl, dl->n_items - 1, c,
                           0.5f * hypotf(b.x1 - b.x0, b.y1 - b.y0) + 2 * f->u);
     }

@@ -247,6 +247,10 @@ fails "label on no side" "shape.sphere.label_side: expected auto, right, left, a
     $M render $RI --set shape.sphere.label_side=top -o "$TMP/out.png"
 fails "label side with no label" "shape.plane.label_side: label_side needs a 'label'" \
     $M render $RI --set shape.plane.label_side=left -o "$TMP/out.png"
+fails "a body's label shown on no kind of picture" "shape.sphere.label_show: expected always, still or animation, not 'never'" \
+    $M render $RI --set shape.sphere.label_show=never -o "$TMP/out.png"
+fails "label shown with no label" "shape.plane.label_show: label_show needs a 'label'" \
+    $M render $RI --set shape.plane.label_show=still -o "$TMP/out.png"
 # small multiples: split by family or a parameter the runs have, columns only with multiples,
 # at most 16 panels in all
 DM=scenes/damping_multiples.scene

@@ -1703,6 +1703,96 @@ static void test_label_show(void)
     check_label_show("label show = animation: on a frame, not on the still", anim, 1, 0, 1);
 }
 
+/* Vectors' labels ([shape] kind = arrow, label): an arrow turning three times about the origin
+ * keeps its label r on a side that turns with it (where it lies from the tip, in the arrow's
+ * own frame, stays within 60 degrees on every frame) and clear of its shaft. A label with
+ * label_show = animation is on the frames and not on the still. Arrows alone only annotate:
+ * the panel keeps the system's own decorations (the Foucault pendulum's compass). */
+static const char vector_scene[] =
+    "[scene]\nsize = 1280x720\n[system]\nname = foucault\nL = 67\nOm = 0.02\n"
+    "[initial]\nx = 3\n[time]\nt1 = 60\nsamples = 2000\n[panel.top]\nkind = world\ntrace = no\n"
+    "[shape.hand]\npanel = top\nkind = arrow\nfrom = 0, 0\nto = 2.5*cos(0.3*t), 2.5*sin(0.3*t)\n"
+    "label = r\n"
+    "[shape.pull]\npanel = top\nkind = arrow\nfrom = x, y\nto = 0.7*x, 0.7*y\nlabel = F\n"
+    "label_show = animation\n";
+
+/* The label item `text` of dl (NULL when none). */
+static const DrawItem *label_item(const DrawList *dl, const char *text)
+{
+    for (int i = 0; i < dl->n_items; i++)
+        if (dl->items[i].kind == DRAW_TEXT && dl->items[i].role == ROLE_LABEL &&
+            !strcmp(text_of(dl, &dl->items[i]), text))
+            return &dl->items[i];
+    return NULL;
+}
+
+/* The first arrow shape of dl whose tail is `from` to a pixel. */
+static const DrawItem *shaft_from(const DrawList *dl, Vec2 from)
+{
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->role == ROLE_SHAPE && it->kind == DRAW_ARROW &&
+            hypotf(dl->pts[it->first].x - from.x, dl->pts[it->first].y - from.y) < 1)
+            return it;
+    }
+    return NULL;
+}
+
+static void test_vector_labels(void)
+{
+    char dir[] = "/tmp/mechanim-vector-XXXXXX", path[64];
+    if (!CHECK("vector labels: a temporary directory", mkdtemp(dir) != NULL))
+        return;
+    snprintf(path, sizeof path, "%s/v.scene", dir);
+    FILE *fp = fopen(path, "w");
+    int wrote = fp && fputs(vector_scene, fp) >= 0;
+    if (fp)
+        wrote = fclose(fp) == 0 && wrote;
+    double times[1] = {0.5};
+    Fixture fx;
+    if (CHECK("vector labels: the scene", wrote && fixture_open(&fx, path, times, 1) == 0)) {
+        Vec2 origin = panel_map(&fx.fig->panels[0], 0, 0);
+        int turns = 1, clear = 1, frames = 0, pull_on_frames = 1;
+        double first = 0;
+        for (double t = 1; t < 60; t += 1.3) {
+            DrawList dl;
+            if (frame(&fx, t, 0, &dl) != 0) {
+                drawlist_free(&dl);
+                break;
+            }
+            const DrawItem *lb = label_item(&dl, "r"), *shaft = shaft_from(&dl, origin);
+            pull_on_frames &= label_item(&dl, "F") != NULL;
+            if (lb && shaft) {
+                Vec2 a = dl.pts[shaft->first], b = dl.pts[shaft->first + 1];
+                Rect box = lb->box.bounds;
+                double cx = 0.5 * (box.x0 + box.x1) - b.x, cy = 0.5 * (box.y0 + box.y1) - b.y;
+                double ux = b.x - a.x, uy = b.y - a.y;
+                double side = atan2(ux * cy - uy * cx, ux * cx + uy * cy); /* in its frame */
+                if (frames == 0)
+                    first = side;
+                turns &= fabs(remainder(side - first, 2 * 3.141592653589793)) < 3.141592653589793 / 3;
+                clear &= !boxes_segment_hits(a, b, box);
+                frames++;
+            }
+            drawlist_free(&dl);
+        }
+        printf("      the turning arrow's label checked on %d frames\n", frames);
+        CHECK("vector labels: a turning vector's label turns with it", frames >= 40 && turns);
+        CHECK("vector labels: clear of the vector's shaft", frames >= 40 && clear);
+        DrawList st;
+        if (frame(&fx, NAN, 1, &st) == 0) {
+            CHECK("vector labels: label_show = animation: on the frames, not on the still",
+                  pull_on_frames && label_item(&st, "F") == NULL && label_item(&st, "r") != NULL);
+            CHECK("vector labels: arrows keep the system's decorations (the compass)",
+                  has_text(&st, "\\mathrm{N}"));
+        }
+        drawlist_free(&st);
+        fixture_close(&fx);
+    }
+    remove(path);
+    rmdir(dir);
+}
+
 /* [sweep] peaks: resonance's three curves get a dot each at their peak, placed by a parabola
  * through the largest point and its neighbours: within a tenth of the sweep's step of
  * p_r = sqrt(w0^2 - c^2/2) (w0 = 1; the step is 2.05/199), and at A_max = f0 / (c sqrt(w0^2 -
@@ -1832,6 +1922,7 @@ int main(void)
     test_multiples();
     test_streamlines();
     test_label_show();
+    test_vector_labels();
     test_sweep_peaks();
     test_overlay_reveal();
     test_mark_start();
