@@ -80,6 +80,8 @@ static int shape_geometry(Loader *L, int sec, SceneShape *sh)
             rc = loader_var_text(L, a, ab[1], sh->angle_to, sizeof sh->angle_to);
         if (!rc)
             rc = loader_text(L, sec, "label", sh->label, sizeof sh->label);
+        if (!rc)
+            rc = loader_bool(L, sec, "arrow", &sh->arrowhead);
         return rc;
     }
     if (!rc)
@@ -96,6 +98,19 @@ static int shape_geometry(Loader *L, int sec, SceneShape *sh)
             return loader_fail(L, side, "expected auto, right, left, above, below or inside");
         if (!sh->label[0])
             return loader_fail(L, side, "label_side needs a 'label'");
+    }
+    IniEntry *away = rc ? NULL : loader_take(L, sec, "label_away");
+    if (away) {
+        char xy[3][VALUES_ITEM_MAX];
+        if (values_split(away->value, xy, 2) != 2)
+            return loader_fail(L, away, "expected x, y: the point the label keeps away from");
+        if (!sh->label[0])
+            return loader_fail(L, away, "label_away needs a 'label'");
+        if (side)
+            return loader_fail(L, away, "give label_side or label_away, not both");
+        rc = loader_var_text(L, away, xy[0], sh->label_away[0], sizeof sh->label_away[0]);
+        if (!rc)
+            rc = loader_var_text(L, away, xy[1], sh->label_away[1], sizeof sh->label_away[1]);
     }
     IniEntry *show = rc ? NULL : inifile_find(&L->ini, sec, "label_show");
     if (show && !sh->label[0])

@@ -296,6 +296,9 @@ typedef struct SceneShape {
     int label_side;     /* where a body's label goes: -1 the clearest side (auto), else 0..4
                            right, left, above, below, inside (on its centre) */
     int label_show;     /* LABEL_SHOW_*: the label on every picture, stills or animations only */
+    char label_away[2][160]; /* x, y: the label on the side of the body away from this point
+                                (a bead's from its ring's centre), "" for none */
+    int arrowhead;      /* an arc's: 1 = an arrowhead at its second angle (a turning rate) */
     double coils;      /* spring coils, default 8 */
     float width;       /* stroke width in design px, default 2 */
     Color color, fill;

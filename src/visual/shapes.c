@@ -21,6 +21,7 @@ struct ShapeRun {
     Expr *e[SCENE_SHAPE_EXPRS];
     Expr *size[2];
     Expr *angle, *angle_to;
+    Expr *away[2]; /* label_away's point */
     int side; /* where its label goes (see LABEL_SIDES), chosen once by place.c; -1 none yet */
 };
 
@@ -41,6 +42,8 @@ static int compile_run(Figure *f, ShapeRun *r, char *err, size_t errsz)
         rc = varenv_compile(&r->env, sh->angle, what, &r->angle, err, errsz);
     if (!rc && sh->angle_to[0])
         rc = varenv_compile(&r->env, sh->angle_to, what, &r->angle_to, err, errsz);
+    for (int i = 0; !rc && i < 2 && sh->label_away[0][0]; i++)
+        rc = varenv_compile(&r->env, sh->label_away[i], what, &r->away[i], err, errsz);
     if (!rc)
         varenv_set_state(&r->env, m->params, s->t0, m->y0, 1);
     return rc;
@@ -78,7 +81,7 @@ void shapes_free(Figure *f)
         for (int k = 0; k < SCENE_SHAPE_EXPRS; k++)
             expr_free(&r->e[k]);
         expr_free(&r->size[0]), expr_free(&r->size[1]), expr_free(&r->angle);
-        expr_free(&r->angle_to);
+        expr_free(&r->angle_to), expr_free(&r->away[0]), expr_free(&r->away[1]);
         varenv_free(&r->env);
     }
     free(f->shape_runs);
@@ -201,14 +204,26 @@ static void wheel(DrawList *dl, const Theme *t, Vec2 o, float rad, double a, Col
 /* An angle from a0 to a1 (rad, counter-clockwise from +x) at vertex o, radius rad px, with its
  * label outside the arc's middle. */
 static void arc(const Figure *f, DrawList *dl, Vec2 o, float rad, double a0, double a1,
-                const char *label, Color c, float w, int clip)
+                const char *label, int head, Color c, float w, int clip)
 {
     Vec2 pts[49];
     for (int i = 0; i <= 48; i++) {
         double a = a0 + (a1 - a0) * i / 48;
         pts[i] = (Vec2){o.x + (float)cos(a) * rad, o.y - (float)sin(a) * rad};
     }
-    drawlist_polyline(dl, pts, NULL, 49, (Stroke){.color = c, .width = w, .clip = clip});
+    /* with an arrowhead (a turning rate) the arc stops under the head, which points along the
+     * arc's tangent at its end */
+    float head_px = 8 * f->u, len = (float)fabs(a1 - a0) * rad;
+    int n = 49;
+    if (head && len > 2 * head_px) {
+        double back = (a1 > a0 ? -1 : 1) * head_px / rad;
+        Vec2 tip = pts[48], tail = {o.x + (float)cos(a1 + back) * rad,
+                                    o.y - (float)sin(a1 + back) * rad};
+        while (n > 2 && hypotf(pts[n - 1].x - tip.x, pts[n - 1].y - tip.y) < head_px)
+            n--;
+        drawlist_arrow(dl, tail, tip, head_px, (Stroke){.color = c, .width = w, .clip = clip});
+    }
+    drawlist_polyline(dl, pts, NULL, n, (Stroke){.color = c, .width = w, .clip = clip});
     if (label[0]) {
         double m = 0.5 * (a0 + a1);
         float d = rad + 0.75f * f->fs;
@@ -268,7 +283,7 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         break;
     case SHAPE_ARC:
         arc(f, dl, pt[0], (float)value(r, r->size[0], 0) * k, value(r, r->angle, 0),
-            value(r, r->angle_to, 0), sh->label, ink, w, clip);
+            value(r, r->angle_to, 0), sh->label, sh->arrowhead, ink, w, clip);
         break;
     }
 }
@@ -328,6 +343,7 @@ static const float ring_gap[LABEL_RINGS] = {0.35f, 1.6f, 3.0f}; /* em */
 /* a vector's places that turn with it: beyond its tip, to the left of it, to the right */
 #define PLACE_AHEAD (PLACE_INSIDE + 1)
 #define VECTOR_PLACES 3
+#define PLACE_AWAY (PLACE_AHEAD + VECTOR_PLACES) /* label_away: the side away from a point */
 
 static const int side_anchor[LABEL_SIDES] = {
     ANCHOR_LEFT | ANCHOR_VCENTER,  ANCHOR_RIGHT | ANCHOR_VCENTER, ANCHOR_HCENTER | ANCHOR_BOTTOM,
@@ -397,8 +413,8 @@ static int is_vector(const ShapeRun *r)
 int shapes_label_places(const Figure *f, int i)
 {
     const ShapeRun *r = &f->shape_runs[i];
-    return !has_label(r)                ? 0
-           : r->shape->label_side >= 0 ? 1
+    return !has_label(r)                                         ? 0
+           : r->shape->label_side >= 0 || r->shape->label_away[0][0] ? 1
                                         : LABEL_SIDES * LABEL_RINGS + VECTOR_PLACES * is_vector(r);
 }
 
@@ -408,6 +424,8 @@ int shapes_label_places(const Figure *f, int i)
 static int side_of(const ShapeRun *r, int k)
 {
     int fixed = r->shape->label_side;
+    if (r->shape->label_away[0][0])
+        return PLACE_AWAY;
     if (fixed >= 0)
         return fixed == 4 ? PLACE_INSIDE : fixed;
     return !is_vector(r) ? k : k < VECTOR_PLACES ? PLACE_AHEAD + k : k - VECTOR_PLACES;
@@ -420,15 +438,18 @@ int shapes_label_ring(const Figure *f, int i, int k)
 }
 
 /* Place `place` on this frame: a place that turns with a vector is the side (of ring 0)
- * whose direction is nearest the vector's, turned a quarter to its left or right. */
-static int resolve(const PanelState *p, const ShapeRun *r, int place)
+ * whose direction is nearest the vector's, turned a quarter to its left or right; away from
+ * a point, the side nearest the direction from the point to the body's centre c. */
+static int resolve(const PanelState *p, const ShapeRun *r, int place, Vec2 c)
 {
     if (place < PLACE_AHEAD)
         return place;
     Vec2 pt[SCENE_SHAPE_EXPRS / 2 + 4];
     points(p, r, pt);
+    if (place == PLACE_AWAY)
+        pt[0] = panel_map(p, value(r, r->away[0], 0), value(r, r->away[1], 0)), pt[1] = c;
     float dx = pt[1].x - pt[0].x, dy = pt[1].y - pt[0].y, best = -2;
-    if (place != PLACE_AHEAD) { /* left on the screen (y down) is (dy, -dx) */
+    if (place != PLACE_AHEAD && place != PLACE_AWAY) { /* left on the screen (y down) is (dy, -dx) */
         float turn = place == PLACE_AHEAD + 1 ? 1.0f : -1.0f, x = dx;
         dx = turn * dy, dy = -turn * x;
     }
@@ -457,9 +478,9 @@ int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
     int place = k < 0 ? r->side : side_of(r, k);
     if (place < 0)
         return 0;
-    place = resolve(p, r, place);
     Vec2 c;
     Rect b = body_box(f, p, r, &c);
+    place = resolve(p, r, place, c);
     return figure_text_box(f, r->shape->label, side_at(f, b, c, place), f->fs, place_anchor(place),
                            out);
 }
@@ -499,7 +520,7 @@ void shapes_labels_draw(const Figure *f, const PanelState *p, double t, int stil
         figure_env_at(f, r->member, t, &r->env);
         Vec2 c;
         Rect b = body_box(f, p, r, &c);
-        int place = resolve(p, r, r->side);
+        int place = resolve(p, r, r->side, c);
         Vec2 at = side_at(f, b, c, place);
         int anchor = place_anchor(place), overlaps = 0;
         Rect box;

@@ -249,6 +249,12 @@ fails "label side with no label" "shape.plane.label_side: label_side needs a 'la
     $M render $RI --set shape.plane.label_side=left -o "$TMP/out.png"
 fails "a body's label shown on no kind of picture" "shape.sphere.label_show: expected always, still or animation, not 'never'" \
     $M render $RI --set shape.sphere.label_show=never -o "$TMP/out.png"
+fails "label kept away from nothing" "shape.ring.label_away: label_away needs a 'label'" \
+    $M render scenes/lagrange_ring.scene --set shape.ring.label_away=0,0 -o "$TMP/out.png"
+fails "label kept away from a number" "shape.bead.label_away: expected x, y: the point the label keeps away from" \
+    $M render scenes/lagrange_ring.scene --set shape.bead.label_away=0 -o "$TMP/out.png"
+fails "label both fixed and kept away" "[shape.bead] label_away: give label_side or label_away, not both" \
+    $M render scenes/lagrange_ring.scene --set shape.bead.label_side=left -o "$TMP/out.png"
 fails "label shown with no label" "shape.plane.label_show: label_show needs a 'label'" \
     $M render $RI --set shape.plane.label_show=still -o "$TMP/out.png"
 # small multiples: split by family or a parameter the runs have, columns only with multiples,

@@ -1793,6 +1793,53 @@ static void test_vector_labels(void)
     rmdir(dir);
 }
 
+/* [shape] label_away: lagrange_ring names its bead m on the side away from the ring's centre
+ * C, which turns: on every frame the label's centre lies outward of the bead (its offset from
+ * the bead has a positive component along C -> bead). Its drive is a curved arrow (an arc with
+ * arrow = yes): one arrowhead. */
+static void test_label_away(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (!CHECK("label away: lagrange_ring",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/lagrange_ring.scene", times, 1) == 0))
+        return;
+    const Figure *f = fx.fig;
+    const PanelState *p = &f->panels[0];
+    double d = 0.6; /* the scene's |OC| */
+    int outward = 1, frames = 0, heads = -1;
+    for (double t = 0; t < f->s->t1; t += 0.37) {
+        DrawList dl;
+        if (frame(&fx, t, 0, &dl) != 0) {
+            drawlist_free(&dl);
+            break;
+        }
+        const Series *se = &p->series[0];
+        int i = figure_series_index_at(se, t);
+        const DrawItem *lb = label_item(&dl, "m");
+        /* the bead is the run's point; C is d (cos phi, sin phi), phi = w t (w = 2) */
+        double phi = 2 * t, cx = d * cos(phi), cy = d * sin(phi);
+        Vec2 bead = panel_map(p, se->x[i], se->y[i]), c = panel_map(p, cx, cy);
+        if (lb) {
+            Rect box = lb->box.bounds;
+            float ox = 0.5f * (box.x0 + box.x1) - bead.x, oy = 0.5f * (box.y0 + box.y1) - bead.y;
+            outward &= ox * (bead.x - c.x) + oy * (bead.y - c.y) > 0;
+            frames++;
+        }
+        if (heads < 0) {
+            heads = 0;
+            for (int k = 0; k < dl.n_items; k++)
+                heads += dl.items[k].role == ROLE_SHAPE && dl.items[k].kind == DRAW_ARROW;
+        }
+        drawlist_free(&dl);
+    }
+    printf("      the bead's label checked on %d frames\n", frames);
+    CHECK("label away: the bead's label outside the ring, away from C, on every frame",
+          frames >= 20 && outward);
+    CHECK("label away: the drive's curved arrow has one arrowhead", heads == 1);
+    fixture_close(&fx);
+}
+
 /* [sweep] peaks: resonance's three curves get a dot each at their peak, placed by a parabola
  * through the largest point and its neighbours: within a tenth of the sweep's step of
  * p_r = sqrt(w0^2 - c^2/2) (w0 = 1; the step is 2.05/199), and at A_max = f0 / (c sqrt(w0^2 -
@@ -1923,6 +1970,7 @@ int main(void)
     test_streamlines();
     test_label_show();
     test_vector_labels();
+    test_label_away();
     test_sweep_peaks();
     test_overlay_reveal();
     test_mark_start();
