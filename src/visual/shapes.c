@@ -437,10 +437,15 @@ int shapes_label_ring(const Figure *f, int i, int k)
     return place >= PLACE_INSIDE ? 0 : place / LABEL_SIDES;
 }
 
+static int place_anchor(int place);
+static Vec2 side_at(const Figure *f, Rect b, Vec2 c, int k);
+
 /* Place `place` on this frame: a place that turns with a vector is the side (of ring 0)
  * whose direction is nearest the vector's, turned a quarter to its left or right; away from
- * a point, the side nearest the direction from the point to the body's centre c. */
-static int resolve(const PanelState *p, const ShapeRun *r, int place, Vec2 c)
+ * a point, the side nearest the direction from the point to the body's centre c (box b).
+ * Where that side would put the text off the canvas, the next nearest that does not. */
+static int resolve(const Figure *f, const PanelState *p, const ShapeRun *r, int place, Rect b,
+                   Vec2 c)
 {
     if (place < PLACE_AHEAD)
         return place;
@@ -448,21 +453,36 @@ static int resolve(const PanelState *p, const ShapeRun *r, int place, Vec2 c)
     points(p, r, pt);
     if (place == PLACE_AWAY)
         pt[0] = panel_map(p, value(r, r->away[0], 0), value(r, r->away[1], 0)), pt[1] = c;
-    float dx = pt[1].x - pt[0].x, dy = pt[1].y - pt[0].y, best = -2;
+    float dx = pt[1].x - pt[0].x, dy = pt[1].y - pt[0].y;
     if (place != PLACE_AHEAD && place != PLACE_AWAY) { /* left on the screen (y down) is (dy, -dx) */
         float turn = place == PLACE_AHEAD + 1 ? 1.0f : -1.0f, x = dx;
         dx = turn * dy, dy = -turn * x;
     }
-    int side = 0;
     if (!(hypotf(dx, dy) > 1e-3f))
         return 0;
+    float cosine[LABEL_SIDES];
     for (int k = 0; k < LABEL_SIDES; k++) {
         float sx = side_dir[k][0], sy = side_dir[k][1];
-        float cosine = (dx * sx + dy * sy) / (hypotf(dx, dy) * hypotf(sx, sy));
-        if (cosine > best)
-            best = cosine, side = k;
+        cosine[k] = (dx * sx + dy * sy) / (hypotf(dx, dy) * hypotf(sx, sy));
     }
-    return side;
+    int first = -1;
+    for (int tried = 0; tried < LABEL_SIDES; tried++) {
+        int side = -1;
+        for (int k = 0; k < LABEL_SIDES; k++) /* the nearest not yet tried */
+            if (cosine[k] > -2 && (side < 0 || cosine[k] > cosine[side]))
+                side = k;
+        cosine[side] = -3;
+        if (first < 0)
+            first = side;
+        Rect box;
+        float pad = 0.25f * f->fs;
+        if (figure_text_box(f, r->shape->label, side_at(f, b, c, side), f->fs, place_anchor(side),
+                            &box) &&
+            box.x0 >= pad && box.y0 >= pad && box.x1 <= (float)f->width - pad &&
+            box.y1 <= (float)f->height - pad)
+            return side;
+    }
+    return first;
 }
 
 static int place_anchor(int place)
@@ -480,7 +500,7 @@ int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
         return 0;
     Vec2 c;
     Rect b = body_box(f, p, r, &c);
-    place = resolve(p, r, place, c);
+    place = resolve(f, p, r, place, b, c);
     return figure_text_box(f, r->shape->label, side_at(f, b, c, place), f->fs, place_anchor(place),
                            out);
 }
@@ -520,7 +540,7 @@ void shapes_labels_draw(const Figure *f, const PanelState *p, double t, int stil
         figure_env_at(f, r->member, t, &r->env);
         Vec2 c;
         Rect b = body_box(f, p, r, &c);
-        int place = resolve(p, r, r->side, c);
+        int place = resolve(f, p, r, r->side, b, c);
         Vec2 at = side_at(f, b, c, place);
         int anchor = place_anchor(place), overlaps = 0;
         Rect box;
