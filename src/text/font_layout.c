@@ -25,6 +25,7 @@ typedef struct Ctx {
     int nest;   /* group nesting */
     int mode;   /* MODE_* */
     int script; /* 1 inside a sub- or superscript */
+    int bold;   /* 1 inside \mathbf or \boldsymbol: a vector's bold face */
 } Ctx;
 
 /* The state of one font_layout call. */
@@ -210,7 +211,8 @@ static int place(Lay *L, const Ctx *c, uint32_t cp, int italic)
     int face;
     unsigned gi;
     FontGlyphMetrics m;
-    int rc = find_glyph(L->f, L->style | (italic ? FONT_FACE_ITALIC : 0), cp, &face, &gi);
+    int style = L->style | (italic ? FONT_FACE_ITALIC : 0) | (c->bold ? FONT_FACE_BOLD : 0);
+    int rc = find_glyph(L->f, style, cp, &face, &gi);
     if (rc < 0 || (rc = font_glyph_metrics(L->f, face, gi, c->px, &m)) < 0)
         return rc;
     if (L->khave && L->kface == face && L->kpx == c->px)
@@ -731,11 +733,13 @@ static int parse_frac(Lay *L, const char **s, const Ctx *c, int display)
     return rc;
 }
 
-/* A braced argument set in a letter mode (\mathrm, \text, \mathit). */
-static int parse_mode(Lay *L, const char **s, const Ctx *c, int mode)
+/* A braced argument set in a letter mode (\mathrm, \text, \mathit; \mathbf bold upright,
+ * \boldsymbol bold with the usual italics: a vector). */
+static int parse_mode(Lay *L, const char **s, const Ctx *c, int mode, int bold)
 {
     Ctx mc = *c;
     mc.mode = mode;
+    mc.bold = mc.bold || bold;
     mc.nest++;
     int unit = L->unit;
     L->unit = 0;
@@ -786,9 +790,13 @@ static int parse_command(Lay *L, const char **s, const Ctx *c)
     if (name_is(p, n, "sqrt"))
         return parse_sqrt(L, s, c);
     if (name_is(p, n, "mathrm") || name_is(p, n, "text"))
-        return parse_mode(L, s, c, MODE_UPRIGHT);
+        return parse_mode(L, s, c, MODE_UPRIGHT, 0);
     if (name_is(p, n, "mathit"))
-        return parse_mode(L, s, c, MODE_ITALIC);
+        return parse_mode(L, s, c, MODE_ITALIC, 0);
+    if (name_is(p, n, "mathbf"))
+        return parse_mode(L, s, c, MODE_UPRIGHT, 1);
+    if (name_is(p, n, "boldsymbol"))
+        return parse_mode(L, s, c, c->mode, 1);
     for (size_t i = 0; i < sizeof functions / sizeof functions[0]; i++)
         if (name_is(p, n, functions[i])) {
             for (size_t j = 0; j < n; j++) {

@@ -12,8 +12,8 @@
 
 static Font *font;
 
-/* The italic pattern of a label: one character per glyph, 'i' italic, 'u' upright, blanks
- * (spaces) skipped. */
+/* The italic pattern of a label: one character per glyph, 'i' italic, 'u' upright (capitals
+ * for the bold face: 'I', 'U'), blanks (spaces) skipped. */
 static void pattern(const char *m, char *out, size_t n)
 {
     TextLayout l;
@@ -21,7 +21,8 @@ static void pattern(const char *m, char *out, size_t n)
     if (font_layout(font, m, 16, 0, &l) == 0)
         for (int i = 0; i < l.n && k + 1 < n; i++)
             if (l.glyphs[i].cp != ' ')
-                out[k++] = (l.glyphs[i].face & FONT_FACE_ITALIC) ? 'i' : 'u';
+                out[k++] = (char)(((l.glyphs[i].face & FONT_FACE_ITALIC) ? 'i' : 'u') -
+                                  ((l.glyphs[i].face & FONT_FACE_BOLD) ? 'a' - 'A' : 0));
     out[k] = 0;
     font_layout_free(&l);
 }
@@ -87,6 +88,11 @@ static void test_italics(void)
         {"(a 0.25 s trail)", "uuuuuuuuuuuuu"},
         {"a 2 m rod", "uuuuuu"},
         {"v = a t + 2", "iuiiuu"},
+        /* vectors: \mathbf bold upright as in TeX, \boldsymbol bold with the usual italics */
+        {"\\mathbf{v}", "U"},
+        {"\\boldsymbol{v}", "I"},
+        {"−2\\boldsymbol{Ω} × \\boldsymbol{v}", "uuUuI"},
+        {"\\boldsymbol{F} = m \\boldsymbol{a}", "IuiI"},
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++) {
         char got[64], name[128];
