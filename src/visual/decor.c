@@ -186,18 +186,20 @@ static void foucault_draw(const Figure *f, const PanelState *p, double t, int la
         compass(f, p, dl);
         /* the sense of precession: clockwise seen from above in the northern hemisphere */
         double lat = param(f, 0, "lat");
-        float r = 16 * u;
-        Vec2 c = {p->axes.x0 + 24 * u, p->axes.y0 + 22 * u};
-        double a0 = lat >= 0 ? 2.4 : 0.7, a1 = lat >= 0 ? 0.7 : 2.4;
-        arc(dl, c, r, a0, a1, stroke(f->theme->muted, 1.5f * u, -1));
+        /* a curved arrow big enough that its head reads at 960x540 */
+        float r = 20 * u;
+        Vec2 c = {p->axes.x0 + 28 * u, p->axes.y0 + 34 * u}; /* the arc is its top half */
+        double a0 = lat >= 0 ? 2.6 : 0.5, a1 = lat >= 0 ? 0.5 : 2.6;
+        arc(dl, c, r, a0, a1, stroke(f->theme->ink, 1.8f * u, -1));
         Vec2 tip = {c.x + r * (float)cos(a1), c.y - r * (float)sin(a1)};
-        double d = lat >= 0 ? -0.35 : 0.35;
+        double d = lat >= 0 ? -0.45 : 0.45;
         Vec2 back = {c.x + r * (float)cos(a1 - d), c.y - r * (float)sin(a1 - d)};
-        drawlist_arrow(dl, back, tip, 6 * u, stroke(f->theme->muted, 1.5f * u, -1));
+        drawlist_arrow(dl, back, tip, 9 * u, stroke(f->theme->ink, 1.8f * u, -1));
         drawlist_text(dl, f->font,
                       lat >= 0 ? "precession: clockwise" : "precession: counter-clockwise",
-                      (Vec2){c.x + r + 6 * u, c.y}, 0.8f * f->fs, ANCHOR_LEFT | ANCHOR_VCENTER,
-                      FONT_REGULAR, 0, f->theme->muted, -1);
+                      (Vec2){c.x + r + 8 * u, c.y - 0.7f * r}, 0.9f * f->fs,
+                      ANCHOR_LEFT | ANCHOR_VCENTER,
+                      FONT_REGULAR, 0, f->theme->ink, -1);
         if (i >= 0)
             segment(dl, o, panel_map(p, se->x[i], se->y[i]), stroke(f->theme->muted, 1.5f * u, -1));
     } else {
