@@ -421,6 +421,31 @@ static void test_rod_energy(void)
     free(t);
 }
 
+/* Released at rest hanging (theta = -pi/2), the rod passes the unstable equilibrium
+ * theta_u = arccos(q), q = tau / tau_c, tau_c = m g l / 2, when q (theta_u + pi/2) > 1 +
+ * sin(theta_u) (the energy relation above at theta_u): from q = 0.7247 on (rod_torque's
+ * title). At q = 0.72 it turns back below theta_u; at 0.73 it goes over the top (theta past
+ * pi/2 + 1). Over 20 s: a turning run has turned several times by then. */
+static void test_rod_over_the_top(void)
+{
+    const double qs[2] = {0.72, 0.73};
+    for (int k = 0; k < 2; k++) {
+        double m = 1, l = 1, g = 9.8, q = qs[k], p[4] = {m, l, g, q * m * g * l / 2};
+        double y0[2] = {-PI / 2, 0}, *t = grid(4000, 20.0), top = -10;
+        SimResult r;
+        int rc = run(&sys_rod_torque, p, y0, t, 4000, &r);
+        for (int i = 0; rc == 0 && i < r.n; i++)
+            top = fmax(top, r.y[i * 2]);
+        char what[96];
+        snprintf(what, sizeof what, "rod: from rest hanging at tau = %.2f tau_c, %s", q,
+                 k ? "over the top" : "back below theta_u");
+        CHECK(what, rc == 0 && (k ? top > PI / 2 + 1 : top < acos(q)));
+        if (rc == 0)
+            sim_result_free(&r);
+        free(t);
+    }
+}
+
 /* Without torque from the horizontal the rod swings through the bottom to the horizontal on the
  * other side (turning at theta = -pi, energy); with tau = m g (l/2) cos theta_e it rests at
  * theta_e (exactly: the acceleration there is rounding). */
@@ -666,6 +691,7 @@ int main(void)
     test_rod_hanging();
     test_rod_energy();
     test_rod_swing();
+    test_rod_over_the_top();
     test_drag_horizontal();
     test_drag_fall();
     test_drag_rise();
