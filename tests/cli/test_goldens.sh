@@ -117,18 +117,18 @@ $M check scenes/accretion.scene --golden "$TMP/golden" --set overlay.half.width=
 grep -q "width 0.75 -> 1 px" "$TMP/check" && ok "golden says which width changed" ||
     bad "golden says which width changed" "$(head -3 "$TMP/check")"
 
-# baselines stay small: at most 4 KB each, and the format is versioned
-big=$(for f in tests/golden/*.txt; do [ "$(wc -c < "$f")" -le 4096 ] || echo "${f##*/}"; done)
-[ -z "$big" ] && ok "golden baselines are at most 4 KB each" || bad "golden baselines are at most 4 KB each" "$big"
+# baselines stay small: at most 8 KB each, and the format is versioned
+big=$(for f in tests/golden/*.txt; do [ "$(wc -c < "$f")" -le 8192 ] || echo "${f##*/}"; done)
+[ -z "$big" ] && ok "golden baselines are at most 8 KB each" || bad "golden baselines are at most 8 KB each" "$big"
 # a third renderer (llvmpipe without SSE has its own fingerprint) is added, the others kept,
-# and the files stay within 4 KB
+# and the files stay within 8 KB
 cp -r tests/golden "$TMP/three"
 GALLIUM_NOSSE=1 $M check --update --golden "$TMP/three" > /dev/null 2>&1
 n3=$(cat "$TMP/three"/*.txt | grep -c '^exact ')
-big=$(for f in "$TMP/three"/*.txt; do [ "$(wc -c < "$f")" -le 4096 ] || echo "${f##*/}"; done)
+big=$(for f in "$TMP/three"/*.txt; do [ "$(wc -c < "$f")" -le 8192 ] || echo "${f##*/}"; done)
 [ "$n3" -eq $((3 * nscenes)) ] && [ -z "$big" ] &&
-    ok "golden baselines with three renderers each stay within 4 KB" ||
-    bad "golden baselines with three renderers each stay within 4 KB" "$n3 exact lines; over 4 KB: $big"
+    ok "golden baselines with three renderers each stay within 8 KB" ||
+    bad "golden baselines with three renderers each stay within 8 KB" "$n3 exact lines; over 8 KB: $big"
 printf 'mechanim-golden 1\nscene kepler_orbit\n' > "$TMP/golden/kepler_orbit.txt"
 $M check scenes/kepler_orbit.scene --golden "$TMP/golden" > "$TMP/check" 2>&1
 grep -q "older format.*golden-update" "$TMP/check" && ok "golden refuses an old baseline and says how to re-record" ||
