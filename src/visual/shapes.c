@@ -368,7 +368,9 @@ static Rect body_box(const Figure *f, const PanelState *p, const ShapeRun *r, Ve
     case SHAPE_WHEEL: grow += (float)value(r, r->size[0], 0) * k; break;
     case SHAPE_BOX: box_corners(r, pt[0], k, pt), n = 4; break;
     case SHAPE_PIVOT: grow += 3.5f * f->u; break;
-    case SHAPE_ARROW: pt[0] = pt[1], n = 1; break; /* its tip */
+    case SHAPE_ARROW: /* its tip, and the head round it (8 design px, as drawn) */
+        pt[0] = pt[1], n = 1, grow += 8 * f->u;
+        break;
     case SHAPE_POLYGON: break;
     default: /* a string, rod, spring or plane: its middle */
         pt[0] = (Vec2){0.5f * (pt[0].x + pt[1].x), 0.5f * (pt[0].y + pt[1].y)}, n = 1;
@@ -490,6 +492,17 @@ static int place_anchor(int place)
     return place == PLACE_INSIDE ? ANCHOR_HCENTER | ANCHOR_VCENTER : side_anchor[place % LABEL_SIDES];
 }
 
+/* A vector shorter than an em (a velocity through zero) has no direction to name: its label
+ * is left out on that frame. */
+static int too_short(const Figure *f, const PanelState *p, const ShapeRun *r)
+{
+    if (!is_vector(r))
+        return 0;
+    Vec2 pt[SCENE_SHAPE_EXPRS / 2 + 4];
+    points(p, r, pt);
+    return !(hypotf(pt[1].x - pt[0].x, pt[1].y - pt[0].y) >= f->fs);
+}
+
 int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
 {
     ShapeRun *r = &f->shape_runs[i];
@@ -498,6 +511,12 @@ int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
     int place = k < 0 ? r->side : side_of(r, k);
     if (place < 0)
         return 0;
+    if (too_short(f, p, r)) { /* not drawn on this frame: an empty box at the tip */
+        Vec2 pt[SCENE_SHAPE_EXPRS / 2 + 4];
+        points(p, r, pt);
+        *out = (Rect){pt[1].x, pt[1].y, pt[1].x, pt[1].y};
+        return 1;
+    }
     Vec2 c;
     Rect b = body_box(f, p, r, &c);
     place = resolve(f, p, r, place, b, c);
@@ -538,6 +557,8 @@ void shapes_labels_draw(const Figure *f, const PanelState *p, double t, int stil
             !shapes_label_shown(f, i, still))
             continue;
         figure_env_at(f, r->member, t, &r->env);
+        if (too_short(f, p, r))
+            continue;
         Vec2 c;
         Rect b = body_box(f, p, r, &c);
         int place = resolve(f, p, r, r->side, b, c);

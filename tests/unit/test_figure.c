@@ -68,6 +68,16 @@ static void fixture_close(Fixture *fx)
     scene_free(&fx->s);
 }
 
+/* The panel [panel.NAME] of fx's figure (the first when there is none: the check fails). */
+static const PanelState *panel_named(const Fixture *fx, const char *name)
+{
+    for (int i = 0; i < fx->fig->n_panels; i++)
+        if (!strcmp(fx->s->panels[i].name, name))
+            return &fx->fig->panels[i];
+    printf("      no panel '%s'\n", name);
+    return &fx->fig->panels[0];
+}
+
 static int frame(const Fixture *fx, double t, int still, DrawList *dl)
 {
     drawlist_init(dl, 1, 1, (Color){0, 0, 0, 1});
@@ -1281,7 +1291,7 @@ static void test_phase_fold(void)
         fixture_close(&fx);
         return;
     }
-    const PanelState *p = &fx.fig->panels[1];
+    const PanelState *p = panel_named(&fx, "range");
     int ok = p->n_branches == 2, st = -1, un = -1;
     for (int b = 0; b < p->n_branches; b++) {
         const Series *se = &p->branch[b];
@@ -1713,7 +1723,7 @@ static const char vector_scene[] =
     "[initial]\nx = 3\n[time]\nt1 = 60\nsamples = 2000\n[panel.top]\nkind = world\ntrace = no\n"
     "[shape.hand]\npanel = top\nkind = arrow\nfrom = 0, 0\nto = 2.5*cos(0.3*t), 2.5*sin(0.3*t)\n"
     "label = r\n"
-    "[shape.pull]\npanel = top\nkind = arrow\nfrom = x, y\nto = 0.7*x, 0.7*y\nlabel = F\n"
+    "[shape.pull]\npanel = top\nkind = arrow\nfrom = x, y\nto = x + 1, y\nlabel = F\n"
     "label_show = animation\n";
 
 /* The label item `text` of dl (NULL when none). */
@@ -1893,7 +1903,7 @@ static void test_overlay_reveal(void)
     double times[1] = {0.5};
     Fixture fx;
     if (CHECK("reveal: incline_block", fixture_open(&fx, MECHANIM_ROOT "/scenes/incline_block.scene", times, 1) == 0)) {
-        const PanelState *p = &fx.fig->panels[1]; /* position */
+        const PanelState *p = panel_named(&fx, "position");
         DrawList fr, st;
         int ok = frame(&fx, 0.5, 0, &fr) == 0 && frame(&fx, NAN, 1, &st) == 0;
         float cut = panel_map(p, 0.5, 0).x + 1.0f;
