@@ -169,11 +169,40 @@ static void test_event_range(void)
     scene_free(&s);
 }
 
+/* Oblique elastic collision of smooth discs (scenes/collision_2d.scene, catalog S-63), m1 = 1,
+ * m2 = 2, D = 1: each run's final directions (measure = final) against the closed forms
+ * tan theta1 = sin thc / (cos thc + m1/m2), theta2 = -(pi - thc)/2, thc = pi - 2 asin(b/D).
+ * Between contacts the discs move on straight lines, which any integrator follows to
+ * rounding, and the contact's event function is linear in time along them, so the root finder
+ * lands on it: the angles come out exact to rounding (6e-14 degrees measured); held to 1e-9. */
+static void test_final_collision(void)
+{
+    Scene *s;
+    SceneRuns runs;
+    if (!open_scene("collision_2d", "final: collision_2d loads and runs", &s, &runs))
+        return;
+    double worst = 0;
+    int ok = s->n_sweeps == 2;
+    for (int w = 0; ok && w < 2; w++) {
+        const SceneSweep *sw = &s->sweeps[w];
+        for (int k = 0; k < sw->count; k++) {
+            double b = sw->x[k], thc = PI - 2 * asin(b), got = runs.sweep[w][k];
+            double want = w == 0 ? atan2(sin(thc), cos(thc) + 0.5) : -(PI - thc) / 2;
+            worst = fmax(worst, fabs(got - want * 180 / PI));
+        }
+    }
+    printf("      worst angle error %.2e degrees\n", worst);
+    CHECK("final: both lab angles on their closed forms over b", ok && worst < 1e-9);
+    runs_free(&runs);
+    scene_free(&s);
+}
+
 int main(void)
 {
     test_measures();
     test_resonance();
     test_period();
     test_event_range();
+    test_final_collision();
     return check_exit();
 }
