@@ -46,16 +46,16 @@ for size in 960x540 640x360; do
         ok "font_size 8 at $size: no text below 9 px"
 done
 # At a size too small for every text at 9 px the layout leaves things out, with one warning
-# each on stderr, and the figure stays clean (collision_2d's notes at 640x360).
-$M lint scenes/collision_2d.scene --size 640x360 > "$TMP/out" 2> "$TMP/err"
+# each on stderr, and the figure stays clean (foucault_pendulum's notes at 480x270).
+$M lint scenes/foucault_pendulum.scene --size 480x270 > "$TMP/out" 2> "$TMP/err"
 rc=$?
-[ $rc -eq 0 ] && [ ! -s "$TMP/out" ] && ok "collision_2d at 640x360: clean" || bad "collision_2d at 640x360: clean (exit $rc)" "$(head -c 300 "$TMP/out")"
-grep -q "^mechanim: warning: scenes/collision_2d.scene: \[label.theory\] left out: no room for it at 640x360" "$TMP/err" &&
-    ok "collision_2d at 640x360: a warning names the label left out" ||
-    bad "collision_2d at 640x360: a warning names the label left out" "$(head -c 300 "$TMP/err")"
-$M render scenes/collision_2d.scene --size 640x360 -o "$TMP/c.png" 2> "$TMP/err"
-grep -q "warning: scenes/collision_2d.scene: \[label.theory\] left out" "$TMP/err" &&
+[ $rc -eq 0 ] && [ ! -s "$TMP/out" ] && ok "foucault_pendulum at 480x270: clean" || bad "foucault_pendulum at 480x270: clean (exit $rc)" "$(head -c 300 "$TMP/out")"
+grep -q "^mechanim: warning: scenes/foucault_pendulum.scene: \[label.spin\] left out: no room for it at 480x270" "$TMP/err" &&
+    ok "foucault_pendulum at 480x270: a warning names the label left out" ||
+    bad "foucault_pendulum at 480x270: a warning names the label left out" "$(head -c 300 "$TMP/err")"
+$M render scenes/foucault_pendulum.scene --size 480x270 -o "$TMP/c.png" 2> "$TMP/err"
+grep -q "warning: scenes/foucault_pendulum.scene: \[label.spin\] left out" "$TMP/err" &&
     ok "render prints the same warning" || bad "render prints the same warning" "$(head -c 300 "$TMP/err")"
-$M render scenes/collision_2d.scene --size 1280x720 -o "$TMP/c.png" 2> "$TMP/err"
-[ ! -s "$TMP/err" ] && ok "collision_2d at 1280x720: nothing left out, no warning" ||
-    bad "collision_2d at 1280x720: no warning" "$(head -c 300 "$TMP/err")"
+$M render scenes/foucault_pendulum.scene --size 1280x720 -o "$TMP/c.png" 2> "$TMP/err"
+[ ! -s "$TMP/err" ] && ok "foucault_pendulum at 1280x720: nothing left out, no warning" ||
+    bad "foucault_pendulum at 1280x720: no warning" "$(head -c 300 "$TMP/err")"

@@ -1206,7 +1206,7 @@ static void test_phase_flow(void)
         fixture_close(&fx);
         return;
     }
-    p = &fx.fig->panels[1];
+    p = panel_named(&fx, "phase");
     const ContourLines *n0 = &p->nullcline[0], *n1 = &p->nullcline[1];
     double w0 = 0, w1 = 0;
     for (int q = 0; q < n0->n_pts; q++)
@@ -1234,7 +1234,7 @@ static void test_phase_branches(void)
         fixture_close(&fx);
         return;
     }
-    const PanelState *p = &fx.fig->panels[2];
+    const PanelState *p = panel_named(&fx, "pitchfork");
     int below_ok = 1, arms_ok = 1, bottom_unstable = 1, n_stable = 0, n_unstable = 0;
     double first_unstable = INFINITY;
     for (int b = 0; b < p->n_branches; b++) {
@@ -1325,7 +1325,7 @@ static void test_phase_section(void)
         fixture_close(&fx);
         return;
     }
-    const PanelState *p = &fx.fig->panels[1];
+    const PanelState *p = panel_named(&fx, "phase");
     const Series *se = &p->series[0];
     double T = 2 * 3.14159265358979 / 1.6, w0 = 1, c = 0.3, f0 = 0.6, pf = 1.6;
     int n = 0, last = -1;
