@@ -119,12 +119,12 @@ int check_self_test(Pipeline *p, Font *font, const CheckArgs *c, const char *pat
     }
     Caught now = judge(&b, p, &f);
     check_figure_free(&f);
-    if (now.record || now.exact) {
+    if (now.record || now.exact) { /* said before the scene, which holds the name, is freed */
+        cli_error("check --self-test: %s does not match %s now; the self-test needs a passing "
+                  "baseline",
+                  s->name, txt);
         golden_baseline_free(&b), scene_free(&s);
-        return cli_error("check --self-test: %s does not match %s now; the self-test needs a "
-                         "passing baseline",
-                         s->name, txt),
-               -1;
+        return -1;
     }
     printf("self-test %s (%s):\n", s->name, txt);
     int escaped = 0;

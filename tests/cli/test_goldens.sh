@@ -169,3 +169,12 @@ rc=$?
 [ "$(grep -c 'record caught' "$TMP/self")" -ge 10 ] && grep -Eq "(system|params)\.[A-Za-z_0-9]* \+2 %" "$TMP/self" &&
     ok "golden self-test reports each change and the parameter it changed" ||
     bad "golden self-test reports each change and the parameter it changed" "$(head -8 "$TMP/self")"
+# against a baseline the scene no longer matches, the self-test refuses with one line and
+# exit 2 (it once freed the scene before naming it in that line: a crash)
+mkdir -p "$TMP/stale"
+sed 's/^\(t .*\)Kepler orbit:/\1Kepler orbits:/' tests/golden/kepler_orbit.txt > "$TMP/stale/kepler_orbit.txt"
+$M check --self-test --golden "$TMP/stale" scenes/kepler_orbit.scene > "$TMP/self" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] && grep -q "kepler_orbit does not match .*the self-test needs a passing baseline" "$TMP/self" &&
+    ok "golden self-test on a stale baseline: exit 2, one line" ||
+    bad "golden self-test on a stale baseline: exit 2, one line" "status $rc: $(head -3 "$TMP/self")"
