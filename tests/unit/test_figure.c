@@ -1221,10 +1221,11 @@ static void test_phase_flow(void)
 }
 
 /* The pitchfork of bead_hoop's diagram of equilibria against the spin (catalog S-49): below
- * omega_c = sqrt(g/a) the bottom is the one equilibrium in |theta| <= 100 deg and stable;
+ * omega_c = sqrt(g/a) the bottom is the one equilibrium in |theta| <= 1.75 rad and stable;
  * above, the bottom is unstable and the stable ones are at cos(theta) = g/(a omega^2), that is
- * theta = +-acos(1/x^2) with x = omega/omega_c. Newton's method stops at a residual of 1e-9
- * of the right-hand side's size, about 1e-9 rad; 1e-4 deg is a safe bound. */
+ * theta = +-acos(1/x^2) with x = omega/omega_c (the panel plots theta in rad). Newton's method
+ * stops at a residual of 1e-9 of the right-hand side's size, about 1e-9 rad; 2e-6 rad (1e-4
+ * deg) is a safe bound. */
 static void test_phase_branches(void)
 {
     double times[1] = {0.5};
@@ -1246,7 +1247,7 @@ static void test_phase_branches(void)
             if (x < 0.999)
                 below_ok &= st && fabs(y) < 1e-6;
             else if (x > 1.001 && st)
-                arms_ok &= fabs(fabs(y) - acos(1 / (x * x)) * 180 / 3.14159265358979) < 1e-4;
+                arms_ok &= fabs(fabs(y) - acos(1 / (x * x))) < 2e-6; /* rad (the panel's y) */
             else if (x > 1.001)
                 bottom_unstable &= fabs(y) < 1e-6;
             if (!st)
