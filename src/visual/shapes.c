@@ -492,15 +492,15 @@ static int place_anchor(int place)
     return place == PLACE_INSIDE ? ANCHOR_HCENTER | ANCHOR_VCENTER : side_anchor[place % LABEL_SIDES];
 }
 
-/* A vector shorter than an em (a velocity through zero) has no direction to name: its label
- * is left out on that frame. */
+/* A vector shorter than its own head (a velocity through zero) has no direction to name: its
+ * label is left out on that frame. */
 static int too_short(const Figure *f, const PanelState *p, const ShapeRun *r)
 {
     if (!is_vector(r))
         return 0;
     Vec2 pt[SCENE_SHAPE_EXPRS / 2 + 4];
     points(p, r, pt);
-    return !(hypotf(pt[1].x - pt[0].x, pt[1].y - pt[0].y) >= f->fs);
+    return !(hypotf(pt[1].x - pt[0].x, pt[1].y - pt[0].y) >= 8 * f->u);
 }
 
 int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
