@@ -103,8 +103,12 @@ static int split_panel(Loader *L, int i)
         /* one legend, at the top right of the grid */
         if (!(row == 0 && col == (c.n < cols ? c.n : cols) - 1))
             q->legend = LEGEND_NONE;
-        if (!p.title[0] && !strcmp(p.multiples, "family"))
-            snprintf(q->title, sizeof q->title, "%s", s->members[c.first[k]].label);
+        if (!p.title[0] && !strcmp(p.multiples, "family")) { /* the label, cut to fit */
+            const char *label = s->members[c.first[k]].label;
+            size_t n = strnlen(label, sizeof q->title - 1);
+            memcpy(q->title, label, n);
+            q->title[n] = '\0';
+        }
         else if (!p.title[0])
             snprintf(q->title, sizeof q->title, "%s = {%s:.4g}", p.multiples, p.multiples);
     }
