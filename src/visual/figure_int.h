@@ -428,10 +428,12 @@ int labels_prepare(Figure *f, char *err, size_t errsz);
 void labels_text(const Figure *f, int i, double t, char *buf, size_t n);
 void labels_free(Figure *f);
 
-/* Shapes: compile every [shape.*] for its runs; draw those of panel p at time t; widen a
+/* Shapes: compile every [shape.*] for its runs; draw those of panel p at time t (the layer
+ * under the runs' paths, over = 0, or over them, over = 1: shapes_over_paths); widen a
  * bounding box b = {xmin, xmax, ymin, ymax} by where they go over the runs; free. */
 int shapes_prepare(Figure *f, char *err, size_t errsz);
-void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl);
+void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, int over, DrawList *dl);
+int shapes_over_paths(const SceneShape *sh); /* drawn over the paths (over = 1) or under */
 void shapes_extent(const Figure *f, int panel, double *b);
 void shapes_free(Figure *f);
 /* Bodies' labels in place ([shape] label): shape run i's label has how many candidate places

@@ -288,11 +288,22 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
     }
 }
 
-void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
+/* Whether shape sh is drawn over the runs' paths: a body (a disc, box or wheel with a fill one
+ * can see, such as a particle at the end of its path), a vector or an angle; the rest
+ * (supports, planes, strings, rods, springs, polygons such as a wedge, rings) lies under
+ * them. */
+int shapes_over_paths(const SceneShape *sh)
+{
+    int body = sh->kind == SHAPE_DISC || sh->kind == SHAPE_BOX || sh->kind == SHAPE_WHEEL;
+    return sh->kind == SHAPE_ARROW || sh->kind == SHAPE_ARC ||
+           (body && (sh->fill_run || sh->fill.a >= 0.5f));
+}
+
+void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, int over, DrawList *dl)
 {
     for (int i = 0; i < f->n_shape_runs; i++) {
         ShapeRun *r = &f->shape_runs[i];
-        if (r->shape->panel != p->index)
+        if (r->shape->panel != p->index || shapes_over_paths(r->shape) != over)
             continue;
         figure_env_at(f, r->member, t, &r->env);
         draw_one(f, p, r, clip, dl);

@@ -114,14 +114,17 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
 {
     int clip = drawlist_add_clip(dl, p->axes);
     /* semantic order: the mechanism under the paths it makes, the closed forms over the runs,
-     * the marks over everything that is data (figure_int.h) */
+     * the bodies and vectors over the paths that lead to them, the marks over everything that
+     * is data (figure_int.h) */
     decor_draw(f, p, t, 0, dl);
     figure_overlays_draw(f, p, 0, t, still, clip, dl);
     drawlist_set_role(dl, ROLE_SHAPE);
-    shapes_draw(f, p, t, clip, dl);
+    shapes_draw(f, p, t, clip, 0, dl);
     drawlist_set_role(dl, ROLE_DATA);
     draw_traces(f, p, t, clip, dl);
     figure_overlays_draw(f, p, 1, t, still, clip, dl);
+    drawlist_set_role(dl, ROLE_SHAPE);
+    shapes_draw(f, p, t, clip, 1, dl);
     drawlist_set_role(dl, ROLE_MARK);
     draw_marks(f, p, t, clip, dl);
     decor_draw(f, p, t, 1, dl);

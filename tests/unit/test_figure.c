@@ -514,8 +514,8 @@ static int last_item(const DrawList *dl, DrawKind kind, Color c, int dashed)
     return k;
 }
 
-/* Semantic draw order: the mechanism under the runs' paths, closed forms over the runs, marks
- * on the frame drawn whole. */
+/* Semantic draw order: the mechanism under the runs' paths, bodies over them, closed forms over
+ * the runs, marks on the frame drawn whole. */
 static void test_draw_order(void)
 {
     Fixture fx;
@@ -523,17 +523,20 @@ static void test_draw_order(void)
     if (fixture_open(&fx, MECHANIM_ROOT "/scenes/lagrange_wedge.scene", NULL, 0) == 0 &&
         frame(&fx, fx.s->t1, 1, &dl) == 0) {
         int path = last_item(&dl, DRAW_POLYLINE, fx.s->members[0].color, 0);
-        int first_path = -1, last_shape = -1;
-        for (int i = 0; i < dl.n_items; i++)
-            if (dl.items[i].kind == DRAW_POLYGON && dl.items[i].clip >= 0)
-                last_shape = i;
+        /* the wedge (#d9d9d9) and the block (#e69f00) as their filled polygons */
+        Color wedge = {0xd9 / 255.0f, 0xd9 / 255.0f, 0xd9 / 255.0f, 1};
+        Color block = {0xe6 / 255.0f, 0x9f / 255.0f, 0x00 / 255.0f, 1};
+        int first_path = -1, wedge_at = last_item(&dl, DRAW_POLYGON, wedge, -1);
+        int block_at = last_item(&dl, DRAW_POLYGON, block, -1);
         for (int i = 0; i < dl.n_items && first_path < 0; i++)
             if (i == path || (dl.items[i].kind == DRAW_POLYLINE &&
                               dl.items[i].color.b == fx.s->members[0].color.b &&
                               dl.items[i].color.r == fx.s->members[0].color.r))
                 first_path = i;
         CHECK("lagrange_wedge: the block's path is drawn over the wedge",
-              path >= 0 && last_shape >= 0 && first_path > last_shape);
+              path >= 0 && wedge_at >= 0 && first_path > wedge_at);
+        CHECK("lagrange_wedge: the block, a body, is drawn over the path that leads to it",
+              first_path >= 0 && block_at > first_path);
         drawlist_free(&dl);
     }
     fixture_close(&fx);
