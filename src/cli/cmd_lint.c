@@ -42,10 +42,10 @@ const CliCommand cmd_lint_spec = {
         "by a panel's frame, text below 9 px (from 960x540 up), legend entries whose\n"
         "colours cannot be told apart (CIEDE2000, also under deuteranopia and protanopia)\n"
         "or have no curve, overlays hidden under later ink, numbers printed to more than 4\n"
-        "significant figures. Frames of the animation are checked too (--frames), each\n"
-        "finding once: where the still has none, at the first frame that has it. One line per\n"
-        "finding: SCENE: [t = T s:] panel N: ROLE: what (at x, y). Exit status 1 when there\n"
-        "is any finding.\n",
+        "significant figures, panel titles mixing capitalised and lower-case starts. Frames\n"
+        "of the animation are checked too (--frames), each finding once: where the still\n"
+        "has none, at the first frame that has it. One line per finding: SCENE: [t = T s:]\n"
+        "panel N: ROLE: what (at x, y). Exit status 1 when there is any finding.\n",
     .options = options,
     .n_options = COUNT_OF(options),
 };

@@ -529,6 +529,50 @@ static void check_precision(const DrawList *dl, Out *o)
     }
 }
 
+/* How a title's first word starts: 1 capitalised ("Phase"), 0 lower case ("the"), -1 neither
+ * (a symbol, a variable, an acronym, markup: "θ(t)", "x", "CM"). */
+static int title_case(const char *t)
+{
+    int n = 0, upper = 0;
+    for (; t[n] && t[n] != ' ' && t[n] != ':' && t[n] != ','; n++) {
+        char c = t[n];
+        if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')))
+            return -1;
+        upper += c >= 'A' && c <= 'Z';
+    }
+    if (n < 2)
+        return -1;
+    if (upper == 0)
+        return 0;
+    return upper == 1 && t[0] >= 'A' && t[0] <= 'Z' ? 1 : -1;
+}
+
+/* Panel titles that start some with a capital and some in lower case ("Phase portraits ..."
+ * beside "the four rods ..."): one style per figure. The figure's own title is bold and left
+ * out, and so is a title's second line. */
+static void check_title_case(const DrawList *dl, Out *o)
+{
+    int first[2] = {-1, -1};
+    const DrawItem *prev = NULL;
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->kind != DRAW_TEXT || !it->glyph_count || it->role != ROLE_TITLE)
+            continue;
+        int bold = it->font & FONT_BOLD;
+        int second_line = prev && fabsf(prev->center.x - it->center.x) < 1 &&
+                          it->center.y > prev->center.y &&
+                          it->center.y - prev->center.y < 1.6f * it->size;
+        prev = it;
+        int c = bold || second_line ? -1 : title_case(text_of(dl, it));
+        if (c >= 0 && first[c] < 0)
+            first[c] = i;
+    }
+    if (first[0] >= 0 && first[1] >= 0)
+        add(o, -1, ROLE_TITLE, dl->items[first[0]].center,
+            "panel titles start some capitalised, some in lower case ('%s', '%s')",
+            text_of(dl, &dl->items[first[1]]), text_of(dl, &dl->items[first[0]]));
+}
+
 int lint_drawlist(const DrawList *dl, const LintOptions *opt, LintFinding **out, int *n)
 {
     LintOptions d = {0};
@@ -546,6 +590,7 @@ int lint_drawlist(const DrawList *dl, const LintOptions *opt, LintFinding **out,
                   &o);
     check_hidden_overlays(dl, &o);
     check_precision(dl, &o);
+    check_title_case(dl, &o);
     *out = o.v, *n = o.n;
     return o.oom ? -ENOMEM : o.n - before;
 }

@@ -244,6 +244,35 @@ static void test_precision(void)
     drawlist_free(&dl);
 }
 
+/* Panel titles in one style: a capitalised one beside a lower-case one is found; titles that
+ * start with a symbol, a variable or an acronym, the bold figure title and a title's second
+ * line do not count. */
+static void title(DrawList *dl, const char *text, float x, float y, int face)
+{
+    drawlist_set_role(dl, ROLE_TITLE);
+    drawlist_text(dl, font, text, (Vec2){x, y}, 14, ANCHOR_HCENTER | ANCHOR_BOTTOM, face, 0, INK, -1);
+}
+
+static void test_title_case(void)
+{
+    DrawList dl;
+    panel(&dl);
+    title(&dl, "Phase portraits", 200, 25, FONT_REGULAR);
+    title(&dl, "the four rods", 450, 25, FONT_REGULAR);
+    CHECK("titles 'Phase portraits' and 'the four rods': found",
+          finds(&dl, NULL, "panel titles start some capitalised", NULL) == 1);
+    drawlist_free(&dl);
+    panel(&dl);
+    title(&dl, "Rod with a torque", 320, 12, FONT_BOLD);
+    title(&dl, "the swings straddle the", 200, 25, FONT_REGULAR);
+    title(&dl, "Stable equilibrium", 200, 25 + 17, FONT_REGULAR); /* its second line */
+    title(&dl, "θ(t): from rest", 450, 25, FONT_REGULAR);
+    title(&dl, "CM frame", 560, 25, FONT_REGULAR);
+    CHECK("a bold figure title, a second line, a symbol, an acronym: nothing found",
+          finds(&dl, NULL, "panel titles start", NULL) == 0);
+    drawlist_free(&dl);
+}
+
 /* The first five colours that families take by default are told apart by the lint itself. */
 static void test_cycle(void)
 {
@@ -339,6 +368,7 @@ int main(void)
     test_cycle();
     test_disc_ink();
     test_precision();
+    test_title_case();
     test_hidden_overlay();
     test_frames();
     font_close(&font);
