@@ -851,8 +851,9 @@ Stroke figure_member_stroke(const Figure *f, int m, int clip)
 
 float figure_mark_radius(const Figure *f, const SceneStyle *st)
 {
-    /* grows with the line up to 1.6x: a wide translucent band's mark stays a dot */
-    return fmaxf(2.5f, 3.5f * f->u) * fminf(1.6f, fmaxf(1.0f, st->width / 2.0f));
+    /* at least 8 px across at 960x540 (issue 11's phase points), and grows with the line up
+     * to 1.6x: a wide translucent band's mark stays a dot */
+    return fmaxf(4.0f, 5.4f * f->u) * fminf(1.6f, fmaxf(1.0f, st->width / 2.0f));
 }
 
 int figure_mark_clip(const PanelState *p, Vec2 at, int clip)

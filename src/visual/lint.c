@@ -561,7 +561,7 @@ static void check_title_case(const DrawList *dl, Out *o)
         int bold = it->font & FONT_BOLD;
         int second_line = prev && fabsf(prev->center.x - it->center.x) < 1 &&
                           it->center.y > prev->center.y &&
-                          it->center.y - prev->center.y < 1.6f * it->size;
+                          it->center.y - prev->center.y < 2.0f * it->size; /* a root's line */
         prev = it;
         int c = bold || second_line ? -1 : title_case(text_of(dl, it));
         if (c >= 0 && first[c] < 0)
