@@ -46,7 +46,17 @@ static int glyph_entries(int kinds, Entry *out, int n)
     return n;
 }
 
-/* The entries of panel p, in scene order. */
+/* Whether entries a and b say and show the same (two families drawing one run's two bodies in
+ * one look): the legend lists such a pair once. */
+static int same_entry(const Entry *a, const Entry *b)
+{
+    return !strcmp(a->label, b->label) && a->color.r == b->color.r && a->color.g == b->color.g &&
+           a->color.b == b->color.b && a->color.a == b->color.a && a->width == b->width &&
+           a->dash_on == b->dash_on && a->dash_off == b->dash_off && a->glyph == b->glyph &&
+           a->dot == b->dot;
+}
+
+/* The entries of panel p, in scene order, each look and label once. */
 static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
 {
     const Scene *s = f->s;
@@ -59,7 +69,12 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         if (p->series[m].n == 0 || !mem->label[0] || (fam->legend_once && mem->index > 0) ||
             titled)
             continue;
-        out[n++] = style_entry(mem->label, &f->member_look[m], &fam->style, f->u);
+        Entry e = style_entry(mem->label, &f->member_look[m], &fam->style, f->u);
+        int seen = 0;
+        for (int q = 0; q < n && !seen; q++)
+            seen = same_entry(&out[q], &e);
+        if (!seen)
+            out[n++] = e;
     }
     for (int i = 0; i < s->n_sweeps; i++)
         for (int j = 0; s->sweeps[i].panel == p->index && j < s->sweeps[i].n_curves; j++)
