@@ -241,6 +241,8 @@ static int load_panel(Loader *L, int sec)
     if (!rc)
         rc = loader_bool(L, sec, "trace", &p->trace);
     if (!rc)
+        rc = loader_bool(L, sec, "ghost", &p->ghost);
+    if (!rc)
         rc = loader_num(L, sec, "trail", &trail);
     if (!rc)
         rc = loader_num(L, sec, "body_radius", &body);

@@ -156,6 +156,8 @@ typedef struct ScenePanel {
     int show_path;           /* world: draw each member's whole path faintly */
     int trace;               /* world: draw the run's trail or path at all ("trace"),
                                 default yes */
+    int ghost;               /* world: stills also draw the moving shapes faded where they
+                                stood at the start ("ghost"), default no */
     float body_radius;       /* world: body disc radius in design px, default 7 */
     double scalebar;         /* world: length of a scale bar in data units, 0 = none */
     char scalebar_label[64]; /* its label, e.g. "1 m" */

@@ -232,7 +232,16 @@ static void arc(const Figure *f, DrawList *dl, Vec2 o, float rad, double a0, dou
     }
 }
 
-static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip, DrawList *dl)
+/* Colour c faded to a ghost: a quarter of its opacity. */
+static Color faded(Color c, int ghost)
+{
+    if (ghost)
+        c.a *= 0.25f;
+    return c;
+}
+
+static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip, int ghost,
+                     DrawList *dl)
 {
     const SceneShape *sh = r->shape;
     float u = f->u, w = sh->width * u, k = px_per_unit(p);
@@ -241,6 +250,7 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         fill = figure_member_stroke(f, r->member, clip).color;
         fill.a = 1;
     }
+    ink = faded(ink, ghost), fill = faded(fill, ghost);
     Vec2 pt[SCENE_SHAPE_EXPRS / 2];
     int n = points(p, r, pt);
     switch (sh->kind) {
@@ -306,7 +316,34 @@ void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, int o
         if (r->shape->panel != p->index || shapes_over_paths(r->shape) != over)
             continue;
         figure_env_at(f, r->member, t, &r->env);
-        draw_one(f, p, r, clip, dl);
+        draw_one(f, p, r, clip, 0, dl);
+    }
+}
+
+/* Whether run r's shape moves over the run: its points at the start and the end differ by a
+ * pixel or more (a floor, a support, a fixed pulley do not). */
+static int moves(const Figure *f, const PanelState *p, ShapeRun *r)
+{
+    Vec2 a[SCENE_SHAPE_EXPRS / 2 + 4], b[SCENE_SHAPE_EXPRS / 2 + 4];
+    figure_env_at(f, r->member, f->s->t0, &r->env);
+    int n = points(p, r, a);
+    double a0 = value(r, r->angle, 0);
+    figure_env_at(f, r->member, f->s->t1, &r->env);
+    points(p, r, b);
+    int moved = fabs(value(r, r->angle, 0) - a0) > 1e-3;
+    for (int i = 0; i < n && !moved; i++)
+        moved = hypotf(a[i].x - b[i].x, a[i].y - b[i].y) >= 1;
+    return moved;
+}
+
+void shapes_draw_ghosts(const Figure *f, const PanelState *p, int clip, DrawList *dl)
+{
+    for (int i = 0; i < f->n_shape_runs; i++) {
+        ShapeRun *r = &f->shape_runs[i];
+        if (r->shape->panel != p->index || r->shape->kind == SHAPE_ARC || !moves(f, p, r))
+            continue;
+        figure_env_at(f, r->member, f->s->t0, &r->env);
+        draw_one(f, p, r, clip, 1, dl);
     }
 }
 

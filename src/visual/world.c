@@ -119,6 +119,8 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
     decor_draw(f, p, t, 0, dl);
     figure_overlays_draw(f, p, 0, t, still, clip, dl);
     drawlist_set_role(dl, ROLE_SHAPE);
+    if (still && p->spec->ghost) /* where the mechanism started, faded, under it */
+        shapes_draw_ghosts(f, p, clip, dl);
     shapes_draw(f, p, t, clip, 0, dl);
     drawlist_set_role(dl, ROLE_DATA);
     draw_traces(f, p, t, clip, dl);

@@ -1855,6 +1855,55 @@ static void test_label_away(void)
     fixture_close(&fx);
 }
 
+/* [panel] ghost: incline_block's slope panel draws, in the still only, the block where it
+ * started, at a quarter of its opacity, at x = 0 (the block's centre hb/2 off the slope at
+ * the origin); the plane, which does not move, gets no ghost. */
+static int faded_boxes(const DrawList *dl, Color fill, Vec2 *at)
+{
+    int n = 0;
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->role == ROLE_SHAPE && it->kind == DRAW_POLYGON && it->count == 4 &&
+            fabsf(it->color.a - 0.25f * fill.a) < 1e-4f && fabsf(it->color.g - fill.g) < 1e-4f) {
+            Vec2 c = {0, 0};
+            for (int k = 0; k < 4; k++)
+                c.x += 0.25f * dl->pts[it->first + k].x, c.y += 0.25f * dl->pts[it->first + k].y;
+            *at = c;
+            n++;
+        }
+    }
+    return n;
+}
+
+static void test_ghost(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (!CHECK("ghost: incline_block",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/incline_block.scene", times, 1) == 0))
+        return;
+    const PanelState *p = panel_named(&fx, "slope");
+    const Scene *s = fx.s;
+    int m = -1; /* the drawn family's run, whose colour fills the block */
+    for (int i = 0; i < s->n_members && m < 0; i++)
+        if (!strcmp(s->families[s->members[i].family].name, "drawn"))
+            m = i;
+    DrawList st, fr;
+    if (m >= 0 && frame(&fx, NAN, 1, &st) == 0 && frame(&fx, 0.5, 0, &fr) == 0) {
+        Color fill = figure_member_stroke(fx.fig, m, 0).color;
+        fill.a = 1;
+        Vec2 at = {0, 0}, none;
+        double th = 30 * 3.14159265358979 / 180, hb = 0.3;
+        Vec2 want = panel_map(p, -hb / 2 * sin(th), hb / 2 * cos(th));
+        CHECK("ghost: the still draws one faded block", faded_boxes(&st, fill, &at) == 1);
+        CHECK("ghost: where the block started (x = 0), to a pixel",
+              hypotf(at.x - want.x, at.y - want.y) < 1);
+        CHECK("ghost: a frame of the animation draws none", faded_boxes(&fr, fill, &none) == 0);
+        drawlist_free(&st), drawlist_free(&fr);
+    }
+    fixture_close(&fx);
+}
+
 /* [sweep] peaks: resonance's three curves get a dot each at their peak, placed by a parabola
  * through the largest point and its neighbours: within a tenth of the sweep's step of
  * p_r = sqrt(w0^2 - c^2/2) (w0 = 1; the step is 2.05/199), and at A_max = f0 / (c sqrt(w0^2 -
@@ -1986,6 +2035,7 @@ int main(void)
     test_label_show();
     test_vector_labels();
     test_label_away();
+    test_ghost();
     test_sweep_peaks();
     test_overlay_reveal();
     test_mark_start();
