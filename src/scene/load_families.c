@@ -10,7 +10,7 @@
 #include <string.h>
 
 static const char *const family_keys[] = {"color",       "width",      "opacity", "dash",
-                                          "marker",      "mark_events", "mark_start", "label",
+                                          "marker",      "mark_events", "mark_start", "mark_end", "label",
                                           "legend",      NULL};
 
 static int is_family_key(const char *k)

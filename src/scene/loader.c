@@ -199,6 +199,8 @@ int loader_style(Loader *L, int sec, SceneStyle *st)
         rc = loader_bool(L, sec, "mark_events", &st->mark_events);
     if (!rc)
         rc = loader_bool(L, sec, "mark_start", &st->mark_start);
+    if (!rc)
+        rc = loader_bool(L, sec, "mark_end", &st->mark_end);
     if (rc)
         return rc;
     if ((e = loader_take(L, sec, "width")) && (width <= 0 || width > 50))

@@ -40,6 +40,7 @@ typedef struct SceneStyle {
     int marker;      /* 1: draw the current point (animation) and end point as a dot */
     int mark_events; /* 1: mark the points of terminal events (landing) */
     int mark_start;  /* 1: mark where each run starts with an open circle (plots) */
+    int mark_end;    /* 1: mark where each run ends with a dot, in stills too (plots) */
 } SceneStyle;
 
 /* A group of runs that differ in some values (e.g. the elevation of a projectile). */

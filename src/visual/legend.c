@@ -66,8 +66,10 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         const SceneFamily *fam = &s->families[mem->family];
         /* small multiples of families: a cell's title names its family's runs */
         int titled = p->spec->cell_group >= 0 && !strcmp(p->spec->multiples, "family");
+        /* a plot with trace = no draws its runs as dots only, keyed by a panel that draws
+         * their curves */
         if (p->series[m].n == 0 || !mem->label[0] || (fam->legend_once && mem->index > 0) ||
-            titled)
+            titled || !p->spec->trace)
             continue;
         Entry e = style_entry(mem->label, &f->member_look[m], &fam->style, f->u);
         int seen = 0;

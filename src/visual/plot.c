@@ -214,10 +214,10 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
                       0, ink, dl);
 }
 
-/* Every member's curve, clipped to the axes. */
+/* Every member's curve, clipped to the axes (none with trace = no: the marks alone). */
 static void draw_curves(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
 {
-    for (int m = 0; m < f->s->n_members; m++)
+    for (int m = 0; p->spec->trace && m < f->s->n_members; m++)
         if (p->series[m].n) {
             int first = dl->n_items;
             figure_series_draw(dl, p, &p->series[m], t, 0, figure_member_stroke(f, m, clip));
@@ -247,6 +247,14 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int still
                           fmaxf(1.0f, 1.2f * f->u), figure_mark_clip(p, at, clip));
         }
         int i = figure_series_index_at(se, t);
+        if (st->mark_end && i >= 0 && (still || !st->marker)) {
+            /* where the run ends (in a frame, where it is now): a dot in its colour */
+            Vec2 at = panel_map(p, se->x[i], se->y[i]);
+            Color c = figure_member_stroke(f, m, clip).color;
+            c.a = 1;
+            drawlist_disc(dl, at, figure_mark_radius(f, st), c, f->theme->halo, fmaxf(1.0f, f->u),
+                          figure_mark_clip(p, at, clip));
+        }
         if (!still && st->marker && i >= 0) {
             Vec2 at = panel_map(p, se->x[i], se->y[i]);
             drawlist_disc(dl, at, figure_mark_radius(f, st), figure_member_stroke(f, m, clip).color,
