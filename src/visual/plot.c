@@ -247,7 +247,11 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int still
                           fmaxf(1.0f, 1.2f * f->u), figure_mark_clip(p, at, clip));
         }
         int i = figure_series_index_at(se, t);
-        if (st->mark_end && i >= 0 && (still || !st->marker)) {
+        /* a run that a marked terminal event stopped has its dot there already */
+        int stopped = st->mark_events && se->n_events > 0 &&
+                      s->sys->event_defs[se->ev_which[se->n_events - 1]].terminal &&
+                      se->ev_t[se->n_events - 1] <= t;
+        if (st->mark_end && i >= 0 && (still || !st->marker) && !stopped) {
             /* where the run ends (in a frame, where it is now): a dot in its colour */
             Vec2 at = panel_map(p, se->x[i], se->y[i]);
             Color c = figure_member_stroke(f, m, clip).color;

@@ -1904,6 +1904,73 @@ static void test_ghost(void)
     fixture_close(&fx);
 }
 
+/* [family] mark_end and a plot's trace = no: rutherford's deflection plot shows its five drawn
+ * runs as dots at (b, Theta) on the sweep, each at 2 arctan(k/(b v0^2)) less what the run has
+ * still to turn at d0 (under 3 degrees), and draws none of their curves. */
+static void test_mark_end(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (!CHECK("mark_end: rutherford",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/rutherford.scene", times, 1) == 0))
+        return;
+    const PanelState *p = panel_named(&fx, "theta");
+    DrawList dl;
+    int dots = 0, curves = 0, near = 1;
+    const double bs[5] = {0.25, 0.5, 1, 2, 4};
+    if (frame(&fx, NAN, 1, &dl) == 0) {
+        for (int i = 0; i < dl.n_items; i++) {
+            const DrawItem *it = &dl.items[i];
+            Rect a = p->axes; /* marks are drawn whole, unclipped: found by where they are */
+            if (it->center.x < a.x0 || it->center.x > a.x1 || it->center.y < a.y0 ||
+                it->center.y > a.y1)
+                continue;
+            if (it->kind == DRAW_DISC && it->role == ROLE_MARK) {
+                double b = p->xlo + (it->center.x - p->axes.x0) / (p->axes.x1 - p->axes.x0) * (p->xhi - p->xlo);
+                double th = p->yhi - (it->center.y - p->axes.y0) / (p->axes.y1 - p->axes.y0) * (p->yhi - p->ylo);
+                int k = 0;
+                for (int j = 1; j < 5; j++)
+                    if (fabs(b - bs[j]) < fabs(b - bs[k]))
+                        k = j;
+                double want = 2 * atan(1 / bs[k]) * 180 / 3.14159265358979;
+                near &= fabs(b - bs[k]) < 0.02 && th <= want + 0.5 && th > want - 3;
+                dots++;
+            }
+            curves += it->kind == DRAW_POLYLINE && it->role == ROLE_DATA && it->count > 2 &&
+                      it->color.r > 0.7f && it->color.b > 0.5f; /* the b = 0.25 m run's purple */
+        }
+        drawlist_free(&dl);
+    }
+    CHECK("mark_end: five dots, each at its run's b and deflection", dots == 5 && near);
+    CHECK("mark_end: trace = no draws none of the runs' curves", curves == 0);
+    fixture_close(&fx);
+    /* collision_2d's runs end at t1, on no event: mark_end alone puts their dots on the
+     * theta1 curve, at tan theta1 = sin thc / (cos thc + 1/2), thc = pi - 2 asin(b) */
+    if (!CHECK("mark_end: collision_2d",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/collision_2d.scene", times, 1) == 0))
+        return;
+    p = panel_named(&fx, "angles");
+    dots = 0, near = 1;
+    if (frame(&fx, NAN, 1, &dl) == 0) {
+        for (int i = 0; i < dl.n_items; i++) {
+            const DrawItem *it = &dl.items[i];
+            Rect a = p->axes;
+            if (it->kind != DRAW_DISC || it->role != ROLE_MARK || it->center.x < a.x0 ||
+                it->center.x > a.x1 || it->center.y < a.y0 || it->center.y > a.y1)
+                continue;
+            double b = p->xlo + (it->center.x - a.x0) / (a.x1 - a.x0) * (p->xhi - p->xlo);
+            double th = p->yhi - (it->center.y - a.y0) / (a.y1 - a.y0) * (p->yhi - p->ylo);
+            double thc = 3.14159265358979 - 2 * asin(b);
+            double want = atan2(sin(thc), cos(thc) + 0.5) * 180 / 3.14159265358979;
+            near &= fabs(th - want) < 0.5; /* half a degree: the dot's pixel */
+            dots++;
+        }
+        drawlist_free(&dl);
+    }
+    CHECK("mark_end: collision_2d's three cases on their theta1", dots == 3 && near);
+    fixture_close(&fx);
+}
+
 /* [sweep] peaks: resonance's three curves get a dot each at their peak, placed by a parabola
  * through the largest point and its neighbours: within a tenth of the sweep's step of
  * p_r = sqrt(w0^2 - c^2/2) (w0 = 1; the step is 2.05/199), and at A_max = f0 / (c sqrt(w0^2 -
@@ -2036,6 +2103,7 @@ int main(void)
     test_vector_labels();
     test_label_away();
     test_ghost();
+    test_mark_end();
     test_sweep_peaks();
     test_overlay_reveal();
     test_mark_start();
