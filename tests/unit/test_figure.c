@@ -1904,66 +1904,65 @@ static void test_ghost(void)
     fixture_close(&fx);
 }
 
+/* The marks (discs of ROLE_MARK) inside panel p's axes, in data coordinates: marks are drawn
+ * whole, unclipped, so they are found by where they are. Returns their count (at most max). */
+static int panel_marks(const DrawList *dl, const PanelState *p, double *x, double *y, int max)
+{
+    Rect a = p->axes;
+    int n = 0;
+    for (int i = 0; i < dl->n_items && n < max; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->kind != DRAW_DISC || it->role != ROLE_MARK || it->center.x < a.x0 ||
+            it->center.x > a.x1 || it->center.y < a.y0 || it->center.y > a.y1)
+            continue;
+        x[n] = p->xlo + (it->center.x - a.x0) / (a.x1 - a.x0) * (p->xhi - p->xlo);
+        y[n++] = p->yhi - (it->center.y - a.y0) / (a.y1 - a.y0) * (p->yhi - p->ylo);
+    }
+    return n;
+}
+
 /* [family] mark_end and a plot's trace = no: rutherford's deflection plot shows its five drawn
  * runs as dots at (b, Theta) on the sweep, each at 2 arctan(k/(b v0^2)) less what the run has
- * still to turn at d0 (under 3 degrees), and draws none of their curves. */
+ * still to turn at d0 (under 3 degrees), and draws none of their curves. collision_2d's runs
+ * end at t1, on no event: mark_end alone puts their dots on the theta1 curve, at
+ * tan theta1 = sin thc / (cos thc + 1/2), thc = pi - 2 asin(b), to half a degree (a pixel). */
 static void test_mark_end(void)
 {
-    double times[1] = {0.5};
+    const double pi = 3.14159265358979, bs[5] = {0.25, 0.5, 1, 2, 4};
+    double times[1] = {0.5}, x[16], y[16];
     Fixture fx;
-    if (!CHECK("mark_end: rutherford",
-               fixture_open(&fx, MECHANIM_ROOT "/scenes/rutherford.scene", times, 1) == 0))
-        return;
-    const PanelState *p = panel_named(&fx, "theta");
     DrawList dl;
     int dots = 0, curves = 0, near = 1;
-    const double bs[5] = {0.25, 0.5, 1, 2, 4};
-    if (frame(&fx, NAN, 1, &dl) == 0) {
-        for (int i = 0; i < dl.n_items; i++) {
-            const DrawItem *it = &dl.items[i];
-            Rect a = p->axes; /* marks are drawn whole, unclipped: found by where they are */
-            if (it->center.x < a.x0 || it->center.x > a.x1 || it->center.y < a.y0 ||
-                it->center.y > a.y1)
-                continue;
-            if (it->kind == DRAW_DISC && it->role == ROLE_MARK) {
-                double b = p->xlo + (it->center.x - p->axes.x0) / (p->axes.x1 - p->axes.x0) * (p->xhi - p->xlo);
-                double th = p->yhi - (it->center.y - p->axes.y0) / (p->axes.y1 - p->axes.y0) * (p->yhi - p->ylo);
-                int k = 0;
-                for (int j = 1; j < 5; j++)
-                    if (fabs(b - bs[j]) < fabs(b - bs[k]))
-                        k = j;
-                double want = 2 * atan(1 / bs[k]) * 180 / 3.14159265358979;
-                near &= fabs(b - bs[k]) < 0.02 && th <= want + 0.5 && th > want - 3;
-                dots++;
-            }
-            curves += it->kind == DRAW_POLYLINE && it->role == ROLE_DATA && it->count > 2 &&
-                      it->color.r > 0.7f && it->color.b > 0.5f; /* the b = 0.25 m run's purple */
+    if (CHECK("mark_end: rutherford",
+              fixture_open(&fx, MECHANIM_ROOT "/scenes/rutherford.scene", times, 1) == 0) &&
+        frame(&fx, NAN, 1, &dl) == 0) {
+        const PanelState *p = panel_named(&fx, "theta");
+        dots = panel_marks(&dl, p, x, y, 16);
+        for (int k = 0; k < dots; k++) {
+            int j = 0;
+            for (int q = 1; q < 5; q++)
+                if (fabs(x[k] - bs[q]) < fabs(x[k] - bs[j]))
+                    j = q;
+            double want = 2 * atan(1 / bs[j]) * 180 / pi;
+            near &= fabs(x[k] - bs[j]) < 0.02 && y[k] <= want + 0.5 && y[k] > want - 3;
         }
+        for (int i = 0; i < dl.n_items; i++) /* the b = 0.25 m run's purple, as a curve */
+            curves += dl.items[i].clip == p->index && dl.items[i].kind == DRAW_POLYLINE &&
+                      dl.items[i].role == ROLE_DATA && dl.items[i].count > 2 &&
+                      dl.items[i].color.r > 0.7f && dl.items[i].color.b > 0.5f;
         drawlist_free(&dl);
     }
     CHECK("mark_end: five dots, each at its run's b and deflection", dots == 5 && near);
     CHECK("mark_end: trace = no draws none of the runs' curves", curves == 0);
     fixture_close(&fx);
-    /* collision_2d's runs end at t1, on no event: mark_end alone puts their dots on the
-     * theta1 curve, at tan theta1 = sin thc / (cos thc + 1/2), thc = pi - 2 asin(b) */
-    if (!CHECK("mark_end: collision_2d",
-               fixture_open(&fx, MECHANIM_ROOT "/scenes/collision_2d.scene", times, 1) == 0))
-        return;
-    p = panel_named(&fx, "angles");
     dots = 0, near = 1;
-    if (frame(&fx, NAN, 1, &dl) == 0) {
-        for (int i = 0; i < dl.n_items; i++) {
-            const DrawItem *it = &dl.items[i];
-            Rect a = p->axes;
-            if (it->kind != DRAW_DISC || it->role != ROLE_MARK || it->center.x < a.x0 ||
-                it->center.x > a.x1 || it->center.y < a.y0 || it->center.y > a.y1)
-                continue;
-            double b = p->xlo + (it->center.x - a.x0) / (a.x1 - a.x0) * (p->xhi - p->xlo);
-            double th = p->yhi - (it->center.y - a.y0) / (a.y1 - a.y0) * (p->yhi - p->ylo);
-            double thc = 3.14159265358979 - 2 * asin(b);
-            double want = atan2(sin(thc), cos(thc) + 0.5) * 180 / 3.14159265358979;
-            near &= fabs(th - want) < 0.5; /* half a degree: the dot's pixel */
-            dots++;
+    if (CHECK("mark_end: collision_2d",
+              fixture_open(&fx, MECHANIM_ROOT "/scenes/collision_2d.scene", times, 1) == 0) &&
+        frame(&fx, NAN, 1, &dl) == 0) {
+        dots = panel_marks(&dl, panel_named(&fx, "angles"), x, y, 16);
+        for (int k = 0; k < dots; k++) {
+            double thc = pi - 2 * asin(x[k]);
+            near &= fabs(y[k] - atan2(sin(thc), cos(thc) + 0.5) * 180 / pi) < 0.5;
         }
         drawlist_free(&dl);
     }
