@@ -88,17 +88,15 @@ static int shape_geometry(Loader *L, int sec, SceneShape *sh)
         rc = loader_opt_var_expr(L, sec, "angle", sh->angle, sizeof sh->angle);
     if (!rc)
         rc = loader_text(L, sec, "label", sh->label, sizeof sh->label);
-    IniEntry *side = rc ? NULL : loader_take(L, sec, "label_side");
-    if (side) {
-        static const char *const sides[] = {"right", "left", "above", "below", "inside", NULL};
-        for (int i = 0; sides[i]; i++)
-            if (!strcmp(side->value, sides[i]))
-                sh->label_side = i;
-        if (sh->label_side < 0 && strcmp(side->value, "auto"))
-            return loader_fail(L, side, "expected auto, right, left, above, below or inside");
-        if (!sh->label[0])
-            return loader_fail(L, side, "label_side needs a 'label'");
-    }
+    /* label_side: auto (-1, the clearest) or a side 0..4, right, left, above, below, inside */
+    static const char *const sides[] = {"auto", "right", "left", "above", "below", "inside", NULL};
+    IniEntry *side = rc ? NULL : inifile_find(&L->ini, sec, "label_side");
+    int chosen = 0;
+    if (!rc)
+        rc = loader_choice(L, sec, "label_side", sides, &chosen);
+    sh->label_side = chosen - 1;
+    if (!rc && side && !sh->label[0])
+        return loader_fail(L, side, "label_side needs a 'label'");
     IniEntry *away = rc ? NULL : loader_take(L, sec, "label_away");
     if (away) {
         char xy[3][VALUES_ITEM_MAX];

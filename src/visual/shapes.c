@@ -201,6 +201,10 @@ static void wheel(DrawList *dl, const Theme *t, Vec2 o, float rad, double a, Col
     drawlist_disc(dl, mark, fmaxf(1.5f, 0.16f * rad), c, t->halo, fmaxf(1, 0.5f * w), clip);
 }
 
+/* An arrowhead's length in design px: a vector's, a curved arrow's; a label beside a tip keeps
+ * clear of it, and a vector shorter than it has no direction to name. */
+#define HEAD_PX 8
+
 /* An angle from a0 to a1 (rad, counter-clockwise from +x) at vertex o, radius rad px, with its
  * label outside the arc's middle. */
 static void arc(const Figure *f, DrawList *dl, Vec2 o, float rad, double a0, double a1,
@@ -213,7 +217,7 @@ static void arc(const Figure *f, DrawList *dl, Vec2 o, float rad, double a0, dou
     }
     /* with an arrowhead (a turning rate) the arc stops under the head, which points along the
      * arc's tangent at its end */
-    float head_px = 8 * f->u, len = (float)fabs(a1 - a0) * rad;
+    float head_px = HEAD_PX * f->u, len = (float)fabs(a1 - a0) * rad;
     int n = 49;
     if (head && len > 2 * head_px) {
         double back = (a1 > a0 ? -1 : 1) * head_px / rad;
@@ -270,7 +274,7 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         break;
     }
     case SHAPE_ARROW:
-        drawlist_arrow(dl, pt[0], pt[1], 8 * u, (Stroke){.color = ink, .width = w, .clip = clip});
+        drawlist_arrow(dl, pt[0], pt[1], HEAD_PX * u, (Stroke){.color = ink, .width = w, .clip = clip});
         break;
     case SHAPE_PLANE: plane(dl, f->theme, pt[0], pt[1], u, ink, w, clip); break;
     case SHAPE_DISC:
@@ -381,8 +385,8 @@ void shapes_extent(const Figure *f, int panel, double *b)
  * leader line to the body. A string, rod or spring is named beside its middle, a vector beside
  * its tip: first on a side that turns with it on each frame, ahead of the tip or to its left
  * or right (a velocity's "ahead" lies on its own path), so that a turning vector never runs
- * its shaft through its name. A place k is side k % LABEL_SIDES of ring k / LABEL_SIDES. Placed clear of ink, and often on a body's fill (inside), a body's label
- * has no backing. */
+ * its shaft through its name. A place k is side k % LABEL_SIDES of ring k / LABEL_SIDES.
+ * Placed clear of ink, and often on a body's fill (inside), a body's label has no backing. */
 
 #define LABEL_SIDES 8 /* places around a body, per distance */
 #define LABEL_RINGS 3
@@ -416,8 +420,8 @@ static Rect body_box(const Figure *f, const PanelState *p, const ShapeRun *r, Ve
     case SHAPE_WHEEL: grow += (float)value(r, r->size[0], 0) * k; break;
     case SHAPE_BOX: box_corners(r, pt[0], k, pt), n = 4; break;
     case SHAPE_PIVOT: grow += 3.5f * f->u; break;
-    case SHAPE_ARROW: /* its tip, and the head round it (8 design px, as drawn) */
-        pt[0] = pt[1], n = 1, grow += 8 * f->u;
+    case SHAPE_ARROW: /* its tip, and the head round it */
+        pt[0] = pt[1], n = 1, grow += HEAD_PX * f->u;
         break;
     case SHAPE_POLYGON: break;
     default: /* a string, rod, spring or plane: its middle */
@@ -548,7 +552,7 @@ static int too_short(const Figure *f, const PanelState *p, const ShapeRun *r)
         return 0;
     Vec2 pt[SCENE_SHAPE_EXPRS / 2 + 4];
     points(p, r, pt);
-    return !(hypotf(pt[1].x - pt[0].x, pt[1].y - pt[0].y) >= 8 * f->u);
+    return !(hypotf(pt[1].x - pt[0].x, pt[1].y - pt[0].y) >= HEAD_PX * f->u);
 }
 
 int shapes_label_box(const Figure *f, int i, int k, double t, Rect *out)
