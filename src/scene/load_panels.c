@@ -13,6 +13,23 @@
 #include <string.h>
 
 /* "families = a, b": which families a panel draws (default all). */
+/* "snapshots = t, t, ...": a world still's faded mechanisms at those times of the run. */
+static int load_snapshots(Loader *L, int sec, ScenePanel *p)
+{
+    const IniEntry *e = sec >= 0 ? inifile_find(&L->ini, sec, "snapshots") : NULL;
+    int rc = loader_number_list(L, sec, "snapshots", p->snapshot, SCENE_MAX_SNAPSHOTS,
+                                &p->n_snapshots);
+    if (rc || !e)
+        return rc;
+    if (p->kind != PANEL_WORLD)
+        return loader_fail(L, e, "only a world panel takes snapshots");
+    for (int i = 0; i < p->n_snapshots; i++)
+        if (!(p->snapshot[i] >= L->s->t0 && p->snapshot[i] <= L->s->t1))
+            return loader_fail(L, e, "a snapshot must be inside the run's time, %g to %g s, not %g",
+                               L->s->t0, L->s->t1, p->snapshot[i]);
+    return 0;
+}
+
 static int panel_families(Loader *L, int sec, ScenePanel *p)
 {
     IniEntry *e = loader_take(L, sec, "families");
@@ -242,6 +259,8 @@ static int load_panel(Loader *L, int sec)
         rc = loader_bool(L, sec, "trace", &p->trace);
     if (!rc)
         rc = loader_bool(L, sec, "ghost", &p->ghost);
+    if (!rc)
+        rc = load_snapshots(L, sec, p);
     if (!rc)
         rc = loader_num(L, sec, "trail", &trail);
     if (!rc)

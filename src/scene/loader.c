@@ -126,7 +126,19 @@ int loader_color(Loader *L, int sec, const char *key, Color *c)
     return 0;
 }
 
-/* A list of n numbers "a, b[, ...]" evaluated in the base scope. */
+/* Entry e's n comma-separated items, evaluated in the base scope into v. */
+static int eval_items(Loader *L, IniEntry *e, char items[][VALUES_ITEM_MAX], double *v, int n)
+{
+    char w[320];
+    loader_where(L, e, w, sizeof w);
+    for (int i = 0; i < n; i++) {
+        int rc = scope_eval(L->s->scope, items[i], w, &v[i], L->err, L->errsz);
+        if (rc < 0)
+            return rc;
+    }
+    return 0;
+}
+
 int loader_numbers(Loader *L, int sec, const char *key, double *v, int n, int *present)
 {
     IniEntry *e = loader_take(L, sec, key);
@@ -137,14 +149,21 @@ int loader_numbers(Loader *L, int sec, const char *key, double *v, int n, int *p
     char items[8][VALUES_ITEM_MAX];
     if (values_split(e->value, items, 8) != n)
         return loader_fail(L, e, "expected %d comma-separated values", n);
-    char w[320];
-    loader_where(L, e, w, sizeof w);
-    for (int i = 0; i < n; i++) {
-        int rc = scope_eval(L->s->scope, items[i], w, &v[i], L->err, L->errsz);
-        if (rc < 0)
-            return rc;
-    }
-    return 0;
+    return eval_items(L, e, items, v, n);
+}
+
+int loader_number_list(Loader *L, int sec, const char *key, double *v, int max, int *n)
+{
+    IniEntry *e = loader_take(L, sec, key);
+    *n = 0;
+    if (!e)
+        return 0;
+    char items[16][VALUES_ITEM_MAX];
+    int k = values_split(e->value, items, 16);
+    if (k < 1 || k > max)
+        return loader_fail(L, e, "expected 1 to %d comma-separated values", max);
+    *n = k;
+    return eval_items(L, e, items, v, k);
 }
 
 /* Section name "kind.name" -> name part (or "" when there is no dot). */

@@ -73,6 +73,9 @@ int loader_color(Loader *L, int sec, const char *key, Color *c);
 /* An optional list of exactly n numbers "a, b[, ...]" evaluated in the base scope;
  * *present (may be NULL) says whether the key was there. */
 int loader_numbers(Loader *L, int sec, const char *key, double *v, int n, int *present);
+/* An optional list of 1 to max numbers "a[, b, ...]" evaluated in the base scope; *n is their
+ * count, 0 when the key is absent. */
+int loader_number_list(Loader *L, int sec, const char *key, double *v, int max, int *n);
 /* The line and drawing style keys of a family or overlay section (color, width, opacity,
  * dash, marker, mark_events) over the defaults already in *st. */
 int loader_style(Loader *L, int sec, SceneStyle *st);

@@ -20,6 +20,7 @@
 #define SCENE_MAX_OVERLAYS 16
 #define SCENE_MAX_LABELS 16
 #define SCENE_MAX_SHAPES 24
+#define SCENE_MAX_SNAPSHOTS 8 /* a world still's faded mechanisms at chosen times */
 #define SCENE_SHAPE_EXPRS 16
 #define SCENE_MAX_PALETTE 16 /* colours of [scene] palette */
 /* Curve resolution limits ([time] samples). Every sample of every run is kept through the
@@ -159,6 +160,9 @@ typedef struct ScenePanel {
                                 default yes */
     int ghost;               /* world: stills also draw the moving shapes faded where they
                                 stood at the start ("ghost"), default no */
+    double snapshot[SCENE_MAX_SNAPSHOTS]; /* world: and where they stood at these times
+                                ([panel] snapshots = t, t, ...), n_snapshots of them */
+    int n_snapshots;
     float body_radius;       /* world: body disc radius in design px, default 7 */
     double scalebar;         /* world: length of a scale bar in data units, 0 = none */
     char scalebar_label[64]; /* its label, e.g. "1 m" */

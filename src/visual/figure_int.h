@@ -434,8 +434,9 @@ void labels_free(Figure *f);
 int shapes_prepare(Figure *f, char *err, size_t errsz);
 void shapes_draw(const Figure *f, const PanelState *p, double t, int clip, int over, DrawList *dl);
 int shapes_over_paths(const SceneShape *sh); /* drawn over the paths (over = 1) or under */
-/* A still's ghosts ([panel] ghost): the shapes of panel p that move, faded, at the start. */
-void shapes_draw_ghosts(const Figure *f, const PanelState *p, int clip, DrawList *dl);
+/* A still's ghosts ([panel] ghost, snapshots): the shapes of panel p that move, faded, where
+ * they stood at time t. */
+void shapes_draw_ghosts(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl);
 void shapes_extent(const Figure *f, int panel, double *b);
 void shapes_free(Figure *f);
 /* Bodies' labels in place ([shape] label): shape run i's label has how many candidate places

@@ -340,13 +340,13 @@ static int moves(const Figure *f, const PanelState *p, ShapeRun *r)
     return moved;
 }
 
-void shapes_draw_ghosts(const Figure *f, const PanelState *p, int clip, DrawList *dl)
+void shapes_draw_ghosts(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
 {
     for (int i = 0; i < f->n_shape_runs; i++) {
         ShapeRun *r = &f->shape_runs[i];
         if (r->shape->panel != p->index || r->shape->kind == SHAPE_ARC || !moves(f, p, r))
             continue;
-        figure_env_at(f, r->member, f->s->t0, &r->env);
+        figure_env_at(f, r->member, t, &r->env);
         draw_one(f, p, r, clip, 1, dl);
     }
 }

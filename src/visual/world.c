@@ -120,7 +120,9 @@ void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawL
     figure_overlays_draw(f, p, 0, t, still, clip, dl);
     drawlist_set_role(dl, ROLE_SHAPE);
     if (still && p->spec->ghost) /* where the mechanism started, faded, under it */
-        shapes_draw_ghosts(f, p, clip, dl);
+        shapes_draw_ghosts(f, p, f->s->t0, clip, dl);
+    for (int i = 0; still && i < p->spec->n_snapshots; i++) /* and where it stood on its way */
+        shapes_draw_ghosts(f, p, p->spec->snapshot[i], clip, dl);
     shapes_draw(f, p, t, clip, 0, dl);
     drawlist_set_role(dl, ROLE_DATA);
     draw_traces(f, p, t, clip, dl);

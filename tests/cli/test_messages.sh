@@ -257,6 +257,13 @@ fails "label both fixed and kept away" "[shape.bead] label_away: give label_side
     $M render scenes/lagrange_ring.scene --set shape.bead.label_side=left -o "$TMP/out.png"
 fails "label shown with no label" "shape.plane.label_show: label_show needs a 'label'" \
     $M render $RI --set shape.plane.label_show=still -o "$TMP/out.png"
+# snapshots: times inside the run, on a world panel, at most 8
+fails "a snapshot after the run" "panel.lab.snapshots: a snapshot must be inside the run's time, 0 to 6.28319 s, not 7" \
+    $M render scenes/two_body.scene --set panel.lab.snapshots=1,7 -o "$TMP/out.png"
+fails "too many snapshots" "panel.lab.snapshots: expected 1 to 8 comma-separated values" \
+    $M render scenes/two_body.scene --set panel.lab.snapshots=1,1,1,1,1,1,1,1,1 -o "$TMP/out.png"
+fails "snapshots on a plot" "snapshots: only a world panel takes snapshots" \
+    $M render scenes/incline_block.scene --set panel.position.snapshots=1 -o "$TMP/out.png"
 # small multiples: split by family or a parameter the runs have, columns only with multiples,
 # at most 16 panels in all
 DM=scenes/damping_multiples.scene

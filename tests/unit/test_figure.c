@@ -1904,6 +1904,67 @@ static void test_ghost(void)
     fixture_close(&fx);
 }
 
+/* [panel] snapshots: two_body's lab panel draws, in the still only, the chord joining the
+ * bodies faded at T/4, T/2, ... 7T/4, with the centre of mass faded on each a quarter of the
+ * way from body 1 (m2/M = 1/4; to a pixel). The relative orbit has period T, so the chord at
+ * t = T is the one at the end, t = 2T, shifted by the CM's drift: the same vector, to a pixel. */
+static int faded_chords(const DrawList *dl, Vec2 (*ab)[2], int max)
+{
+    int n = 0;
+    for (int i = 0; i < dl->n_items && n < max; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->role == ROLE_SHAPE && it->kind == DRAW_POLYLINE && it->count == 2 &&
+            it->color.a < 0.3f) {
+            ab[n][0] = dl->pts[it->first], ab[n][1] = dl->pts[it->first + 1];
+            n++;
+        }
+    }
+    return n;
+}
+
+static void test_snapshots(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (!CHECK("snapshots: two_body",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/two_body.scene", times, 1) == 0))
+        return;
+    DrawList st, fr;
+    if (frame(&fx, NAN, 1, &st) == 0 && frame(&fx, 0.5, 0, &fr) == 0) {
+        Vec2 ch[16][2], none[16][2], solid[2] = {{0, 0}, {0, 0}};
+        int n = faded_chords(&st, ch, 16), on = 0, parallel = 0;
+        for (int i = 0; i < st.n_items; i++) { /* the solid chord of the end, t = 2T */
+            const DrawItem *it = &st.items[i];
+            if (it->role == ROLE_SHAPE && it->kind == DRAW_POLYLINE && it->count == 2 &&
+                it->color.a > 0.9f)
+                solid[0] = st.pts[it->first], solid[1] = st.pts[it->first + 1];
+        }
+        for (int k = 0; k < n; k++) {
+            Vec2 cm = {ch[k][0].x + 0.25f * (ch[k][1].x - ch[k][0].x),
+                       ch[k][0].y + 0.25f * (ch[k][1].y - ch[k][0].y)};
+            for (int i = 0; i < st.n_items; i++) {
+                const DrawItem *it = &st.items[i];
+                if (it->kind == DRAW_DISC && it->role == ROLE_SHAPE && it->color.a < 0.3f &&
+                    hypotf(it->center.x - cm.x, it->center.y - cm.y) < 1) {
+                    on++;
+                    break;
+                }
+            }
+        }
+        if (n == 7) {
+            float dx = (ch[3][1].x - ch[3][0].x) - (solid[1].x - solid[0].x);
+            float dy = (ch[3][1].y - ch[3][0].y) - (solid[1].y - solid[0].y);
+            parallel = hypotf(dx, dy) < 1 && hypotf(solid[1].x - solid[0].x, 1) > 20;
+        }
+        CHECK("snapshots: seven faded chords in the still", n == 7);
+        CHECK("snapshots: the faded CM a quarter of the way along each", on == n && n > 0);
+        CHECK("snapshots: the chord at T repeats the one at 2T", parallel);
+        CHECK("snapshots: a frame of the animation draws none", faded_chords(&fr, none, 16) == 0);
+        drawlist_free(&st), drawlist_free(&fr);
+    }
+    fixture_close(&fx);
+}
+
 /* The marks (discs of ROLE_MARK) inside panel p's axes, in data coordinates: marks are drawn
  * whole, unclipped, so they are found by where they are. Returns their count (at most max). */
 static int panel_marks(const DrawList *dl, const PanelState *p, double *x, double *y, int max)
@@ -2102,6 +2163,7 @@ int main(void)
     test_vector_labels();
     test_label_away();
     test_ghost();
+    test_snapshots();
     test_mark_end();
     test_sweep_peaks();
     test_overlay_reveal();
