@@ -192,6 +192,40 @@ int loader_define(Loader *L, IniEntry *e)
     return scope_define(L->s->scope, e->key, e->value, w, L->err, L->errsz);
 }
 
+/* "mark_events = yes" (the system's terminal events: a landing), "no", or a list of the
+ * system's event names (theta_max, theta_min): a mask of event indices into *mask. */
+static int load_mark_events(Loader *L, int sec, unsigned *mask)
+{
+    IniEntry *e = loader_take(L, sec, "mark_events");
+    if (!e)
+        return 0;
+    const SystemClass *sys = L->s->sys;
+    int n_event = sys ? sys->n_event : 0, b = values_bool(e->value);
+    if (b >= 0) {
+        *mask = 0;
+        for (int k = 0; b && k < n_event && k < 32; k++)
+            if (sys->event_defs[k].terminal)
+                *mask |= 1u << k;
+        return 0;
+    }
+    char items[16][VALUES_ITEM_MAX], names[320] = "";
+    int n = values_split(e->value, items, 16);
+    for (int k = 0; k < n_event; k++)
+        snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", k ? ", " : "",
+                 sys->event_defs[k].name);
+    *mask = 0;
+    for (int i = 0; i < n; i++) {
+        int k = 0;
+        while (k < n_event && strcmp(items[i], sys->event_defs[k].name))
+            k++;
+        if (k == n_event || k >= 32)
+            return loader_fail(L, e, "expected yes, no or event names (%s), not '%s'",
+                               n_event ? names : "this system has none", items[i]);
+        *mask |= 1u << k;
+    }
+    return n < 1 ? loader_fail(L, e, "expected yes, no or event names") : 0;
+}
+
 int loader_style(Loader *L, int sec, SceneStyle *st)
 {
     double width = st->width, alpha = st->alpha, dash[2] = {0, 0};
@@ -215,7 +249,7 @@ int loader_style(Loader *L, int sec, SceneStyle *st)
     if (!rc)
         rc = loader_bool(L, sec, "marker", &st->marker);
     if (!rc)
-        rc = loader_bool(L, sec, "mark_events", &st->mark_events);
+        rc = load_mark_events(L, sec, &st->mark_events);
     if (!rc)
         rc = loader_bool(L, sec, "mark_start", &st->mark_start);
     if (!rc)

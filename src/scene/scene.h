@@ -39,7 +39,8 @@ typedef struct SceneStyle {
     float dash_off;
     float alpha;     /* curve opacity multiplier (key "opacity"), default 1 */
     int marker;      /* 1: draw the current point (animation) and end point as a dot */
-    int mark_events; /* 1: mark the points of terminal events (landing) */
+    unsigned mark_events; /* bit k: mark where event k of the system happens (yes: the
+                             terminal ones, such as a landing) */
     int mark_start;  /* 1: mark where each run starts with an open circle (plots) */
     int mark_end;    /* 1: mark where each run ends with a dot, in stills too (plots) */
 } SceneStyle;

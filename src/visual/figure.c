@@ -873,7 +873,7 @@ void figure_event_marks(const Figure *f, const PanelState *p, int m, double t, i
     Color c = figure_member_stroke(f, m, clip).color;
     c.a = 1; /* an event mark is opaque, also on a translucent run */
     for (int e = 0; st->mark_events && e < se->n_events; e++) {
-        if (se->ev_t[e] > t || !s->sys->event_defs[se->ev_which[e]].terminal)
+        if (se->ev_t[e] > t || !(st->mark_events >> se->ev_which[e] & 1))
             continue;
         Vec2 at = panel_map(p, se->ev_x[e], se->ev_y[e]);
         drawlist_disc(dl, at, figure_mark_radius(f, st), c, f->theme->halo, fmaxf(1.0f, f->u),

@@ -248,9 +248,10 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int still
         }
         int i = figure_series_index_at(se, t);
         /* a run that a marked terminal event stopped has its dot there already */
-        int stopped = st->mark_events && se->n_events > 0 &&
-                      s->sys->event_defs[se->ev_which[se->n_events - 1]].terminal &&
-                      se->ev_t[se->n_events - 1] <= t;
+        int last = se->n_events - 1;
+        int stopped = se->n_events > 0 && st->mark_events >> se->ev_which[last] & 1 &&
+                      s->sys->event_defs[se->ev_which[last]].terminal &&
+                      se->ev_t[last] <= t;
         if (st->mark_end && i >= 0 && (still || !st->marker) && !stopped) {
             /* where the run ends (in a frame, where it is now): a dot in its colour */
             Vec2 at = panel_map(p, se->x[i], se->y[i]);

@@ -257,6 +257,9 @@ fails "label both fixed and kept away" "[shape.bead] label_away: give label_side
     $M render scenes/lagrange_ring.scene --set shape.bead.label_side=left -o "$TMP/out.png"
 fails "label shown with no label" "shape.plane.label_show: label_show needs a 'label'" \
     $M render $RI --set shape.plane.label_show=still -o "$TMP/out.png"
+# mark_events: yes, no or the system's event names
+fails "an event the system has not" "family.bob.mark_events: expected yes, no or event names (theta_max, theta_min), not 'apex'" \
+    $M render scenes/spherical_pendulum.scene --set family.bob.mark_events=theta_max,apex -o "$TMP/out.png"
 # snapshots: times inside the run, on a world panel, at most 8
 fails "a snapshot after the run" "panel.lab.snapshots: a snapshot must be inside the run's time, 0 to 6.28319 s, not 7" \
     $M render scenes/two_body.scene --set panel.lab.snapshots=1,7 -o "$TMP/out.png"

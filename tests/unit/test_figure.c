@@ -1982,6 +1982,34 @@ static int panel_marks(const DrawList *dl, const PanelState *p, double *x, doubl
     return n;
 }
 
+/* [family] mark_events = NAMES: spherical_pendulum marks theta's turning points, events that
+ * do not stop the run. Over four small-oscillation periods the theta(t) panel has a dot at each
+ * of its 4 maxima and 4 minima: each dot at the sampled curve's highest or lowest value, to
+ * 0.3 deg (a pixel is 0.2 deg at 1280x720). */
+static void test_mark_named_events(void)
+{
+    double times[1] = {0.5}, x[32], y[32];
+    Fixture fx;
+    DrawList dl;
+    if (!CHECK("mark_events names: spherical_pendulum",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/spherical_pendulum.scene", times, 1) == 0))
+        return;
+    if (frame(&fx, NAN, 1, &dl) == 0) {
+        const PanelState *p = panel_named(&fx, "theta");
+        const Series *se = &p->series[0];
+        double hi = -INFINITY, lo = INFINITY;
+        for (int i = 0; i < se->n; i++)
+            hi = fmax(hi, se->y[i]), lo = fmin(lo, se->y[i]);
+        int n = panel_marks(&dl, p, x, y, 32), at_max = 0, at_min = 0;
+        for (int k = 0; k < n; k++)
+            at_max += fabs(y[k] - hi) < 0.3, at_min += fabs(y[k] - lo) < 0.3;
+        CHECK("mark_events names: 8 turning points marked", n == 8);
+        CHECK("mark_events names: 4 at theta's maxima, 4 at its minima", at_max == 4 && at_min == 4);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+}
+
 /* [family] mark_end and a plot's trace = no: rutherford's deflection plot shows its five drawn
  * runs as dots at (b, Theta) on the sweep, each at 2 arctan(k/(b v0^2)) less what the run has
  * still to turn at d0 (under 3 degrees), and draws none of their curves. collision_2d's runs
@@ -2165,6 +2193,7 @@ int main(void)
     test_ghost();
     test_snapshots();
     test_mark_end();
+    test_mark_named_events();
     test_sweep_peaks();
     test_overlay_reveal();
     test_mark_start();
