@@ -291,8 +291,8 @@ static int load_panel(Loader *L, int sec)
                 pos = i;
         if (pos < 0)
             return loader_fail(L, e,
-                               "expected best (or yes), none, upper right, upper left, lower "
-                               "right or lower left");
+                               "expected best (or yes), curves, none, upper right, upper left, "
+                               "lower right or lower left");
         p->legend = (LegendPos)pos;
     }
     return 0;

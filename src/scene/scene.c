@@ -20,7 +20,8 @@ const char *const scene_measure_names[MEASURE_COUNT] = {"amplitude", "max",    "
 
 const char *const scene_label_shows[] = {"always", "still", "animation", NULL};
 const char *const scene_legend_names[LEGEND_COUNT] = {"none",        "upper right", "upper left",
-                                                      "lower right", "lower left",  "best"};
+                                                      "lower right", "lower left",  "best",
+                                                      "curves"};
 
 /* [scene]: the look (load_style.c: style files, then the scene's own keys), the title and
  * the output kind. */

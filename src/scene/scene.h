@@ -75,6 +75,8 @@ typedef enum LegendPos {
     LEGEND_LOWER_RIGHT,
     LEGEND_LOWER_LEFT,
     LEGEND_BEST, /* the place with the least data under it ("best", or "yes") */
+    LEGEND_CURVES, /* each curve's entry written beside the curve, in its colour, where no ink
+                      is; what finds no such place goes in a box placed as "best" ("curves") */
     LEGEND_COUNT
 } LegendPos;
 

@@ -890,14 +890,23 @@ void figure_overlays_draw(const Figure *f, const PanelState *p, int above, doubl
     for (int k = 0; k < s->n_overlays; k++) {
         const SceneStyle *st = &s->overlays[k].style;
         const CurveLook *l = &f->overlay_look[k];
-        if (p->overlay[k].n && s->overlays[k].above == above)
-            figure_series_draw(dl, p, &p->overlay[k],
-                               s->overlays[k].reveal && !still ? t : NAN, 0,
-                               (Stroke){.color = color_alpha(l->color, st->alpha),
-                                        .width = st->width * f->u,
-                                        .dash_on = l->dash_on * f->u,
-                                        .dash_off = l->dash_off * f->u,
-                                        .clip = clip});
+        if (!p->overlay[k].n || s->overlays[k].above != above)
+            continue;
+        double until = s->overlays[k].reveal && !still ? t : NAN;
+        Stroke line = {.color = color_alpha(l->color, st->alpha),
+                       .width = st->width * f->u,
+                       .dash_on = l->dash_on * f->u,
+                       .dash_off = l->dash_off * f->u,
+                       .clip = clip};
+        if (above && line.dash_on > 0) {
+            /* a dashed closed form over the runs it matches (a limit a run settles onto): each
+             * dash edged in the background, so that it reads over a wider curve of any colour */
+            Stroke edge = line;
+            edge.color = f->theme->halo;
+            edge.width += 2 * f->u;
+            figure_series_draw(dl, p, &p->overlay[k], until, 0, edge);
+        }
+        figure_series_draw(dl, p, &p->overlay[k], until, 0, line);
     }
     drawlist_set_role(dl, was);
 }

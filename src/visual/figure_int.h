@@ -37,6 +37,9 @@ typedef struct TitleFit {
 /* The most equilibria a phase portrait marks. */
 #define FIGURE_MAX_FIXED 16
 
+/* The most legend entries a panel writes beside their curves (legend = curves). */
+#define FIGURE_MAX_CURVE_LABELS 16
+
 /* The most level values a panel writes on its contours (phase_contours.c). */
 #define FIGURE_MAX_LEVEL_LABELS 24
 
@@ -97,6 +100,16 @@ typedef struct PanelState {
                                   coordinates (phase_stream.c) */
     ContourLines nullcline[2]; /* nullclines: where dx/dt = 0 (the flow is vertical) and where
                                   dy/dt = 0 (horizontal), in data coordinates */
+    unsigned curve_mask;       /* legend = curves: bit k set when legend entry k is written
+                                  beside its curve instead of in the box (place.c) */
+    int n_curve_labels;        /* those texts, placed once in px */
+    struct CurveLabel {
+        const char *text; /* the entry's label (the scene's, which outlives the figure's use) */
+        Vec2 at;          /* anchor point */
+        int anchor;       /* ANCHOR_* */
+        Color color;      /* the curve's, opaque */
+        Rect box;         /* its ink */
+    } curve_label[FIGURE_MAX_CURVE_LABELS];
 } PanelState;
 
 /* How many decoration and scale-bar texts of a figure place.c may move. */
@@ -381,7 +394,20 @@ void legend_draw(const Figure *f, const PanelState *p, double t, int still, Draw
 /* The near-opaque background box under a label's text set at `at`, drawn before the text. */
 void legend_backing(const Figure *f, DrawList *dl, const char *text, Vec2 at, float size,
                     int anchor);
-/* The size of panel p's legend (0 x 0 when it has no entries). */
+/* A legend entry that names curves (a run's, an overlay's, or two bodies' of one look): its
+ * index among the panel's entries, its text, colour (as text) and curves in data coordinates. */
+#define LEGEND_MAX_CURVES 4
+typedef struct LegendCurve {
+    int entry;
+    const char *label;
+    Color color;
+    const Series *curve[LEGEND_MAX_CURVES]; /* one, or the curves of bodies drawn alike */
+    int n_curves;
+} LegendCurve;
+/* Panel p's entries that name a curve, at most max of them; returns how many. */
+int legend_curves(const Figure *f, const PanelState *p, LegendCurve *out, int max);
+/* The size of panel p's legend (0 x 0 when it has no entries): the entries its box lists, those
+ * written beside their curves left out. */
 void legend_size_of(const Figure *f, const PanelState *p, float *w, float *h);
 /* The box of p's legend at the fixed position its panel names (a corner). */
 Rect legend_fixed_box(const Figure *f, const PanelState *p);

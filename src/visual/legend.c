@@ -14,13 +14,16 @@ typedef struct Entry {
     float width, dash_on, dash_off;
     int glyph; /* 0: a line sample; else 1 + the FixedKind whose glyph is the sample */
     int dot;   /* 1: a dot in ink (a Poincare section's) is the sample */
+    const Series *curve[LEGEND_MAX_CURVES]; /* the curves it names (a run's, an overlay's, or
+                                               two bodies' of one look), n_curves of them */
+    int n_curves;
 } Entry;
 
 /* The entry of a curve of look l and style st (its width and opacity). */
 static Entry style_entry(const char *label, const CurveLook *l, const SceneStyle *st, float u)
 {
     Entry e = {label, color_alpha(l->color, st->alpha), fmaxf(1.0f, st->width * u), l->dash_on * u,
-               l->dash_off * u, 0, 0};
+               l->dash_off * u, 0, 0, {NULL}, 0};
     return e;
 }
 
@@ -72,18 +75,25 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             titled || !p->spec->trace)
             continue;
         Entry e = style_entry(mem->label, &f->member_look[m], &fam->style, f->u);
-        int seen = 0;
-        for (int q = 0; q < n && !seen; q++)
-            seen = same_entry(&out[q], &e);
-        if (!seen)
+        /* an entry for several runs of different values (legend = once) names no curve */
+        int named = !(fam->legend_once && fam->n_members > 1);
+        int seen = -1;
+        for (int q = 0; q < n && seen < 0; q++)
+            if (same_entry(&out[q], &e))
+                seen = q;
+        if (seen < 0) {
+            e.curve[0] = &p->series[m], e.n_curves = named;
             out[n++] = e;
+        } else if (out[seen].n_curves > 0 && out[seen].n_curves < LEGEND_MAX_CURVES) {
+            out[seen].curve[out[seen].n_curves++] = &p->series[m]; /* two bodies, one look */
+        }
     }
     for (int i = 0; i < s->n_sweeps; i++)
         for (int j = 0; s->sweeps[i].panel == p->index && j < s->sweeps[i].n_curves; j++)
             if (s->sweeps[i].label[j][0] && n < MAX_ENTRIES) {
                 Stroke st = sweep_stroke(f, i, j, -1);
                 out[n++] = (Entry){s->sweeps[i].label[j], st.color, fmaxf(1.0f, st.width),
-                                   st.dash_on, st.dash_off, 0, 0};
+                                   st.dash_on, st.dash_off, 0, 0, {NULL}, 0};
             }
     for (int i = 0; i < s->n_sweeps && n < MAX_ENTRIES; i++)
         if (s->sweeps[i].panel == p->index && s->sweeps[i].peaks) {
@@ -92,8 +102,9 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         }
     for (int k = 0; k < s->n_overlays && n < MAX_ENTRIES; k++)
         if (p->overlay[k].n && s->overlays[k].label[0])
-            out[n++] =
-                style_entry(s->overlays[k].label, &f->overlay_look[k], &s->overlays[k].style, f->u);
+            out[n] = style_entry(s->overlays[k].label, &f->overlay_look[k], &s->overlays[k].style,
+                                 f->u),
+            out[n].curve[0] = &p->overlay[k], out[n++].n_curves = 1;
     for (int st = 1; st >= 0 && n < MAX_ENTRIES; st--) {
         int present = 0;
         for (int b = 0; b < p->n_branches; b++)
@@ -102,7 +113,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             Stroke k;
             phase_branches_look(f, st, &k);
             out[n++] = (Entry){st ? "stable" : "unstable", k.color, k.width, k.dash_on,
-                               k.dash_off, 0, 0};
+                               k.dash_off, 0, 0, {NULL}, 0};
         }
     }
     static const char *const null_names[2] = {"nullcline: flow vertical",
@@ -111,7 +122,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         if (p->nullcline[k].n) {
             Stroke st;
             phase_contours_nullcline_look(f, k, &st);
-            out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0, 0};
+            out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0, 0, {NULL}, 0};
         }
     if (p->separatrix.n && n < MAX_ENTRIES)
         out[n++] = (Entry){.label = p->spec->separatrix_label,
@@ -146,6 +157,7 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
             int seen = 0;
             for (int q = 0; q < n && !seen; q++)
                 seen = !strcmp(out[q].label, e[j].label);
+            e[j].n_curves = 0; /* one legend for the grid's cells */
             if (e[j].glyph)
                 glyphs |= 1 << (e[j].glyph - 1);
             else if (!seen && n < MAX_ENTRIES)
@@ -153,6 +165,55 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
         }
     }
     return glyph_entries(glyphs, out, n);
+}
+
+/* The entries p's legend box lists: those not written beside their curves. */
+static int collect_boxed(const Figure *f, const PanelState *p, Entry *out)
+{
+    int n = collect(f, p, out), kept = 0;
+    for (int i = 0; i < n; i++)
+        if (!(i < 32 && p->curve_mask >> i & 1))
+            out[kept++] = out[i];
+    return kept;
+}
+
+/* WCAG's relative luminance of an sRGB colour. */
+static double luminance(Color c)
+{
+    double v[3] = {c.r, c.g, c.b}, l[3];
+    for (int i = 0; i < 3; i++)
+        l[i] = v[i] <= 0.04045 ? v[i] / 12.92 : pow((v[i] + 0.055) / 1.055, 2.4);
+    return 0.2126 * l[0] + 0.7152 * l[1] + 0.0722 * l[2];
+}
+
+/* Curve colour c as text on the background: c itself where it reads (a contrast of 3:1, the
+ * WCAG floor for large text), else mixed towards the ink, a tenth at a time, until it does (a
+ * light grey band's name in a darker grey). */
+static Color readable(const Figure *f, Color c)
+{
+    double bg = luminance(f->s->background);
+    Color ink = f->theme->ink, out = c;
+    for (int k = 1; k <= 10; k++) {
+        double l = luminance(out), hi = fmax(l, bg), lo = fmin(l, bg);
+        if ((hi + 0.05) / (lo + 0.05) >= 3.0)
+            break;
+        float w = 0.1f * (float)k;
+        out = (Color){c.r + w * (ink.r - c.r), c.g + w * (ink.g - c.g), c.b + w * (ink.b - c.b), 1};
+    }
+    out.a = 1;
+    return out;
+}
+
+int legend_curves(const Figure *f, const PanelState *p, LegendCurve *out, int max)
+{
+    Entry e[MAX_ENTRIES];
+    int n = collect(f, p, e), k = 0;
+    for (int i = 0; i < n && i < 32 && k < max; i++)
+        if (e[i].n_curves > 0 && !e[i].glyph && !e[i].dot) {
+            out[k] = (LegendCurve){i, e[i].label, readable(f, e[i].color), {NULL}, e[i].n_curves};
+            memcpy(out[k++].curve, e[i].curve, sizeof e[i].curve);
+        }
+    return k;
 }
 
 /* The height of entry e's row: 1.35 em of the legend's text, or more when its ink is taller
@@ -209,7 +270,7 @@ static Vec2 fixed_place(const Figure *f, const PanelState *p, LegendPos pos, flo
 void legend_size_of(const Figure *f, const PanelState *p, float *w, float *h)
 {
     Entry e[MAX_ENTRIES];
-    int n = collect(f, p, e);
+    int n = collect_boxed(f, p, e);
     if (n == 0) {
         *w = *h = 0;
         return;
@@ -256,7 +317,7 @@ void legend_backing(const Figure *f, DrawList *dl, const char *text, Vec2 at, fl
 void legend_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl)
 {
     Entry e[MAX_ENTRIES];
-    int n = p->has_legend ? collect(f, p, e) : 0;
+    int n = p->has_legend ? collect_boxed(f, p, e) : 0;
     float tfs = 0.85f * f->fs, swatch = 1.8f * f->fs, pad = 0.45f * f->fs, top = 0;
     drawlist_set_role(dl, ROLE_LEGEND);
     if (n > 0) {
@@ -293,6 +354,11 @@ void legend_draw(const Figure *f, const PanelState *p, double t, int still, Draw
         }
     }
     drawlist_set_role(dl, ROLE_LABEL);
+    for (int i = 0; i < p->n_curve_labels; i++) { /* legend = curves: beside each curve */
+        const struct CurveLabel *c = &p->curve_label[i];
+        legend_backing(f, dl, c->text, c->at, tfs, c->anchor);
+        drawlist_text(dl, f->font, c->text, c->at, tfs, c->anchor, FONT_REGULAR, 0, c->color, -1);
+    }
     for (int i = 0; i < f->s->n_labels; i++) {
         const SceneLabel *lb = &f->s->labels[i];
         if (lb->panel != p->index || f->label_dropped[i] ||

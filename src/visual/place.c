@@ -483,6 +483,97 @@ static int place_level_labels(Figure *f, const DrawList *dl, Obstacles *o)
     return 0;
 }
 
+/* legend = curves: each of panel p's entries that names a curve is written beside it, in its
+ * colour, where the text covers no ink of the still (runs, closed forms, marks, texts, the
+ * labels placed before it) with a quarter of an em clear around it. The candidates are 48
+ * points evenly spaced along the curve's length inside the axes, with the text right of,
+ * above, below or left of each, 0.4 em off; the choice weighs the ink within an em of the text
+ * against the distance from the curve's end (where the eye arrives, and where a lecturer
+ * writes the name). An entry with no clear place stays in the legend's box. The texts chosen
+ * are added to dl, so that what is placed after them keeps clear. */
+/* The best place beside curve se (data coordinates of panel p) for the text `label` that is
+ * clear of the obstacles o, if better than *best_cost: see place_curve_labels. */
+#define CURVE_SPOTS 48
+static void curve_spots(const Figure *f, const PanelState *p, const Series *se, const char *label,
+                        const Obstacles *o, double *best_cost, struct CurveLabel *best)
+{
+    /* right, above, below, left; then the corners: above right, above left, below right,
+     * below left */
+    static const int anchors[8] = {ANCHOR_LEFT | ANCHOR_VCENTER,   ANCHOR_HCENTER | ANCHOR_BOTTOM,
+                                   ANCHOR_HCENTER | ANCHOR_TOP,    ANCHOR_RIGHT | ANCHOR_VCENTER,
+                                   ANCHOR_LEFT | ANCHOR_BOTTOM,    ANCHOR_RIGHT | ANCHOR_BOTTOM,
+                                   ANCHOR_LEFT | ANCHOR_TOP,       ANCHOR_RIGHT | ANCHOR_TOP};
+    static const float dx[8] = {1, 0, 0, -1, 0.7f, -0.7f, 0.7f, -0.7f};
+    static const float dy[8] = {0, -1, 1, 0, -0.7f, -0.7f, 0.7f, 0.7f};
+    static const float offs[2] = {0.4f, 1.2f}; /* em: beside the line, or a little off it */
+    float size = 0.85f * f->fs, pad = 0.25f * f->fs;
+    Rect inner = grow(p->axes, -0.3f * f->fs);
+    double len = 0, walked = 0; /* the curve's length in px inside the axes; so far */
+    for (int j = 1; j < se->n; j++) {
+        Vec2 a = panel_map(p, se->x[j - 1], se->y[j - 1]), b = panel_map(p, se->x[j], se->y[j]);
+        if (isfinite(a.x + a.y + b.x + b.y) && boxes_segment_hits(a, b, p->axes))
+            len += hypotf(b.x - a.x, b.y - a.y);
+    }
+    int spot = 0;
+    for (int j = 1; j < se->n && spot < CURVE_SPOTS && len > 0; j++) {
+        Vec2 a = panel_map(p, se->x[j - 1], se->y[j - 1]), b = panel_map(p, se->x[j], se->y[j]);
+        if (!isfinite(a.x + a.y + b.x + b.y) || !boxes_segment_hits(a, b, p->axes))
+            continue;
+        double seg = hypotf(b.x - a.x, b.y - a.y);
+        /* the spots on this segment, at lengths (spot + 1/2) len / CURVE_SPOTS */
+        while (spot < CURVE_SPOTS && (spot + 0.5) * len / CURVE_SPOTS <= walked + seg) {
+            double u = seg > 0 ? ((spot + 0.5) * len / CURVE_SPOTS - walked) / seg : 0;
+            Vec2 at = {a.x + (float)u * (b.x - a.x), a.y + (float)u * (b.y - a.y)};
+            double from_end = 1 - (spot + 0.5) / CURVE_SPOTS;
+            spot++;
+            for (int k = 0; k < 16; k++) {
+                float off = offs[k / 8] * f->fs;
+                Vec2 q = {at.x + dx[k % 8] * off, at.y + dy[k % 8] * off};
+                Rect box;
+                if (!figure_text_box(f, label, q, size, anchors[k % 8], &box) ||
+                    box.x0 < inner.x0 || box.x1 > inner.x1 || box.y0 < inner.y0 ||
+                    box.y1 > inner.y1 || covered(o, grow(box, pad), 0) > 0)
+                    continue;
+                double cost = covered(o, grow(box, f->fs), INT_MAX) + 8 * from_end + 3 * (k / 8);
+                if (cost < *best_cost)
+                    *best_cost = cost, best->at = q, best->anchor = anchors[k % 8], best->box = box;
+            }
+        }
+        walked += seg;
+    }
+}
+
+static int place_curve_labels(Figure *f, PanelState *p, DrawList *dl)
+{
+    LegendCurve c[FIGURE_MAX_CURVE_LABELS];
+    int n = legend_curves(f, p, c, FIGURE_MAX_CURVE_LABELS), rc = 0;
+    Obstacles o = {0};
+    p->curve_mask = 0, p->n_curve_labels = 0;
+    if (n > 0)
+        rc = gather(dl, p->axes, -1, -1, &o);
+    for (int i = 0; rc == 0 && i < n; i++) {
+        double best_cost = INFINITY;
+        struct CurveLabel best = {c[i].label, {0, 0}, 0, c[i].color, {0, 0, 0, 0}};
+        for (int j = 0; j < c[i].n_curves; j++)
+            curve_spots(f, p, c[i].curve[j], c[i].label, &o, &best_cost, &best);
+        if (!isfinite(best_cost))
+            continue;
+        p->curve_label[p->n_curve_labels++] = best;
+        p->curve_mask |= 1u << c[i].entry;
+        if ((rc = push_box(&o, best.box)) < 0)
+            break;
+        DrawRole was = dl->role;
+        drawlist_set_role(dl, ROLE_LABEL);
+        drawlist_text(dl, f->font, best.text, best.at, 0.85f * f->fs, best.anchor, FONT_REGULAR,
+                      0, best.color, -1);
+        drawlist_set_role(dl, was);
+    }
+    free(o.seg);
+    free(o.box);
+    free(o.disc);
+    return rc;
+}
+
 static int place_labels(Figure *f, const DrawList *dl)
 {
     Rect box[SCENE_MAX_LABELS];
@@ -512,8 +603,11 @@ static int place_labels(Figure *f, const DrawList *dl)
     frames[PLACE_TIMES - 1] = *dl;
     /* the legends of 'best', placed but not yet in the still */
     for (int i = 0; rc == 0 && i < f->n_panels; i++)
-        if (f->panels[i].has_legend && f->panels[i].spec->legend == LEGEND_BEST)
+        if (f->panels[i].has_legend && f->panels[i].spec->legend >= LEGEND_BEST)
             rc = push_box(&o, f->panels[i].legend);
+    for (int i = 0; rc == 0 && i < f->n_panels; i++) /* and the entries beside their curves */
+        for (int k = 0; rc == 0 && k < f->panels[i].n_curve_labels; k++)
+            rc = push_box(&o, f->panels[i].curve_label[k].box);
     if (rc == 0)
         rc = place_body_labels(f, frames, times, &o);
     if (rc == 0)
@@ -569,9 +663,10 @@ int place_legends(Figure *f)
         legend_size_of(f, p, &w, &h);
         LegendPos pos = p->spec->legend;
         p->has_legend = 0;
+        p->n_curve_labels = 0, p->curve_mask = 0;
         if (pos == LEGEND_NONE || w <= 0)
             continue;
-        if (pos == LEGEND_BEST) {
+        if (pos == LEGEND_BEST || pos == LEGEND_CURVES) {
             any_best = 1;
             continue;
         }
@@ -593,9 +688,17 @@ int place_legends(Figure *f)
     DrawList dl;
     drawlist_init(&dl, f->width, f->height, f->s->background);
     int rc = 0;
-    for (int pass = 0; pass < 2; pass++) {
+    double full_headroom[SCENE_MAX_PANELS] = {0};
+    for (int pass = 0; pass < 4; pass++) {
+        for (int i = 0; i < f->n_panels; i++) /* laid out afresh: placed afresh */
+            if (f->panels[i].spec->legend == LEGEND_CURVES)
+                f->panels[i].n_curve_labels = 0, f->panels[i].curve_mask = 0,
+                f->panels[i].has_legend = 0;
         drawlist_clear(&dl);
         rc = figure_frame(f, f->s->t1, 1, &dl);
+        for (int i = 0; rc == 0 && i < f->n_panels; i++)
+            if (f->panels[i].spec->legend == LEGEND_CURVES)
+                rc = place_curve_labels(f, &f->panels[i], &dl);
         /* each item's bounding box, once per still (NULL when out of memory: slower, same) */
         Rect *boxes = rc == 0 ? malloc((size_t)(dl.n_items ? dl.n_items : 1) * sizeof *boxes) : NULL;
         for (int i = 0; boxes && i < dl.n_items; i++)
@@ -606,7 +709,7 @@ int place_legends(Figure *f)
             PanelState *p = &f->panels[i];
             float w, h;
             legend_size_of(f, p, &w, &h);
-            if (p->spec->legend != LEGEND_BEST || w <= 0)
+            if ((p->spec->legend != LEGEND_BEST && p->spec->legend != LEGEND_CURVES) || w <= 0)
                 continue;
             double near;
             if (p->legend_room > 0) { /* beside the frame, at its top */
@@ -640,6 +743,26 @@ int place_legends(Figure *f)
                                "at least %.0f px",
                             p->spec->name, f->width, f->height, FIGURE_MIN_TEXT_PX);
             }
+        }
+        /* A panel given headroom for a box that its curves' names then emptied: laid out
+         * again with only the room a name needs above the data, one more pass; and if a
+         * name then finds no place, with the whole headroom back, a last pass. */
+        for (int i = 0; rc == 0 && (pass == 1 || pass == 2) && i < f->n_panels; i++) {
+            PanelState *p = &f->panels[i];
+            float w, h, axes_h = p->axes.y1 - p->axes.y0, name = 1.6f * f->fs;
+            legend_size_of(f, p, &w, &h);
+            if (p->spec->legend != LEGEND_CURVES || p->headroom <= 0)
+                continue;
+            if (pass == 1 && w <= 0 && name < 0.5f * axes_h) {
+                full_headroom[i] = p->headroom;
+                p->headroom = fmin(p->headroom, name / (axes_h - name));
+            } else if (pass == 2 && w > 0 && full_headroom[i] > p->headroom) {
+                p->headroom = full_headroom[i];
+            } else {
+                continue;
+            }
+            figure_panel_layout(f, p);
+            again = 1;
         }
         free(boxes);
         if (rc || !again)

@@ -2010,6 +2010,71 @@ static void test_mark_named_events(void)
     fixture_close(&fx);
 }
 
+/* [panel] legend = curves: lagrange_ring's theta(t) panel names its two curves beside them,
+ * in their colours, and keeps no box; each name lies within 1.2 em and a half-height of its own
+ * curve (so it reads as that curve's) and over no data or closed-form ink of the still; the
+ * room above the data is a name's (1.6 em), not the 2-row box's it would take (the limits top
+ * out under 215 deg, where the box made them 240). collision_1d's bodies drawn alike (one
+ * entry for two curves) are named too: its paths panel keeps no box either. */
+static int near_curve(const PanelState *p, const Series *se, Rect box, float reach)
+{
+    for (int j = 0; j < se->n; j++) {
+        Vec2 q = panel_map(p, se->x[j], se->y[j]);
+        float dx = fmaxf(0, fmaxf(box.x0 - q.x, q.x - box.x1));
+        float dy = fmaxf(0, fmaxf(box.y0 - q.y, q.y - box.y1));
+        if (hypotf(dx, dy) <= reach)
+            return 1;
+    }
+    return 0;
+}
+
+static void test_legend_curves(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    DrawList dl;
+    if (!CHECK("legend curves: lagrange_ring",
+               fixture_open(&fx, MECHANIM_ROOT "/scenes/lagrange_ring.scene", times, 1) == 0))
+        return;
+    if (frame(&fx, NAN, 1, &dl) == 0) {
+        const PanelState *p = panel_named(&fx, "theta");
+        float em = fx.fig->fs;
+        int near = p->n_curve_labels == 2, clear = 1;
+        const Series *own[2] = {&p->series[0], &p->overlay[0]};
+        for (int k = 0; k < p->n_curve_labels && k < 2; k++) {
+            Rect b = p->curve_label[k].box;
+            /* the labels follow the legend's order: the run, then the closed form */
+            int s_own = !strcmp(p->curve_label[k].text, "bead") ? 0 : 1;
+            near = near && near_curve(p, own[s_own], b, 1.25f * em + (b.y1 - b.y0) / 2);
+            for (int i = 0; i < dl.n_items; i++) {
+                const DrawItem *it = &dl.items[i];
+                if ((it->role != ROLE_DATA && it->role != ROLE_OVERLAY) ||
+                    it->kind != DRAW_POLYLINE)
+                    continue;
+                for (int q = 0; q + 1 < it->count; q++)
+                    if (boxes_segment_hits(dl.pts[it->first + q], dl.pts[it->first + q + 1], b))
+                        clear = 0;
+            }
+        }
+        CHECK("legend curves: both entries written beside their curves", p->n_curve_labels == 2);
+        CHECK("legend curves: no box left", !p->has_legend);
+        CHECK("legend curves: each name next to its own curve", near);
+        CHECK("legend curves: no name over a curve", clear);
+        CHECK("legend curves: a name's headroom, not a box's", p->yhi < 215 && p->yhi > 209);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+    if (CHECK("legend curves: collision_1d",
+              fixture_open(&fx, MECHANIM_ROOT "/scenes/collision_1d.scene", times, 1) == 0) &&
+        frame(&fx, NAN, 1, &dl) == 0) {
+        const PanelState *p = panel_named(&fx, "paths");
+        CHECK("legend curves: bodies drawn alike named, no box", !p->has_legend &&
+                                                                     p->n_curve_labels == 7);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+}
+
 /* [family] mark_end and a plot's trace = no: rutherford's deflection plot shows its five drawn
  * runs as dots at (b, Theta) on the sweep, each at 2 arctan(k/(b v0^2)) less what the run has
  * still to turn at d0 (under 3 degrees), and draws none of their curves. collision_2d's runs
@@ -2194,6 +2259,7 @@ int main(void)
     test_snapshots();
     test_mark_end();
     test_mark_named_events();
+    test_legend_curves();
     test_sweep_peaks();
     test_overlay_reveal();
     test_mark_start();
