@@ -432,6 +432,17 @@ static void prepare_looks(Figure *f)
             f->sweep_look[i][j] = curve_look(f, s->sweeps[i].color[j], &s->sweeps[i].style, &g);
 }
 
+/* How much more than the lines the text of a picture at u times the design size grows: none at
+ * the design size or larger, 0.6 (1 - u) down to 3/4 of it (960x540 for 1280x720: text at 0.86
+ * of its size, lines at 0.75, so that a slide's small figure stays readable), tapering to none
+ * at half of it, where the floor FIGURE_MIN_TEXT_PX holds text up and the layout is tight. */
+static float text_boost(float u)
+{
+    if (u >= 1 || u <= 0.5f)
+        return 0;
+    return u >= 0.75f ? 0.6f * (1 - u) : 0.15f * (u - 0.5f) / 0.25f;
+}
+
 int figure_prepare(Figure **out, const Scene *s, const SimResult *runs,
                    const double *const *sweeps, Font *font, int width, int height, char *err,
                    size_t errsz)
@@ -447,7 +458,8 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs,
     prepare_looks(f);
     f->width = width, f->height = height;
     f->u = fminf((float)width / (float)s->width, (float)height / (float)s->height);
-    f->fs = fmaxf(s->font_size * f->u, FIGURE_MIN_TEXT_PX / 0.85f);
+    f->tu = f->u * (1 + text_boost(f->u));
+    f->fs = fmaxf(s->font_size * f->tu, FIGURE_MIN_TEXT_PX / 0.85f);
     figure_fit_title(f, s->title, 1.2f * f->fs, (float)width - 1.2f * f->fs, &f->title);
     f->n_panels = s->n_panels;
     int rc0 = decor_check(s->sys, err, errsz);

@@ -136,6 +136,8 @@ struct Figure {
     Font *font;
     int width, height;
     float u;  /* design px -> output px */
+    float tu; /* design px -> output px for text: u, a little more in a picture somewhat
+                 smaller than the design size (text_boost, figure.c) */
     float fs; /* base font size in output px */
     int n_panels;
     PanelState panels[SCENE_MAX_PANELS];
@@ -260,6 +262,8 @@ void sweep_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
  * point and its neighbours, into *x, *y; 0 when the largest is at an end of the sweep. */
 int sweep_peak(const Figure *f, int i, int j, double *x, double *y);
 Stroke sweep_stroke(const Figure *f, int i, int j, int clip);
+/* Curve j of sweep i as a series (x and y only; n = 0 before the sweep is measured). */
+Series sweep_curve(const Figure *f, int i, int j);
 
 /* phase.c: whether members a and b run with the same parameters. */
 int phase_same_params(const Scene *s, int a, int b);
@@ -401,8 +405,9 @@ typedef struct LegendCurve {
     int entry;
     const char *label;
     Color color;
-    const Series *curve[LEGEND_MAX_CURVES]; /* one, or the curves of bodies drawn alike */
+    Series curve[LEGEND_MAX_CURVES]; /* one, or the curves of bodies drawn alike */
     int n_curves;
+    float mark; /* px: the radius of the dot that runs along them in frames, or 0 */
 } LegendCurve;
 /* Panel p's entries that name a curve, at most max of them; returns how many. */
 int legend_curves(const Figure *f, const PanelState *p, LegendCurve *out, int max);

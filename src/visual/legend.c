@@ -14,16 +14,17 @@ typedef struct Entry {
     float width, dash_on, dash_off;
     int glyph; /* 0: a line sample; else 1 + the FixedKind whose glyph is the sample */
     int dot;   /* 1: a dot in ink (a Poincare section's) is the sample */
-    const Series *curve[LEGEND_MAX_CURVES]; /* the curves it names (a run's, an overlay's, or
-                                               two bodies' of one look), n_curves of them */
+    Series curve[LEGEND_MAX_CURVES]; /* the curves it names (a run's, an overlay's, a sweep's,
+                                        or two bodies' of one look), n_curves of them */
     int n_curves;
+    float mark; /* px: the radius of the dot that runs along the curves in frames, or 0 */
 } Entry;
 
 /* The entry of a curve of look l and style st (its width and opacity). */
 static Entry style_entry(const char *label, const CurveLook *l, const SceneStyle *st, float u)
 {
     Entry e = {label, color_alpha(l->color, st->alpha), fmaxf(1.0f, st->width * u), l->dash_on * u,
-               l->dash_off * u, 0, 0, {NULL}, 0};
+               l->dash_off * u, 0, 0, {{0}}, 0, 0};
     return e;
 }
 
@@ -81,11 +82,15 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         for (int q = 0; q < n && seen < 0; q++)
             if (same_entry(&out[q], &e))
                 seen = q;
+        if (fam->style.marker || fam->style.mark_end) /* the dot that runs along the run in
+                                                          an animation's frames */
+            e.mark = p->spec->kind == PANEL_WORLD ? p->spec->body_radius * f->u
+                                                  : figure_mark_radius(f, &fam->style);
         if (seen < 0) {
-            e.curve[0] = &p->series[m], e.n_curves = named;
+            e.curve[0] = p->series[m], e.n_curves = named;
             out[n++] = e;
         } else if (out[seen].n_curves > 0 && out[seen].n_curves < LEGEND_MAX_CURVES) {
-            out[seen].curve[out[seen].n_curves++] = &p->series[m]; /* two bodies, one look */
+            out[seen].curve[out[seen].n_curves++] = p->series[m]; /* two bodies, one look */
         }
     }
     for (int i = 0; i < s->n_sweeps; i++)
@@ -93,7 +98,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             if (s->sweeps[i].label[j][0] && n < MAX_ENTRIES) {
                 Stroke st = sweep_stroke(f, i, j, -1);
                 out[n++] = (Entry){s->sweeps[i].label[j], st.color, fmaxf(1.0f, st.width),
-                                   st.dash_on, st.dash_off, 0, 0, {NULL}, 0};
+                                   st.dash_on, st.dash_off, 0, 0, {sweep_curve(f, i, j)}, 1, 0};
             }
     for (int i = 0; i < s->n_sweeps && n < MAX_ENTRIES; i++)
         if (s->sweeps[i].panel == p->index && s->sweeps[i].peaks) {
@@ -104,7 +109,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         if (p->overlay[k].n && s->overlays[k].label[0])
             out[n] = style_entry(s->overlays[k].label, &f->overlay_look[k], &s->overlays[k].style,
                                  f->u),
-            out[n].curve[0] = &p->overlay[k], out[n++].n_curves = 1;
+            out[n].curve[0] = p->overlay[k], out[n++].n_curves = 1;
     for (int st = 1; st >= 0 && n < MAX_ENTRIES; st--) {
         int present = 0;
         for (int b = 0; b < p->n_branches; b++)
@@ -113,7 +118,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             Stroke k;
             phase_branches_look(f, st, &k);
             out[n++] = (Entry){st ? "stable" : "unstable", k.color, k.width, k.dash_on,
-                               k.dash_off, 0, 0, {NULL}, 0};
+                               k.dash_off, 0, 0, {{0}}, 0, 0};
         }
     }
     static const char *const null_names[2] = {"nullcline: flow vertical",
@@ -122,7 +127,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         if (p->nullcline[k].n) {
             Stroke st;
             phase_contours_nullcline_look(f, k, &st);
-            out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0, 0, {NULL}, 0};
+            out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0, 0, {{0}}, 0, 0};
         }
     if (p->separatrix.n && n < MAX_ENTRIES)
         out[n++] = (Entry){.label = p->spec->separatrix_label,
@@ -209,8 +214,9 @@ int legend_curves(const Figure *f, const PanelState *p, LegendCurve *out, int ma
     Entry e[MAX_ENTRIES];
     int n = collect(f, p, e), k = 0;
     for (int i = 0; i < n && i < 32 && k < max; i++)
-        if (e[i].n_curves > 0 && !e[i].glyph && !e[i].dot) {
-            out[k] = (LegendCurve){i, e[i].label, readable(f, e[i].color), {NULL}, e[i].n_curves};
+        if (e[i].n_curves > 0 && e[i].curve[0].n >= 2 && !e[i].glyph && !e[i].dot) {
+            out[k] = (LegendCurve){i, e[i].label, readable(f, e[i].color), {{0}}, e[i].n_curves,
+                                   e[i].mark};
             memcpy(out[k++].curve, e[i].curve, sizeof e[i].curve);
         }
     return k;
@@ -366,8 +372,8 @@ void legend_draw(const Figure *f, const PanelState *p, double t, int still, Draw
             continue;
         char text[512];
         labels_text(f, i, t, text, sizeof text);
-        legend_backing(f, dl, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor);
-        drawlist_text(dl, f->font, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor,
+        legend_backing(f, dl, text, place_label_anchor(f, p, i), lb->size * f->tu, lb->anchor);
+        drawlist_text(dl, f->font, text, place_label_anchor(f, p, i), lb->size * f->tu, lb->anchor,
                       FONT_REGULAR, 0, figure_color(f, lb->color), -1);
     }
 }

@@ -208,7 +208,7 @@ int place_label_box(const Figure *f, const PanelState *p, int i, Rect *out)
     const SceneLabel *lb = &f->s->labels[i];
     char text[512];
     labels_text(f, i, f->s->t1, text, sizeof text);
-    return figure_text_box(f, text, place_label_anchor(f, p, i), lb->size * f->u, lb->anchor, out);
+    return figure_text_box(f, text, place_label_anchor(f, p, i), lb->size * f->tu, lb->anchor, out);
 }
 
 /* Labels i.. that form a block with label i: the next labels of the same panel, each with the
@@ -413,7 +413,7 @@ static int place_body_labels(Figure *f, const DrawList *dls, const double *times
             continue;
         /* text raised to the minimum size (a small canvas): a label with no clear place, in
          * the still or over the run, goes, as a free label does */
-        if (best_key[0] + best_key[2] > 0 && f->s->font_size * f->u < FIGURE_MIN_TEXT_PX / 0.85f) {
+        if (best_key[0] + best_key[2] > 0 && f->s->font_size * f->tu < FIGURE_MIN_TEXT_PX / 0.85f) {
             figure_warn(f, "[shape.%s] label left out: no room for it at %dx%d with text of at "
                            "least %.0f px",
                         shapes_name(f, i), f->width, f->height, FIGURE_MIN_TEXT_PX);
@@ -485,17 +485,38 @@ static int place_level_labels(Figure *f, const DrawList *dl, Obstacles *o)
 
 /* legend = curves: each of panel p's entries that names a curve is written beside it, in its
  * colour, where the text covers no ink of the still (runs, closed forms, marks, texts, the
- * labels placed before it) with a quarter of an em clear around it. The candidates are 48
- * points evenly spaced along the curve's length inside the axes, with the text right of,
- * above, below or left of each, 0.4 em off; the choice weighs the ink within an em of the text
- * against the distance from the curve's end (where the eye arrives, and where a lecturer
- * writes the name). An entry with no clear place stays in the legend's box. The texts chosen
- * are added to dl, so that what is placed after them keeps clear. */
-/* The best place beside curve se (data coordinates of panel p) for the text `label` that is
- * clear of the obstacles o, if better than *best_cost: see place_curve_labels. */
+ * labels placed before it) with a quarter of an em clear around it, and where no other named
+ * curve comes nearer to it than 1.5 times its own (so that it reads as its own curve's). The
+ * candidates are 48 points evenly spaced along the curve's length inside the axes, with the
+ * text on 8 sides of each (right, above, below, left, the corners), 0.4 or 1.2 em off (and
+ * clear of the dot that runs along the curve in an animation); the
+ * choice weighs the ink within an em of the text, the distance from the curve's end (where
+ * the eye arrives, and where a lecturer writes the name) and the farther offset. An entry
+ * with no such place stays in the legend's box. The texts chosen are added to dl, so that
+ * what is placed after them keeps clear. */
 #define CURVE_SPOTS 48
+#define CURVE_CANDIDATES (CURVE_SPOTS * 16 * LEGEND_MAX_CURVES)
+
+typedef struct CurveSpot {
+    double cost;
+    int order; /* found order: ties go to the first */
+    Vec2 at;
+    int anchor;
+    Rect box;
+} CurveSpot;
+
+static int by_cost(const void *a, const void *b)
+{
+    const CurveSpot *x = a, *y = b;
+    if (x->cost != y->cost)
+        return (x->cost > y->cost) - (x->cost < y->cost);
+    return (x->order > y->order) - (x->order < y->order);
+}
+
+/* The places beside curve se (data coordinates of panel p) for the text `label` that are
+ * clear of the obstacles o, appended to out[*n..max). */
 static void curve_spots(const Figure *f, const PanelState *p, const Series *se, const char *label,
-                        const Obstacles *o, double *best_cost, struct CurveLabel *best)
+                        float mark, const Obstacles *o, CurveSpot *out, int *n, int max)
 {
     /* right, above, below, left; then the corners: above right, above left, below right,
      * below left */
@@ -526,8 +547,9 @@ static void curve_spots(const Figure *f, const PanelState *p, const Series *se, 
             Vec2 at = {a.x + (float)u * (b.x - a.x), a.y + (float)u * (b.y - a.y)};
             double from_end = 1 - (spot + 0.5) / CURVE_SPOTS;
             spot++;
-            for (int k = 0; k < 16; k++) {
-                float off = offs[k / 8] * f->fs;
+            for (int k = 0; k < 16 && *n < max; k++) {
+                /* clear of the dot that runs along the curve in the frames, too */
+                float off = fmaxf(offs[k / 8] * f->fs, mark + 0.35f * f->fs);
                 Vec2 q = {at.x + dx[k % 8] * off, at.y + dy[k % 8] * off};
                 Rect box;
                 if (!figure_text_box(f, label, q, size, anchors[k % 8], &box) ||
@@ -535,39 +557,109 @@ static void curve_spots(const Figure *f, const PanelState *p, const Series *se, 
                     box.y1 > inner.y1 || covered(o, grow(box, pad), 0) > 0)
                     continue;
                 double cost = covered(o, grow(box, f->fs), INT_MAX) + 8 * from_end + 3 * (k / 8);
-                if (cost < *best_cost)
-                    *best_cost = cost, best->at = q, best->anchor = anchors[k % 8], best->box = box;
+                out[*n] = (CurveSpot){cost, *n, q, anchors[k % 8], box};
+                (*n)++;
             }
         }
         walked += seg;
     }
 }
 
-static int place_curve_labels(Figure *f, PanelState *p, DrawList *dl)
+/* How near curve se (panel p's data coordinates) comes to box r, px; its point nearest to r
+ * into *at. */
+static float curve_distance(const PanelState *p, const Series *se, Rect r, Vec2 *at)
+{
+    float d = INFINITY;
+    for (int j = 0; j < se->n; j++) {
+        Vec2 q = panel_map(p, se->x[j], se->y[j]);
+        if (!isfinite(q.x + q.y))
+            continue;
+        float dx = fmaxf(0, fmaxf(r.x0 - q.x, q.x - r.x1));
+        float dy = fmaxf(0, fmaxf(r.y0 - q.y, q.y - r.y1));
+        if (hypotf(dx, dy) < d)
+            d = hypotf(dx, dy), *at = q;
+    }
+    return d;
+}
+
+/* Whether a name at box r reads as entry c[i]'s: no other named curve nearer than 1.5 times
+ * its own; or, where `shared` allows, none but where that curve runs on its own (a closed
+ * form under the run, the paths every case shares before a collision: within 2 px of it),
+ * which the name's colour tells apart. */
+static int reads_as_own(const PanelState *p, const LegendCurve *c, int n, int i, Rect r,
+                        int shared)
+{
+    float own = INFINITY;
+    Vec2 at;
+    for (int j = 0; j < c[i].n_curves; j++)
+        own = fminf(own, curve_distance(p, &c[i].curve[j], r, &at));
+    for (int k = 0; k < n; k++)
+        for (int j = 0; k != i && j < c[k].n_curves; j++) {
+            if (curve_distance(p, &c[k].curve[j], r, &at) >= 1.5f * own)
+                continue;
+            if (!shared)
+                return 0;
+            Rect pt = {at.x, at.y, at.x, at.y};
+            float on = INFINITY;
+            for (int q = 0; q < c[i].n_curves; q++)
+                on = fminf(on, curve_distance(p, &c[i].curve[q], pt, &at));
+            if (on > 2)
+                return 0;
+        }
+    return 1;
+}
+
+static int place_curve_labels(Figure *f, PanelState *p, DrawList *dl, const DrawList *frames,
+                              int n_frames)
 {
     LegendCurve c[FIGURE_MAX_CURVE_LABELS];
     int n = legend_curves(f, p, c, FIGURE_MAX_CURVE_LABELS), rc = 0;
     Obstacles o = {0};
+    CurveSpot *spots = n > 0 ? malloc(CURVE_CANDIDATES * sizeof *spots) : NULL;
     p->curve_mask = 0, p->n_curve_labels = 0;
     if (n > 0)
-        rc = gather(dl, p->axes, -1, -1, &o);
+        rc = spots ? gather(dl, p->axes, -1, -1, &o) : -ENOMEM;
+    /* and what the frames draw where the still has nothing: moving bodies, a run's dot */
+    for (int j = 0; rc == 0 && n > 0 && j < n_frames; j++)
+        rc = gather(&frames[j], p->axes, -1, -1, &o);
+    /* the scene's own labels stay where they are: the names keep clear of them */
+    for (int i = 0; rc == 0 && i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->kind == DRAW_TEXT && it->role == ROLE_LABEL && it->glyph_count &&
+            meets(it->box.bounds, p->axes))
+            rc = push_box(&o, it->box.bounds);
+    }
+    /* a dot that runs along one curve in the frames passes every curve it meets */
+    float mark = 0;
+    for (int i = 0; i < n; i++)
+        mark = fmaxf(mark, c[i].mark);
     for (int i = 0; rc == 0 && i < n; i++) {
-        double best_cost = INFINITY;
-        struct CurveLabel best = {c[i].label, {0, 0}, 0, c[i].color, {0, 0, 0, 0}};
+        int n_spots = 0, chosen = -1;
         for (int j = 0; j < c[i].n_curves; j++)
-            curve_spots(f, p, c[i].curve[j], c[i].label, &o, &best_cost, &best);
-        if (!isfinite(best_cost))
+            curve_spots(f, p, &c[i].curve[j], c[i].label, mark, &o, spots, &n_spots,
+                        CURVE_CANDIDATES);
+        qsort(spots, (size_t)n_spots, sizeof *spots, by_cost);
+        /* the cheapest place with no other curve near; else one where only a curve that runs
+         * on this one is */
+        for (int shared = 0; shared < 2 && chosen < 0; shared++)
+            for (int k = 0; k < n_spots && chosen < 0; k++)
+                if (reads_as_own(p, c, n, i, spots[k].box, shared))
+                    chosen = k;
+        if (chosen < 0)
             continue;
-        p->curve_label[p->n_curve_labels++] = best;
+        const CurveSpot *best = &spots[chosen];
+        p->curve_label[p->n_curve_labels++] =
+            (struct CurveLabel){c[i].label, best->at, best->anchor, c[i].color, best->box};
         p->curve_mask |= 1u << c[i].entry;
-        if ((rc = push_box(&o, best.box)) < 0)
+        if ((rc = push_box(&o, best->box)) < 0)
             break;
         DrawRole was = dl->role;
         drawlist_set_role(dl, ROLE_LABEL);
-        drawlist_text(dl, f->font, best.text, best.at, 0.85f * f->fs, best.anchor, FONT_REGULAR,
-                      0, best.color, -1);
+        drawlist_text(dl, f->font, c[i].label, best->at, 0.85f * f->fs, best->anchor,
+                      FONT_REGULAR, 0, c[i].color, -1);
         drawlist_set_role(dl, was);
     }
+    free(spots);
     free(o.seg);
     free(o.box);
     free(o.disc);
@@ -605,9 +697,12 @@ static int place_labels(Figure *f, const DrawList *dl)
     for (int i = 0; rc == 0 && i < f->n_panels; i++)
         if (f->panels[i].has_legend && f->panels[i].spec->legend >= LEGEND_BEST)
             rc = push_box(&o, f->panels[i].legend);
-    for (int i = 0; rc == 0 && i < f->n_panels; i++) /* and the entries beside their curves */
+    /* and the entries beside their curves, which cannot move now (their box was made without
+     * them): a label that moves onto one pays for ten boxes, so it sooner stays on a line */
+    for (int i = 0; rc == 0 && i < f->n_panels; i++)
         for (int k = 0; rc == 0 && k < f->panels[i].n_curve_labels; k++)
-            rc = push_box(&o, f->panels[i].curve_label[k].box);
+            for (int w = 0; rc == 0 && w < 10; w++)
+                rc = push_box(&o, f->panels[i].curve_label[k].box);
     if (rc == 0)
         rc = place_body_labels(f, frames, times, &o);
     if (rc == 0)
@@ -629,7 +724,7 @@ static int place_labels(Figure *f, const DrawList *dl)
             f->label_shift[k] = shift;
             /* a label that text raised to the minimum size made too big for any clear place */
             const SceneLabel *lb = &f->s->labels[k];
-            if (rc == 0 && left_over > 0 && lb->size * f->u < FIGURE_MIN_TEXT_PX) {
+            if (rc == 0 && left_over > 0 && lb->size * f->tu < FIGURE_MIN_TEXT_PX) {
                 f->label_dropped[k] = 1;
                 figure_warn(f, "[label.%s] left out: no room for it at %dx%d with text of at "
                                "least %.0f px",
@@ -696,9 +791,22 @@ int place_legends(Figure *f)
                 f->panels[i].has_legend = 0;
         drawlist_clear(&dl);
         rc = figure_frame(f, f->s->t1, 1, &dl);
+        /* frames of the animation (as place_labels takes them), for the names beside curves */
+        int curves = 0, n_frames = 0;
+        for (int i = 0; i < f->n_panels; i++)
+            curves |= f->panels[i].spec->legend == LEGEND_CURVES;
+        DrawList frames[PLACE_TIMES - 1];
+        for (int j = 0; rc == 0 && curves && j < PLACE_TIMES - 1; j++) {
+            drawlist_init(&frames[j], f->width, f->height, f->s->background);
+            n_frames++;
+            rc = figure_frame(f, f->s->t0 + (f->s->t1 - f->s->t0) * j / (PLACE_TIMES - 1), 0,
+                              &frames[j]);
+        }
         for (int i = 0; rc == 0 && i < f->n_panels; i++)
             if (f->panels[i].spec->legend == LEGEND_CURVES)
-                rc = place_curve_labels(f, &f->panels[i], &dl);
+                rc = place_curve_labels(f, &f->panels[i], &dl, frames, n_frames);
+        for (int j = 0; j < n_frames; j++)
+            drawlist_free(&frames[j]);
         /* each item's bounding box, once per still (NULL when out of memory: slower, same) */
         Rect *boxes = rc == 0 ? malloc((size_t)(dl.n_items ? dl.n_items : 1) * sizeof *boxes) : NULL;
         for (int i = 0; boxes && i < dl.n_items; i++)
@@ -736,7 +844,7 @@ int place_legends(Figure *f)
                 p->has_legend = 0;
                 figure_panel_layout(f, p);
                 again = 1;
-            } else if (near > 0 && f->s->font_size * f->u < FIGURE_MIN_TEXT_PX / 0.85f) {
+            } else if (near > 0 && f->s->font_size * f->tu < FIGURE_MIN_TEXT_PX / 0.85f) {
                 /* text raised to the minimum size: a legend with no clear place goes */
                 p->has_legend = 0;
                 figure_warn(f, "[panel.%s] legend left out: no room for it at %dx%d with text of "

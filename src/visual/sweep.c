@@ -7,8 +7,7 @@
 
 #include <math.h>
 
-/* Curve j of sweep i as a series (x, y only). */
-static Series curve(const Figure *f, int i, int j)
+Series sweep_curve(const Figure *f, int i, int j)
 {
     const SceneSweep *sw = &f->s->sweeps[i];
     Series se = {0};
@@ -26,7 +25,7 @@ void sweep_range(const Figure *f, const PanelState *p, int ycoord, double *lo, d
         if (f->s->sweeps[i].panel != p->index)
             continue;
         for (int j = 0; j < f->s->sweeps[i].n_curves; j++) {
-            Series se = curve(f, i, j);
+            Series se = sweep_curve(f, i, j);
             for (int k = 0; k < se.n; k++) {
                 double v = ycoord ? se.y[k] : se.x[k];
                 if (isfinite(v))
@@ -49,7 +48,7 @@ Stroke sweep_stroke(const Figure *f, int i, int j, int clip)
 
 int sweep_peak(const Figure *f, int i, int j, double *x, double *y)
 {
-    Series se = curve(f, i, j);
+    Series se = sweep_curve(f, i, j);
     int k = -1;
     for (int q = 0; q < se.n; q++)
         if (isfinite(se.y[q]) && (k < 0 || se.y[q] > se.y[k]))
@@ -71,7 +70,7 @@ void sweep_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl)
         if (f->s->sweeps[i].panel != p->index)
             continue;
         for (int j = 0; j < f->s->sweeps[i].n_curves; j++) {
-            Series se = curve(f, i, j);
+            Series se = sweep_curve(f, i, j);
             if (se.n >= 2)
                 figure_series_draw(dl, p, &se, NAN, 0, sweep_stroke(f, i, j, clip));
         }
