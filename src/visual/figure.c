@@ -912,10 +912,11 @@ void figure_overlays_draw(const Figure *f, const PanelState *p, int above, doubl
                        .clip = clip};
         if (above && line.dash_on > 0) {
             /* a dashed closed form over the runs it matches (a limit a run settles onto): each
-             * dash edged in the background, so that it reads over a wider curve of any colour */
+             * dash edged in the background, half a px each side, so that it reads over a curve of
+             * any colour and about its width */
             Stroke edge = line;
             edge.color = f->theme->halo;
-            edge.width += 2 * f->u;
+            edge.width += f->u;
             figure_series_draw(dl, p, &p->overlay[k], until, 0, edge);
         }
         figure_series_draw(dl, p, &p->overlay[k], until, 0, line);

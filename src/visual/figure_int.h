@@ -109,6 +109,8 @@ typedef struct PanelState {
         int anchor;       /* ANCHOR_* */
         Color color;      /* the curve's, opaque */
         Rect box;         /* its ink */
+        int entry;        /* its index among the panel's legend entries */
+        int item;         /* while it is placed: its text's index in the still's draw list */
     } curve_label[FIGURE_MAX_CURVE_LABELS];
 } PanelState;
 
@@ -400,7 +402,7 @@ void legend_backing(const Figure *f, DrawList *dl, const char *text, Vec2 at, fl
                     int anchor);
 /* A legend entry that names curves (a run's, an overlay's, or two bodies' of one look): its
  * index among the panel's entries, its text, colour (as text) and curves in data coordinates. */
-#define LEGEND_MAX_CURVES 4
+#define LEGEND_MAX_CURVES 8
 typedef struct LegendCurve {
     int entry;
     const char *label;

@@ -18,13 +18,14 @@ typedef struct Entry {
                                         or two bodies' of one look), n_curves of them */
     int n_curves;
     float mark; /* px: the radius of the dot that runs along the curves in frames, or 0 */
+    int family; /* the family of a run's entry, or -1 */
 } Entry;
 
 /* The entry of a curve of look l and style st (its width and opacity). */
 static Entry style_entry(const char *label, const CurveLook *l, const SceneStyle *st, float u)
 {
     Entry e = {label, color_alpha(l->color, st->alpha), fmaxf(1.0f, st->width * u), l->dash_on * u,
-               l->dash_off * u, 0, 0, {{0}}, 0, 0};
+               l->dash_off * u, 0, 0, {{0}}, 0, 0, -1};
     return e;
 }
 
@@ -72,12 +73,21 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         int titled = p->spec->cell_group >= 0 && !strcmp(p->spec->multiples, "family");
         /* a plot with trace = no draws its runs as dots only, keyed by a panel that draws
          * their curves */
-        if (p->series[m].n == 0 || !mem->label[0] || (fam->legend_once && mem->index > 0) ||
-            titled || !p->spec->trace)
+        if (p->series[m].n == 0 || !mem->label[0] || titled || !p->spec->trace)
             continue;
+        if (fam->legend_once && mem->index > 0) { /* the family's entry names this run too */
+            for (int q = n - 1; q >= 0; q--)
+                if (out[q].family == mem->family) {
+                    if (out[q].n_curves < LEGEND_MAX_CURVES)
+                        out[q].curve[out[q].n_curves++] = p->series[m];
+                    break;
+                }
+            continue;
+        }
         Entry e = style_entry(mem->label, &f->member_look[m], &fam->style, f->u);
-        /* an entry for several runs of different values (legend = once) names no curve */
-        int named = !(fam->legend_once && fam->n_members > 1);
+        e.family = mem->family;
+        /* an entry for several runs of different values (legend = once) names them all: its
+         * name goes beside one of them, in their colour */
         int seen = -1;
         for (int q = 0; q < n && seen < 0; q++)
             if (same_entry(&out[q], &e))
@@ -87,7 +97,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             e.mark = p->spec->kind == PANEL_WORLD ? p->spec->body_radius * f->u
                                                   : figure_mark_radius(f, &fam->style);
         if (seen < 0) {
-            e.curve[0] = p->series[m], e.n_curves = named;
+            e.curve[0] = p->series[m], e.n_curves = 1;
             out[n++] = e;
         } else if (out[seen].n_curves > 0 && out[seen].n_curves < LEGEND_MAX_CURVES) {
             out[seen].curve[out[seen].n_curves++] = p->series[m]; /* two bodies, one look */
@@ -98,7 +108,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             if (s->sweeps[i].label[j][0] && n < MAX_ENTRIES) {
                 Stroke st = sweep_stroke(f, i, j, -1);
                 out[n++] = (Entry){s->sweeps[i].label[j], st.color, fmaxf(1.0f, st.width),
-                                   st.dash_on, st.dash_off, 0, 0, {sweep_curve(f, i, j)}, 1, 0};
+                                   st.dash_on, st.dash_off, 0, 0, {sweep_curve(f, i, j)}, 1, 0, -1};
             }
     for (int i = 0; i < s->n_sweeps && n < MAX_ENTRIES; i++)
         if (s->sweeps[i].panel == p->index && s->sweeps[i].peaks) {
@@ -117,8 +127,12 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         if (present) {
             Stroke k;
             phase_branches_look(f, st, &k);
-            out[n++] = (Entry){st ? "stable" : "unstable", k.color, k.width, k.dash_on,
-                               k.dash_off, 0, 0, {{0}}, 0, 0};
+            Entry e = {st ? "stable" : "unstable", k.color, k.width, k.dash_on, k.dash_off, 0, 0,
+                       {{0}}, 0, 0, -1};
+            for (int b = 0; b < p->n_branches && e.n_curves < LEGEND_MAX_CURVES; b++)
+                if (p->branch_stable[b] == st && p->branch[b].n >= 2)
+                    e.curve[e.n_curves++] = p->branch[b]; /* named beside a branch */
+            out[n++] = e;
         }
     }
     static const char *const null_names[2] = {"nullcline: flow vertical",
@@ -127,7 +141,8 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         if (p->nullcline[k].n) {
             Stroke st;
             phase_contours_nullcline_look(f, k, &st);
-            out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0, 0, {{0}}, 0, 0};
+            out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0, 0,
+                               {{0}}, 0, 0, -1};
         }
     if (p->separatrix.n && n < MAX_ENTRIES)
         out[n++] = (Entry){.label = p->spec->separatrix_label,
@@ -172,13 +187,30 @@ static int collect(const Figure *f, const PanelState *p, Entry *out)
     return glyph_entries(glyphs, out, n);
 }
 
-/* The entries p's legend box lists: those not written beside their curves. */
+/* Whether panel q's legend box lists entry e (with its look). */
+static int boxes_entry(const Figure *f, const PanelState *q, const Entry *e)
+{
+    Entry o[MAX_ENTRIES];
+    int n = q->spec->legend == LEGEND_NONE ? 0 : collect(f, q, o);
+    for (int k = 0; k < n; k++)
+        if (!(k < 32 && q->curve_mask >> k & 1) && same_entry(&o[k], e))
+            return 1;
+    return 0;
+}
+
+/* The entries p's legend box lists: those not written beside their curves, nor listed by the
+ * box of a later panel too (the separatrix and the glyphs of two phase portraits side by side
+ * are keyed once, in the last). */
 static int collect_boxed(const Figure *f, const PanelState *p, Entry *out)
 {
     int n = collect(f, p, out), kept = 0;
-    for (int i = 0; i < n; i++)
-        if (!(i < 32 && p->curve_mask >> i & 1))
+    for (int i = 0; i < n; i++) {
+        int later = 0;
+        for (int q = p->index + 1; q < f->n_panels && !later && p->spec->cell_group < 0; q++)
+            later = f->panels[q].spec->cell_group < 0 && boxes_entry(f, &f->panels[q], &out[i]);
+        if (!(i < 32 && p->curve_mask >> i & 1) && !later)
             out[kept++] = out[i];
+    }
     return kept;
 }
 

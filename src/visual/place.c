@@ -649,10 +649,14 @@ static int place_curve_labels(Figure *f, PanelState *p, DrawList *dl, const Draw
             continue;
         const CurveSpot *best = &spots[chosen];
         p->curve_label[p->n_curve_labels++] =
-            (struct CurveLabel){c[i].label, best->at, best->anchor, c[i].color, best->box};
+            (struct CurveLabel){c[i].label, best->at, best->anchor, c[i].color, best->box,
+                                c[i].entry, -1};
         p->curve_mask |= 1u << c[i].entry;
         if ((rc = push_box(&o, best->box)) < 0)
             break;
+        /* in the still being placed it is a label (which a legend box shuns, unless it takes
+         * it in: names_taken) */
+        p->curve_label[p->n_curve_labels - 1].item = dl->n_items;
         DrawRole was = dl->role;
         drawlist_set_role(dl, ROLE_LABEL);
         drawlist_text(dl, f->font, c[i].label, best->at, 0.85f * f->fs, best->anchor,
@@ -743,6 +747,75 @@ static int place_labels(Figure *f, const DrawList *dl)
     return rc;
 }
 
+/* The names beside curves that panel p's legend box (just placed) covers, given back to the box:
+ * how many. */
+static int drop_covered_names(const Figure *f, PanelState *p)
+{
+    int kept = 0, n = p->n_curve_labels;
+    for (int k = 0; k < n; k++) {
+        const struct CurveLabel *c = &p->curve_label[k];
+        if (meets(grow(p->legend, 0.25f * f->fs), c->box))
+            p->curve_mask &= ~(1u << c->entry);
+        else
+            p->curve_label[kept++] = *c;
+    }
+    p->n_curve_labels = kept;
+    return n - kept;
+}
+
+/* The names beside curves of panel p given a role in still dl: ROLE_LABEL, which a legend box
+ * shuns, or ROLE_LEGEND, which it may sit on. */
+static void names_role(PanelState *p, DrawList *dl, DrawRole role)
+{
+    for (int k = 0; k < p->n_curve_labels; k++)
+        if (p->curve_label[k].item >= 0 && p->curve_label[k].item < dl->n_items)
+            dl->items[p->curve_label[k].item].role = role;
+}
+
+/* Panel p's legend box was placed (p->legend, with *near ink near it) shunning the names
+ * beside its curves. Where it still covers ink, it is placed again as if they were not there,
+ * taking in each it then covers (and again, grown, until it covers none): kept if it then
+ * covers nothing, else undone. A box that still sits on names takes them in. */
+static void names_taken(const Figure *f, PanelState *p, DrawList *dl, const Rect *boxes,
+                        double *near, float *w, float *h)
+{
+    if (*near > 0 && p->n_curve_labels > 0) {
+        struct CurveLabel kept[FIGURE_MAX_CURVE_LABELS];
+        int n_kept = p->n_curve_labels;
+        unsigned mask = p->curve_mask;
+        Rect box = p->legend;
+        double was = *near;
+        memcpy(kept, p->curve_label, sizeof kept);
+        names_role(p, dl, ROLE_LEGEND);
+        p->legend = best_place(f, p, dl, boxes, near);
+        for (int k = 0; k < FIGURE_MAX_CURVE_LABELS && drop_covered_names(f, p) > 0; k++) {
+            legend_size_of(f, p, w, h);
+            p->legend = best_place(f, p, dl, boxes, near);
+        }
+        p->n_curve_labels = n_kept; /* the roles back, on every name */
+        memcpy(p->curve_label, kept, sizeof kept);
+        names_role(p, dl, ROLE_LABEL);
+        if (*near > 0) { /* no clear place even so: as it was */
+            p->curve_mask = mask, p->legend = box, *near = was;
+            legend_size_of(f, p, w, h);
+        } else { /* clear: the names it took in go, from the still too */
+            int j = 0;
+            for (int k = 0; k < n_kept; k++)
+                if (p->curve_mask >> kept[k].entry & 1) {
+                    p->curve_label[j++] = kept[k];
+                } else {
+                    DrawItem *it = &dl->items[kept[k].item];
+                    it->role = ROLE_GRID, it->glyph_count = 0; /* ink of nothing */
+                }
+            p->n_curve_labels = j;
+        }
+    }
+    for (int k = 0; k < FIGURE_MAX_CURVE_LABELS && drop_covered_names(f, p) > 0; k++) {
+        legend_size_of(f, p, w, h);
+        p->legend = best_place(f, p, dl, boxes, near);
+    }
+}
+
 /* Whether panel p's y limits are the data's (so a legend may widen them). */
 static int auto_y(const PanelState *p)
 {
@@ -827,6 +900,8 @@ int place_legends(Figure *f)
                 continue;
             }
             p->legend = best_place(f, p, &dl, boxes, &near);
+            if (p->spec->legend == LEGEND_CURVES)
+                names_taken(f, p, &dl, boxes, &near, &w, &h);
             p->has_legend = 1;
             float axes_h = p->axes.y1 - p->axes.y0, need = h + 1.5f * f->fs;
             float box_w = p->box.x1 - p->box.x0;

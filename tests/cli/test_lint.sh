@@ -6,14 +6,17 @@
 expect_exit 0 "lint of a clean scene: exit 0" $M lint scenes/kepler_orbit.scene
 check "lint of a clean scene prints nothing" test ! -s "$TMP/stdout"
 # kepler_conics with its circle in sky blue beside the blue ellipse: the pair the review could
-# not tell apart
-SKY="--set family.circle.color=sky"
+# not tell apart, keyed by colour in a legend box (legend = best; with legend = curves each name
+# stands beside its own curve)
+SKY="--set family.circle.color=sky --set panel.radius.legend=best"
 expect_exit 1 "lint of kepler_conics with a sky circle: exit 1" $M lint scenes/kepler_conics.scene $SKY
-grep -q "^scenes/kepler_conics.scene: panel 2: legend: legend entries 'e = 0: circle' and 'e = 0.4: ellipse.*too close" "$TMP/stdout" &&
+grep -q "^scenes/kepler_conics.scene: panel 2: legend: legend entries 'e = 0: circle' and 'ellipse, e = 0.4.*too close" "$TMP/stdout" &&
     ok "lint names the too-close pair with scene, panel and role" ||
     bad "lint names the too-close pair" "$(head -c 300 "$TMP/stdout")"
+sed 's/^legend = curves$/legend = best/; s/^color = black$/color = sky/' scenes/kepler_conics.scene \
+    > "$TMP/conics_sky.scene"
 expect_exit 1 "lint of several scenes: exit 1 when one has a finding" \
-    $M lint scenes/kepler_orbit.scene scenes/kepler_conics.scene $SKY
+    $M lint scenes/kepler_orbit.scene "$TMP/conics_sky.scene"
 # labels put over the data are moved clear of it (visual/place.c): oscillator_forced's two
 # labels set at 10 %, 45-50 % of the x(t) panel lie on the transient's swings
 OVER="--set label.phase.at=0.1,0.45 --set label.transient.at=0.1,0.5"

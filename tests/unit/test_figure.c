@@ -1275,10 +1275,12 @@ static void test_phase_branches(void)
     if (CHECK("pitchfork: a still", frame(&fx, NAN, 1, &dl) == 0)) {
         int stable = 0, unstable = 0;
         for (int i = 0; i < dl.n_items; i++)
-            if (dl.items[i].kind == DRAW_TEXT && dl.items[i].role == ROLE_LEGEND) {
+            if (dl.items[i].kind == DRAW_TEXT &&
+                (dl.items[i].role == ROLE_LEGEND || dl.items[i].role == ROLE_LABEL)) {
                 stable += !strcmp(text_of(&dl, &dl.items[i]), "stable");
                 unstable += !strcmp(text_of(&dl, &dl.items[i]), "unstable");
             }
+        /* in the box, or beside the branches (legend = curves) */
         CHECK("pitchfork: the legend names stable and unstable", stable == 1 && unstable == 1);
         drawlist_free(&dl);
     }
