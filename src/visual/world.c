@@ -81,7 +81,8 @@ static void draw_marks(const Figure *f, const PanelState *p, double t, int clip,
         if (se->n == 0)
             continue;
         Color c = figure_member_stroke(f, m, clip).color;
-        figure_event_marks(f, p, m, t, clip, dl);
+        if (sp->trace) /* an event is a point of the path; a panel that draws none has none */
+            figure_event_marks(f, p, m, t, clip, dl);
         int i = figure_series_index_at(se, t);
         if (i >= 0 && sp->body_radius > 0) {
             Vec2 at = panel_map(p, se->x[i], se->y[i]);

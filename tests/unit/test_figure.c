@@ -2010,6 +2010,18 @@ static void test_mark_named_events(void)
         drawlist_free(&dl);
     }
     fixture_close(&fx);
+    /* incline_block marks top, stop and back on its plots; its free-body panel, a world panel
+     * with trace = no, draws no path and so no point of one */
+    if (CHECK("mark_events names: incline_block",
+              fixture_open(&fx, MECHANIM_ROOT "/scenes/incline_block.scene", times, 1) == 0) &&
+        frame(&fx, NAN, 1, &dl) == 0) {
+        CHECK("mark_events names: the top and the return marked in the position plot",
+              panel_marks(&dl, panel_named(&fx, "position"), x, y, 32) >= 7);
+        CHECK("mark_events names: none in a world panel that draws no path",
+              panel_marks(&dl, panel_named(&fx, "forces"), x, y, 32) == 0);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
 }
 
 /* [panel] legend = curves: lagrange_ring's theta(t) panel names its two curves beside them,
