@@ -7,8 +7,9 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char *const shape_kinds[] = {"polygon", "line", "rod",   "spring", "arrow", "plane",
-                                          "disc",    "box",  "pivot", "wheel",  "arc",   NULL};
+static const char *const shape_kinds[] = {"polygon", "line",  "rod",   "spring", "arrow",
+                                          "plane",   "dimension", "disc", "box", "pivot",
+                                          "wheel",   "arc",   NULL};
 
 /* "x1, y1; x2, y2; ...": `want` points (0 = 2 to 8), each expression checked, into sh->expr. */
 static int shape_points(Loader *L, IniEntry *e, SceneShape *sh, int want)
@@ -129,8 +130,8 @@ int load_shape(Loader *L, int sec, SceneShape *sh)
     if ((int)sh->kind < 0) {
         if (e)
             return loader_fail(L, e,
-                               "expected polygon, line, rod, spring, arrow, plane, disc, box, "
-                               "pivot, wheel or arc, not '%s'",
+                               "expected polygon, line, rod, spring, arrow, plane, dimension, "
+                               "disc, box, pivot, wheel or arc, not '%s'",
                                e->value);
         return loader_sec_fail(L, sec, "needs 'kind'");
     }

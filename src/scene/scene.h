@@ -285,6 +285,8 @@ typedef enum ShapeKind {
     SHAPE_SPRING,  /* from, to, coils, radius         a zig-zag coil */
     SHAPE_ARROW,   /* from, to                        a force or velocity arrow */
     SHAPE_PLANE,   /* from, to                        a surface with hatching below it */
+    SHAPE_DIMENSION, /* from, to                      a length: a thin line with bars across
+                                                      its ends, its name beside its middle */
     SHAPE_DISC,    /* at = x, y   radius = r (world)  a body, a pulley */
     SHAPE_BOX,     /* at, size = w, h, angle          a block */
     SHAPE_PIVOT,   /* at                              a fixed support */

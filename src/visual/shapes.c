@@ -125,6 +125,19 @@ static void segment(DrawList *dl, Vec2 a, Vec2 b, Color c, float w, int clip)
     drawlist_polyline(dl, pts, NULL, 2, (Stroke){.color = c, .width = w, .clip = clip});
 }
 
+/* A length from a to b, as a drawing dimensions one: the line, and a bar 9 design px long across
+ * each end (where an arrow would stand for a force, not a length). */
+static void dimension(DrawList *dl, Vec2 a, Vec2 b, float u, Color c, float w, int clip)
+{
+    float len = hypotf(b.x - a.x, b.y - a.y), h = 4.5f * u;
+    segment(dl, a, b, c, w, clip);
+    if (len <= 0)
+        return;
+    Vec2 n = {-(b.y - a.y) / len * h, (b.x - a.x) / len * h}; /* across, half a bar */
+    segment(dl, (Vec2){a.x - n.x, a.y - n.y}, (Vec2){a.x + n.x, a.y + n.y}, c, w, clip);
+    segment(dl, (Vec2){b.x - n.x, b.y - n.y}, (Vec2){b.x + n.x, b.y + n.y}, c, w, clip);
+}
+
 /* A zig-zag coil between a and b: straight leads, then 2 coils + 1 corners. */
 static void spring(DrawList *dl, Vec2 a, Vec2 b, int coils, float amp, Color c, float w, int clip)
 {
@@ -267,6 +280,7 @@ static void draw_one(const Figure *f, const PanelState *p, ShapeRun *r, int clip
         break;
     }
     case SHAPE_LINE: segment(dl, pt[0], pt[1], ink, w, clip); break;
+    case SHAPE_DIMENSION: dimension(dl, pt[0], pt[1], u, ink, w, clip); break;
     case SHAPE_ROD: segment(dl, pt[0], pt[1], ink, fmaxf(w, 4 * u), clip); break;
     case SHAPE_SPRING: {
         float amp = r->size[0] ? (float)value(r, r->size[0], 0) * k : 6 * u;

@@ -260,6 +260,12 @@ fails "label shown with no label" "shape.plane.label_show: label_show needs a 'l
 # mark_events: yes, no or the system's event names
 fails "an event the system has not" "family.bob.mark_events: expected yes, no or event names (theta_max, theta_min), not 'apex'" \
     $M render scenes/spherical_pendulum.scene --set family.bob.mark_events=theta_max,apex -o "$TMP/out.png"
+# shape kinds: the message lists every kind, dimension among them
+fails "a shape of no kind" "shape.dim_X.kind: expected polygon, line, rod, spring, arrow, plane, dimension, disc, box, pivot, wheel or arc, not 'ruler'" \
+    $M render scenes/wedge.scene --set shape.dim_X.kind=ruler -o "$TMP/out.png"
+sed '/^to = -X, 1.06\*h$/d' scenes/wedge.scene > "$TMP/dim_noto.scene"
+fails "a dimension with one end" "a dimension also needs 'to = x, y'" \
+    $M render "$TMP/dim_noto.scene" -o "$TMP/out.png"
 # snapshots: times inside the run, on a world panel, at most 8
 fails "a snapshot after the run" "panel.lab.snapshots: a snapshot must be inside the run's time, 0 to 6.28319 s, not 7" \
     $M render scenes/two_body.scene --set panel.lab.snapshots=1,7 -o "$TMP/out.png"
