@@ -302,10 +302,11 @@ int decor_check_all(char *err, size_t errsz)
 void decor_draw(const Figure *f, const PanelState *p, double t, int layer, DrawList *dl)
 {
     /* a panel that draws its own mechanism ([shape.*] bodies, supports, strings) gets no stock
-     * decorations; vectors and angle arcs only annotate, and keep them */
+     * decorations; vectors, angle arcs and dimensions only annotate, and keep them */
     for (int i = 0; i < f->s->n_shapes; i++) {
         const SceneShape *sh = &f->s->shapes[i];
-        if (sh->panel == p->index && sh->kind != SHAPE_ARROW && sh->kind != SHAPE_ARC)
+        if (sh->panel == p->index && sh->kind != SHAPE_ARROW && sh->kind != SHAPE_ARC &&
+            sh->kind != SHAPE_DIMENSION)
             return;
     }
     const Decor *d = find(f);

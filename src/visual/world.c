@@ -61,9 +61,11 @@ static void draw_traces(const Figure *f, const PanelState *p, double t, int clip
             continue;
         Stroke k = figure_member_stroke(f, m, clip);
         if (sp->show_path && sp->trail > 0) {
+            /* the whole path under the fading trail: light, but a line a slide shows (the
+             * geometry, such as the orbit's far half, is the lesson too) */
             Stroke faint = k;
-            faint.color = color_alpha(k.color, 0.22f);
-            faint.width = fmaxf(1.0f, 0.6f * k.width);
+            faint.color = color_alpha(k.color, 0.38f * k.color.a);
+            faint.width = fmaxf(1.2f * f->u, 0.7f * k.width);
             figure_series_draw(dl, p, se, NAN, 0, faint);
         }
         figure_series_draw(dl, p, se, t, sp->trail, k);
