@@ -2024,7 +2024,7 @@ static void test_mark_named_events(void)
     fixture_close(&fx);
 }
 
-/* [panel] legend = curves: lagrange_ring's theta(t) panel names its two curves beside them,
+/* [panel] legend = curves: lagrange_ring's theta(t) panel names its three curves beside them,
  * in their colours, and keeps no box; each name lies within 1.2 em and a half-height of its own
  * curve (so it reads as that curve's) and over no data or closed-form ink of the still; the
  * room above the data is a name's (1.6 em), not the 2-row box's it would take (the limits top
@@ -2053,12 +2053,13 @@ static void test_legend_curves(void)
     if (frame(&fx, NAN, 1, &dl) == 0) {
         const PanelState *p = panel_named(&fx, "theta");
         float em = fx.fig->fs;
-        int near = p->n_curve_labels == 2, clear = 1;
-        const Series *own[2] = {&p->series[0], &p->overlay[0]};
-        for (int k = 0; k < p->n_curve_labels && k < 2; k++) {
+        int near = p->n_curve_labels == 3, clear = 1;
+        /* the run, the small-swing closed form, the line at theta = pi (scene order) */
+        const Series *own[3] = {&p->series[0], &p->overlay[0], &p->overlay[1]};
+        for (int k = 0; k < p->n_curve_labels && k < 3; k++) {
             Rect b = p->curve_label[k].box;
-            /* the labels follow the legend's order: the run, then the closed form */
-            int s_own = !strcmp(p->curve_label[k].text, "bead") ? 0 : 1;
+            const char *t = p->curve_label[k].text;
+            int s_own = !strcmp(t, "bead") ? 0 : !strncmp(t, "small", 5) ? 1 : 2;
             near = near && near_curve(p, own[s_own], b, 1.25f * em + (b.y1 - b.y0) / 2);
             for (int i = 0; i < dl.n_items; i++) {
                 const DrawItem *it = &dl.items[i];
@@ -2070,7 +2071,8 @@ static void test_legend_curves(void)
                         clear = 0;
             }
         }
-        CHECK("legend curves: both entries written beside their curves", p->n_curve_labels == 2);
+        CHECK("legend curves: all three entries written beside their curves",
+              p->n_curve_labels == 3);
         CHECK("legend curves: no box left", !p->has_legend);
         CHECK("legend curves: each name next to its own curve", near);
         CHECK("legend curves: no name over a curve", clear);
