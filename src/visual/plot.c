@@ -50,7 +50,7 @@ static void choose(const Figure *f, double lo, double hi, float px, int vertical
 {
     Measure m = {f, 0.85f * f->fs, vertical};
     TickOptions o = {.axis_px = px,
-                     .min_gap_px = vertical ? 0.6f * f->fs : 0.9f * f->fs,
+                     .min_gap_px = vertical ? 1.4f * f->fs : 0.9f * f->fs,
                      .measure = measure,
                      .measure_ctx = &m,
                      .units = units_of(units),
