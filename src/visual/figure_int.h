@@ -410,6 +410,7 @@ typedef struct LegendCurve {
     Series curve[LEGEND_MAX_CURVES]; /* one, or the curves of bodies drawn alike */
     int n_curves;
     float mark; /* px: the radius of the dot that runs along them in frames, or 0 */
+    int closed; /* 1: a closed form (an overlay), not a run's or a sweep's measured curve */
 } LegendCurve;
 /* Panel p's entries that name a curve, at most max of them; returns how many. */
 int legend_curves(const Figure *f, const PanelState *p, LegendCurve *out, int max);

@@ -19,13 +19,14 @@ typedef struct Entry {
     int n_curves;
     float mark; /* px: the radius of the dot that runs along the curves in frames, or 0 */
     int family; /* the family of a run's entry, or -1 */
+    int closed; /* 1: a closed form's (an overlay's) */
 } Entry;
 
 /* The entry of a curve of look l and style st (its width and opacity). */
 static Entry style_entry(const char *label, const CurveLook *l, const SceneStyle *st, float u)
 {
     Entry e = {label, color_alpha(l->color, st->alpha), fmaxf(1.0f, st->width * u), l->dash_on * u,
-               l->dash_off * u, 0, 0, {{0}}, 0, 0, -1};
+               l->dash_off * u, 0, 0, {{0}}, 0, 0, -1, 0};
     return e;
 }
 
@@ -108,7 +109,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             if (s->sweeps[i].label[j][0] && n < MAX_ENTRIES) {
                 Stroke st = sweep_stroke(f, i, j, -1);
                 out[n++] = (Entry){s->sweeps[i].label[j], st.color, fmaxf(1.0f, st.width),
-                                   st.dash_on, st.dash_off, 0, 0, {sweep_curve(f, i, j)}, 1, 0, -1};
+                                   st.dash_on, st.dash_off, 0, 0, {sweep_curve(f, i, j)}, 1, 0, -1, 0};
             }
     for (int i = 0; i < s->n_sweeps && n < MAX_ENTRIES; i++)
         if (s->sweeps[i].panel == p->index && s->sweeps[i].peaks) {
@@ -119,7 +120,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
         if (p->overlay[k].n && s->overlays[k].label[0])
             out[n] = style_entry(s->overlays[k].label, &f->overlay_look[k], &s->overlays[k].style,
                                  f->u),
-            out[n].curve[0] = p->overlay[k], out[n++].n_curves = 1;
+            out[n].curve[0] = p->overlay[k], out[n].closed = 1, out[n++].n_curves = 1;
     for (int st = 1; st >= 0 && n < MAX_ENTRIES; st--) {
         int present = 0;
         for (int b = 0; b < p->n_branches; b++)
@@ -128,7 +129,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             Stroke k;
             phase_branches_look(f, st, &k);
             Entry e = {st ? "stable" : "unstable", k.color, k.width, k.dash_on, k.dash_off, 0, 0,
-                       {{0}}, 0, 0, -1};
+                       {{0}}, 0, 0, -1, 0};
             for (int b = 0; b < p->n_branches && e.n_curves < LEGEND_MAX_CURVES; b++)
                 if (p->branch_stable[b] == st && p->branch[b].n >= 2)
                     e.curve[e.n_curves++] = p->branch[b]; /* named beside a branch */
@@ -142,7 +143,7 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             Stroke st;
             phase_contours_nullcline_look(f, k, &st);
             out[n++] = (Entry){null_names[k], st.color, st.width, st.dash_on, st.dash_off, 0, 0,
-                               {{0}}, 0, 0, -1};
+                               {{0}}, 0, 0, -1, 0};
         }
     if (p->separatrix.n && n < MAX_ENTRIES)
         out[n++] = (Entry){.label = p->spec->separatrix_label,
@@ -248,7 +249,7 @@ int legend_curves(const Figure *f, const PanelState *p, LegendCurve *out, int ma
     for (int i = 0; i < n && i < 32 && k < max; i++)
         if (e[i].n_curves > 0 && e[i].curve[0].n >= 2 && !e[i].glyph && !e[i].dot) {
             out[k] = (LegendCurve){i, e[i].label, readable(f, e[i].color), {{0}}, e[i].n_curves,
-                                   e[i].mark};
+                                   e[i].mark, e[i].closed};
             memcpy(out[k++].curve, e[i].curve, sizeof e[i].curve);
         }
     return k;

@@ -583,9 +583,9 @@ static float curve_distance(const PanelState *p, const Series *se, Rect r, Vec2 
 }
 
 /* Whether a name at box r reads as entry c[i]'s: no other named curve nearer than 1.5 times
- * its own; or, where `shared` allows, none but where that curve runs on its own (a closed
- * form under the run, the paths every case shares before a collision: within 2 px of it),
- * which the name's colour tells apart. */
+ * its own; or, where `shared` allows, none but a closed form where it runs on a run's curve
+ * (or a run on a closed form's: within 2 px of it), which the name's colour tells apart. Runs
+ * that coincide (where every case starts alike) leave a name there ambiguous. */
 static int reads_as_own(const PanelState *p, const LegendCurve *c, int n, int i, Rect r,
                         int shared)
 {
@@ -597,7 +597,7 @@ static int reads_as_own(const PanelState *p, const LegendCurve *c, int n, int i,
         for (int j = 0; k != i && j < c[k].n_curves; j++) {
             if (curve_distance(p, &c[k].curve[j], r, &at) >= 1.5f * own)
                 continue;
-            if (!shared)
+            if (!shared || c[k].closed == c[i].closed)
                 return 0;
             Rect pt = {at.x, at.y, at.x, at.y};
             float on = INFINITY;
