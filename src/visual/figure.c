@@ -653,7 +653,12 @@ float figure_title_room(const Figure *f, const TitleFit *t, float gap_em)
 {
     if (t->lines == 0)
         return 0;
-    return gap_em * f->fs + t->size + (float)(t->lines - 1) * t->leading;
+    /* a line whose ink is taller than plain text's (a fraction, a radical over one) takes the
+     * difference on top of its size */
+    float plain = figure_text_height(f, "Ag", t->size), extra = 0;
+    for (int i = 0; i < t->lines && plain > 0; i++)
+        extra = fmaxf(extra, figure_text_height(f, t->line[i], t->size) - plain);
+    return gap_em * f->fs + t->size + extra + (float)(t->lines - 1) * t->leading;
 }
 
 void figure_title_draw(const Figure *f, const TitleFit *t, Vec2 at, int top, Color c, DrawList *dl)

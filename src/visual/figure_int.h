@@ -297,7 +297,8 @@ void phase_glyph(const Figure *f, DrawList *dl, FixedKind kind, Vec2 at, Color r
 float phase_glyph_radius(const Figure *f);
 /* phase.c: the panel's equilibria. */
 void phase_fixed_draw(const Figure *f, const PanelState *p, int clip, DrawList *dl);
-/* phase.c: arrowheads along the polylines dl->items[first_item..] (a curve just drawn). */
+/* phase.c: arrowheads along the polylines dl->items[first_item..] (the curves just drawn),
+ * none near another placed. */
 void phase_arrows(const Figure *f, DrawList *dl, int first_item);
 
 /* Crisp axis-aligned strokes. The renderer's coverage falls off over one pixel from a stroke's

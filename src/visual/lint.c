@@ -168,6 +168,22 @@ static void check_over_ink(const DrawList *dl, Out *o)
     }
 }
 
+/* Whether a frame is drawn round area k (a plot's axes: a polyline of the frame's role whose
+ * box is k's, to a pixel and a half); a world panel's area has none. */
+static int framed(const DrawList *dl, Rect k)
+{
+    for (int i = 0; i < dl->n_items; i++) {
+        const DrawItem *it = &dl->items[i];
+        if (it->role != ROLE_FRAME || it->kind != DRAW_POLYLINE || it->count < 4)
+            continue;
+        Rect b = item_box(dl, it);
+        if (fabsf(b.x0 - k.x0) < 1.5f && fabsf(b.x1 - k.x1) < 1.5f && fabsf(b.y0 - k.y0) < 1.5f &&
+            fabsf(b.y1 - k.y1) < 1.5f)
+            return 1;
+    }
+    return 0;
+}
+
 /* Anything outside the canvas, texts cut by their clip, marks cut by the frame. */
 static void check_bounds(const DrawList *dl, Out *o)
 {
@@ -183,6 +199,18 @@ static void check_bounds(const DrawList *dl, Out *o)
             add(o, panel_of(dl, it), it->role, c, "%s %s%s%s runs off the canvas",
                 drawlist_role_name(it->role), it->kind == DRAW_TEXT ? "'" : "",
                 it->kind == DRAW_TEXT ? text_of(dl, it) : "", it->kind == DRAW_TEXT ? "'" : "");
+        if (it->clip < 0 && it->kind == DRAW_TEXT && it->role == ROLE_LABEL) {
+            /* a label set inside a plot that runs out over the plot's frame */
+            for (int q = 0; q < dl->n_clips; q++) {
+                Rect k = dl->clips[q];
+                if (framed(dl, k) && inside(k, c) && (b.x0 < k.x0 - 0.5f || b.y0 < k.y0 - 0.5f ||
+                                     b.x1 > k.x1 + 0.5f || b.y1 > k.y1 + 0.5f)) {
+                    add(o, q, it->role, c, "label '%s' runs over its panel's frame",
+                        text_of(dl, it));
+                    break;
+                }
+            }
+        }
         if (it->clip < 0 || (it->kind != DRAW_TEXT && it->kind != DRAW_DISC))
             continue;
         Rect k = dl->clips[it->clip];

@@ -16,19 +16,22 @@
 #define ARROW_EVERY 9.0f
 #define ARROW_MIN 3.0f
 #define ARROW_APART 0.7f
-#define ARROW_MAX 256 /* arrows on one run's curve */
+#define ARROW_MAX 256 /* arrows on one panel's curves */
 #define ARROW_LOOP 12.0f
 
-/* The arrows placed on one run's curve so far. */
+/* The arrows placed on a panel's curves so far, and which curve (draw item) each is on. */
 typedef struct Placed {
     int n;
     Vec2 at[ARROW_MAX];
+    int item[ARROW_MAX];
 } Placed;
 
-static int crowded(const Placed *pl, Vec2 at, float d)
+/* Whether an arrow at `at` on curve `item` comes within d of one on the same curve, or within
+ * `other` of one on another (runs that start together do not stack their heads there). */
+static int crowded(const Placed *pl, Vec2 at, int item, float d, float other)
 {
     for (int i = 0; i < pl->n; i++)
-        if (hypotf(pl->at[i].x - at.x, pl->at[i].y - at.y) < d)
+        if (hypotf(pl->at[i].x - at.x, pl->at[i].y - at.y) < (pl->item[i] == item ? d : other))
             return 1;
     return 0;
 }
@@ -274,7 +277,7 @@ static void arrows_on(const Figure *f, DrawList *dl, int item, Placed *pl)
                     continue;
             }
             Vec2 mid = along(pts, len, it.count, s);
-            if (crowded(pl, mid, ARROW_APART * every) || pl->n >= ARROW_MAX)
+            if (crowded(pl, mid, item, ARROW_APART * every, 2.5f * head) || pl->n >= ARROW_MAX)
                 continue;
             Vec2 a = along(pts, len, it.count, s - 0.5f * head);
             Vec2 b = along(pts, len, it.count, s + 0.5f * head);
@@ -285,7 +288,7 @@ static void arrows_on(const Figure *f, DrawList *dl, int item, Placed *pl)
             Vec2 tip = {a.x + dx * head, a.y + dy * head};
             Vec2 tri[3] = {tip, {a.x - dy * half, a.y + dx * half}, {a.x + dy * half, a.y - dx * half}};
             drawlist_polygon(dl, tri, 3, c, it.clip);
-            pl->at[pl->n++] = mid;
+            pl->at[pl->n] = mid, pl->item[pl->n++] = item;
         }
     }
     free(len), free(pts);

@@ -261,7 +261,11 @@ static int nudge(const Figure *f, const PanelState *p, const DrawList *dl, const
     int best_wide = covered(o, grow(r, 4 * pad), 0) > 0;
     float best_dx = 0, best_dy = 0, best_d2 = 0;
     int steps = (int)(LABEL_REACH / LABEL_STEP);
-    int moving = best > 0 || best_f > 0; /* a clear text stays put */
+    /* a clear text stays put, unless it runs out of its room (over a plot's frame) */
+    int out = r.x0 < room.x0 || r.y0 < room.y0 || r.x1 > room.x1 || r.y1 > room.y1;
+    if (out)
+        best = best_f = INT_MAX, best_wide = 1;
+    int moving = best > 0 || best_f > 0;
     for (int iy = -steps; moving && iy <= steps; iy++)
         for (int ix = -steps; ix <= steps; ix++) {
             float dx = ix * step, dy = iy * step, d2 = dx * dx + dy * dy;
@@ -582,30 +586,65 @@ static float curve_distance(const PanelState *p, const Series *se, Rect r, Vec2 
     return d;
 }
 
-/* Whether a name at box r reads as entry c[i]'s: no other named curve nearer than 1.5 times
- * its own; or, where `shared` allows, none but a closed form where it runs on a run's curve
- * (or a run on a closed form's: within 2 px of it), which the name's colour tells apart. Runs
- * that coincide (where every case starts alike) leave a name there ambiguous. */
-static int reads_as_own(const PanelState *p, const LegendCurve *c, int n, int i, Rect r,
-                        int shared)
+/* Whether curve se (panel p's data coordinates) has a point in box r; the first such into *at. */
+static int curve_within(const PanelState *p, const Series *se, Rect r, Vec2 *at)
+{
+    /* r in data coordinates, so that most points are rejected before they are mapped */
+    double xa = p->xlo + (r.x0 - p->axes.x0) / (p->axes.x1 - p->axes.x0) * (p->xhi - p->xlo);
+    double xb = p->xlo + (r.x1 - p->axes.x0) / (p->axes.x1 - p->axes.x0) * (p->xhi - p->xlo);
+    double ya = p->yhi - (r.y1 - p->axes.y0) / (p->axes.y1 - p->axes.y0) * (p->yhi - p->ylo);
+    double yb = p->yhi - (r.y0 - p->axes.y0) / (p->axes.y1 - p->axes.y0) * (p->yhi - p->ylo);
+    double x0 = fmin(xa, xb), x1 = fmax(xa, xb), y0 = fmin(ya, yb), y1 = fmax(ya, yb);
+    for (int j = 0; j < se->n; j++)
+        if (se->x[j] >= x0 && se->x[j] <= x1 && se->y[j] >= y0 && se->y[j] <= y1) {
+            *at = panel_map(p, se->x[j], se->y[j]);
+            return 1;
+        }
+    return 0;
+}
+
+/* Whether curve `other` (closed: a closed form's) leaves a name at box r, `own` px from its own
+ * curves c->curve, reading as their name: it is no nearer than 1.5 times that; or, where
+ * `shared` allows, it is nearer only where it runs on them (within 2 px) and is of the other
+ * kind (a closed form on a run, or a run on a closed form), which the name's colour tells. */
+static int clear_of(const PanelState *p, const LegendCurve *c, const Series *other, int closed,
+                    Rect r, float own, int shared)
+{
+    Vec2 at;
+    for (int j = 0; j < c->n_curves; j++)
+        if (c->curve[j].x == other->x)
+            return 1; /* its own */
+    if (other->n < 2 || !curve_within(p, other, grow(r, 1.5f * own), &at))
+        return 1;
+    if (!shared || closed == c->closed)
+        return 0;
+    Rect pt = {at.x, at.y, at.x, at.y};
+    float on = INFINITY;
+    for (int q = 0; q < c->n_curves; q++)
+        on = fminf(on, curve_distance(p, &c->curve[q], pt, &at));
+    return on <= 2;
+}
+
+/* Whether a name at box r reads as entry c[i]'s: clear of every other curve the panel draws,
+ * named or not (the runs, the closed forms, the sweeps' curves, the branches), as clear_of
+ * says. Runs that coincide (where every case starts alike) leave a name there ambiguous. */
+static int reads_as_own(const Figure *f, const PanelState *p, const LegendCurve *c, int n, int i,
+                        Rect r, int shared)
 {
     float own = INFINITY;
     Vec2 at;
     for (int j = 0; j < c[i].n_curves; j++)
         own = fminf(own, curve_distance(p, &c[i].curve[j], r, &at));
-    for (int k = 0; k < n; k++)
-        for (int j = 0; k != i && j < c[k].n_curves; j++) {
-            if (curve_distance(p, &c[k].curve[j], r, &at) >= 1.5f * own)
-                continue;
-            if (!shared || c[k].closed == c[i].closed)
+    for (int k = 0; k < n; k++) /* the named: sweeps' curves and branches among them */
+        for (int j = 0; k != i && j < c[k].n_curves; j++)
+            if (!clear_of(p, &c[i], &c[k].curve[j], c[k].closed, r, own, shared))
                 return 0;
-            Rect pt = {at.x, at.y, at.x, at.y};
-            float on = INFINITY;
-            for (int q = 0; q < c[i].n_curves; q++)
-                on = fminf(on, curve_distance(p, &c[i].curve[q], pt, &at));
-            if (on > 2)
-                return 0;
-        }
+    for (int m = 0; m < f->s->n_members; m++) /* and the unnamed */
+        if (p->spec->trace && !clear_of(p, &c[i], &p->series[m], 0, r, own, shared))
+            return 0;
+    for (int k = 0; k < f->s->n_overlays; k++)
+        if (!clear_of(p, &c[i], &p->overlay[k], 1, r, own, shared))
+            return 0;
     return 1;
 }
 
@@ -643,7 +682,7 @@ static int place_curve_labels(Figure *f, PanelState *p, DrawList *dl, const Draw
          * on this one is */
         for (int shared = 0; shared < 2 && chosen < 0; shared++)
             for (int k = 0; k < n_spots && chosen < 0; k++)
-                if (reads_as_own(p, c, n, i, spots[k].box, shared))
+                if (reads_as_own(f, p, c, n, i, spots[k].box, shared))
                     chosen = k;
         if (chosen < 0)
             continue;
@@ -654,15 +693,18 @@ static int place_curve_labels(Figure *f, PanelState *p, DrawList *dl, const Draw
         p->curve_mask |= 1u << c[i].entry;
         if ((rc = push_box(&o, best->box)) < 0)
             break;
-        /* in the still being placed it is a label (which a legend box shuns, unless it takes
-         * it in: names_taken) */
-        p->curve_label[p->n_curve_labels - 1].item = dl->n_items;
-        DrawRole was = dl->role;
-        drawlist_set_role(dl, ROLE_LABEL);
-        drawlist_text(dl, f->font, c[i].label, best->at, 0.85f * f->fs, best->anchor,
-                      FONT_REGULAR, 0, c[i].color, -1);
-        drawlist_set_role(dl, was);
     }
+    /* in the still being placed each is a label (which a legend box shuns, unless it takes it
+     * in: names_taken); added once all are placed, since o points into dl's items */
+    DrawRole was = dl->role;
+    drawlist_set_role(dl, ROLE_LABEL);
+    for (int k = 0; rc == 0 && k < p->n_curve_labels; k++) {
+        struct CurveLabel *cl = &p->curve_label[k];
+        cl->item = dl->n_items;
+        drawlist_text(dl, f->font, cl->text, cl->at, 0.85f * f->fs, cl->anchor, FONT_REGULAR, 0,
+                      cl->color, -1);
+    }
+    drawlist_set_role(dl, was);
     free(spots);
     free(o.seg);
     free(o.box);

@@ -51,6 +51,7 @@ static void choose(const Figure *f, double lo, double hi, float px, int vertical
     Measure m = {f, 0.85f * f->fs, vertical};
     TickOptions o = {.axis_px = px,
                      .min_gap_px = vertical ? 1.4f * f->fs : 0.9f * f->fs,
+                     .max_ticks = 7, /* five to seven labelled ticks, as a lecturer's axis */
                      .measure = measure,
                      .measure_ctx = &m,
                      .units = units_of(units),
@@ -217,13 +218,14 @@ static void draw_axes(const Figure *f, const PanelState *p, DrawList *dl)
 /* Every member's curve, clipped to the axes (none with trace = no: the marks alone). */
 static void draw_curves(const Figure *f, const PanelState *p, double t, int clip, DrawList *dl)
 {
+    int first = dl->n_items;
     for (int m = 0; p->spec->trace && m < f->s->n_members; m++)
-        if (p->series[m].n) {
-            int first = dl->n_items;
+        if (p->series[m].n)
             figure_series_draw(dl, p, &p->series[m], t, 0, figure_member_stroke(f, m, clip));
-            if (p->spec->arrows)
-                phase_arrows(f, dl, first);
-        }
+    /* the arrows of every run at once, so that runs that start together (or meet) do not
+     * stack their arrowheads there */
+    if (p->spec->arrows)
+        phase_arrows(f, dl, first);
 }
 
 /* Every member's event marks, start circles (mark_start) and (in animations) its moving
