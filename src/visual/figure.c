@@ -653,9 +653,9 @@ float figure_title_room(const Figure *f, const TitleFit *t, float gap_em)
 {
     if (t->lines == 0)
         return 0;
-    /* a line whose ink is taller than plain text's (a fraction, a radical over one) takes the
-     * difference on top of its size */
-    float plain = figure_text_height(f, "Ag", t->size), extra = 0;
+    /* a line whose ink is much taller than plain text's (a fraction, a radical over one; not
+     * a script, which the size's room holds) takes the difference on top of its size */
+    float plain = 1.3f * figure_text_height(f, "Ag", t->size), extra = 0;
     for (int i = 0; i < t->lines && plain > 0; i++)
         extra = fmaxf(extra, figure_text_height(f, t->line[i], t->size) - plain);
     return gap_em * f->fs + t->size + extra + (float)(t->lines - 1) * t->leading;

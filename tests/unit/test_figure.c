@@ -540,7 +540,7 @@ static void test_draw_order(void)
         drawlist_free(&dl);
     }
     fixture_close(&fx);
-    if (fixture_open(&fx, MECHANIM_ROOT "/scenes/accretion.scene", NULL, 0) == 0 &&
+    if (fixture_open(&fx, MECHANIM_ROOT "/scenes/coriolis_throw.scene", NULL, 0) == 0 &&
         frame(&fx, fx.s->t1, 1, &dl) == 0) {
         int last_run = -1, first_overlay = -1;
         for (int m = 0; m < fx.s->n_members; m++) {
@@ -557,7 +557,7 @@ static void test_draw_order(void)
             if (dl.items[i].kind == DRAW_POLYLINE &&
                 dl.items[i].clip == dl.items[first_overlay].clip)
                 runs_panel1 = i;
-        CHECK("accretion: the dashed closed forms are drawn over the runs",
+        CHECK("coriolis_throw: the dashed closed forms are drawn over the runs",
               last_run >= 0 && first_overlay > 0 && runs_panel1 >= 0);
         int over = 1;
         for (int i = first_overlay; i < dl.n_items; i++)
@@ -565,7 +565,7 @@ static void test_draw_order(void)
                 dl.items[i].clip == dl.items[first_overlay].clip && dl.items[i].dash_on == 0 &&
                 dl.items[i].color.a < 1)
                 over = 0;
-        CHECK("accretion: no translucent run is drawn over a closed form", over);
+        CHECK("coriolis_throw: no translucent run is drawn over a closed form", over);
         drawlist_free(&dl);
     }
     fixture_close(&fx);
