@@ -88,8 +88,8 @@ detect_content() {
 detect_content kepler_orbit "a 2 % parameter change, world panel (eccentricity)" --set params.ecc=0.612
 detect_content oscillator_damped "a 2 % parameter change, plot panel (w0)" --set system.w0=2.04
 detect_content pendulum_phase "a 2 % parameter change, phase portrait (g)" --set system.g=9.996
-detect_content accretion "a line width 1.5 -> 2" --set overlay.half.width=2
-detect_content accretion "a dash removed" --set overlay.half.dash=0,0
+detect_content oscillator_forced "a line width 1.5 -> 2" --set overlay.amp_upper.width=2
+detect_content oscillator_forced "a dash removed" --set overlay.amp_upper.dash=0,0
 detect_content kepler_orbit "a one-character label change" "--set" "label.clock.text=t = {t/T:.2f} Ts"
 detect_content kepler_orbit "a label moved by 2 % of its panel" "--set" "label.clock.at=0.04, 0.02"
 detect_content pendulum_phase "swapped colours" --set family.librations.color=orange --set family.rotations.color=blue
@@ -113,7 +113,7 @@ unset GALLIUM_DRIVER
 $M check scenes/kepler_orbit.scene --golden "$TMP/golden" "--set" "label.clock.text=t = {t/T:.2f} Ts" > "$TMP/check" 2>&1
 grep -qF "text 't = 3.00 T' became 't = 3.00 Ts'" "$TMP/check" && ok "golden says which label changed" ||
     bad "golden says which label changed" "$(head -3 "$TMP/check")"
-$M check scenes/accretion.scene --golden "$TMP/golden" --set overlay.half.width=2 > "$TMP/check" 2>&1
+$M check scenes/oscillator_forced.scene --golden "$TMP/golden" --set overlay.amp_upper.width=2 > "$TMP/check" 2>&1
 grep -q "width 0.75 -> 1 px" "$TMP/check" && ok "golden says which width changed" ||
     bad "golden says which width changed" "$(head -3 "$TMP/check")"
 
