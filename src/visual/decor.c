@@ -202,8 +202,9 @@ static void foucault_draw(const Figure *f, const PanelState *p, double t, int la
                       FONT_REGULAR, 0, f->theme->ink, -1);
         if (i >= 0)
             segment(dl, o, panel_map(p, se->x[i], se->y[i]), stroke(f->theme->muted, 1.5f * u, -1));
-    } else {
-        drawlist_disc(dl, o, 3.5f * u, f->theme->halo, f->theme->ink, 1.2f * u, -1);
+        /* the point under the pivot, as an open ring under the paths: the rosette's centre,
+         * where every swing passes, stays in sight */
+        drawlist_disc(dl, o, 3.5f * u, color_alpha(f->theme->halo, 0), f->theme->ink, 1.2f * u, -1);
     }
 }
 
