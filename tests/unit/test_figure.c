@@ -1521,9 +1521,11 @@ static void test_body_labels(void)
     check_body_labels("atwood_double", atwood, 4, 0, 0, 0, NULL, 0);
     const char *const race[] = {"sphere", "cylinder", "hoop", "slipping", "block"};
     check_body_labels("rolling_incline", race, 5, 0, 1, 0, NULL, 0);
-    /* the race in one lane: the bodies crowd, and some labels go out with leaders */
-    const char *const one_lane[] = {"params.lane_gap=0"};
-    check_body_labels("rolling_incline", race, 5, 0, 1, 1, one_lane, 1);
+    /* the race in one lane: the bodies crowd, and some labels go out with leaders (each on
+     * the side the placement finds: the scene's fixed side for the cylinder undone) */
+    const char *const one_lane[] = {"params.lane_gap=0", "shape.cylinder.label_side=auto",
+                                    "shape.hoop.label_side=auto"};
+    check_body_labels("rolling_incline", race, 5, 0, 1, 1, one_lane, 3);
     const char *const wedge[] = {"M", "m", "X"};
     check_body_labels("lagrange_wedge", wedge, 3, 0, 1, 0, NULL, 0);
 }
