@@ -230,6 +230,7 @@ static int load_panel(Loader *L, int sec)
     p->legend = LEGEND_NONE;
     p->show_path = 1;
     p->trace = 1;
+    p->fit = 1;
     p->members_mask = ~(uint64_t)0, p->cell_group = -1;
     if (!rc)
         rc = loader_text(L, sec, "multiples", p->multiples, sizeof p->multiples);
@@ -259,6 +260,8 @@ static int load_panel(Loader *L, int sec)
         rc = loader_bool(L, sec, "trace", &p->trace);
     if (!rc)
         rc = loader_bool(L, sec, "ghost", &p->ghost);
+    if (!rc)
+        rc = loader_bool(L, sec, "fit", &p->fit);
     if (!rc)
         rc = load_snapshots(L, sec, p);
     if (!rc)

@@ -163,6 +163,8 @@ typedef struct ScenePanel {
                                 default yes */
     int ghost;               /* world: stills also draw the moving shapes faded where they
                                 stood at the start ("ghost"), default no */
+    int fit;                 /* world: its box's edge with a neighbour moves so the picture
+                                fills it (visual/fit.c), default yes; no keeps the rect */
     double snapshot[SCENE_MAX_SNAPSHOTS]; /* world: and where they stood at these times
                                 ([panel] snapshots = t, t, ...), n_snapshots of them */
     int n_snapshots;

@@ -482,6 +482,7 @@ int figure_prepare(Figure **out, const Scene *s, const SimResult *runs,
             return rc;
         }
     }
+    fit_panels(f);
     figure_share_panels(f);
     int rc = phase_prepare(f, err, errsz);
     if (rc < 0) {

@@ -70,6 +70,7 @@ typedef struct PanelState {
                         size (match_titles); 0 = none */
     float legend_room; /* px kept free right of a plot's frame for a legend with no room
                           inside it (place_legends), 0 = none */
+    double want_w, want_h; /* world: the window its picture needs, data units (world_layout) */
     double headroom; /* automatic y limits: the data range is widened upwards by this fraction
                         to make room for a legend that had none (place_legends) */
     int n_fixed;     /* fixed_points: the equilibria in the window (phase_prepare) */
@@ -103,12 +104,15 @@ typedef struct PanelState {
     unsigned curve_mask;       /* legend = curves: bit k set when legend entry k is written
                                   beside its curve instead of in the box (place.c) */
     int n_curve_labels;        /* those texts, placed once in px */
+    int n_curve_missed;        /* entries that found no place beside their curve (in the box) */
     struct CurveLabel {
         const char *text; /* the entry's label (the scene's, which outlives the figure's use) */
         Vec2 at;          /* anchor point */
         int anchor;       /* ANCHOR_* */
         Color color;      /* the curve's, opaque */
         Rect box;         /* its ink */
+        int leader;       /* 1: set off the curve, a leader line from the text to `target` */
+        Vec2 target;      /* the curve's point the leader ends at, px */
         int entry;        /* its index among the panel's legend entries */
         int item;         /* while it is placed: its text's index in the still's draw list */
     } curve_label[FIGURE_MAX_CURVE_LABELS];
@@ -394,6 +398,9 @@ void figure_share_panels(Figure *f);
 void plot_layout(Figure *f, PanelState *p);
 void plot_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 void world_layout(Figure *f, PanelState *p);
+/* fit.c: the edges between a world panel and its neighbours moved so that its picture fills
+ * its box (before the panels share limits). */
+void fit_panels(Figure *f);
 void world_draw(const Figure *f, const PanelState *p, double t, int still, DrawList *dl);
 /* The legend of panel p and its labels at time t, on a still (still = 1) or a frame: a label
  * shown on the other kind of picture only ([label] show) is left out. */

@@ -397,6 +397,8 @@ void legend_draw(const Figure *f, const PanelState *p, double t, int still, Draw
         const struct CurveLabel *c = &p->curve_label[i];
         legend_backing(f, dl, c->text, c->at, tfs, c->anchor);
         drawlist_text(dl, f->font, c->text, c->at, tfs, c->anchor, FONT_REGULAR, 0, c->color, -1);
+        if (c->leader)
+            figure_leader(f, dl, dl->n_items - 1, c->target, 0.3f * f->fs);
     }
     for (int i = 0; i < f->s->n_labels; i++) {
         const SceneLabel *lb = &f->s->labels[i];

@@ -496,10 +496,16 @@ static int place_level_labels(Figure *f, const DrawList *dl, Obstacles *o)
  * clear of the dot that runs along the curve in an animation); the
  * choice weighs the ink within an em of the text, the distance from the curve's end (where
  * the eye arrives, and where a lecturer writes the name) and the farther offset. An entry
- * with no such place stays in the legend's box. The texts chosen are added to dl, so that
- * what is placed after them keeps clear. */
+ * with no such place is set farther off, 2.5 to 6 em, with a leader line to its curve: the
+ * line crosses no ink and ends at a point of the curve that no other curve comes within
+ * 0.6 em of (so that the name needs no 1.5-times rule). Only an entry with no place of
+ * either kind stays in the legend's box: a figure names its curves one way where it can,
+ * not some by their side and one by a key. The texts chosen are added to dl, so that what
+ * is placed after them keeps clear. */
 #define CURVE_SPOTS 48
-#define CURVE_CANDIDATES (CURVE_SPOTS * 16 * LEGEND_MAX_CURVES)
+#define LEADER_GAP_EM 0.3f /* a leader stops this far short of its curve */
+#define LEADER_MAX_CROSSINGS 2
+#define CURVE_CANDIDATES (CURVE_SPOTS * 24 * LEGEND_MAX_CURVES)
 
 typedef struct CurveSpot {
     double cost;
@@ -507,6 +513,7 @@ typedef struct CurveSpot {
     Vec2 at;
     int anchor;
     Rect box;
+    Vec2 on; /* the curve's point it is set beside (a leader's end) */
 } CurveSpot;
 
 static int by_cost(const void *a, const void *b)
@@ -517,10 +524,54 @@ static int by_cost(const void *a, const void *b)
     return (x->order > y->order) - (x->order < y->order);
 }
 
+/* Whether segment ab crosses segment cd. */
+static int segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
+{
+    float d1 = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    float d2 = (b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x);
+    float d3 = (d.x - c.x) * (a.y - c.y) - (d.y - c.y) * (a.x - c.x);
+    float d4 = (d.x - c.x) * (b.y - c.y) - (d.y - c.y) * (b.x - c.x);
+    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0;
+}
+
+/* The leader line figure_leader draws from text box r to curve point on: its two ends, 0.3 em
+ * off the curve and 0.2 em off the text. Returns 0 when it would be too short to draw. */
+static int leader_ends(const Figure *f, Rect r, Vec2 on, Vec2 *a, Vec2 *b)
+{
+    Vec2 q = {fmaxf(r.x0, fminf(on.x, r.x1)), fmaxf(r.y0, fminf(on.y, r.y1))};
+    float dx = q.x - on.x, dy = q.y - on.y, d = hypotf(dx, dy);
+    float gap = LEADER_GAP_EM * f->fs, end = 0.2f * f->fs;
+    if (d < gap + f->fs)
+        return 0;
+    *a = (Vec2){on.x + dx / d * gap, on.y + dy / d * gap};
+    *b = (Vec2){q.x - dx / d * end, q.y - dy / d * end};
+    return 1;
+}
+
+/* How many ink segments of o the leader from box r to point on crosses (a line and the band
+ * under it count as two), or -1 when it would be too short or cross a text or a disc. */
+static int leader_crossings(const Figure *f, const Obstacles *o, Rect r, Vec2 on)
+{
+    Vec2 a, b;
+    if (!leader_ends(f, r, on, &a, &b))
+        return -1;
+    for (int i = 0; i < o->n_box; i++)
+        if (boxes_segment_hits(a, b, o->box[i]))
+            return -1;
+    for (int i = 0; i < o->n_disc; i++)
+        if (boxes_segment_hits(a, b, o->disc[i]->box.bounds))
+            return -1;
+    int n = 0;
+    for (int i = 0; i < o->n_seg; i++)
+        n += segments_cross(a, b, o->seg[2 * i], o->seg[2 * i + 1]);
+    return n;
+}
+
 /* The places beside curve se (data coordinates of panel p) for the text `label` that are
- * clear of the obstacles o, appended to out[*n..max). */
+ * clear of the obstacles o, appended to out[*n..max): near it (0.4 or 1.2 em off), or, with
+ * `leader`, 2.5 to 6 em off with a clear leader line back to it. */
 static void curve_spots(const Figure *f, const PanelState *p, const Series *se, const char *label,
-                        float mark, const Obstacles *o, CurveSpot *out, int *n, int max)
+                        float mark, const Obstacles *o, int leader, CurveSpot *out, int *n, int max)
 {
     /* right, above, below, left; then the corners: above right, above left, below right,
      * below left */
@@ -530,7 +581,10 @@ static void curve_spots(const Figure *f, const PanelState *p, const Series *se, 
                                    ANCHOR_LEFT | ANCHOR_TOP,       ANCHOR_RIGHT | ANCHOR_TOP};
     static const float dx[8] = {1, 0, 0, -1, 0.7f, -0.7f, 0.7f, -0.7f};
     static const float dy[8] = {0, -1, 1, 0, -0.7f, -0.7f, 0.7f, 0.7f};
-    static const float offs[2] = {0.4f, 1.2f}; /* em: beside the line, or a little off it */
+    static const float near[2] = {0.4f, 1.2f};     /* em: beside the line, or a little off it */
+    static const float far[3] = {2.5f, 5.0f, 9.0f}; /* em: off it, with a leader */
+    const float *offs = leader ? far : near;
+    int n_offs = leader ? 3 : 2;
     float size = 0.85f * f->fs, pad = 0.25f * f->fs;
     Rect inner = grow(p->axes, -0.3f * f->fs);
     double len = 0, walked = 0; /* the curve's length in px inside the axes; so far */
@@ -551,7 +605,7 @@ static void curve_spots(const Figure *f, const PanelState *p, const Series *se, 
             Vec2 at = {a.x + (float)u * (b.x - a.x), a.y + (float)u * (b.y - a.y)};
             double from_end = 1 - (spot + 0.5) / CURVE_SPOTS;
             spot++;
-            for (int k = 0; k < 16 && *n < max; k++) {
+            for (int k = 0; k < 8 * n_offs && *n < max; k++) {
                 /* clear of the dot that runs along the curve in the frames, too */
                 float off = fmaxf(offs[k / 8] * f->fs, mark + 0.35f * f->fs);
                 Vec2 q = {at.x + dx[k % 8] * off, at.y + dy[k % 8] * off};
@@ -560,8 +614,13 @@ static void curve_spots(const Figure *f, const PanelState *p, const Series *se, 
                     box.x0 < inner.x0 || box.x1 > inner.x1 || box.y0 < inner.y0 ||
                     box.y1 > inner.y1 || covered(o, grow(box, pad), 0) > 0)
                     continue;
-                double cost = covered(o, grow(box, f->fs), INT_MAX) + 8 * from_end + 3 * (k / 8);
-                out[*n] = (CurveSpot){cost, *n, q, anchors[k % 8], box};
+                /* a leader may cross a line and its band, or two lines where they meet */
+                int crossings = leader ? leader_crossings(f, o, box, at) : 0;
+                if (crossings < 0 || crossings > LEADER_MAX_CROSSINGS)
+                    continue;
+                double cost = covered(o, grow(box, f->fs), INT_MAX) + 8 * from_end + 3 * (k / 8) +
+                              6 * crossings;
+                out[*n] = (CurveSpot){cost, *n, q, anchors[k % 8], box, at};
                 (*n)++;
             }
         }
@@ -569,19 +628,48 @@ static void curve_spots(const Figure *f, const PanelState *p, const Series *se, 
     }
 }
 
-/* How near curve se (panel p's data coordinates) comes to box r, px; its point nearest to r
- * into *at. */
+/* Distance from point q to box r, px (0 inside). */
+static float point_box(Vec2 q, Rect r)
+{
+    return hypotf(fmaxf(0, fmaxf(r.x0 - q.x, q.x - r.x1)), fmaxf(0, fmaxf(r.y0 - q.y, q.y - r.y1)));
+}
+
+/* Distance from point q to segment ab, px; the segment's nearest point into *at. */
+static float point_segment(Vec2 q, Vec2 a, Vec2 b, Vec2 *at)
+{
+    float dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+    float u = l2 > 0 ? ((q.x - a.x) * dx + (q.y - a.y) * dy) / l2 : 0;
+    u = fmaxf(0, fminf(1, u));
+    *at = (Vec2){a.x + u * dx, a.y + u * dy};
+    return hypotf(q.x - at->x, q.y - at->y);
+}
+
+/* How near curve se (panel p's data coordinates) comes to box r, px, along its segments (a
+ * sweep's curve has a vertex per run, far apart); its point nearest to r into *at. */
 static float curve_distance(const PanelState *p, const Series *se, Rect r, Vec2 *at)
 {
     float d = INFINITY;
+    Vec2 corner[4] = {{r.x0, r.y0}, {r.x1, r.y0}, {r.x0, r.y1}, {r.x1, r.y1}}, c;
+    Vec2 prev = {NAN, NAN};
     for (int j = 0; j < se->n; j++) {
         Vec2 q = panel_map(p, se->x[j], se->y[j]);
-        if (!isfinite(q.x + q.y))
+        if (!isfinite(q.x + q.y)) {
+            prev = q;
             continue;
-        float dx = fmaxf(0, fmaxf(r.x0 - q.x, q.x - r.x1));
-        float dy = fmaxf(0, fmaxf(r.y0 - q.y, q.y - r.y1));
-        if (hypotf(dx, dy) < d)
-            d = hypotf(dx, dy), *at = q;
+        }
+        if (point_box(q, r) < d)
+            d = point_box(q, r), *at = q;
+        if (isfinite(prev.x + prev.y)) {
+            if (boxes_segment_hits(prev, q, r)) {
+                Vec2 mid = {0.5f * (r.x0 + r.x1), 0.5f * (r.y0 + r.y1)};
+                point_segment(mid, prev, q, at);
+                return 0;
+            }
+            for (int k = 0; k < 4; k++)
+                if (point_segment(corner[k], prev, q, &c) < d)
+                    d = point_segment(corner[k], prev, q, &c), *at = c;
+        }
+        prev = q;
     }
     return d;
 }
@@ -648,6 +736,74 @@ static int reads_as_own(const Figure *f, const PanelState *p, const LegendCurve 
     return 1;
 }
 
+/* Whether point `on` (px) of entry c[i]'s curve has no other curve the panel draws within
+ * 0.6 em, but for one of the other kind that runs on it (clear_of): a leader ending there
+ * points at that curve alone. */
+static int target_alone(const Figure *f, const PanelState *p, const LegendCurve *c, int n, int i,
+                        Vec2 on)
+{
+    float r = 0.6f * f->fs;
+    Rect near = {on.x - r, on.y - r, on.x + r, on.y + r};
+    for (int k = 0; k < n; k++)
+        for (int j = 0; k != i && j < c[k].n_curves; j++)
+            if (!clear_of(p, &c[i], &c[k].curve[j], c[k].closed, near, 0, 1))
+                return 0;
+    for (int m = 0; m < f->s->n_members; m++)
+        if (p->spec->trace && !clear_of(p, &c[i], &p->series[m], 0, near, 0, 1))
+            return 0;
+    for (int k = 0; k < f->s->n_overlays; k++)
+        if (!clear_of(p, &c[i], &p->overlay[k], 1, near, 0, 1))
+            return 0;
+    return 1;
+}
+
+/* Entries c[order[0..n)] named where they read as their curve's (place_curve_labels), each
+ * added to o as it is placed; *missed counts those with no place. */
+static int name_curves(Figure *f, PanelState *p, const LegendCurve *c, int n, const int *order,
+                       float mark, Obstacles *o, CurveSpot *spots, int *missed)
+{
+    *missed = 0;
+    for (int oi = 0; oi < n; oi++) {
+        int i = order[oi], n_spots = 0, chosen = -1, leader = 0;
+        for (int j = 0; j < c[i].n_curves; j++)
+            curve_spots(f, p, &c[i].curve[j], c[i].label, mark, o, 0, spots, &n_spots,
+                        CURVE_CANDIDATES);
+        qsort(spots, (size_t)n_spots, sizeof *spots, by_cost);
+        /* the cheapest place with no other curve near; else one where only a curve that runs
+         * on this one is */
+        for (int shared = 0; shared < 2 && chosen < 0; shared++)
+            for (int k = 0; k < n_spots && chosen < 0; k++)
+                if (reads_as_own(f, p, c, n, i, spots[k].box, shared))
+                    chosen = k;
+        if (chosen < 0) { /* else off the curve, with a leader to a point only it passes */
+            n_spots = 0, leader = 1;
+            for (int j = 0; j < c[i].n_curves; j++)
+                curve_spots(f, p, &c[i].curve[j], c[i].label, mark, o, 1, spots, &n_spots,
+                            CURVE_CANDIDATES);
+            qsort(spots, (size_t)n_spots, sizeof *spots, by_cost);
+            for (int k = 0; k < n_spots && chosen < 0; k++)
+                if (target_alone(f, p, c, n, i, spots[k].on))
+                    chosen = k;
+        }
+        if (chosen < 0) {
+            (*missed)++;
+            continue;
+        }
+        const CurveSpot *best = &spots[chosen];
+        p->curve_label[p->n_curve_labels++] =
+            (struct CurveLabel){c[i].label, best->at, best->anchor, c[i].color, best->box,
+                                leader, best->on, c[i].entry, -1};
+        p->curve_mask |= 1u << c[i].entry;
+        int rc = push_box(o, best->box);
+        Vec2 a, b;
+        if (rc == 0 && leader && leader_ends(f, best->box, best->on, &a, &b))
+            rc = push_seg(o, a, b);
+        if (rc < 0)
+            return rc;
+    }
+    return 0;
+}
+
 static int place_curve_labels(Figure *f, PanelState *p, DrawList *dl, const DrawList *frames,
                               int n_frames)
 {
@@ -672,28 +828,27 @@ static int place_curve_labels(Figure *f, PanelState *p, DrawList *dl, const Draw
     float mark = 0;
     for (int i = 0; i < n; i++)
         mark = fmaxf(mark, c[i].mark);
-    for (int i = 0; rc == 0 && i < n; i++) {
-        int n_spots = 0, chosen = -1;
-        for (int j = 0; j < c[i].n_curves; j++)
-            curve_spots(f, p, &c[i].curve[j], c[i].label, mark, &o, spots, &n_spots,
-                        CURVE_CANDIDATES);
-        qsort(spots, (size_t)n_spots, sizeof *spots, by_cost);
-        /* the cheapest place with no other curve near; else one where only a curve that runs
-         * on this one is */
-        for (int shared = 0; shared < 2 && chosen < 0; shared++)
-            for (int k = 0; k < n_spots && chosen < 0; k++)
-                if (reads_as_own(f, p, c, n, i, spots[k].box, shared))
-                    chosen = k;
-        if (chosen < 0)
-            continue;
-        const CurveSpot *best = &spots[chosen];
-        p->curve_label[p->n_curve_labels++] =
-            (struct CurveLabel){c[i].label, best->at, best->anchor, c[i].color, best->box,
-                                c[i].entry, -1};
-        p->curve_mask |= 1u << c[i].entry;
-        if ((rc = push_box(&o, best->box)) < 0)
+    /* in order; when some entry finds no place, once more with those first (an entry before
+     * them may have taken the only place they had); when one still finds none, all go in the
+     * box, so that a panel names its curves one way */
+    int order[FIGURE_MAX_CURVE_LABELS], n_seg = o.n_seg, n_box = o.n_box, missed = 0;
+    p->n_curve_missed = 0;
+    for (int i = 0; i < n; i++)
+        order[i] = i;
+    for (int attempt = 0; rc == 0 && n > 0 && attempt < 2; attempt++) {
+        o.n_seg = n_seg, o.n_box = n_box, p->curve_mask = 0, p->n_curve_labels = 0;
+        rc = name_curves(f, p, c, n, order, mark, &o, spots, &missed);
+        if (rc < 0 || missed == 0)
             break;
+        int k = 0;
+        for (int i = 0; i < n; i++)
+            if (!(p->curve_mask >> c[i].entry & 1))
+                order[k++] = i;
+        for (int i = 0; i < n; i++)
+            if (p->curve_mask >> c[i].entry & 1)
+                order[k++] = i;
     }
+    p->n_curve_missed = missed;
     /* in the still being placed each is a label (which a legend box shuns, unless it takes it
      * in: names_taken); added once all are placed, since o points into dl's items */
     DrawRole was = dl->role;
@@ -703,6 +858,8 @@ static int place_curve_labels(Figure *f, PanelState *p, DrawList *dl, const Draw
         cl->item = dl->n_items;
         drawlist_text(dl, f->font, cl->text, cl->at, 0.85f * f->fs, cl->anchor, FONT_REGULAR, 0,
                       cl->color, -1);
+        if (cl->leader)
+            figure_leader(f, dl, cl->item, cl->target, LEADER_GAP_EM * f->fs);
     }
     drawlist_set_role(dl, was);
     free(spots);
@@ -818,6 +975,37 @@ static void names_role(PanelState *p, DrawList *dl, DrawRole role)
  * beside its curves. Where it still covers ink, it is placed again as if they were not there,
  * taking in each it then covers (and again, grown, until it covers none): kept if it then
  * covers nothing, else undone. A box that still sits on names takes them in. */
+/* Panel p's box holds names of curves that found no place beside them while others did: all
+ * go in the box instead, when the box with all of them has a place that covers nothing, or,
+ * with `roomy`, when the panel is to get headroom above its data for
+ * the box (place_legends' first pass): a panel names its curves one way, and a key beside
+ * names reads as a fault. */
+static void names_to_box(const Figure *f, PanelState *p, DrawList *dl, const Rect *boxes,
+                         int roomy, double *near, float *w, float *h)
+{
+    if (p->n_curve_missed == 0 || p->n_curve_labels == 0)
+        return;
+    unsigned mask = p->curve_mask;
+    Rect box = p->legend;
+    double was = *near;
+    names_role(p, dl, ROLE_LEGEND); /* the names are not ink the box must shun */
+    p->curve_mask = 0;
+    legend_size_of(f, p, w, h);
+    p->legend = best_place(f, p, dl, boxes, near);
+    roomy = roomy && *h + 1.5f * f->fs < 0.5f * (p->axes.y1 - p->axes.y0); /* as place_legends */
+    if (*near > 0 && !roomy) { /* no clear place: as it was */
+        names_role(p, dl, ROLE_LABEL);
+        p->curve_mask = mask, p->legend = box, *near = was;
+        legend_size_of(f, p, w, h);
+        return;
+    }
+    for (int k = 0; k < p->n_curve_labels; k++) { /* the names go, from the still too */
+        DrawItem *it = &dl->items[p->curve_label[k].item];
+        it->role = ROLE_GRID, it->glyph_count = 0;
+    }
+    p->n_curve_labels = 0;
+}
+
 static void names_taken(const Figure *f, PanelState *p, DrawList *dl, const Rect *boxes,
                         double *near, float *w, float *h)
 {
@@ -942,8 +1130,10 @@ int place_legends(Figure *f)
                 continue;
             }
             p->legend = best_place(f, p, &dl, boxes, &near);
-            if (p->spec->legend == LEGEND_CURVES)
+            if (p->spec->legend == LEGEND_CURVES) {
                 names_taken(f, p, &dl, boxes, &near, &w, &h);
+                names_to_box(f, p, &dl, boxes, pass == 0 && auto_y(p), &near, &w, &h);
+            }
             p->has_legend = 1;
             float axes_h = p->axes.y1 - p->axes.y0, need = h + 1.5f * f->fs;
             float box_w = p->box.x1 - p->box.x0;
@@ -968,6 +1158,19 @@ int place_legends(Figure *f)
                                "at least %.0f px",
                             p->spec->name, f->width, f->height, FIGURE_MIN_TEXT_PX);
             }
+        }
+        /* a box that a later panel's box took an entry from (keyed once, there) shrinks to
+         * what it lists */
+        for (int i = 0; rc == 0 && i < f->n_panels; i++) {
+            PanelState *p = &f->panels[i];
+            float w, h;
+            if (!p->has_legend || p->spec->legend < LEGEND_BEST || p->legend_room > 0)
+                continue;
+            legend_size_of(f, p, &w, &h);
+            if (w <= 0)
+                p->has_legend = 0;
+            p->legend.x1 = fminf(p->legend.x1, p->legend.x0 + w);
+            p->legend.y1 = fminf(p->legend.y1, p->legend.y0 + h);
         }
         /* A panel given headroom for a box that its curves' names then emptied: laid out
          * again with only the room a name needs above the data, one more pass; and if a

@@ -37,6 +37,7 @@ void world_layout(Figure *f, PanelState *p)
         b[0] = sp->xlim[0], b[1] = sp->xlim[1];
     if (sp->has_ylim)
         b[2] = sp->ylim[0], b[3] = sp->ylim[1];
+    p->want_w = b[1] - b[0], p->want_h = b[3] - b[2];
     float fs = f->fs, pad = 0.6f * fs;
     /* the title is centred over the axes, which span the box less its padding */
     figure_fit_panel_title(f, p, p->box.x1 - p->box.x0 - 2 * pad);

@@ -1522,10 +1522,11 @@ static void test_body_labels(void)
     const char *const race[] = {"sphere", "cylinder", "hoop", "slipping", "block"};
     check_body_labels("rolling_incline", race, 5, 0, 1, 0, NULL, 0);
     /* the race in one lane: the bodies crowd, and some labels go out with leaders (each on
-     * the side the placement finds: the scene's fixed side for the cylinder undone) */
+     * the side the placement finds: the scene's fixed side for the cylinder undone), in the
+     * world panel's own rect (fit = no: grown into the plot's room it has space to spare) */
     const char *const one_lane[] = {"params.lane_gap=0", "shape.cylinder.label_side=auto",
-                                    "shape.hoop.label_side=auto"};
-    check_body_labels("rolling_incline", race, 5, 0, 1, 1, one_lane, 3);
+                                    "shape.hoop.label_side=auto", "panel.slope.fit=no"};
+    check_body_labels("rolling_incline", race, 5, 0, 1, 1, one_lane, 4);
     const char *const wedge[] = {"M", "m", "X"};
     check_body_labels("lagrange_wedge", wedge, 3, 0, 1, 0, NULL, 0);
 }
@@ -2044,6 +2045,89 @@ static int near_curve(const PanelState *p, const Series *se, Rect box, float rea
     return 0;
 }
 
+/* legend = curves names a panel's curves one way: a name that finds no place beside its curve
+ * is set farther off with a leader (kepler_conics' e = 1.6 hyperbola, boxed alone between its
+ * neighbours before), and where one finds no place even so, all go in the box
+ * (oscillator_damped's x(t): critical and overdamped run too close together). */
+static void test_names_one_way(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    DrawList dl;
+    if (CHECK("names one way: kepler_conics",
+              fixture_open(&fx, MECHANIM_ROOT "/scenes/kepler_conics.scene", times, 1) == 0) &&
+        frame(&fx, NAN, 1, &dl) == 0) {
+        const PanelState *p = panel_named(&fx, "radius");
+        int leaders = 0, ends = 1;
+        for (int k = 0; k < p->n_curve_labels; k++) {
+            const struct CurveLabel *c = &p->curve_label[k];
+            if (!c->leader)
+                continue;
+            leaders++;
+            /* the leader ends at a point of one run (its vertices a few px apart), with no
+             * other run within 0.6 em */
+            float near1 = INFINITY, near2 = INFINITY;
+            for (int m = 0; m < fx.s->n_members; m++) {
+                float e = INFINITY;
+                for (int j = 0; j < p->series[m].n; j++) {
+                    Vec2 q = panel_map(p, p->series[m].x[j], p->series[m].y[j]);
+                    e = fminf(e, hypotf(q.x - c->target.x, q.y - c->target.y));
+                }
+                if (e < near1)
+                    near2 = near1, near1 = e;
+                else
+                    near2 = fminf(near2, e);
+            }
+            ends = ends && near1 < 0.5f * fx.fig->fs && near2 > 0.6f * fx.fig->fs;
+        }
+        CHECK("names one way: every curve of kepler_conics' r(t) named beside it",
+              p->n_curve_missed == 0 && p->n_curve_labels >= 5 && !p->has_legend);
+        CHECK("names one way: one name set off with a leader line, to a point no other curve "
+              "comes within 0.6 em of", leaders >= 1 && ends);
+        int line = 0; /* the leader is drawn: a label-role line right after the name */
+        for (int i = 0; i + 1 < dl.n_items; i++)
+            line += dl.items[i].kind == DRAW_TEXT && dl.items[i].role == ROLE_LABEL &&
+                    dl.items[i + 1].kind == DRAW_POLYLINE && dl.items[i + 1].role == ROLE_LABEL;
+        CHECK("names one way: the leader is drawn after its name", line >= 1);
+        drawlist_free(&dl);
+    }
+    fixture_close(&fx);
+    if (CHECK("names one way: oscillator_damped",
+              fixture_open(&fx, MECHANIM_ROOT "/scenes/oscillator_damped.scene", times, 1) == 0)) {
+        const PanelState *p = &fx.fig->panels[0];
+        CHECK("names one way: oscillator_damped's x(t) keys all its curves in its box",
+              p->has_legend && p->n_curve_labels == 0 && p->n_curve_missed > 0);
+    }
+    fixture_close(&fx);
+}
+
+/* A world panel whose picture is wider than its box takes width from the plot beside it, down
+ * to the plot's floor (fit.c); fit = no keeps the rects. */
+static void test_fit_panels(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    const char *const keep[] = {"panel.lab.fit=no"};
+    float fitted = 0, plot_w = 0, kept = 0;
+    if (CHECK("fit: wedge", fixture_open(&fx, MECHANIM_ROOT "/scenes/wedge.scene", times, 1) == 0)) {
+        const PanelState *lab = panel_named(&fx, "lab"), *rec = panel_named(&fx, "recoil");
+        fitted = lab->box.x1 - lab->box.x0, plot_w = rec->box.x1 - rec->box.x0;
+        CHECK("fit: the panels still tile the figure", fabsf(lab->box.x1 - rec->box.x0) < 0.01f &&
+                                                           rec->box.x1 == (float)W);
+    }
+    fixture_close(&fx);
+    if (CHECK("fit: wedge with fit = no", fixture_open_set(&fx, MECHANIM_ROOT "/scenes/wedge.scene",
+                                                           keep, 1, times, 1) == 0)) {
+        const PanelState *lab = panel_named(&fx, "lab");
+        kept = lab->box.x1 - lab->box.x0;
+        CHECK("fit: fit = no keeps the rect (0.55 of the width)", fabsf(kept - 0.55f * W) < 0.01f);
+    }
+    fixture_close(&fx);
+    /* the lab picture (2.5 m by 1.1 m) lacks width; the plot gives it down to 3/4 of its rect */
+    CHECK("fit: the wedge's lab panel grows into the plot's room", fitted > kept + 100);
+    CHECK("fit: the plot keeps 3/4 of its rect", plot_w >= 0.75f * 0.45f * W - 0.5f);
+}
+
 static void test_legend_curves(void)
 {
     double times[1] = {0.5};
@@ -2283,6 +2367,8 @@ int main(void)
     test_mark_start();
     test_foucault_unwrap();
     test_unwrapped_events();
+    test_names_one_way();
+    test_fit_panels();
     test_theme_light();
     test_theme_dark();
     test_theme_grey();
