@@ -87,16 +87,17 @@ static int load_decorations(Loader *L)
     return 0;
 }
 
-/* Titles, axis labels and overlay labels may hold {expr} fields: evaluate them with the first run's
+/* Titles, axis labels, overlay labels and shapes' labels may hold {expr} fields: evaluate them with the first run's
  * values (a small-multiples cell's title: with its own first run's). */
 static int format_titles(Loader *L)
 {
     Scene *s = L->s;
-    char *texts[1 + 3 * SCENE_MAX_PANELS + SCENE_MAX_OVERLAYS];
-    size_t sizes[1 + 3 * SCENE_MAX_PANELS + SCENE_MAX_OVERLAYS];
+    enum { MAX_TEXTS = 1 + 3 * SCENE_MAX_PANELS + SCENE_MAX_OVERLAYS + SCENE_MAX_SHAPES };
+    char *texts[MAX_TEXTS];
+    size_t sizes[MAX_TEXTS];
     int n = 0;
     texts[n] = s->title, sizes[n++] = sizeof s->title;
-    int who[1 + 3 * SCENE_MAX_PANELS + SCENE_MAX_OVERLAYS] = {0}; /* whose values fill it */
+    int who[MAX_TEXTS] = {0}; /* whose values fill it */
     for (int i = 0; i < s->n_panels; i++) {
         ScenePanel *p = &s->panels[i];
         who[n] = p->title_member, texts[n] = p->title, sizes[n++] = sizeof p->title;
@@ -105,6 +106,8 @@ static int format_titles(Loader *L)
     }
     for (int i = 0; i < s->n_overlays; i++)
         texts[n] = s->overlays[i].label, sizes[n++] = sizeof s->overlays[i].label;
+    for (int i = 0; i < s->n_shapes; i++) /* with the first run's values, as [label]s */
+        texts[n] = s->shapes[i].label, sizes[n++] = sizeof s->shapes[i].label;
     for (int i = 0; i < n; i++) {
         char out[256], tmpl[256];
         snprintf(tmpl, sizeof tmpl, "%s", texts[i]);

@@ -481,6 +481,17 @@ static void test_overrides(void)
         printf("      %s\n", err);
     scene_free(&s);
 
+    /* a shape's label fills {fields} from the first run's values, as a title does */
+    const char *mass[] = {"shape.particle.label=m = {m:.0f} kg, θ = {theta/deg:.0f}°"};
+    s = load_shipped("wedge", mass, 1, err, sizeof err);
+    int found = 0;
+    for (int i = 0; s && i < s->n_shapes; i++)
+        found |= !strcmp(s->shapes[i].name, "particle") && !strcmp(s->shapes[i].label, "m = 1 kg, θ = 35°");
+    CHECK("a shape's label fills its {fields}", found);
+    if (!found)
+        printf("      %s\n", err);
+    scene_free(&s);
+
     const char *grid[] = {"panel.energy.grid = no", "scene.font_size=20"};
     s = load_shipped("kepler_orbit", grid, 2, err, sizeof err);
     int pe = s ? find_panel(s, "energy") : -1;
