@@ -47,7 +47,7 @@ static int glyph_entries(int kinds, Entry *out, int n)
         int pair = kind == FIXED_STABLE_FOCUS ? FIXED_STABLE_NODE : FIXED_UNSTABLE_NODE;
         const char *label = focus && (kinds & (1 << pair)) ? both[kind == FIXED_STABLE_FOCUS]
                                                           : fixedpoints_kind_name((FixedKind)kind);
-        out[n++] = (Entry){.label = label, .glyph = 1 + kind};
+        out[n++] = (Entry){.label = label, .glyph = 1 + kind, .family = -1};
     }
     return n;
 }
@@ -113,7 +113,8 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
             }
     for (int i = 0; i < s->n_sweeps && n < MAX_ENTRIES; i++)
         if (s->sweeps[i].panel == p->index && s->sweeps[i].peaks) {
-            out[n++] = (Entry){.label = s->sweeps[i].peaks_label, .color = f->theme->ink, .dot = 1};
+            out[n++] = (Entry){.label = s->sweeps[i].peaks_label, .color = f->theme->ink, .dot = 1,
+                               .family = -1};
             break; /* one entry for the dots of every sweep in the panel */
         }
     for (int k = 0; k < s->n_overlays && n < MAX_ENTRIES; k++)
@@ -148,14 +149,16 @@ static int collect_panel(const Figure *f, const PanelState *p, Entry *out)
     if (p->separatrix.n && n < MAX_ENTRIES)
         out[n++] = (Entry){.label = p->spec->separatrix_label,
                            .color = f->theme->ink,
-                           .width = phase_contours_separatrix_width(f)};
+                           .width = phase_contours_separatrix_width(f),
+                           .family = -1};
     if (n < MAX_ENTRIES && p->section_label[0]) {
-        out[n++] = (Entry){.label = p->section_label, .color = f->theme->ink, .dot = 1};
+        out[n++] = (Entry){.label = p->section_label, .color = f->theme->ink, .dot = 1, .family = -1};
     }
     if (n < MAX_ENTRIES && p->contours.n && p->contours_label[0])
         out[n++] = (Entry){.label = p->contours_label,
                            .color = phase_contours_color(f),
-                           .width = fmaxf(1.0f, f->u)};
+                           .width = fmaxf(1.0f, f->u),
+                           .family = -1};
     int kinds = 0;
     for (int k = 0; k < p->n_fixed; k++)
         kinds |= 1 << p->fixed[k].kind;
@@ -201,13 +204,16 @@ static int boxes_entry(const Figure *f, const PanelState *q, const Entry *e)
 
 /* The entries p's legend box lists: those not written beside their curves, nor listed by the
  * box of a later panel too (the separatrix and the glyphs of two phase portraits side by side
- * are keyed once, in the last). */
+ * are keyed once, in the last). A run's entry is keyed with the panel's other runs, so that a
+ * panel's box never lacks one run that its neighbour's box holds. */
 static int collect_boxed(const Figure *f, const PanelState *p, Entry *out)
 {
     int n = collect(f, p, out), kept = 0;
     for (int i = 0; i < n; i++) {
         int later = 0;
-        for (int q = p->index + 1; q < f->n_panels && !later && p->spec->cell_group < 0; q++)
+        for (int q = p->index + 1; q < f->n_panels && !later && p->spec->cell_group < 0 &&
+                                   out[i].family < 0;
+             q++)
             later = f->panels[q].spec->cell_group < 0 && boxes_entry(f, &f->panels[q], &out[i]);
         if (!(i < 32 && p->curve_mask >> i & 1) && !later)
             out[kept++] = out[i];
