@@ -254,6 +254,13 @@ static int load_panel(Loader *L, int sec)
         rc = loader_bool(L, sec, "grid", &p->grid);
     if (!rc)
         rc = loader_bool(L, sec, "minor", &p->minor_ticks);
+    if (!rc && (e = loader_take(L, sec, "aspect"))) {
+        if (strcmp(e->value, "equal") && strcmp(e->value, "auto"))
+            return loader_fail(L, e, "expected equal or auto");
+        if (p->kind != PANEL_PLOT && !strcmp(e->value, "equal"))
+            return loader_fail(L, e, "aspect = equal is for plots (a world panel is always so)");
+        p->aspect_equal = !strcmp(e->value, "equal");
+    }
     if (!rc)
         rc = loader_bool(L, sec, "path", &p->show_path);
     if (!rc)

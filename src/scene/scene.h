@@ -125,6 +125,8 @@ typedef struct ScenePanel {
     LegendPos legend; /* where the panel's legend goes, LEGEND_NONE by default */
     int grid;
     int minor_ticks;          /* plot: draw minor ticks ([panel] minor = yes); default no */
+    int aspect_equal;         /* plot: one unit as long on both axes ([panel] aspect = equal),
+                                 the limits widened at their upper ends to fill the frame */
     int arrows;               /* plot: arrowheads along each run's curve, pointing the way
                                  time runs ([panel] arrows = yes); default no */
     int fixed_points;         /* plot: mark and classify the system's equilibria in the window

@@ -496,15 +496,16 @@ static int place_level_labels(Figure *f, const DrawList *dl, Obstacles *o)
  * clear of the dot that runs along the curve in an animation); the
  * choice weighs the ink within an em of the text, the distance from the curve's end (where
  * the eye arrives, and where a lecturer writes the name) and the farther offset. An entry
- * with no such place is set farther off, 2.5 to 6 em, with a leader line to its curve: the
- * line crosses no ink and ends at a point of the curve that no other curve comes within
- * 0.6 em of (so that the name needs no 1.5-times rule). Only an entry with no place of
+ * with no such place is set farther off, 2.5 to 9 em, with a leader line to its curve: the
+ * line crosses no ink, leaves the curve at 30 degrees or more, and ends at a point of the
+ * curve that no other curve comes within 1.2 em of (so that the name needs no 1.5-times
+ * rule). Only an entry with no place of
  * either kind stays in the legend's box: a figure names its curves one way where it can,
  * not some by their side and one by a key. The texts chosen are added to dl, so that what
  * is placed after them keeps clear. */
 #define CURVE_SPOTS 48
 #define LEADER_GAP_EM 0.3f /* a leader stops this far short of its curve */
-#define LEADER_MAX_CROSSINGS 2
+#define LEADER_MAX_CROSSINGS 0
 #define CURVE_CANDIDATES (CURVE_SPOTS * 24 * LEGEND_MAX_CURVES)
 
 typedef struct CurveSpot {
@@ -567,6 +568,16 @@ static int leader_crossings(const Figure *f, const Obstacles *o, Rect r, Vec2 on
     return n;
 }
 
+/* Whether a leader from point on of segment ab to box r would run within 30 degrees of the
+ * segment's direction. */
+static int along(Rect r, Vec2 on, Vec2 a, Vec2 b)
+{
+    Vec2 q = {fmaxf(r.x0, fminf(on.x, r.x1)), fmaxf(r.y0, fminf(on.y, r.y1))};
+    float lx = q.x - on.x, ly = q.y - on.y, tx = b.x - a.x, ty = b.y - a.y;
+    float l = hypotf(lx, ly), t = hypotf(tx, ty);
+    return l > 0 && t > 0 && fabsf(lx * tx + ly * ty) > 0.866f * l * t;
+}
+
 /* The places beside curve se (data coordinates of panel p) for the text `label` that are
  * clear of the obstacles o, appended to out[*n..max): near it (0.4 or 1.2 em off), or, with
  * `leader`, 2.5 to 6 em off with a clear leader line back to it. */
@@ -614,9 +625,12 @@ static void curve_spots(const Figure *f, const PanelState *p, const Series *se, 
                     box.x0 < inner.x0 || box.x1 > inner.x1 || box.y0 < inner.y0 ||
                     box.y1 > inner.y1 || covered(o, grow(box, pad), 0) > 0)
                     continue;
-                /* a leader may cross a line and its band, or two lines where they meet */
+                /* a leader crosses no line (one that did read as pointing past it, at the
+                 * curve beyond: the review), and leaves its curve at 30 degrees or more, so
+                 * that it never reads as a curve itself */
                 int crossings = leader ? leader_crossings(f, o, box, at) : 0;
-                if (crossings < 0 || crossings > LEADER_MAX_CROSSINGS)
+                if (crossings < 0 || crossings > LEADER_MAX_CROSSINGS ||
+                    (leader && along(box, at, a, b)))
                     continue;
                 double cost = covered(o, grow(box, f->fs), INT_MAX) + 8 * from_end + 3 * (k / 8) +
                               6 * crossings;
@@ -737,12 +751,12 @@ static int reads_as_own(const Figure *f, const PanelState *p, const LegendCurve 
 }
 
 /* Whether point `on` (px) of entry c[i]'s curve has no other curve the panel draws within
- * 0.6 em, but for one of the other kind that runs on it (clear_of): a leader ending there
- * points at that curve alone. */
+ * 1.2 em, but for one of the other kind that runs on it (clear_of): a leader ending there
+ * points at that curve alone, not at a place where curves meet. */
 static int target_alone(const Figure *f, const PanelState *p, const LegendCurve *c, int n, int i,
                         Vec2 on)
 {
-    float r = 0.6f * f->fs;
+    float r = 1.2f * f->fs;
     Rect near = {on.x - r, on.y - r, on.x + r, on.y + r};
     for (int k = 0; k < n; k++)
         for (int j = 0; k != i && j < c[k].n_curves; j++)

@@ -90,6 +90,21 @@ static void limits(const Figure *f, PanelState *p)
     }
 }
 
+/* aspect = equal: the axis with more px per unit has its range widened at its upper end (a
+ * trajectory's launch and ground stay at the frame's lower left) until both have the same.
+ * Returns 1 when the limits changed. */
+static int equal_aspect(PanelState *p, float w, float h)
+{
+    double kx = w / (p->xhi - p->xlo), ky = h / (p->yhi - p->ylo);
+    if (!(kx > 0 && ky > 0) || fabs(kx - ky) <= 1e-6 * fmax(kx, ky))
+        return 0;
+    if (kx > ky)
+        p->xhi = p->xlo + w / ky;
+    else
+        p->yhi = p->ylo + h / kx;
+    return 1;
+}
+
 void plot_layout(Figure *f, PanelState *p)
 {
     const ScenePanel *sp = p->spec;
@@ -113,6 +128,8 @@ void plot_layout(Figure *f, PanelState *p)
             yw = fmaxf(yw, figure_text_width(f, p->yt.label[i], tfs));
         left = p->box.x0 + pad + (sp->ylabel[0] ? 1.5f * fs : 0) + yw + tick +
                (sp->inner_y ? 0 : 0.35f * fs);
+        if (sp->aspect_equal && equal_aspect(p, right - left, bottom - top))
+            continue; /* the y ticks, and so the frame's left edge, may change with the limits */
         if (figure_title_width(f, &p->title) <= right - left)
             break;
         width = fminf(width, right - left);

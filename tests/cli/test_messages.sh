@@ -266,6 +266,12 @@ fails "a shape of no kind" "shape.dim_X.kind: expected polygon, line, rod, sprin
 sed '/^to = -X, 1.06\*h$/d' scenes/wedge.scene > "$TMP/dim_noto.scene"
 fails "a dimension with one end" "a dimension also needs 'to = x, y'" \
     $M render "$TMP/dim_noto.scene" -o "$TMP/out.png"
+# aspect: equal or auto, on plots
+fails "an unknown aspect" "panel.view.aspect: expected equal or auto" \
+    $M render scenes/drag_projectile.scene --set panel.view.aspect=square -o "$TMP/out.png"
+fails "aspect = equal on a world panel" "panel.lab.aspect: aspect = equal is for plots (a world panel is always so)" \
+    $M render scenes/two_body.scene --set panel.lab.aspect=equal -o "$TMP/out.png"
+
 # snapshots: times inside the run, on a world panel, at most 8
 fails "a snapshot after the run" "panel.lab.snapshots: a snapshot must be inside the run's time, 0 to 6.28319 s, not 7" \
     $M render scenes/two_body.scene --set panel.lab.snapshots=1,7 -o "$TMP/out.png"

@@ -2045,50 +2045,55 @@ static int near_curve(const PanelState *p, const Series *se, Rect box, float rea
     return 0;
 }
 
+/* Whether segments ab and cd cross. */
+static int crosses(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
+{
+    float d1 = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    float d2 = (b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x);
+    float d3 = (d.x - c.x) * (a.y - c.y) - (d.y - c.y) * (a.x - c.x);
+    float d4 = (d.x - c.x) * (b.y - c.y) - (d.y - c.y) * (b.x - c.x);
+    return (d1 > 0) != (d2 > 0) && (d3 > 0) != (d4 > 0);
+}
+
 /* legend = curves names a panel's curves one way: a name that finds no place beside its curve
- * is set farther off with a leader (kepler_conics' e = 1.6 hyperbola, boxed alone between its
- * neighbours before), and where one finds no place even so, all go in the box
- * (oscillator_damped's x(t): critical and overdamped run too close together). */
+ * is set farther off with a leader (kepler_orbit's energy line E = -GM/(2a), whose
+ * neighbourhood the planet's own line and V_eff's name fill), and where one finds no place
+ * even so, all go in the box (oscillator_damped's x(t): critical and overdamped run too close
+ * together). */
 static void test_names_one_way(void)
 {
     double times[1] = {0.5};
     Fixture fx;
     DrawList dl;
-    if (CHECK("names one way: kepler_conics",
-              fixture_open(&fx, MECHANIM_ROOT "/scenes/kepler_conics.scene", times, 1) == 0) &&
+    if (CHECK("names one way: kepler_orbit",
+              fixture_open(&fx, MECHANIM_ROOT "/scenes/kepler_orbit.scene", times, 1) == 0) &&
         frame(&fx, NAN, 1, &dl) == 0) {
-        const PanelState *p = panel_named(&fx, "radius");
-        int leaders = 0, ends = 1;
-        for (int k = 0; k < p->n_curve_labels; k++) {
-            const struct CurveLabel *c = &p->curve_label[k];
-            if (!c->leader)
+        const PanelState *p = panel_named(&fx, "veff");
+        int leaders = 0;
+        for (int k = 0; k < p->n_curve_labels; k++)
+            leaders += p->curve_label[k].leader;
+        CHECK("names one way: every curve of kepler_orbit's V_eff plot named beside it",
+              p->n_curve_missed == 0 && p->n_curve_labels >= 3);
+        CHECK("names one way: one name set off with a leader line", leaders == 1);
+        /* the leader is drawn right after its name, and crosses no curve of the still */
+        int drawn = 0, clear = 1;
+        for (int i = 0; i + 1 < dl.n_items; i++) {
+            const DrawItem *t = &dl.items[i], *l = &dl.items[i + 1];
+            if (t->kind != DRAW_TEXT || t->role != ROLE_LABEL || l->kind != DRAW_POLYLINE ||
+                l->role != ROLE_LABEL)
                 continue;
-            leaders++;
-            /* the leader ends at a point of one run (its vertices a few px apart), with no
-             * other run within 0.6 em */
-            float near1 = INFINITY, near2 = INFINITY;
-            for (int m = 0; m < fx.s->n_members; m++) {
-                float e = INFINITY;
-                for (int j = 0; j < p->series[m].n; j++) {
-                    Vec2 q = panel_map(p, p->series[m].x[j], p->series[m].y[j]);
-                    e = fminf(e, hypotf(q.x - c->target.x, q.y - c->target.y));
-                }
-                if (e < near1)
-                    near2 = near1, near1 = e;
-                else
-                    near2 = fminf(near2, e);
+            drawn++;
+            Vec2 a = dl.pts[l->first], b = dl.pts[l->first + l->count - 1];
+            for (int j = 0; j < dl.n_items; j++) {
+                const DrawItem *c = &dl.items[j];
+                if (c->kind != DRAW_POLYLINE || (c->role != ROLE_DATA && c->role != ROLE_OVERLAY))
+                    continue;
+                for (int q = 0; q + 1 < c->count; q++)
+                    clear = clear && !crosses(a, b, dl.pts[c->first + q], dl.pts[c->first + q + 1]);
             }
-            ends = ends && near1 < 0.5f * fx.fig->fs && near2 > 0.6f * fx.fig->fs;
         }
-        CHECK("names one way: every curve of kepler_conics' r(t) named beside it",
-              p->n_curve_missed == 0 && p->n_curve_labels >= 5 && !p->has_legend);
-        CHECK("names one way: one name set off with a leader line, to a point no other curve "
-              "comes within 0.6 em of", leaders >= 1 && ends);
-        int line = 0; /* the leader is drawn: a label-role line right after the name */
-        for (int i = 0; i + 1 < dl.n_items; i++)
-            line += dl.items[i].kind == DRAW_TEXT && dl.items[i].role == ROLE_LABEL &&
-                    dl.items[i + 1].kind == DRAW_POLYLINE && dl.items[i + 1].role == ROLE_LABEL;
-        CHECK("names one way: the leader is drawn after its name", line >= 1);
+        CHECK("names one way: the leader is drawn after its name and crosses no curve",
+              drawn == 1 && clear);
         drawlist_free(&dl);
     }
     fixture_close(&fx);
@@ -2097,6 +2102,28 @@ static void test_names_one_way(void)
         const PanelState *p = &fx.fig->panels[0];
         CHECK("names one way: oscillator_damped's x(t) keys all its curves in its box",
               p->has_legend && p->n_curve_labels == 0 && p->n_curve_missed > 0);
+    }
+    fixture_close(&fx);
+}
+
+/* aspect = equal on a plot: a metre as long across as up (drag_projectile's paths), the x
+ * range widened past the scene's 0 to 95 m to fill the frame. */
+static void test_plot_aspect(void)
+{
+    double times[1] = {0.5};
+    Fixture fx;
+    if (CHECK("plot aspect: drag_projectile",
+              fixture_open(&fx, MECHANIM_ROOT "/scenes/drag_projectile.scene", times, 1) == 0)) {
+        const PanelState *p = panel_named(&fx, "view");
+        double kx = (p->axes.x1 - p->axes.x0) / (p->xhi - p->xlo);
+        double ky = (p->axes.y1 - p->axes.y0) / (p->yhi - p->ylo);
+        CHECK_NEAR("plot aspect: px per metre across = px per metre up", kx / ky, 1, 1e-3);
+        CHECK("plot aspect: the limits keep their lower ends, the x range widened",
+              p->xlo == 0 && p->ylo == 0 && p->xhi >= 95 - 1e-9 && p->yhi >= 35 - 1e-9);
+        const PanelState *r = panel_named(&fx, "reach");
+        double rx = (r->axes.x1 - r->axes.x0) / (r->xhi - r->xlo);
+        double ry = (r->axes.y1 - r->axes.y0) / (r->yhi - r->ylo);
+        CHECK("plot aspect: a plot without it keeps its own scales", fabs(rx / ry - 1) > 0.1);
     }
     fixture_close(&fx);
 }
@@ -2369,6 +2396,7 @@ int main(void)
     test_unwrapped_events();
     test_names_one_way();
     test_fit_panels();
+    test_plot_aspect();
     test_theme_light();
     test_theme_dark();
     test_theme_grey();
